@@ -188,19 +188,6 @@ impl Discrete {
             }
         }
     }
-
-    /// Strain energy ½ qᵀ K q, column by column (no scratch vector: it is an output).
-    pub fn strain_energy(&self, q: &[f64]) -> f64 {
-        let p = &self.pattern;
-        let mut e = 0.0;
-        for (j, &qj) in q.iter().enumerate() {
-            let kq_j: f64 = (p.col_ptr[j]..p.col_ptr[j + 1])
-                .map(|i| self.k[i] * q[p.row_idx[i]])
-                .sum();
-            e += qj * kq_j;
-        }
-        0.5 * e
-    }
 }
 
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {

@@ -203,9 +203,7 @@ impl Plate {
     pub fn set_hub(&mut self, hub: HubMotion) -> Result<()> {
         hub.validate()?;
         if hub != self.state.hub {
-            self.state.hub = hub;
-            self.solver
-                .consistent_acceleration(&self.sys, &mut self.state);
+            self.solver.change_hub(&self.sys, &mut self.state, &hub);
         }
         self.check_spin();
         Ok(())
@@ -300,7 +298,7 @@ impl Plate {
             tip_u3_corner_pos,
             tip_u3_corner_neg,
             root: loads::inertial(&self.sys, st),
-            strain_energy: self.sys.disc.strain_energy(&st.d),
+            strain_energy: self.sys.strain_energy(&st.d),
         }
     }
 

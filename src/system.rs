@@ -9,33 +9,46 @@
 use crate::discrete::{Discrete, Pattern};
 use crate::hub::HubMotion;
 
-/// One constant matrix: its non-zero entries.
+/// One constant matrix: its non-zero entries by rows (products gather along a row and write
+/// each output once), with their positions in the shared pattern (for combining values).
 #[derive(Clone, Debug)]
 pub struct Term {
-    pos: Vec<u32>,
-    row: Vec<u32>,
+    /// Rows with at least one entry, and where each starts in `col`/`val`/`pos`.
+    rows: Vec<u32>,
+    start: Vec<u32>,
     col: Vec<u32>,
     val: Vec<f64>,
+    pos: Vec<u32>,
 }
 
 impl Term {
     fn new(pattern: &Pattern, values: &[f64]) -> Self {
-        let mut t = Term {
-            pos: Vec::new(),
-            row: Vec::new(),
-            col: Vec::new(),
-            val: Vec::new(),
-        };
+        let mut entries: Vec<(u32, u32, u32)> = Vec::new(); // (row, col, position)
         for j in 0..pattern.n {
             for p in pattern.col_ptr[j]..pattern.col_ptr[j + 1] {
                 if values[p] != 0.0 {
-                    t.pos.push(p as u32);
-                    t.row.push(pattern.row_idx[p] as u32);
-                    t.col.push(j as u32);
-                    t.val.push(values[p]);
+                    entries.push((pattern.row_idx[p] as u32, j as u32, p as u32));
                 }
             }
         }
+        entries.sort_unstable();
+        let mut t = Term {
+            rows: Vec::new(),
+            start: Vec::new(),
+            col: Vec::with_capacity(entries.len()),
+            val: Vec::with_capacity(entries.len()),
+            pos: Vec::with_capacity(entries.len()),
+        };
+        for (k, &(r, c, p)) in entries.iter().enumerate() {
+            if t.rows.last() != Some(&r) {
+                t.rows.push(r);
+                t.start.push(k as u32);
+            }
+            t.col.push(c);
+            t.val.push(values[p as usize]);
+            t.pos.push(p);
+        }
+        t.start.push(entries.len() as u32);
         t
     }
 
@@ -46,11 +59,44 @@ impl Term {
         }
     }
 
+    /// For each row r: f(r, Σ value · g(col)), where `g` reads the input at a column. Four
+    /// partial sums per row, so the additions do not wait on each other.
+    #[inline(always)]
+    fn row_dots(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
+        for (k, &r) in self.rows.iter().enumerate() {
+            let span = self.start[k] as usize..self.start[k + 1] as usize;
+            let (cols, vals) = (&self.col[span.clone()], &self.val[span]);
+            let mut acc = [0.0; 4];
+            let (c4, v4) = (cols.chunks_exact(4), vals.chunks_exact(4));
+            let (cr, vr) = (c4.remainder(), v4.remainder());
+            for (c, v) in c4.zip(v4) {
+                for l in 0..4 {
+                    acc[l] += v[l] * g(c[l] as usize);
+                }
+            }
+            for (l, (&c, &v)) in cr.iter().zip(vr).enumerate() {
+                acc[l] += v * g(c as usize);
+            }
+            f(r as usize, (acc[0] + acc[1]) + (acc[2] + acc[3]));
+        }
+    }
+
+    /// xᵀ A x.
+    fn quadratic_form(&self, x: &[f64]) -> f64 {
+        let mut sum = 0.0;
+        self.row_dots(|c| x[c], |r, ax| sum += x[r] * ax);
+        sum
+    }
+
     /// y += s · A x.
     fn mul_add_into(&self, s: f64, x: &[f64], y: &mut [f64]) {
-        for ((&r, &c), &v) in self.row.iter().zip(&self.col).zip(&self.val) {
-            y[r as usize] += s * v * x[c as usize];
-        }
+        self.row_dots(|c| x[c], |r, ax| y[r] += s * ax);
+    }
+
+    /// y += A (s₀ x₀ + s₁ x₁ + s₂ x₂): three products in one pass over the entries.
+    fn mul_add3_into(&self, s: [f64; 3], x: [&[f64]; 3], y: &mut [f64]) {
+        let g = |c: usize| s[0] * x[0][c] + s[1] * x[1][c] + s[2] * x[2][c];
+        self.row_dots(g, |r, ax| y[r] += ax);
     }
 
     pub fn nnz(&self) -> usize {
@@ -67,6 +113,11 @@ pub struct Combination {
 }
 
 impl Combination {
+    pub const ZERO: Self = Combination {
+        m: 0.0,
+        c: 0.0,
+        k: 0.0,
+    };
     pub const MASS: Self = Combination {
         m: 1.0,
         c: 0.0,
@@ -82,6 +133,14 @@ impl Combination {
         c: 0.0,
         k: 1.0,
     };
+
+    pub fn scaled(self, s: f64) -> Self {
+        Combination {
+            m: s * self.m,
+            c: s * self.c,
+            k: s * self.k,
+        }
+    }
 }
 
 /// Number of constant terms: m, K, the nine M_ij and the six Kd.
@@ -162,6 +221,35 @@ impl System {
         }
     }
 
+    /// Strain energy ½ qᵀ K q.
+    pub fn strain_energy(&self, q: &[f64]) -> f64 {
+        0.5 * self.stiffness.quadratic_form(q)
+    }
+
+    /// The mass matrix on the pattern of its own non-zeros (no couplings between s, r and the
+    /// bending DOFs, so its factors are much sparser than those of the shared pattern).
+    pub fn mass_matrix(&self) -> (Pattern, Vec<f64>) {
+        let shared = self.pattern();
+        let mut all = vec![0.0; shared.nnz()];
+        self.mass.add_scaled_into(1.0, &mut all);
+        let mut pattern = Pattern {
+            n: shared.n,
+            col_ptr: vec![0],
+            row_idx: Vec::new(),
+        };
+        let mut values = Vec::new();
+        for j in 0..shared.n {
+            for p in shared.col_ptr[j]..shared.col_ptr[j + 1] {
+                if all[p] != 0.0 {
+                    pattern.row_idx.push(shared.row_idx[p]);
+                    values.push(all[p]);
+                }
+            }
+            pattern.col_ptr.push(values.len());
+        }
+        (pattern, values)
+    }
+
     /// Values of the operator on the shared pattern.
     pub fn assemble_into(&self, hub: &HubMotion, op: Combination, out: &mut [f64]) {
         out.fill(0.0);
@@ -183,6 +271,27 @@ impl System {
         for (i, &ci) in c.iter().enumerate() {
             if ci != 0.0 {
                 self.term(i).mul_add_into(ci, x, y);
+            }
+        }
+    }
+
+    /// y += Σ opₖ(hub) xₖ for three operators in one pass over each term they share (a hub
+    /// term appears in both c and k, the mass in m and, with Rayleigh damping, in c).
+    pub fn mul_add_ops_into(
+        &self,
+        hub: &HubMotion,
+        ops: [(Combination, &[f64]); 3],
+        y: &mut [f64],
+    ) {
+        let c = ops.map(|(op, _)| self.coefficients(hub, op));
+        let x = ops.map(|(_, x)| x);
+        for i in 0..TERMS {
+            let s = [c[0][i], c[1][i], c[2][i]];
+            let mut used = (0..3).filter(|&k| s[k] != 0.0);
+            match (used.next(), used.next()) {
+                (None, _) => {}
+                (Some(k), None) => self.term(i).mul_add_into(s[k], x[k], y),
+                _ => self.term(i).mul_add3_into(s, x, y),
             }
         }
     }
@@ -214,5 +323,64 @@ impl System {
             .filter(|&i| c[i] != 0.0)
             .map(|i| self.term(i).nnz())
             .sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+
+    fn system() -> System {
+        let p = Params {
+            n_elements_length: 3,
+            n_elements_width: 2,
+            ..Default::default()
+        };
+        System::new(crate::fem::assemble(&p), true, (0.0, 0.0))
+    }
+
+    #[test]
+    fn mass_matrix_on_its_own_pattern_is_the_mass() {
+        let sys = system();
+        let (pattern, values) = sys.mass_matrix();
+        let mut total = vec![0.0; sys.pattern().nnz()];
+        sys.assemble_into(&HubMotion::default(), Combination::MASS, &mut total);
+        let (own, shared) = (pattern.to_dense(&values), sys.pattern().to_dense(&total));
+        assert!(own == shared, "the mass on its own pattern differs");
+        assert!(pattern.nnz() < sys.pattern().nnz() / 2);
+    }
+
+    #[test]
+    fn fused_products_equal_separate_ones() {
+        let sys = system();
+        let hub = HubMotion {
+            omega: [0.3, -1.2, 0.7],
+            domega: [0.1, 0.4, -0.2],
+            accel: [0.5, 0.0, -0.3],
+        };
+        let n = sys.n();
+        let x: [Vec<f64>; 3] =
+            std::array::from_fn(|k| (0..n).map(|i| ((i * (k + 3)) % 7) as f64 - 3.0).collect());
+        let ops = [
+            Combination::MASS,
+            Combination::DAMPING,
+            Combination::STIFFNESS,
+        ];
+        let mut fused = vec![0.0; n];
+        sys.mul_add_ops_into(
+            &hub,
+            [(ops[0], &x[0]), (ops[1], &x[1]), (ops[2], &x[2])],
+            &mut fused,
+        );
+        let mut separate = vec![0.0; n];
+        for k in 0..3 {
+            let mut values = vec![0.0; sys.pattern().nnz()];
+            sys.assemble_into(&hub, ops[k], &mut values);
+            sys.pattern().mul_add_into(&values, &x[k], &mut separate);
+        }
+        for (a, b) in fused.iter().zip(&separate) {
+            assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
+        }
     }
 }

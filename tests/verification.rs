@@ -343,6 +343,15 @@ fn root_load_mismatch(hub: &dyn Fn(f64) -> HubMotion) -> (f64, [f64; 3], f64, f6
     (force, moment, elastic, tip)
 }
 
+/// The two root-force computations are equal on an exact solution of the discrete equations.
+/// What separates them is the residual the integrator leaves: its solve tolerance
+/// (`SOLVE_TOL` = 1e-6 of the step's change of acceleration) and round-off, both amplified by
+/// the stiff membrane modes. Measured: 9e-7 with the hub accelerating along a1 (the membrane
+/// oscillation it starts, undamped and unresolved by the step, dominates the change of
+/// acceleration), 7e-8 for the in-plane spin, below 1e-8 otherwise. A wrong term in either
+/// computation shows at 1e-2 or more.
+const FORCE_AGREEMENT: f64 = 1e-5;
+
 #[test]
 fn root_loads_by_inertia_and_by_clamp_reactions_agree() {
     let s = |t: f64| spin_up(t, 5.0, 4.0);
@@ -386,7 +395,7 @@ fn root_loads_by_inertia_and_by_clamp_reactions_agree() {
         println!(
             "{name}: tip {tip:.2e} m, force mismatch {force:.1e}, moment mismatch {moment:?} N·m, elastic moment {elastic:.2e} N·m"
         );
-        assert!(force < 1e-8, "{name}: force mismatch {force}");
+        assert!(force < FORCE_AGREEMENT, "{name}: force mismatch {force}");
         let worst = moment.iter().fold(0.0f64, |m, v| m.max(*v));
         assert!(
             worst < 1e-3 * elastic,
@@ -409,7 +418,10 @@ fn root_loads_by_inertia_and_by_clamp_reactions_agree() {
     println!(
         "general: tip {tip:.2e} m, force mismatch {force:.1e}, moment mismatch {moment:?} N·m, elastic {elastic:.2e} N·m"
     );
-    assert!(force < 1e-8, "general motion: force mismatch {force}");
+    assert!(
+        force < FORCE_AGREEMENT,
+        "general motion: force mismatch {force}"
+    );
 }
 
 #[test]

@@ -55,7 +55,10 @@ pub struct Reference {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FactorMemo {
     pub reference: Option<Reference>,
-    /// Refinement sweeps of the last solve.
+    /// Steps solved on the reference factors, and the refinement sweeps they took.
+    pub steps: u32,
+    pub sweeps: u32,
+    /// Sweeps of the last step.
     pub last_sweeps: u32,
 }
 
@@ -68,30 +71,33 @@ pub struct Stats {
 }
 
 /// Largest refinement sweeps before refactoring, and the slowest acceptable contraction.
-const MAX_REFINEMENTS: usize = 8;
+const MAX_REFINEMENTS: u32 = 8;
 const MAX_CONTRACTION: f64 = 0.1;
-/// Refinement stops when the correction, relative to the solution, is below `REFINE_TOL`
-/// (six orders below the O(h²) truncation error of a step, so it never shows in a result), or
-/// has stopped shrinking below `FLOOR_TOL`: the round-off floor of a direct solve is about
+/// Refinement stops when the correction is below `SOLVE_TOL` of the step's change of
+/// acceleration Δ. The solve error δ moves d₊ by h²/4 δ, while the local truncation error of
+/// the average-acceleration rule is h²/12 |Δ| (Zienkiewicz & Xie's estimate), so the solve
+/// adds at most 3·SOLVE_TOL of the truncation error: the integrator keeps its order and its
+/// error constant. Refinement also stops when the correction has stopped shrinking below
+/// `FLOOR_TOL` of the acceleration: the round-off floor of a direct solve is about
 /// ε·cond(S), and cond(S) reaches 1e5-1e6 here (stiff membrane modes).
-const REFINE_TOL: f64 = 1e-11;
+pub const SOLVE_TOL: f64 = 1e-6;
 const FLOOR_TOL: f64 = 1e-10;
-/// A step that needed more sweeps than this refactors at its hub motion for the next step:
-/// a refactorization costs about as much as 20 sweeps on the default mesh.
-const REFACTOR_AFTER_SWEEPS: usize = 6;
+/// Cost of a numeric refactorization in refinement sweeps (one product with ΔS and one
+/// solve): measured 13, 24 and 33 on the 8×4, 16×8 and 32×16 meshes (benches/plate.rs).
+const REFACTOR_COST_IN_SWEEPS: u32 = 20;
 
 #[derive(Clone, Debug)]
 pub struct Newmark {
     effective: SparseLu,
     mass: SparseLu,
-    reference: Option<Reference>,
+    memo: FactorMemo,
     values: Vec<f64>,
     rhs: Vec<f64>,
-    d_hat: Vec<f64>,
-    v_hat: Vec<f64>,
+    d_pred: Vec<f64>,
+    v_pred: Vec<f64>,
+    change: Vec<f64>,
     correction: Vec<f64>,
     product: Vec<f64>,
-    last_sweeps: usize,
     pub stats: Stats,
 }
 
@@ -100,75 +106,109 @@ fn norm_inf(x: &[f64]) -> f64 {
 }
 
 impl Newmark {
-    /// Symbolic analysis once, and the factorization of the (constant) mass matrix.
+    /// Symbolic analysis once, and the factorization of the (constant) mass matrix on its own
+    /// pattern (it has no couplings between the displacement components).
     pub fn new(sys: &System) -> Result<Self> {
         let n = sys.n();
-        let mut mass = SparseLu::new(sys.pattern())?;
-        let mut values = vec![0.0; sys.pattern().nnz()];
-        sys.assemble_into(&HubMotion::default(), Combination::MASS, &mut values);
-        mass.refactor(&values)?;
+        let (mass_pattern, mass_values) = sys.mass_matrix();
+        let mut mass = SparseLu::new(&mass_pattern)?;
+        mass.refactor(&mass_values)?;
         Ok(Newmark {
             effective: SparseLu::new(sys.pattern())?,
             mass,
-            reference: None,
-            values,
+            memo: FactorMemo::default(),
+            values: vec![0.0; sys.pattern().nnz()],
             rhs: vec![0.0; n],
-            d_hat: vec![0.0; n],
-            v_hat: vec![0.0; n],
+            d_pred: vec![0.0; n],
+            v_pred: vec![0.0; n],
+            change: vec![0.0; n],
             correction: vec![0.0; n],
             product: vec![0.0; n],
-            last_sweeps: 0,
             stats: Stats::default(),
         })
     }
 
     pub fn memo(&self) -> FactorMemo {
-        FactorMemo {
-            reference: self.reference,
-            last_sweeps: self.last_sweeps as u32,
-        }
+        self.memo
     }
 
     /// Factors at the memo's reference (used when a saved state is restored).
     pub fn restore_memo(&mut self, sys: &System, memo: &FactorMemo) -> Result<()> {
         match memo.reference {
-            Some(r) if self.reference != Some(r) => self.factor_at(sys, r)?,
+            Some(r) if self.memo.reference != Some(r) => self.factor_at(sys, r)?,
             Some(_) => {}
-            None => self.reference = None,
+            None => {}
         }
-        self.last_sweeps = memo.last_sweeps as usize;
+        self.memo = *memo;
         Ok(())
     }
 
     fn factor_at(&mut self, sys: &System, r: Reference) -> Result<()> {
         sys.assemble_into(&r.hub, effective_op(r.h), &mut self.values);
-        self.reference = None;
+        self.memo = FactorMemo::default();
         self.effective.refactor(&self.values)?;
-        self.reference = Some(r);
+        self.memo.reference = Some(r);
         self.stats.refactorizations += 1;
         Ok(())
+    }
+
+    /// Refactor when the last step's sweeps exceed the average cost per step on the current
+    /// factors, the refactorization included: the rule that minimizes the long-run cost when
+    /// the sweeps grow as the hub motion drifts from the reference.
+    fn refactor_is_cheaper(&self) -> bool {
+        let m = &self.memo;
+        m.steps > 0 && m.last_sweeps * m.steps > REFACTOR_COST_IN_SWEEPS + m.sweeps
     }
 
     /// Replaces `st.a` by the acceleration consistent with the equation of motion at
     /// `st.hub`: m q̈ = f - c q̇ - k q (m is constant, factored once).
     pub fn consistent_acceleration(&mut self, sys: &System, st: &mut State) {
         sys.load_into(&st.hub, &mut st.a);
-        let minus = Combination {
-            m: 0.0,
-            c: -1.0,
-            k: 0.0,
-        };
-        sys.mul_add_into(&st.hub, minus, &st.v, &mut st.a);
-        let minus = Combination {
-            m: 0.0,
-            c: 0.0,
-            k: -1.0,
-        };
-        sys.mul_add_into(&st.hub, minus, &st.d, &mut st.a);
+        let minus = |op: Combination| op.scaled(-1.0);
+        sys.mul_add_ops_into(
+            &st.hub,
+            [
+                (minus(Combination::DAMPING), &st.v),
+                (minus(Combination::STIFFNESS), &st.d),
+                (Combination::ZERO, &st.d),
+            ],
+            &mut st.a,
+        );
         self.mass.solve_in_place(&mut st.a);
     }
 
+    /// Changes the hub motion of `st` to `hub` at the same instant: the acceleration jumps
+    /// with the inputs, m Δq̈ = Δf - Δc q̇ - Δk q. Only the hub terms change (K, m and the
+    /// Rayleigh damping cancel), so this touches a fraction of the matrices.
+    pub fn change_hub(&mut self, sys: &System, st: &mut State, hub: &HubMotion) {
+        let difference = |op: Combination| {
+            let (new, old) = (sys.coefficients(hub, op), sys.coefficients(&st.hub, op));
+            std::array::from_fn(|i| old[i] - new[i]) // -(new - old)
+        };
+        let (dc, dk) = (
+            difference(Combination::DAMPING),
+            difference(Combination::STIFFNESS),
+        );
+        sys.load_into(hub, &mut self.change);
+        sys.load_into(&st.hub, &mut self.product);
+        for (c, p) in self.change.iter_mut().zip(&self.product) {
+            *c -= p;
+        }
+        sys.mul_add_coefficients_into(&dc, &st.v, &mut self.change);
+        sys.mul_add_coefficients_into(&dk, &st.d, &mut self.change);
+        self.mass.solve_in_place(&mut self.change);
+        for (a, c) in st.a.iter_mut().zip(&self.change) {
+            *a += c;
+        }
+        st.hub = *hub;
+    }
+
     /// Advances `st` by `h` to the hub motion `hub_next` at t + h.
+    ///
+    /// The unknown is the change of acceleration over the step, Δ = q̈₊ - q̈: with the Taylor
+    /// predictors v* = v + h q̈ and d* = d + h v + h²/2 q̈ it solves
+    /// S Δ = f₊ - m q̈ - c₊ v* - k₊ d*, and q̈₊ = q̈ + Δ, v₊ = v + h/2 (q̈ + q̈₊),
+    /// d₊ = d + h v + h²/4 (q̈ + q̈₊).
     pub fn step(
         &mut self,
         sys: &System,
@@ -176,36 +216,31 @@ impl Newmark {
         h: f64,
         hub_next: &HubMotion,
     ) -> Result<()> {
-        let hh = 0.25 * h * h;
         for i in 0..st.d.len() {
-            self.d_hat[i] = st.d[i] + h * st.v[i] + hh * st.a[i];
-            self.v_hat[i] = st.v[i] + 0.5 * h * st.a[i];
+            self.v_pred[i] = st.v[i] + h * st.a[i];
+            self.d_pred[i] = st.d[i] + h * st.v[i] + 0.5 * h * h * st.a[i];
         }
         sys.load_into(hub_next, &mut self.rhs);
-        sys.mul_add_into(
+        let minus = |op: Combination| op.scaled(-1.0);
+        sys.mul_add_ops_into(
             hub_next,
-            Combination {
-                m: 0.0,
-                c: -1.0,
-                k: 0.0,
-            },
-            &self.v_hat,
+            [
+                (minus(Combination::MASS), &st.a),
+                (minus(Combination::DAMPING), &self.v_pred),
+                (minus(Combination::STIFFNESS), &self.d_pred),
+            ],
             &mut self.rhs,
         );
-        sys.mul_add_into(
-            hub_next,
-            Combination {
-                m: 0.0,
-                c: 0.0,
-                k: -1.0,
-            },
-            &self.d_hat,
-            &mut self.rhs,
-        );
-        self.solve_effective(sys, hub_next, h, &mut st.a)?;
+        let mut change = std::mem::take(&mut self.change);
+        let solved = self.solve_effective(sys, hub_next, h, &mut change, norm_inf(&st.a));
+        self.change = change;
+        solved?;
+        let hh = 0.25 * h * h;
         for i in 0..st.d.len() {
-            st.d[i] = self.d_hat[i] + hh * st.a[i];
-            st.v[i] = self.v_hat[i] + 0.5 * h * st.a[i];
+            let sum = 2.0 * st.a[i] + self.change[i]; // q̈ + q̈₊
+            st.d[i] += h * st.v[i] + hh * sum;
+            st.v[i] += 0.5 * h * sum;
+            st.a[i] += self.change[i];
         }
         st.t += h;
         st.hub = *hub_next;
@@ -217,27 +252,66 @@ impl Newmark {
     ///
     /// With x₀ = S_ref⁻¹ b the refinement corrections obey δ_{k+1} = -S_ref⁻¹ ΔS δ_k,
     /// ΔS = S - S_ref, so each sweep is one product with ΔS (only the terms the hub motion
-    /// changed) and one pair of triangular solves.
+    /// changed) and one pair of triangular solves. x is the step's change of acceleration, so
+    /// the tolerance relative to |x| is a tolerance relative to the local truncation error
+    /// (see [`SOLVE_TOL`]); `floor_scale` (|q̈|) sets the round-off floor.
     fn solve_effective(
         &mut self,
         sys: &System,
         hub: &HubMotion,
         h: f64,
         x: &mut [f64],
+        floor_scale: f64,
     ) -> Result<()> {
         let current = Reference { hub: *hub, h };
-        let stale = self.last_sweeps > REFACTOR_AFTER_SWEEPS;
-        if self.reference.is_none() || stale || self.reference.is_some_and(|r| r.h != h) {
+        let usable = self.memo.reference.is_some_and(|r| r.h == h);
+        if !usable || self.refactor_is_cheaper() {
             self.factor_at(sys, current)?;
         }
         x.copy_from_slice(&self.rhs);
         self.effective.solve_in_place(x);
-        self.last_sweeps = 0;
-        let reference = self.reference.expect("factored above");
-        if reference == current {
-            return Ok(());
+        let reference = self.memo.reference.expect("factored above");
+        let sweeps = self.refine(sys, &reference, &current, x, floor_scale);
+        let m = &mut self.memo;
+        match sweeps {
+            Some(k) => {
+                m.steps += 1;
+                m.sweeps += k;
+                m.last_sweeps = k;
+                Ok(())
+            }
+            None => {
+                // Too far from the reference: refactor here and solve directly.
+                self.factor_at(sys, current)?;
+                x.copy_from_slice(&self.rhs);
+                self.effective.solve_in_place(x);
+                self.memo.steps = 1;
+                if x.iter().all(|v| v.is_finite()) {
+                    Ok(())
+                } else {
+                    Err(Error::Singular(
+                        "effective matrix solve produced non-finite values".into(),
+                    ))
+                }
+            }
         }
-        let mut delta = sys.coefficients(hub, effective_op(h));
+    }
+
+    /// Refines x = S_ref⁻¹ b towards S⁻¹ b; the number of sweeps, or `None` when the sweeps
+    /// do not contract fast enough.
+    fn refine(
+        &mut self,
+        sys: &System,
+        reference: &Reference,
+        current: &Reference,
+        x: &mut [f64],
+        floor_scale: f64,
+    ) -> Option<u32> {
+        if reference == current {
+            return Some(0);
+        }
+        let h = current.h;
+        let mut delta = sys.coefficients(&current.hub, effective_op(h));
         for (d, r) in delta
             .iter_mut()
             .zip(sys.coefficients(&reference.hub, effective_op(h)))
@@ -245,45 +319,33 @@ impl Newmark {
             *d = r - *d; // -(S - S_ref)
         }
         self.correction.copy_from_slice(x);
-        let mut previous = f64::INFINITY;
-        for _ in 0..MAX_REFINEMENTS {
+        let mut previous = norm_inf(x);
+        for sweep in 1..=MAX_REFINEMENTS {
             self.product.fill(0.0);
             sys.mul_add_coefficients_into(&delta, &self.correction, &mut self.product);
             self.effective.solve_in_place(&mut self.product);
             std::mem::swap(&mut self.product, &mut self.correction);
             self.stats.refinement_iterations += 1;
-            self.last_sweeps += 1;
             let size = norm_inf(&self.correction);
             if !size.is_finite() {
-                break;
+                return None;
             }
             for (xi, ci) in x.iter_mut().zip(&self.correction) {
                 *xi += ci;
             }
-            let scale = norm_inf(x);
-            if size <= REFINE_TOL * scale {
-                return Ok(());
+            // The sweeps contract by θ, so the error left is about θ/(1-θ) of the last
+            // correction.
+            let theta = size / previous;
+            if theta < MAX_CONTRACTION && size * theta / (1.0 - theta) <= SOLVE_TOL * norm_inf(x) {
+                return Some(sweep);
             }
-            if size > MAX_CONTRACTION * previous {
-                if size <= FLOOR_TOL * scale {
-                    return Ok(()); // stagnated at the round-off floor: converged
-                }
-                break;
+            if theta >= MAX_CONTRACTION {
+                // Stagnated: converged if at the round-off floor, else too far to refine.
+                return (size <= FLOOR_TOL * floor_scale.max(norm_inf(x))).then_some(sweep);
             }
             previous = size;
         }
-        // Too far from the reference: refactor here and solve directly.
-        self.factor_at(sys, current)?;
-        x.copy_from_slice(&self.rhs);
-        self.effective.solve_in_place(x);
-        self.last_sweeps = 0;
-        if x.iter().all(|v| v.is_finite()) {
-            Ok(())
-        } else {
-            Err(Error::Singular(
-                "effective matrix solve produced non-finite values".into(),
-            ))
-        }
+        None
     }
 }
 
