@@ -3,13 +3,18 @@
 //! refinement path), the floor (one sparse product + one pair of triangular solves on the
 //! effective matrix), and the whole Ω = 20 rad/s paper spin-up (10 s simulated).
 //!
-//! `cargo bench --bench plate` prints the times; `cargo bench --bench plate -- --quick` is faster.
+//! After the criterion groups a summary table prints the ratios to the floor, the whole
+//! spin-up's accuracy against a fine reference, and how the costs grow with the DOFs.
+//!
+//! `cargo bench --bench plate` runs everything; `-- --quick` is faster; `-- summary` skips the
+//! criterion groups (no bench matches that filter) and prints the summary only.
 
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, criterion_group};
 use flexplate::solver::linear::SparseLu;
 use flexplate::solver::newmark::effective_op;
 use flexplate::{HubMotion, Params, Plate, fem};
 use std::hint::black_box;
+use std::time::Instant;
 
 const MESHES: [(i32, i32); 3] = [(8, 4), (16, 8), (32, 16)];
 
@@ -25,17 +30,93 @@ fn spin_up(t: f64, omega: f64) -> HubMotion {
     HubMotion::paper_spin_up(t, 5.0, omega)
 }
 
-/// The paper's Ω = 20 spin-up, 10 s, communication step 0.01 s; returns the peak tip u3.
-fn whole_spin_up(p: &Params) -> f64 {
-    let mut plate = Plate::try_new(p).unwrap();
+/// Communication step (= internal step) of the whole spin-up: the largest that keeps the
+/// peak tip deflection within 0.2 % of the fine reference on every mesh (the summary prints
+/// the error it gives).
+const SPIN_UP_STEP: f64 = 0.025;
+
+/// The paper's Ω = 20 spin-up over 10 s, driven as an FMI master with input derivatives
+/// drives the FMU: at each communication point the hub motion and its rates are set, and the
+/// plate ramps the inputs over the step. Returns the peak tip u3.
+fn whole_spin_up(p: &Params, step: f64) -> f64 {
+    let p = Params {
+        max_internal_step: step,
+        ..p.clone()
+    };
+    let mut plate = Plate::try_new(&p).unwrap();
     plate.start_at(0.0, spin_up(0.0, 20.0)).unwrap();
     let mut peak: f64 = 0.0;
-    for k in 0..1000 {
-        plate.set_hub(spin_up(k as f64 * 0.01, 20.0)).unwrap();
-        plate.do_step(0.01).unwrap();
+    for k in 0..(10.0 / step).round() as usize {
+        let t = k as f64 * step;
+        plate.set_hub(spin_up(t, 20.0)).unwrap();
+        plate
+            .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
+            .unwrap();
+        plate.do_step(step).unwrap();
         peak = peak.max(plate.outputs().tip_u3);
     }
     peak
+}
+
+/// The floor of a step: one product with the effective matrix and one pair of triangular
+/// solves with its factors (faer, supernodal), at the hub motion of mid spin-up.
+struct Floor {
+    plate: Plate,
+    values: Vec<f64>,
+    lu: SparseLu,
+    x: Vec<f64>,
+    y: Vec<f64>,
+}
+
+impl Floor {
+    fn new(nx: i32, ny: i32) -> Self {
+        let plate = Plate::try_new(&params(nx, ny)).unwrap();
+        let sys = plate.system();
+        let mut values = vec![0.0; sys.pattern().nnz()];
+        sys.assemble_into(&spin_up(2.5, 20.0), effective_op(0.01), &mut values);
+        let mut lu = SparseLu::new(sys.pattern()).unwrap();
+        lu.refactor(&values).unwrap();
+        let n = sys.n();
+        Floor {
+            plate,
+            values,
+            lu,
+            x: vec![1.0; n],
+            y: vec![0.0; n],
+        }
+    }
+
+    fn run(&mut self) {
+        self.y.fill(0.0);
+        let pattern = self.plate.system().pattern();
+        pattern.mul_add_into(&self.values, &self.x, &mut self.y);
+        self.lu.solve_in_place(&mut self.y);
+        black_box(&self.y);
+    }
+}
+
+/// A plate ready to take internal steps of 0.01 s: at constant spin about a2 (the factors
+/// fit exactly), or in the fast part of the spin-up with ω2 ramping at 8 rad/s² (every step
+/// refines on factors of an earlier hub motion, and refactors when that is cheaper).
+fn stepping_plate(nx: i32, ny: i32, spinning_up: bool) -> Plate {
+    let p = Params {
+        max_internal_step: 0.01,
+        ..params(nx, ny)
+    };
+    let mut plate = Plate::try_new(&p).unwrap();
+    let (hub, rate) = if spinning_up {
+        let rates = HubMotion {
+            omega: [0.0, 8.0, 0.0],
+            ..Default::default()
+        };
+        (spin_up(2.5, 20.0), rates)
+    } else {
+        (HubMotion::spin(1, 20.0), HubMotion::default())
+    };
+    plate.start_at(0.0, hub).unwrap();
+    plate.set_rates(rate).unwrap();
+    plate.do_step(0.01).unwrap();
+    plate
 }
 
 fn benches(c: &mut Criterion) {
@@ -52,54 +133,18 @@ fn benches(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("floor_matvec_plus_solve");
     for (nx, ny) in MESHES {
-        let plate = Plate::try_new(&params(nx, ny)).unwrap();
-        let sys = plate.system();
-        let hub = spin_up(2.5, 20.0);
-        let mut values = vec![0.0; sys.pattern().nnz()];
-        sys.assemble_into(&hub, effective_op(0.01), &mut values);
-        let mut lu = SparseLu::new(sys.pattern()).unwrap();
-        lu.refactor(&values).unwrap();
-        let x = vec![1.0; sys.n()];
-        let mut y = vec![0.0; sys.n()];
-        g.bench_function(format!("{nx}x{ny}"), |b| {
-            b.iter(|| {
-                y.fill(0.0);
-                sys.pattern().mul_add_into(&values, &x, &mut y);
-                lu.solve_in_place(&mut y);
-                black_box(&y);
-            })
-        });
+        let mut floor = Floor::new(nx, ny);
+        g.bench_function(format!("{nx}x{ny}"), |b| b.iter(|| floor.run()));
         g.bench_function(format!("refactor_{nx}x{ny}"), |b| {
-            b.iter(|| lu.refactor(black_box(&values)).unwrap())
+            b.iter(|| floor.lu.refactor(black_box(&floor.values)).unwrap())
         });
     }
     g.finish();
 
     let mut g = c.benchmark_group("internal_step");
     for (nx, ny) in MESHES {
-        for (label, hub, rate) in [
-            (
-                "constant_spin",
-                HubMotion::spin(1, 20.0),
-                HubMotion::default(),
-            ),
-            (
-                "spin_up",
-                spin_up(2.5, 20.0),
-                HubMotion {
-                    omega: [0.0, 4.0, 0.0],
-                    ..Default::default()
-                },
-            ),
-        ] {
-            let p = Params {
-                max_internal_step: 0.01,
-                ..params(nx, ny)
-            };
-            let mut plate = Plate::try_new(&p).unwrap();
-            plate.start_at(0.0, hub).unwrap();
-            plate.set_rates(rate).unwrap();
-            plate.do_step(0.01).unwrap();
+        for (label, spinning_up) in [("constant_spin", false), ("spin_up", true)] {
+            let mut plate = stepping_plate(nx, ny, spinning_up);
             g.bench_function(format!("{label}_{nx}x{ny}"), |b| {
                 b.iter(|| plate.do_step(0.01).unwrap())
             });
@@ -114,11 +159,100 @@ fn benches(c: &mut Criterion) {
         g.bench_with_input(
             BenchmarkId::from_parameter(format!("{nx}x{ny}")),
             &p,
-            |b, p| b.iter(|| black_box(whole_spin_up(p))),
+            |b, p| b.iter(|| black_box(whole_spin_up(p, SPIN_UP_STEP))),
         );
     }
     g.finish();
 }
 
+/// Best of five batches, seconds per call (the machine is shared; the minimum is the cost).
+fn best_time(calls: usize, mut f: impl FnMut()) -> f64 {
+    (0..5)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..calls {
+                f();
+            }
+            t.elapsed().as_secs_f64() / calls as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The table of the closing notes: per mesh the floor, the internal step against it, the
+/// whole spin-up and its accuracy against a fine-mesh, fine-step reference, and how the
+/// costs grow with the number of DOFs.
+fn summary() {
+    let (fine_mesh, fine_step) = ((32, 16), SPIN_UP_STEP / 10.0);
+    let reference = whole_spin_up(&params(fine_mesh.0, fine_mesh.1), fine_step);
+    println!(
+        "\nsummary (best of 5); reference peak tip u3 {:.5} cm ({}x{} mesh, step {fine_step} s)",
+        100.0 * reference,
+        fine_mesh.0,
+        fine_mesh.1
+    );
+    println!(
+        "{:>6} {:>5} {:>10} {:>12} {:>7} {:>14} {:>12} {:>7} {:>14} {:>11}",
+        "mesh",
+        "DOFs",
+        "floor",
+        "spin step",
+        "ratio",
+        "sweeps/refac",
+        "const step",
+        "ratio",
+        "whole spin-up",
+        "peak error"
+    );
+    let mut rows = Vec::new();
+    for (nx, ny) in MESHES {
+        let mut floor = Floor::new(nx, ny);
+        let n = floor.plate.system().n();
+        let calls = 40_000 / n;
+        let t_floor = best_time(calls, || floor.run());
+        let mut stepping = stepping_plate(nx, ny, true);
+        let before = stepping.solver_stats();
+        let t_spin = best_time(calls, || stepping.do_step(0.01).unwrap());
+        let after = stepping.solver_stats();
+        let steps = (after.steps - before.steps) as f64;
+        let sweeps = (after.refinement_iterations - before.refinement_iterations) as f64 / steps;
+        let refactors = (after.refactorizations - before.refactorizations) as f64 / steps;
+        let mut constant = stepping_plate(nx, ny, false);
+        let t_const = best_time(calls, || constant.do_step(0.01).unwrap());
+        let p = params(nx, ny);
+        let mut peak = 0.0;
+        let t_whole = best_time(1, || peak = whole_spin_up(&p, SPIN_UP_STEP));
+        println!(
+            "{:>6} {n:>5} {:>7.1} µs {:>9.1} µs {:>6.2}× {:>6.2} 1/{:<5.0} {:>9.1} µs {:>6.2}× {:>11.2} ms {:>10.3} %",
+            format!("{nx}x{ny}"),
+            1e6 * t_floor,
+            1e6 * t_spin,
+            t_spin / t_floor,
+            sweeps,
+            1.0 / refactors,
+            1e6 * t_const,
+            t_const / t_floor,
+            1e3 * t_whole,
+            100.0 * (peak - reference) / reference
+        );
+        rows.push((n as f64, t_floor, t_spin, t_whole));
+    }
+    for w in rows.windows(2) {
+        let growth = |a: f64, b: f64| (b / a).ln() / (w[1].0 / w[0].0).ln();
+        println!(
+            "DOFs {} → {}: cost grows as n^{:.2} (floor), n^{:.2} (spin-up step), n^{:.2} (whole spin-up)",
+            w[0].0,
+            w[1].0,
+            growth(w[0].1, w[1].1),
+            growth(w[0].2, w[1].2),
+            growth(w[0].3, w[1].3)
+        );
+    }
+}
+
 criterion_group!(plate, benches);
-criterion_main!(plate);
+
+fn main() {
+    plate();
+    Criterion::default().configure_from_args().final_summary();
+    summary();
+}

@@ -53,6 +53,23 @@ impl HubMotion {
         }
     }
 
+    /// Time derivative of [`HubMotion::paper_spin_up`], as the rates of
+    /// [`crate::Plate::set_rates`] (fmi2SetRealInputDerivatives): d/dt of ω and of dω/dt.
+    pub fn paper_spin_up_rates(t: f64, period: f64, omega: f64) -> Self {
+        use std::f64::consts::TAU;
+        let now = Self::paper_spin_up(t, period, omega);
+        let ddw = if t <= period {
+            omega / period * TAU / period * (TAU * t / period).sin()
+        } else {
+            0.0
+        };
+        HubMotion {
+            omega: now.domega,
+            domega: [0.0, ddw, 0.0],
+            accel: [0.0; 3],
+        }
+    }
+
     /// The nine input values in variable-table order (omega, domega, accel).
     pub fn as_array(&self) -> [f64; 9] {
         let mut a = [0.0; 9];
@@ -178,6 +195,23 @@ mod tests {
             );
             let fd = (b.omega[1] - a.omega[1]) / (2.0 * e);
             assert!((fd - HubMotion::paper_spin_up(t, period, omega).domega[1]).abs() < 1e-6);
+        }
+        for &t in &[0.3, 1.7, 2.5, 4.9, 6.0] {
+            let e = 1e-6;
+            let (a, b) = (
+                HubMotion::paper_spin_up(t - e, period, omega),
+                HubMotion::paper_spin_up(t + e, period, omega),
+            );
+            let rate = HubMotion::paper_spin_up_rates(t, period, omega);
+            let fd = (b.domega[1] - a.domega[1]) / (2.0 * e);
+            assert!(
+                (fd - rate.domega[1]).abs() < 1e-6,
+                "t = {t}: {fd} vs {rate:?}"
+            );
+            assert_eq!(
+                rate.omega,
+                HubMotion::paper_spin_up(t, period, omega).domega
+            );
         }
         let at_t = HubMotion::paper_spin_up(period, period, omega);
         assert!((at_t.omega[1] - omega).abs() < 1e-12 && at_t.domega[1].abs() < 1e-12);

@@ -1,17 +1,18 @@
 //! Newmark average-acceleration integration (γ = 1/2, β = 1/4: implicit, second order,
 //! unconditionally stable, no numerical damping) of m q̈ + c(t) q̇ + k(t) q = f(t).
 //!
-//! Each step solves S(t+h) q̈₊ = f₊ - c₊ v̂ - k₊ d̂ with S = m + h/2 c + h²/4 k and the
-//! predictors d̂ = d + h v + h²/4 q̈, v̂ = v + h/2 q̈.
+//! Each step solves for the change of acceleration Δ = q̈₊ - q̈ over the step:
+//! S(t+h) Δ = f₊ - m q̈ - c₊ v* - k₊ d*, with S = m + h/2 c + h²/4 k and the Taylor
+//! predictors v* = v + h q̈, d* = d + h v + h²/2 q̈.
 //!
-//! S changes with the hub motion only through h/2 c and h²/4 k, a small change. So S is
-//! factored at a reference hub motion and reused: the step solves with the reference factors
-//! and refines, x ← x + S_ref⁻¹ (b - S x), until the correction is at round-off. When the
-//! refinement contracts too slowly (the hub motion has moved far from the reference) S is
-//! refactored at the current motion, which then becomes the reference. At constant hub motion
-//! S equals the reference exactly and a step is one product-free solve. The result does not
-//! depend on the reference beyond round-off; to replay bit for bit, the reference is part of
-//! the saved state.
+//! S changes with the hub motion only through h/2 c and h²/4 k. So S is factored at a
+//! reference hub motion and reused: the step solves with the reference factors and refines,
+//! x ← x + S_ref⁻¹ (b - S x), until the error left is below [`SOLVE_TOL`] of Δ, a small
+//! fraction of the step's truncation error. The factors are renewed when that is cheaper on
+//! average than refining on them (or when the refinement stalls). At constant hub motion S
+//! equals the reference exactly and a step is one solve. The reference and the counts that
+//! decide the next refactorization are part of the saved state, so a restored run takes the
+//! same path and replays bit for bit.
 
 use super::linear::SparseLu;
 use crate::discrete::dot;
@@ -334,13 +335,15 @@ impl Newmark {
                 *xi += ci;
             }
             // The sweeps contract by θ, so the error left is about θ/(1-θ) of the last
-            // correction.
+            // correction. The first θ only compares ΔS x₀ with x₀, whose fast components the
+            // sweeps damp at once; from the second on θ is the contraction rate.
             let theta = size / previous;
-            if theta < MAX_CONTRACTION && size * theta / (1.0 - theta) <= SOLVE_TOL * norm_inf(x) {
+            if theta < 1.0 && size * theta / (1.0 - theta) <= SOLVE_TOL * norm_inf(x) {
                 return Some(sweep);
             }
-            if theta >= MAX_CONTRACTION {
-                // Stagnated: converged if at the round-off floor, else too far to refine.
+            let stalled = theta >= if sweep == 1 { 1.0 } else { MAX_CONTRACTION };
+            if stalled {
+                // Converged if at the round-off floor, else too far from the reference.
                 return (size <= FLOOR_TOL * floor_scale.max(norm_inf(x))).then_some(sweep);
             }
             previous = size;
