@@ -11,7 +11,7 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group};
 use flexplate::solver::linear::SparseLu;
-use flexplate::solver::newmark::effective_op;
+use flexplate::solver::newmark::{Stats, effective_op};
 use flexplate::{HubMotion, Params, Plate, fem};
 use std::hint::black_box;
 use std::time::Instant;
@@ -35,15 +35,22 @@ fn spin_up(t: f64, omega: f64) -> HubMotion {
 /// the error it gives).
 const SPIN_UP_STEP: f64 = 0.025;
 
-/// The paper's Ω = 20 spin-up over 10 s, driven as an FMI master with input derivatives
-/// drives the FMU: at each communication point the hub motion and its rates are set, and the
-/// plate ramps the inputs over the step. Returns the peak tip u3.
-fn whole_spin_up(p: &Params, step: f64) -> f64 {
-    let p = Params {
+/// A plate for the whole spin-up: internal step = communication step = `step`.
+fn spin_up_plate(p: &Params, step: f64) -> Plate {
+    Plate::try_new(&Params {
         max_internal_step: step,
         ..p.clone()
-    };
-    let mut plate = Plate::try_new(&p).unwrap();
+    })
+    .unwrap()
+}
+
+/// The paper's Ω = 20 spin-up over 10 s from rest, driven as an FMI master with input
+/// derivatives drives the FMU: at each communication point the hub motion and its rates are
+/// set, the plate ramps the inputs over the step, and the outputs are read. Construction
+/// (assembly, symbolic analysis: the `assembly` group) is not part of it. Returns the peak tip
+/// u3 and the solver's counters for this run.
+fn whole_spin_up(plate: &mut Plate, step: f64) -> (f64, Stats) {
+    let before = plate.solver_stats();
     plate.start_at(0.0, spin_up(0.0, 20.0)).unwrap();
     let mut peak: f64 = 0.0;
     for k in 0..(10.0 / step).round() as usize {
@@ -55,7 +62,13 @@ fn whole_spin_up(p: &Params, step: f64) -> f64 {
         plate.do_step(step).unwrap();
         peak = peak.max(plate.outputs().tip_u3);
     }
-    peak
+    let after = plate.solver_stats();
+    let run = Stats {
+        steps: after.steps - before.steps,
+        refactorizations: after.refactorizations - before.refactorizations,
+        refinement_iterations: after.refinement_iterations - before.refinement_iterations,
+    };
+    (peak, run)
 }
 
 /// The floor of a step: one product with the effective matrix and one pair of triangular
@@ -155,12 +168,10 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("paper_spin_up_omega20_10s");
     g.sample_size(10);
     for (nx, ny) in MESHES {
-        let p = params(nx, ny);
-        g.bench_with_input(
-            BenchmarkId::from_parameter(format!("{nx}x{ny}")),
-            &p,
-            |b, p| b.iter(|| black_box(whole_spin_up(p, SPIN_UP_STEP))),
-        );
+        let mut plate = spin_up_plate(&params(nx, ny), SPIN_UP_STEP);
+        g.bench_function(format!("{nx}x{ny}"), |b| {
+            b.iter(|| black_box(whole_spin_up(&mut plate, SPIN_UP_STEP)))
+        });
     }
     g.finish();
 }
@@ -183,7 +194,8 @@ fn best_time(calls: usize, mut f: impl FnMut()) -> f64 {
 /// costs grow with the number of DOFs.
 fn summary() {
     let (fine_mesh, fine_step) = ((32, 16), SPIN_UP_STEP / 10.0);
-    let reference = whole_spin_up(&params(fine_mesh.0, fine_mesh.1), fine_step);
+    let mut fine = spin_up_plate(&params(fine_mesh.0, fine_mesh.1), fine_step);
+    let (reference, _) = whole_spin_up(&mut fine, fine_step);
     println!(
         "\nsummary (best of 5); reference peak tip u3 {:.5} cm ({}x{} mesh, step {fine_step} s)",
         100.0 * reference,
@@ -218,9 +230,9 @@ fn summary() {
         let refactors = (after.refactorizations - before.refactorizations) as f64 / steps;
         let mut constant = stepping_plate(nx, ny, false);
         let t_const = best_time(calls, || constant.do_step(0.01).unwrap());
-        let p = params(nx, ny);
-        let mut peak = 0.0;
-        let t_whole = best_time(1, || peak = whole_spin_up(&p, SPIN_UP_STEP));
+        let mut plate = spin_up_plate(&params(nx, ny), SPIN_UP_STEP);
+        let (mut peak, mut run) = (0.0, Stats::default());
+        let t_whole = best_time(1, || (peak, run) = whole_spin_up(&mut plate, SPIN_UP_STEP));
         println!(
             "{:>6} {n:>5} {:>7.1} µs {:>9.1} µs {:>6.2}× {:>6.2} 1/{:<5.0} {:>9.1} µs {:>6.2}× {:>11.2} ms {:>10.3} %",
             format!("{nx}x{ny}"),
@@ -235,6 +247,14 @@ fn summary() {
             100.0 * (peak - reference) / reference
         );
         rows.push((n as f64, t_floor, t_spin, t_whole));
+        println!(
+            "{:>6} whole spin-up: {} steps, {:.2} sweeps per step, {} refactorizations, {:.0} floors",
+            "",
+            run.steps,
+            run.refinement_iterations as f64 / run.steps as f64,
+            run.refactorizations,
+            t_whole / t_floor
+        );
     }
     for w in rows.windows(2) {
         let growth = |a: f64, b: f64| (b / a).ln() / (w[1].0 / w[0].0).ln();
