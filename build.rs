@@ -397,37 +397,26 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
         .collect();
-    nested(w, "ModelStructure", &vec![], |w| {
-        nested(w, "Outputs", &vec![], |w| {
+    // Outputs list the inputs a feedthrough output depends on; InitialUnknowns the knowns at
+    // initialization. Deflections and strain energy depend on neither (they start at zero).
+    let unknowns = |w: &mut Writer<Vec<u8>>, element: &str, knowns: &str| {
+        nested(w, element, &vec![], |w| {
             for (i, v) in &outputs {
-                let deps = if feeds_through(v) {
-                    inputs.clone()
-                } else {
-                    String::new()
-                };
+                let deps = if feeds_through(v) { knowns } else { "" };
                 empty(
                     w,
                     "Unknown",
-                    &vec![("index", (i + 1).to_string()), ("dependencies", deps)],
-                )?;
-            }
-            Ok(())
-        })?;
-        nested(w, "InitialUnknowns", &vec![], |w| {
-            for (i, v) in &outputs {
-                // Deflections and strain energy start at zero whatever the knowns.
-                let deps = if feeds_through(v) {
-                    knowns_at_init.clone()
-                } else {
-                    String::new()
-                };
-                empty(
-                    w,
-                    "Unknown",
-                    &vec![("index", (i + 1).to_string()), ("dependencies", deps)],
+                    &vec![
+                        ("index", (i + 1).to_string()),
+                        ("dependencies", deps.to_string()),
+                    ],
                 )?;
             }
             Ok(())
         })
+    };
+    nested(w, "ModelStructure", &vec![], |w| {
+        unknowns(w, "Outputs", &inputs)?;
+        unknowns(w, "InitialUnknowns", &knowns_at_init)
     })
 }
