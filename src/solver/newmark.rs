@@ -379,3 +379,97 @@ pub fn kinetic_energy(sys: &System, st: &State) -> f64 {
     sys.mul_add_into(&st.hub, Combination::MASS, &st.v, &mut mv);
     0.5 * dot(&st.v, &mv)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+
+    fn system() -> System {
+        let p = Params {
+            n_elements_length: 4,
+            n_elements_width: 2,
+            ..Default::default()
+        };
+        System::new(crate::fem::assemble(&p), true, (0.3, 1e-4))
+    }
+
+    /// A deformed, moving state whose acceleration is consistent at `hub`.
+    fn moving_state(sys: &System, solver: &mut Newmark, hub: HubMotion) -> State {
+        let n = sys.n();
+        let mut st = State::at_rest(n, 0.0, hub);
+        for i in 0..n {
+            st.d[i] = 1e-3 * ((i * 7) % 11) as f64 - 5e-3;
+            st.v[i] = 1e-2 * ((i * 5) % 13) as f64 - 6e-2;
+        }
+        solver.consistent_acceleration(sys, &mut st);
+        st
+    }
+
+    #[test]
+    fn input_jump_through_the_hub_terms_equals_a_full_recomputation() {
+        let sys = system();
+        let mut solver = Newmark::new(&sys).unwrap();
+        let before = HubMotion {
+            omega: [0.2, 3.0, -0.4],
+            domega: [0.1, 2.0, 0.3],
+            accel: [0.5, -0.1, 0.2],
+        };
+        let after = HubMotion {
+            omega: [-0.3, 3.5, 0.6],
+            domega: [0.4, -1.0, 0.2],
+            accel: [0.0, 0.3, -0.4],
+        };
+        let mut jumped = moving_state(&sys, &mut solver, before);
+        solver.change_hub(&sys, &mut jumped, &after);
+        let mut full = jumped.clone();
+        solver.consistent_acceleration(&sys, &mut full);
+        let scale = norm_inf(&full.a);
+        let worst = jumped
+            .a
+            .iter()
+            .zip(&full.a)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(worst <= 1e-10 * scale, "{worst:e} of {scale:e}");
+    }
+
+    #[test]
+    fn refined_step_solves_the_step_equations_to_the_tolerance() {
+        // A step on factors of another hub motion leaves a residual of the equation of motion
+        // at t + h no larger than the solve tolerance allows: S δ with |δ| ≤ SOLVE_TOL |Δ|.
+        let sys = system();
+        let mut solver = Newmark::new(&sys).unwrap();
+        let hub = HubMotion::paper_spin_up(2.5, 5.0, 20.0);
+        let h = 0.01;
+        let mut st = moving_state(&sys, &mut solver, hub);
+        solver.step(&sys, &mut st, h, &hub).unwrap(); // factors at `hub`
+        let next = HubMotion::paper_spin_up(2.5 + 20.0 * h, 5.0, 20.0);
+        let a0 = st.a.clone();
+        solver.step(&sys, &mut st, h, &next).unwrap();
+        assert!(solver.stats.refinement_iterations > 0, "the step refined");
+        // residual r = f - m q̈ - c q̇ - k q at t + h, against the size of S Δ
+        let n = sys.n();
+        let mut r = vec![0.0; n];
+        sys.load_into(&next, &mut r);
+        let minus = |op: Combination| op.scaled(-1.0);
+        sys.mul_add_ops_into(
+            &next,
+            [
+                (minus(Combination::MASS), &st.a),
+                (minus(Combination::DAMPING), &st.v),
+                (minus(Combination::STIFFNESS), &st.d),
+            ],
+            &mut r,
+        );
+        let change: Vec<f64> = st.a.iter().zip(&a0).map(|(a, b)| a - b).collect();
+        let mut s_change = vec![0.0; n];
+        sys.mul_add_into(&next, effective_op(h), &change, &mut s_change);
+        let (residual, size) = (norm_inf(&r), norm_inf(&s_change));
+        println!("residual {:.2e} of S Δ", residual / size);
+        assert!(
+            residual <= 10.0 * SOLVE_TOL * size,
+            "{residual:e} vs {size:e}"
+        );
+        assert!(residual > 0.0);
+    }
+}
