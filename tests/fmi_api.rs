@@ -1,215 +1,14 @@
 //! The FMU's C API called in-process, the way an importer calls the shared library.
 
-use flexplate::fmi2::GUID;
+mod capi;
+use capi::*;
+
 use flexplate::fmi2::ffi::*;
-use flexplate::variables::index_of;
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use flexplate::fmi2::{FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE, GUID};
+use std::ffi::{CStr, CString, c_char};
 use std::ptr::{null, null_mut};
-use std::sync::Mutex;
-
-const OK: c_int = 0;
-const WARNING: c_int = 1;
-const DISCARD: c_int = 2;
-const ERROR: c_int = 3;
-
-/// (status, category, message) of every logged message.
-type Log = Mutex<Vec<(c_int, String, String)>>;
-
-/// The logger, non-variadic: it reads the one argument our "%s" format announces.
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    _name: fmi2String,
-    status: fmi2Status,
-    category: fmi2String,
-    format: fmi2String,
-    message: fmi2String,
-) {
-    // SAFETY: env is the &Log of the Fmu that owns the instance; the strings are valid
-    // NUL-terminated strings for the duration of the call.
-    unsafe {
-        let log = &*(env as *const Log);
-        let format = CStr::from_ptr(format).to_string_lossy().into_owned();
-        assert_eq!(
-            format, "%s",
-            "messages are passed as the argument of \"%s\""
-        );
-        let category = CStr::from_ptr(category).to_string_lossy().into_owned();
-        let message = CStr::from_ptr(message).to_string_lossy().into_owned();
-        log.lock().unwrap().push((status, category, message));
-    }
-}
-
-type PlainLogger =
-    unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
-
-fn logger() -> fmi2CallbackLogger {
-    // SAFETY: on x86-64 and AArch64 Linux a variadic call passes its first variadic argument
-    // where a sixth fixed pointer argument goes, so `record` reads the message correctly.
-    Some(unsafe {
-        std::mem::transmute::<
-            PlainLogger,
-            unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
-        >(record)
-    })
-}
-
-fn vr(name: &str) -> u32 {
-    index_of(name).unwrap_or_else(|| panic!("no variable {name}")) as u32
-}
 
 const OUTPUTS: [&str; 4] = ["tip_u3", "root_force_1", "root_moment_2", "strain_energy"];
-
-/// One instance and its log; freed on drop.
-struct Fmu {
-    c: fmi2Component,
-    log: Box<Log>,
-}
-
-impl Fmu {
-    fn try_new(guid: &str, fmu_type: c_int, logging: bool) -> (fmi2Component, Box<Log>) {
-        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-        let callbacks = fmi2CallbackFunctions {
-            logger: logger(),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: (&*log as *const Log).cast_mut().cast(),
-        };
-        let name = CString::new("plate%s").unwrap();
-        let guid = CString::new(guid).unwrap();
-        // SAFETY: valid strings and callbacks; the log outlives the instance (Fmu owns both).
-        let c = unsafe {
-            fmi2Instantiate(
-                name.as_ptr(),
-                fmu_type,
-                guid.as_ptr(),
-                null(),
-                &callbacks,
-                0,
-                logging as c_int,
-            )
-        };
-        (c, log)
-    }
-
-    fn new() -> Fmu {
-        let (c, log) = Fmu::try_new(GUID, 1, false);
-        assert!(
-            !c.is_null(),
-            "fmi2Instantiate failed: {:?}",
-            log.lock().unwrap()
-        );
-        Fmu { c, log }
-    }
-
-    /// Instantiated, experiment from 0 (no stop time), parameters set, initialized.
-    fn initialized(reals: &[(&str, f64)], booleans: &[(&str, bool)]) -> Fmu {
-        let f = Fmu::new();
-        assert_eq!(f.setup(0.0, None), OK);
-        for &(n, v) in reals {
-            assert_eq!(f.set_real(n, v), OK, "{n}");
-        }
-        for &(n, v) in booleans {
-            assert_eq!(f.set_boolean(n, v), OK, "{n}");
-        }
-        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
-        assert_eq!(
-            unsafe { fmi2ExitInitializationMode(f.c) },
-            OK,
-            "{:?}",
-            f.messages()
-        );
-        f
-    }
-
-    fn setup(&self, start: f64, stop: Option<f64>) -> c_int {
-        unsafe {
-            fmi2SetupExperiment(
-                self.c,
-                0,
-                0.0,
-                start,
-                stop.is_some() as c_int,
-                stop.unwrap_or(0.0),
-            )
-        }
-    }
-
-    fn set_real(&self, name: &str, value: f64) -> c_int {
-        unsafe { fmi2SetReal(self.c, &vr(name), 1, &value) }
-    }
-
-    fn set_boolean(&self, name: &str, value: bool) -> c_int {
-        unsafe { fmi2SetBoolean(self.c, &vr(name), 1, &(value as c_int)) }
-    }
-
-    fn set_integer(&self, name: &str, value: i32) -> c_int {
-        unsafe { fmi2SetInteger(self.c, &vr(name), 1, &value) }
-    }
-
-    fn get_real(&self, name: &str) -> f64 {
-        let mut v = f64::NAN;
-        let status = unsafe { fmi2GetReal(self.c, &vr(name), 1, &mut v) };
-        assert_eq!(status, OK, "fmi2GetReal({name}): {:?}", self.messages());
-        v
-    }
-
-    fn outputs(&self) -> Vec<f64> {
-        let vrs: Vec<u32> = OUTPUTS.iter().map(|n| vr(n)).collect();
-        let mut v = vec![f64::NAN; vrs.len()];
-        let status = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
-        assert_eq!(status, OK, "{:?}", self.messages());
-        v
-    }
-
-    fn step(&self, t: f64, h: f64) -> c_int {
-        unsafe { fmi2DoStep(self.c, t, h, 1) }
-    }
-
-    fn get_state(&self) -> fmi2FMUstate {
-        let mut s: fmi2FMUstate = null_mut();
-        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, OK);
-        assert!(!s.is_null());
-        s
-    }
-
-    fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
-        let mut size = 0usize;
-        assert_eq!(
-            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) },
-            OK
-        );
-        let mut bytes = vec![0u8; size];
-        let status =
-            unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr().cast(), bytes.len()) };
-        assert_eq!(status, OK);
-        bytes
-    }
-
-    fn deserialize(&self, bytes: &[u8]) -> (c_int, fmi2FMUstate) {
-        let mut s: fmi2FMUstate = null_mut();
-        let status =
-            unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
-        (status, s)
-    }
-
-    fn messages(&self) -> Vec<(c_int, String, String)> {
-        self.log.lock().unwrap().clone()
-    }
-
-    fn last_message(&self) -> String {
-        self.messages()
-            .last()
-            .map(|m| m.2.clone())
-            .unwrap_or_default()
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) };
-    }
-}
 
 /// The paper's spin-up about a2: (ω2, dω2/dt) at t.
 fn spin_up(t: f64, omega: f64, period: f64) -> (f64, f64) {
@@ -236,7 +35,7 @@ fn run_spin_up(f: &Fmu, t0: f64, h: f64, n: usize, omega: f64) -> Vec<Vec<f64>> 
             "{status}: {:?}",
             f.messages()
         );
-        out.push(f.outputs());
+        out.push(f.get_reals(&OUTPUTS));
     }
     out
 }
@@ -256,13 +55,13 @@ fn platform_and_version() {
 
 #[test]
 fn happy_path_paper_spin_up() {
-    let f = Fmu::new();
+    let f = Fmu::new(false);
     assert_eq!(f.setup(0.0, Some(0.5)), OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
     // Outputs are available in initialization mode and right after it.
     assert_eq!(f.get_real("tip_u3"), 0.0);
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
-    assert_eq!(f.outputs(), vec![0.0; OUTPUTS.len()]);
+    assert_eq!(f.get_reals(&OUTPUTS), vec![0.0; OUTPUTS.len()]);
     let h = 0.01;
     let out = run_spin_up(&f, 0.0, h, 50, 10.0);
     let last = out.last().unwrap();
@@ -301,7 +100,7 @@ fn happy_path_paper_spin_up() {
 
 #[test]
 fn variable_step_sizes_and_communication_point_tolerance() {
-    let f = Fmu::initialized(&[], &[]);
+    let f = Fmu::initialized(&[], &[], &[]);
     let mut t = 0.0;
     for h in [1e-4, 0.003, 0.02, 0.1, 0.0071] {
         assert_eq!(f.step(t, h), OK);
@@ -319,7 +118,7 @@ fn variable_step_sizes_and_communication_point_tolerance() {
 
 #[test]
 fn illegal_call_order_is_refused_and_harmless() {
-    let f = Fmu::new();
+    let f = Fmu::new(false);
     assert_eq!(f.step(0.0, 0.01), ERROR);
     assert!(
         f.last_message()
@@ -389,7 +188,7 @@ fn null_arguments_are_refused_and_null_zero_arrays_accepted() {
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, 0), ERROR);
         fmi2FreeInstance(c);
     }
-    let f = Fmu::initialized(&[], &[]);
+    let f = Fmu::initialized(&[], &[], &[]);
     let mut v = 0.0;
     let r = vr("tip_u3");
     unsafe {
@@ -441,21 +240,26 @@ fn null_arguments_are_refused_and_null_zero_arrays_accepted() {
 
 #[test]
 fn guid_mismatch_and_model_exchange_are_refused() {
-    let (c, log) = Fmu::try_new("{00000000-0000-0000-0000-000000000000}", 1, false);
+    let (c, log) = Fmu::instantiate(
+        NAME,
+        FMI2_CO_SIMULATION,
+        "{00000000-0000-0000-0000-000000000000}",
+        false,
+    );
     assert!(c.is_null());
     let log = log.lock().unwrap();
     assert_eq!(log.len(), 1);
     assert_eq!(log[0].0, ERROR);
     assert!(log[0].2.contains("wrong GUID"), "{}", log[0].2);
-    let (c, log) = Fmu::try_new(GUID, 0, false);
+    let (c, log) = Fmu::instantiate(NAME, FMI2_MODEL_EXCHANGE, GUID, false);
     assert!(c.is_null());
     assert!(log.lock().unwrap()[0].2.contains("Co-Simulation"));
 }
 
 #[test]
 fn two_instances_are_independent_also_on_two_threads() {
-    let a = Fmu::initialized(&[], &[]);
-    let b = Fmu::initialized(&[("thickness", 0.005)], &[]);
+    let a = Fmu::initialized(&[], &[], &[]);
+    let b = Fmu::initialized(&[("thickness", 0.005)], &[], &[]);
     let mut out_a = Vec::new();
     let mut out_b = Vec::new();
     for k in 0..20 {
@@ -465,7 +269,7 @@ fn two_instances_are_independent_also_on_two_threads() {
             f.set_real("omega_2", w);
             f.set_real("domega_2", dw);
             assert_eq!(f.step(t, 0.01), OK);
-            out.push(f.outputs());
+            out.push(f.get_reals(&OUTPUTS));
         }
     }
     // The thicker plate is stiffer: it lags less.
@@ -474,7 +278,7 @@ fn two_instances_are_independent_also_on_two_threads() {
     let handles: Vec<_> = (0..2)
         .map(|_| {
             std::thread::spawn(|| {
-                let f = Fmu::initialized(&[], &[]);
+                let f = Fmu::initialized(&[], &[], &[]);
                 bits(&run_spin_up(&f, 0.0, 0.01, 20, 10.0))
             })
         })
@@ -486,7 +290,7 @@ fn two_instances_are_independent_also_on_two_threads() {
 
 #[test]
 fn fmu_state_round_trip_replays_bit_identically() {
-    let f = Fmu::initialized(&[], &[]);
+    let f = Fmu::initialized(&[], &[], &[]);
     run_spin_up(&f, 0.0, 0.01, 20, 10.0);
     let s = f.get_state();
     let first = run_spin_up(&f, 0.2, 0.01, 20, 10.0);
@@ -507,7 +311,7 @@ fn fmu_state_round_trip_replays_bit_identically() {
 
 #[test]
 fn serialized_state_round_trip_and_refusals() {
-    let f = Fmu::initialized(&[], &[]);
+    let f = Fmu::initialized(&[], &[], &[]);
     run_spin_up(&f, 0.0, 0.01, 20, 10.0);
     let s = f.get_state();
     let blob = f.serialize(s);
@@ -520,14 +324,14 @@ fn serialized_state_round_trip_and_refusals() {
     assert_eq!(bits(&first), bits(&run_spin_up(&f, 0.2, 0.01, 10, 10.0)));
 
     // In a fresh instance with the same parameters.
-    let g = Fmu::initialized(&[], &[]);
+    let g = Fmu::initialized(&[], &[], &[]);
     let (status, sg) = g.deserialize(&blob);
     assert_eq!(status, OK);
     assert_eq!(unsafe { fmi2SetFMUstate(g.c, sg) }, OK);
     assert_eq!(bits(&first), bits(&run_spin_up(&g, 0.2, 0.01, 10, 10.0)));
 
     // Another parameter set is refused, naming the parameter.
-    let other = Fmu::initialized(&[("thickness", 0.005)], &[]);
+    let other = Fmu::initialized(&[("thickness", 0.005)], &[], &[]);
     let (status, _) = other.deserialize(&blob);
     assert_eq!(status, ERROR);
     assert!(
@@ -568,10 +372,10 @@ fn serialized_state_round_trip_and_refusals() {
 
 #[test]
 fn reset_returns_to_the_freshly_instantiated_state() {
-    let fresh = Fmu::initialized(&[], &[]);
+    let fresh = Fmu::initialized(&[], &[], &[]);
     let reference = run_spin_up(&fresh, 0.0, 0.01, 10, 10.0);
 
-    let f = Fmu::initialized(&[("thickness", 0.004)], &[]);
+    let f = Fmu::initialized(&[("thickness", 0.004)], &[], &[]);
     run_spin_up(&f, 0.0, 0.01, 15, 10.0);
     assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
     assert_eq!(f.setup(0.0, None), OK);
@@ -592,7 +396,7 @@ fn bad_parameters_are_refused_at_exit_initialization_mode() {
         ("poisson_ratio", 0.5, "(-1, 0.5)", 0.25),
         ("length", -1.0, "(0, inf) m", 1.2),
     ] {
-        let f = Fmu::new();
+        let f = Fmu::new(false);
         assert_eq!(f.set_real(name, value), OK);
         assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
         assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
@@ -607,7 +411,7 @@ fn bad_parameters_are_refused_at_exit_initialization_mode() {
             f.messages()
         );
     }
-    let f = Fmu::new();
+    let f = Fmu::new(false);
     assert_eq!(f.set_integer("n_elements_width", 3), OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
@@ -618,7 +422,7 @@ fn bad_parameters_are_refused_at_exit_initialization_mode() {
     assert_eq!(f.set_real("width", f64::INFINITY), ERROR);
     assert!(f.last_message().contains("width"));
     // Parameters are fixed after initialization.
-    let g = Fmu::initialized(&[], &[]);
+    let g = Fmu::initialized(&[], &[], &[]);
     assert_eq!(g.set_real("thickness", 0.003), ERROR);
     assert!(g.last_message().contains("fixed"));
     assert_eq!(g.get_real("thickness"), 0.0025);
@@ -626,7 +430,7 @@ fn bad_parameters_are_refused_at_exit_initialization_mode() {
 
 #[test]
 fn non_finite_inputs_are_refused_by_set_real() {
-    let f = Fmu::initialized(&[], &[]);
+    let f = Fmu::initialized(&[], &[], &[]);
     assert_eq!(f.set_real("omega_2", 1.5), OK);
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         assert_eq!(f.set_real("omega_2", bad), ERROR);
@@ -642,7 +446,7 @@ fn non_finite_inputs_are_refused_by_set_real() {
 
 #[test]
 fn input_derivatives_ramp_the_inputs() {
-    let f = Fmu::initialized(&[], &[]);
+    let f = Fmu::initialized(&[], &[], &[]);
     let vrs = [vr("omega_2"), vr("domega_2")];
     let rates = [2.0, 0.0];
     let orders = [1, 1];
@@ -664,10 +468,10 @@ fn input_derivatives_ramp_the_inputs() {
 
 #[test]
 fn root_loads_feed_through_and_deflections_do_not() {
-    let f = Fmu::initialized(&[], &[]);
-    let before = f.outputs();
+    let f = Fmu::initialized(&[], &[], &[]);
+    let before = f.get_reals(&OUTPUTS);
     assert_eq!(f.set_real("domega_2", 3.0), OK);
-    let after = f.outputs();
+    let after = f.get_reals(&OUTPUTS);
     assert_eq!(after[0], before[0], "tip_u3 has no feedthrough");
     assert_eq!(after[3], before[3], "strain_energy has no feedthrough");
     assert!(after[2] < 0.0, "root_moment_2 reacts at once: {}", after[2]);
@@ -675,7 +479,7 @@ fn root_loads_feed_through_and_deflections_do_not() {
 
 #[test]
 fn traditional_model_at_20_rad_per_s_ends_in_an_error_not_nan() {
-    let f = Fmu::initialized(&[], &[("dynamic_stiffening", false)]);
+    let f = Fmu::initialized(&[], &[], &[("dynamic_stiffening", false)]);
     let h = 0.01;
     let mut failed_at = None;
     let mut last_good = Vec::new();
@@ -686,7 +490,7 @@ fn traditional_model_at_20_rad_per_s_ends_in_an_error_not_nan() {
         f.set_real("domega_2", dw);
         match f.step(t, h) {
             OK | WARNING => {
-                last_good = f.outputs();
+                last_good = f.get_reals(&OUTPUTS);
                 assert!(
                     last_good.iter().all(|v| v.is_finite()),
                     "t = {t}: {last_good:?}"
@@ -713,21 +517,21 @@ fn traditional_model_at_20_rad_per_s_ends_in_an_error_not_nan() {
     // The last good state is kept, readable and retrievable; stepping on is refused. (The
     // root loads feed through from the inputs set for the failed step, the deflection and
     // the strain energy are those of the last good step.)
-    let kept = f.outputs();
+    let kept = f.get_reals(&OUTPUTS);
     assert!(kept.iter().all(|v| v.is_finite()));
     assert_eq!((kept[0], kept[3]), (last_good[0], last_good[3]));
     let s = f.get_state();
     assert_eq!(f.step(t_fail, h), ERROR);
     assert!(f.last_message().contains("illegal call sequence"));
     assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, OK);
-    assert_eq!(f.outputs(), kept);
+    assert_eq!(f.get_reals(&OUTPUTS), kept);
     assert_eq!(f.step(t_fail, h), ERROR, "the same step fails again");
     assert_eq!(unsafe { fmi2Terminate(f.c) }, OK);
 }
 
 #[test]
 fn debug_logging_is_filtered_but_errors_always_logged() {
-    let f = Fmu::initialized(&[], &[]);
+    let f = Fmu::initialized(&[], &[], &[]);
     assert!(f.messages().is_empty(), "{:?}", f.messages());
     let cats = [c"logEvents".as_ptr()];
     assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) }, OK);

@@ -1,10 +1,11 @@
-//! A small in-process harness over the FMU's C API for the reliability tests (concurrency,
-//! validity warnings, long runs, failure behaviour): the importer's view, with a logger that
-//! records every message. Same calling style as tests/fmi_api.rs.
+//! A small in-process harness over the FMU's C API, the importer's view, with a logger that
+//! records every message (and checks it comes as the argument of a "%s" format). Used by
+//! tests/fmi_api.rs (the API itself) and the reliability tests (concurrency, validity
+//! warnings) through `mod capi;`; not every test binary uses every helper.
 #![allow(dead_code)]
 
-use flexplate::fmi2::GUID;
 use flexplate::fmi2::ffi::*;
+use flexplate::fmi2::{FMI2_CO_SIMULATION, GUID};
 use flexplate::variables::index_of;
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
@@ -16,9 +17,13 @@ pub const DISCARD: c_int = 2;
 pub const ERROR: c_int = 3;
 pub const FATAL: c_int = 4;
 
+/// The instance name of [`Fmu::new`]; its '%' must reach the logger as data, never as a format.
+pub const NAME: &str = "plate%s";
+
 /// (status, category, message) of every logged message.
 pub type Log = Mutex<Vec<(c_int, String, String)>>;
 
+/// The logger, non-variadic: it reads the one argument our "%s" format announces.
 unsafe extern "C" fn record(
     env: *mut c_void,
     _name: fmi2String,
@@ -27,10 +32,15 @@ unsafe extern "C" fn record(
     format: fmi2String,
     message: fmi2String,
 ) {
-    // SAFETY: env is the &Log owned by the Fmu; the strings are valid for the call.
+    // SAFETY: env is the &Log of the Fmu that owns the instance; the strings are valid
+    // NUL-terminated strings for the duration of the call.
     unsafe {
         let log = &*(env as *const Log);
-        assert_eq!(CStr::from_ptr(format).to_bytes(), b"%s");
+        let format = CStr::from_ptr(format).to_string_lossy().into_owned();
+        assert_eq!(
+            format, "%s",
+            "messages are passed as the argument of \"%s\""
+        );
         let category = CStr::from_ptr(category).to_string_lossy().into_owned();
         let message = CStr::from_ptr(message).to_string_lossy().into_owned();
         log.lock().unwrap().push((status, category, message));
@@ -41,8 +51,8 @@ type PlainLogger =
     unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String, fmi2String);
 
 fn logger() -> fmi2CallbackLogger {
-    // SAFETY: on x86-64 and AArch64 Linux the first variadic argument is passed where a sixth
-    // fixed pointer argument goes (see tests/fmi_api.rs).
+    // SAFETY: on x86-64 and AArch64 Linux a variadic call passes its first variadic argument
+    // where a sixth fixed pointer argument goes, so `record` reads the message correctly.
     Some(unsafe {
         std::mem::transmute::<
             PlainLogger,
@@ -65,8 +75,14 @@ pub struct Fmu {
 unsafe impl Send for Fmu {}
 
 impl Fmu {
-    /// Instantiated with `logging` on (all categories) or off (errors only).
-    pub fn with_guid(guid: &str, logging: bool) -> (fmi2Component, Box<Log>) {
+    /// fmi2Instantiate with `name`, `fmu_type` and `guid`, logging on (all categories) or off
+    /// (errors only). The component is NULL if refused; the log holds the messages either way.
+    pub fn instantiate(
+        name: &str,
+        fmu_type: c_int,
+        guid: &str,
+        logging: bool,
+    ) -> (fmi2Component, Box<Log>) {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         let callbacks = fmi2CallbackFunctions {
             logger: logger(),
@@ -75,13 +91,13 @@ impl Fmu {
             stepFinished: None,
             componentEnvironment: (&*log as *const Log).cast_mut().cast(),
         };
-        let name = CString::new("plate").unwrap();
+        let name = CString::new(name).unwrap();
         let guid = CString::new(guid).unwrap();
-        // SAFETY: valid strings and callbacks; the log outlives the instance.
+        // SAFETY: valid strings and callbacks; the log outlives the instance (Fmu owns both).
         let c = unsafe {
             fmi2Instantiate(
                 name.as_ptr(),
-                1,
+                fmu_type,
                 guid.as_ptr(),
                 null(),
                 &callbacks,
@@ -92,24 +108,26 @@ impl Fmu {
         (c, log)
     }
 
+    /// A Co-Simulation instance named [`NAME`] with the model's GUID; panics if refused.
     pub fn new(logging: bool) -> Fmu {
-        let (c, log) = Fmu::with_guid(GUID, logging);
-        assert!(!c.is_null(), "{:?}", log.lock().unwrap());
+        let (c, log) = Fmu::instantiate(NAME, FMI2_CO_SIMULATION, GUID, logging);
+        assert!(
+            !c.is_null(),
+            "fmi2Instantiate failed: {:?}",
+            log.lock().unwrap()
+        );
         Fmu { c, log }
     }
 
-    /// Experiment from 0, parameters and inputs set, initialized; returns the status of
-    /// fmi2ExitInitializationMode.
+    /// Experiment from 0 (no stop time), parameters and inputs set, initialized; returns the
+    /// status of fmi2ExitInitializationMode.
     pub fn init(
         &self,
         reals: &[(&str, f64)],
         ints: &[(&str, i32)],
         bools: &[(&str, bool)],
     ) -> c_int {
-        assert_eq!(
-            unsafe { fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0) },
-            OK
-        );
+        assert_eq!(self.setup(0.0, None), OK);
         for &(n, v) in reals {
             assert_eq!(self.set_real(n, v), OK, "{n}");
         }
@@ -121,6 +139,28 @@ impl Fmu {
         }
         assert_eq!(unsafe { fmi2EnterInitializationMode(self.c) }, OK);
         unsafe { fmi2ExitInitializationMode(self.c) }
+    }
+
+    /// A new instance (logging off) through [`Fmu::init`]; panics unless
+    /// fmi2ExitInitializationMode returns fmi2OK.
+    pub fn initialized(reals: &[(&str, f64)], ints: &[(&str, i32)], bools: &[(&str, bool)]) -> Fmu {
+        let f = Fmu::new(false);
+        assert_eq!(f.init(reals, ints, bools), OK, "{:?}", f.messages());
+        f
+    }
+
+    /// fmi2SetupExperiment without tolerance, from `start`, with the stop time if given.
+    pub fn setup(&self, start: f64, stop: Option<f64>) -> c_int {
+        unsafe {
+            fmi2SetupExperiment(
+                self.c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        }
     }
 
     pub fn set_real(&self, name: &str, value: f64) -> c_int {
@@ -135,21 +175,51 @@ impl Fmu {
         unsafe { fmi2SetBoolean(self.c, &vr(name), 1, &(value as c_int)) }
     }
 
+    /// The values of `names` in one fmi2GetReal call; panics unless it returns fmi2OK.
     pub fn get_reals(&self, names: &[&str]) -> Vec<f64> {
         let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
         let mut v = vec![f64::NAN; vrs.len()];
         let status = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
-        assert_eq!(status, OK, "{:?}", self.messages());
+        assert_eq!(status, OK, "fmi2GetReal({names:?}): {:?}", self.messages());
         v
+    }
+
+    pub fn get_real(&self, name: &str) -> f64 {
+        self.get_reals(&[name])[0]
     }
 
     pub fn step(&self, t: f64, h: f64) -> c_int {
         unsafe { fmi2DoStep(self.c, t, h, 1) }
     }
 
-    pub fn get_state(&self) -> (c_int, fmi2FMUstate) {
+    /// A new FMU state from fmi2GetFMUstate; panics unless it returns fmi2OK and a state.
+    pub fn get_state(&self) -> fmi2FMUstate {
         let mut s: fmi2FMUstate = null_mut();
-        let status = unsafe { fmi2GetFMUstate(self.c, &mut s) };
+        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, OK);
+        assert!(!s.is_null());
+        s
+    }
+
+    /// The bytes of state `s` (fmi2SerializedFMUstateSize, fmi2SerializeFMUstate); panics
+    /// unless both return fmi2OK.
+    pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut size = 0usize;
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) },
+            OK
+        );
+        let mut bytes = vec![0u8; size];
+        let status =
+            unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr().cast(), bytes.len()) };
+        assert_eq!(status, OK);
+        bytes
+    }
+
+    /// fmi2DeSerializeFMUstate of `bytes`: its status and the new state.
+    pub fn deserialize(&self, bytes: &[u8]) -> (c_int, fmi2FMUstate) {
+        let mut s: fmi2FMUstate = null_mut();
+        let status =
+            unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
         (status, s)
     }
 
