@@ -19,6 +19,7 @@
 //! - [`model`]: `Plate`, the co-simulation slave without FFI types
 //! - [`reference`]: published values (SPEC §4) the checks compare with
 //! - [`fmi2`]: the FMI 2.0 Co-Simulation instance; `fmi2::ffi` holds the only unsafe code
+//! - [`cli`]: command-line options of the binaries (`campbell`, `spinup`)
 
 #![deny(unsafe_code)]
 // Matrix code indexes several arrays with one index (Q[i][j] with M_ij, Z_i with α_i);
@@ -26,6 +27,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod basis;
+pub mod cli;
 pub mod discrete;
 pub mod error;
 pub mod fem;

@@ -8,7 +8,7 @@
 //! value is the growth rate of a divergent (statically unstable) mode. Without --out the CSV goes
 //! to stdout. The plate is the default paper plate (SPEC Table 1).
 
-use flexplate::{Params, Plate, modal};
+use flexplate::{Params, Plate, cli, modal};
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -19,31 +19,21 @@ fn main() -> ExitCode {
     let mut count = 4usize;
     let mut out: Option<String> = None;
     let mut params = Params::default();
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let mut i = 0;
-    let num = |i: usize| -> f64 {
-        args.get(i)
-            .and_then(|s| s.parse().ok())
-            .unwrap_or_else(|| panic!("argument {} needs a number", args[i - 1]))
-    };
-    while i < args.len() {
-        match args[i].as_str() {
-            "--axis" => axis = num(i + 1) as usize,
-            "--max-omega" => max_omega = num(i + 1),
-            "--points" => points = num(i + 1) as usize,
-            "--count" => count = num(i + 1) as usize,
-            "--out" => out = args.get(i + 1).cloned(),
-            "--mesh" => {
-                params.n_elements_length = num(i + 1) as i32;
-                params.n_elements_width = num(i + 2) as i32;
-                i += 1;
-            }
-            other => {
-                eprintln!("campbell: unknown argument {other}");
-                return ExitCode::from(1);
-            }
+    let parsed = cli::parse(std::env::args().skip(1), |option, args| {
+        match option {
+            "--axis" => axis = args.integer(option)?,
+            "--max-omega" => max_omega = args.number(option)?,
+            "--points" => points = args.integer(option)?,
+            "--count" => count = args.integer(option)?,
+            "--out" => out = Some(args.value(option, "FILE")?),
+            "--mesh" => (params.n_elements_length, params.n_elements_width) = args.mesh(option)?,
+            _ => return Ok(false),
         }
-        i += 2;
+        Ok(true)
+    });
+    if let Err(e) = parsed {
+        eprintln!("campbell: {e}");
+        return ExitCode::from(1);
     }
     if !(1..=3).contains(&axis) || points < 2 || count == 0 {
         eprintln!("campbell: need --axis 1|2|3, --points >= 2, --count >= 1");

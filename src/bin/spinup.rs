@@ -10,7 +10,7 @@
 //! Prints CSV `time,tip_u3,root_moment_2,root_moment_elastic_2` on stdout. If the solution blows
 //! up, the rows so far are printed, the error goes to stderr and the exit code is 2.
 
-use flexplate::{Discretization, HubMotion, Params, Plate};
+use flexplate::{Discretization, HubMotion, Params, Plate, cli};
 use std::process::ExitCode;
 
 fn hub(omega: f64, period: f64, t: f64) -> HubMotion {
@@ -23,40 +23,33 @@ fn main() -> ExitCode {
     let mut stop = 10.0;
     let mut step = 0.01;
     let mut params = Params::default();
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let mut i = 0;
-    let num = |i: usize| -> f64 {
-        args.get(i)
-            .and_then(|s| s.parse().ok())
-            .unwrap_or_else(|| panic!("argument {} needs a number", args[i - 1]))
-    };
-    while i < args.len() {
-        match args[i].as_str() {
-            "--omega" => omega = num(i + 1),
-            "--period" => period = num(i + 1),
-            "--stop-time" => stop = num(i + 1),
-            "--step" => step = num(i + 1),
+    let parsed = cli::parse(std::env::args().skip(1), |option, args| {
+        match option {
+            "--omega" => omega = args.number(option)?,
+            "--period" => period = args.number(option)?,
+            "--stop-time" => stop = args.number(option)?,
+            "--step" => step = args.number(option)?,
             "--dynamic-stiffening" => {
-                params.dynamic_stiffening = args.get(i + 1).map(String::as_str) == Some("true")
+                params.dynamic_stiffening =
+                    args.choice(option, &[("true", true), ("false", false)])?
             }
             "--discretization" => {
-                params.discretization = if num(i + 1) == 2.0 {
-                    Discretization::AssumedModes
-                } else {
-                    Discretization::FiniteElements
-                }
+                params.discretization = args.choice(
+                    option,
+                    &[
+                        ("1", Discretization::FiniteElements),
+                        ("2", Discretization::AssumedModes),
+                    ],
+                )?
             }
-            "--mesh" => {
-                params.n_elements_length = num(i + 1) as i32;
-                params.n_elements_width = num(i + 2) as i32;
-                i += 1;
-            }
-            other => {
-                eprintln!("spinup: unknown argument {other}");
-                return ExitCode::from(1);
-            }
+            "--mesh" => (params.n_elements_length, params.n_elements_width) = args.mesh(option)?,
+            _ => return Ok(false),
         }
-        i += 2;
+        Ok(true)
+    });
+    if let Err(e) = parsed {
+        eprintln!("spinup: {e}");
+        return ExitCode::from(1);
     }
     let mut plate = match Plate::try_new(&params) {
         Ok(p) => p,
