@@ -158,7 +158,8 @@ impl Newmark {
     /// the sweeps grow as the hub motion drifts from the reference.
     fn refactor_is_cheaper(&self) -> bool {
         let m = &self.memo;
-        m.steps > 0 && m.last_sweeps * m.steps > REFACTOR_COST_IN_SWEEPS + m.sweeps
+        let (steps, sweeps) = (u64::from(m.steps), u64::from(m.sweeps));
+        steps > 0 && u64::from(m.last_sweeps) * steps > u64::from(REFACTOR_COST_IN_SWEEPS) + sweeps
     }
 
     /// Replaces `st.a` by the acceleration consistent with the equation of motion at
@@ -276,8 +277,9 @@ impl Newmark {
         let m = &mut self.memo;
         match sweeps {
             Some(k) => {
-                m.steps += 1;
-                m.sweeps += k;
+                // Saturating: a constant-spin run may take more than 2³² steps on one factor.
+                m.steps = m.steps.saturating_add(1);
+                m.sweeps = m.sweeps.saturating_add(k);
                 m.last_sweeps = k;
                 Ok(())
             }
