@@ -135,10 +135,10 @@ impl Newmark {
 
     /// Factors at the memo's reference (used when a saved state is restored).
     pub fn restore_memo(&mut self, sys: &System, memo: &FactorMemo) -> Result<()> {
-        match memo.reference {
-            Some(r) if self.memo.reference != Some(r) => self.factor_at(sys, r)?,
-            Some(_) => {}
-            None => {}
+        if let Some(r) = memo.reference
+            && self.memo.reference != Some(r)
+        {
+            self.factor_at(sys, r)?;
         }
         self.memo = *memo;
         Ok(())
@@ -337,7 +337,7 @@ impl Newmark {
                 *xi += ci;
             }
             // The sweeps contract by θ, so the error left is about θ/(1-θ) of the last
-            // correction. The first θ only compares ΔS x₀ with x₀, whose fast components the
+            // correction. The first θ only compares S_ref⁻¹ ΔS x₀ with x₀, whose fast components the
             // sweeps damp at once; from the second on θ is the contraction rate.
             let theta = size / previous;
             if theta < 1.0 && size * theta / (1.0 - theta) <= SOLVE_TOL * norm_inf(x) {
