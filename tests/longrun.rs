@@ -3,8 +3,11 @@
 //! integral drift against round-off growth, and memory flat. About 45 s in release, far
 //! more in debug: #[ignore]d, run by scripts/longrun.sh (release, --nocapture for the numbers).
 
+mod common;
+
+use common::released_in_three_axis_spin;
+use flexplate::Params;
 use flexplate::solver::newmark::{jacobi_energy, kinetic_energy};
-use flexplate::{HubMotion, Params, Plate};
 
 /// Resident set size in pages (/proc/self/statm, second field).
 fn resident_pages() -> u64 {
@@ -24,13 +27,7 @@ fn a_million_internal_steps_at_constant_spin() {
         max_internal_step: 1e-3,
         ..Params::default()
     };
-    let mut plate = Plate::try_new(&p).unwrap();
-    let hub = HubMotion {
-        omega: [0.5, 6.0, -1.0],
-        ..Default::default()
-    };
-    plate.start_at(0.0, hub).unwrap();
-    let e0 = jacobi_energy(plate.system(), plate.state());
+    let (mut plate, e0) = released_in_three_axis_spin(&p);
     let (h, calls) = (1.0, 1000u64);
     let mut scale = 0.0f64;
     let mut drift = 0.0f64;

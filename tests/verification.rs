@@ -426,15 +426,7 @@ fn root_loads_by_inertia_and_by_clamp_reactions_agree() {
 
 #[test]
 fn integrator_conserves_the_jacobi_integral_at_constant_spin() {
-    let p = paper(8, 4, 0.01);
-    let mut plate = Plate::try_new(&p).unwrap();
-    // Constant 3-axis spin, released from rest: it vibrates about the rotating equilibrium.
-    let hub = HubMotion {
-        omega: [0.5, 6.0, -1.0],
-        ..Default::default()
-    };
-    plate.start_at(0.0, hub).unwrap();
-    let e0 = jacobi_energy(plate.system(), plate.state());
+    let (mut plate, e0) = released_in_three_axis_spin(&paper(8, 4, 0.01));
     let mut scale = 0.0f64;
     let mut drift = 0.0f64;
     for _ in 0..2000 {

@@ -1,6 +1,7 @@
 //! Shared helpers of the integration tests: the paper's spin-up and a driver loop.
 #![allow(dead_code)]
 
+use flexplate::solver::newmark::jacobi_energy;
 use flexplate::{HubMotion, Outputs, Params, Plate};
 
 /// The paper's spin-up about a2 (see [`HubMotion::paper_spin_up`]).
@@ -36,6 +37,19 @@ pub fn paper(nx: i32, ny: i32, dt: f64) -> Params {
         max_internal_step: dt,
         ..Default::default()
     }
+}
+
+/// A plate released from rest at a constant 3-axis spin ω = (0.5, 6, -1) rad/s, where it
+/// vibrates about the rotating equilibrium (the energy tests), and its Jacobi integral then.
+pub fn released_in_three_axis_spin(p: &Params) -> (Plate, f64) {
+    let mut plate = Plate::try_new(p).unwrap();
+    let hub = HubMotion {
+        omega: [0.5, 6.0, -1.0],
+        ..Default::default()
+    };
+    plate.start_at(0.0, hub).unwrap();
+    let e0 = jacobi_energy(plate.system(), plate.state());
+    (plate, e0)
 }
 
 /// sqrt(D / (ρ L⁴)): the frequency unit of the beam tables.
