@@ -466,16 +466,6 @@ mod tests {
     use crate::basis::GAUSS_5;
     use crate::modal;
     use crate::model::Plate;
-    use crate::params::Discretization;
-
-    fn am(n_l: i32, n_w: i32) -> Params {
-        Params {
-            discretization: Discretization::AssumedModes,
-            n_modes_length: n_l,
-            n_modes_width: n_w,
-            ..Default::default()
-        }
-    }
 
     /// ∫₀¹ f g dξ by composite Gauss on `cells` cells (independent of the plate grid).
     fn integrate(f: impl Fn(f64) -> f64, cells: usize) -> f64 {
@@ -589,7 +579,7 @@ mod tests {
             hub_radius: 0.3,
             length: 1.7,
             width: 0.6,
-            ..am(4, 5)
+            ..Params::assumed_modes(4, 5)
         };
         let basis = AssumedModes::new(&p);
         let n = basis.len();
@@ -628,7 +618,7 @@ mod tests {
         // Orthonormal functions: every M_ii is ρLW I, so the mass of each coordinate sums to the
         // plate mass ρLW; the cross blocks are the (independent) products ∫φ_i a_k etc.
         for (nl, nw) in [(4, 3), (6, 6)] {
-            let p = am(nl, nw);
+            let p = Params::assumed_modes(nl, nw);
             let disc = assemble(&p);
             let mass = p.areal_density * p.length * p.width;
             assert!((disc.rigid.mass - mass).abs() < 1e-12);
@@ -708,7 +698,7 @@ mod tests {
     fn quadrature_grid_is_converged() {
         // Doubling the cells changes no integral by more than 1e-9 of its matrix's largest
         // entry (default counts, every matrix and vector; measured 9.1e-11).
-        let change = quadrature_change(&am(4, 3), RADIANS_PER_CELL);
+        let change = quadrature_change(&Params::assumed_modes(4, 3), RADIANS_PER_CELL);
         assert!(change < 1e-9, "{change:e}");
     }
 
@@ -721,7 +711,13 @@ mod tests {
         // SPEC §4: converged Kirchhoff 12.57 rad/s; beam-function assumed modes (3×3 to 4×3)
         // about 12.72, so the default 4 × 3 must be above 12.57 and within 1.5 % of it.
         // Measured: 12.7157 rad/s (+1.16 %); 3 × 3 gives 12.7244, 6 × 6 12.6642.
-        let w = modal::frequencies(plate(&am(4, 3)).system(), [0.0; 3], false, 4).unwrap();
+        let w = modal::frequencies(
+            plate(&Params::assumed_modes(4, 3)).system(),
+            [0.0; 3],
+            false,
+            4,
+        )
+        .unwrap();
         let w1 = w[0];
         assert!(w1 > 12.57 && w1 < 12.57 * 1.015, "ω1 = {w1}");
     }
@@ -732,7 +728,7 @@ mod tests {
         for (nl, nw) in [(1, 1), (4, 3)] {
             let p = Params {
                 poisson_ratio: 0.0,
-                ..am(nl, nw)
+                ..Params::assumed_modes(nl, nw)
             };
             let exact = 1.87510f64.powi(2) * (p.bending_stiffness() / p.areal_density).sqrt();
             let w = modal::frequencies(plate(&p).system(), [0.0; 3], false, 1).unwrap()[0];
@@ -744,7 +740,7 @@ mod tests {
     fn rotating_beam_lambda(n_l: i32, n_w: i32, gamma: f64) -> f64 {
         let p = Params {
             poisson_ratio: 0.0,
-            ..am(n_l, n_w)
+            ..Params::assumed_modes(n_l, n_w)
         };
         let scale = (p.areal_density * p.length.powi(4) / p.bending_stiffness()).sqrt();
         let sys = plate(&p);
@@ -775,7 +771,7 @@ mod tests {
         // the bending block and nothing else: ω1² = ω0² - Ω², a divergence past ω0.
         let p = Params {
             dynamic_stiffening: false,
-            ..am(4, 3)
+            ..Params::assumed_modes(4, 3)
         };
         let sys = plate(&p);
         let w0 = modal::frequencies(sys.system(), [0.0; 3], false, 1).unwrap()[0];
@@ -794,7 +790,7 @@ mod tests {
     fn am_study_quadrature() {
         for (nl, nw) in [(4, 3), (6, 6)] {
             for radians in [1.0, 1.5, 2.0, 2.5, 3.0] {
-                let p = am(nl, nw);
+                let p = Params::assumed_modes(nl, nw);
                 let cells = quadrature_cells(&AssumedModes::new(&p), radians);
                 let t = std::time::Instant::now();
                 let _ = integrals(&p);

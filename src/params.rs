@@ -129,6 +129,16 @@ fn check(name: &'static str, value: f64, lower: Bound, upper: Bound) -> Result<(
 }
 
 impl Params {
+    /// The default plate discretized by `n_length × n_width` assumed modes.
+    pub fn assumed_modes(n_length: i32, n_width: i32) -> Self {
+        Params {
+            discretization: Discretization::AssumedModes,
+            n_modes_length: n_length,
+            n_modes_width: n_width,
+            ..Default::default()
+        }
+    }
+
     /// Checks every parameter against its range; the error names the first bad variable.
     pub fn validate(&self) -> Result<()> {
         use Bound::{Closed, Open};

@@ -8,7 +8,7 @@ use flexplate::basis::{Basis, ShapeValues};
 use flexplate::modes::{self, AssumedModes};
 use flexplate::solver::{Newmark, State};
 use flexplate::system::System;
-use flexplate::{Discretization, HubMotion, Params, Plate, modal};
+use flexplate::{HubMotion, Params, Plate, modal};
 
 const T_SPIN: f64 = 5.0;
 const T_END: f64 = 10.0;
@@ -69,15 +69,6 @@ fn max_abs(a: &[f64]) -> f64 {
     a.iter().fold(0.0f64, |m, v| m.max(v.abs()))
 }
 
-fn am(n_l: i32, n_w: i32) -> Params {
-    Params {
-        discretization: Discretization::AssumedModes,
-        n_modes_length: n_l,
-        n_modes_width: n_w,
-        ..Default::default()
-    }
-}
-
 #[test]
 fn spin_up_tip_deflection_agrees_with_the_finite_elements() {
     // Paper (Figs. 5-6): its assumed modes differ from its FE result by up to 10 % at
@@ -97,7 +88,7 @@ fn spin_up_tip_deflection_agrees_with_the_finite_elements() {
     // moves the result by tens of percent, as the paper's own 24.57 % does.
     for (omega, bound) in [(10.0, 0.05), (20.0, 0.05)] {
         let fe = tip_history(&Params::default(), omega);
-        let am = tip_history(&am(4, 3), omega);
+        let am = tip_history(&Params::assumed_modes(4, 3), omega);
         let diff = max_relative_difference(&am, &fe);
         println!(
             "Ω = {omega}: max |u_AM - u_FE| / max |u_FE| = {:.2} % (peaks FE {:.4e}, AM {:.4e})",
@@ -117,7 +108,7 @@ fn centrifugal_stretch_matches_the_bar_solution() {
     // s(L) = -L + tan(kL)/k with k = Ω sqrt(ρ/β1). Static: k(Ω) q = f(Ω) at constant spin.
     let p = Params {
         poisson_ratio: 0.0,
-        ..am(4, 3)
+        ..Params::assumed_modes(4, 3)
     };
     let omega = 20.0;
     let plate = Plate::try_new(&p).unwrap();
@@ -160,7 +151,7 @@ fn am_study_counts() {
         (6, 3),
         (6, 6),
     ] {
-        let pl = Plate::try_new(&am(nl, nw)).unwrap();
+        let pl = Plate::try_new(&Params::assumed_modes(nl, nw)).unwrap();
         let w = modal::frequencies(pl.system(), [0.0; 3], false, 4).unwrap();
         println!(
             "AM {nl}x{nw} at rest: {w:.4?} (first {:+.3} % vs 12.57)",
@@ -172,7 +163,7 @@ fn am_study_counts() {
     for (nl, nw) in [(3, 1), (4, 1), (4, 3), (5, 3), (6, 3)] {
         let p = Params {
             poisson_ratio: 0.0,
-            ..am(nl, nw)
+            ..Params::assumed_modes(nl, nw)
         };
         let scale = (p.areal_density * p.length.powi(4) / p.bending_stiffness()).sqrt();
         let pl = Plate::try_new(&p).unwrap();
@@ -210,7 +201,7 @@ fn am_study_spin_up() {
             100.0 * max_relative_difference(&fe_fine, &fe)
         );
         for (nl, nw) in [(1, 1), (3, 3), (4, 3), (4, 4), (6, 3), (6, 6)] {
-            let am = tip_history(&am(nl, nw), omega);
+            let am = tip_history(&Params::assumed_modes(nl, nw), omega);
             println!(
                 "  AM {nl}x{nw}: peak {:.5e}, vs FE 8x4 {:.3} %, vs FE 16x8 {:.3} %",
                 max_abs(&am),
@@ -219,7 +210,7 @@ fn am_study_spin_up() {
             );
         }
         // Axial functions: the in-plane response through Coriolis and dω2 coupling.
-        let p = am(4, 3);
+        let p = Params::assumed_modes(4, 3);
         let reference = tip_history_of(&p, &AssumedModes::with_axial(&p, 8), omega);
         for n_axial in [1, 2, 4, 6] {
             let h = tip_history_of(&p, &AssumedModes::with_axial(&p, n_axial), omega);
@@ -247,7 +238,7 @@ fn am_study_axial_stretch() {
     for n_axial in 1..=8 {
         let p = Params {
             poisson_ratio: 0.0,
-            ..am(4, 3)
+            ..Params::assumed_modes(4, 3)
         };
         let basis = AssumedModes::with_axial(&p, n_axial);
         let disc = modes::discretize(&p, &basis);
