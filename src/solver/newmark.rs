@@ -436,9 +436,10 @@ mod tests {
     }
 
     #[test]
-    fn refined_step_solves_the_step_equations_to_the_tolerance() {
-        // A step on factors of another hub motion leaves a residual of the equation of motion
-        // at t + h no larger than the solve tolerance allows: S δ with |δ| ≤ SOLVE_TOL |Δ|.
+    fn refined_step_equals_a_direct_solve_within_the_tolerance() {
+        // A step on factors of another hub motion against the same step on factors made at
+        // its own hub motion (a direct solve): the accelerations differ by no more than the
+        // solve tolerance allows, SOLVE_TOL |Δ|; without refinement they differ by θ |Δ|.
         let sys = system();
         let mut solver = Newmark::new(&sys).unwrap();
         let hub = HubMotion::paper_spin_up(2.5, 5.0, 20.0);
@@ -446,32 +447,18 @@ mod tests {
         let mut st = moving_state(&sys, &mut solver, hub);
         solver.step(&sys, &mut st, h, &hub).unwrap(); // factors at `hub`
         let next = HubMotion::paper_spin_up(2.5 + 20.0 * h, 5.0, 20.0);
+        let mut direct = st.clone();
+        Newmark::new(&sys)
+            .unwrap()
+            .step(&sys, &mut direct, h, &next)
+            .unwrap();
         let a0 = st.a.clone();
         solver.step(&sys, &mut st, h, &next).unwrap();
         assert!(solver.stats.refinement_iterations > 0, "the step refined");
-        // residual r = f - m q̈ - c q̇ - k q at t + h, against the size of S Δ
-        let n = sys.n();
-        let mut r = vec![0.0; n];
-        sys.load_into(&next, &mut r);
-        let minus = |op: Combination| op.scaled(-1.0);
-        sys.mul_add_ops_into(
-            &next,
-            [
-                (minus(Combination::MASS), &st.a),
-                (minus(Combination::DAMPING), &st.v),
-                (minus(Combination::STIFFNESS), &st.d),
-            ],
-            &mut r,
-        );
-        let change: Vec<f64> = st.a.iter().zip(&a0).map(|(a, b)| a - b).collect();
-        let mut s_change = vec![0.0; n];
-        sys.mul_add_into(&next, effective_op(h), &change, &mut s_change);
-        let (residual, size) = (norm_inf(&r), norm_inf(&s_change));
-        println!("residual {:.2e} of S Δ", residual / size);
-        assert!(
-            residual <= 10.0 * SOLVE_TOL * size,
-            "{residual:e} vs {size:e}"
-        );
-        assert!(residual > 0.0);
+        let change: Vec<f64> = direct.a.iter().zip(&a0).map(|(a, b)| a - b).collect();
+        let error: Vec<f64> = st.a.iter().zip(&direct.a).map(|(a, b)| a - b).collect();
+        let (error, size) = (norm_inf(&error), norm_inf(&change));
+        println!("refined against direct: {:.2e} of Δ", error / size);
+        assert!(error <= SOLVE_TOL * size, "{error:e} vs {size:e}");
     }
 }
