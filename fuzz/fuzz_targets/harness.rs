@@ -94,29 +94,10 @@ pub fn running() -> fmi2Component {
     c
 }
 
-fn fnv1a(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &b in bytes {
-        h ^= b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
-}
-
 /// A well-framed blob (magic, version, GUID, length, checksum) around `payload`, so that the
 /// fuzzer reaches the payload decoder and the state checks.
 pub fn frame(payload: &[u8]) -> Vec<u8> {
-    use flexplate::fmi2::{GUID, blob};
-    let mut out = Vec::new();
-    out.extend_from_slice(blob::MAGIC);
-    out.extend_from_slice(&blob::VERSION.to_le_bytes());
-    out.extend_from_slice(&(GUID.len() as u32).to_le_bytes());
-    out.extend_from_slice(GUID.as_bytes());
-    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    out.extend_from_slice(payload);
-    let sum = fnv1a(&out);
-    out.extend_from_slice(&sum.to_le_bytes());
-    out
+    flexplate::fmi2::blob::frame(payload)
 }
 
 /// Header length of a framed blob (before the payload).

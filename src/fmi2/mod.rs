@@ -1179,8 +1179,9 @@ pub mod blob {
         Ok(frame(&payload))
     }
 
-    /// Header, payload and checksum around a postcard payload.
-    pub(super) fn frame(payload: &[u8]) -> Vec<u8> {
+    /// Header, payload and checksum around a postcard payload (public for the fuzz harness,
+    /// which frames arbitrary payloads to reach the decoder).
+    pub fn frame(payload: &[u8]) -> Vec<u8> {
         let mut out = Vec::with_capacity(payload.len() + GUID.len() + 32);
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&VERSION.to_le_bytes());
