@@ -98,10 +98,6 @@ impl Term {
         let g = |c: usize| s[0] * x[0][c] + s[1] * x[1][c] + s[2] * x[2][c];
         self.row_dots(g, |r, ax| y[r] += ax);
     }
-
-    pub fn nnz(&self) -> usize {
-        self.val.len()
-    }
 }
 
 /// The operator a_m m + a_c c(hub) + a_k k(hub).
@@ -314,15 +310,6 @@ impl System {
                 }
             }
         }
-    }
-
-    /// Non-zeros touched by one product with the operator (a cost measure for benches).
-    pub fn operator_nnz(&self, hub: &HubMotion, op: Combination) -> usize {
-        let c = self.coefficients(hub, op);
-        (0..TERMS)
-            .filter(|&i| c[i] != 0.0)
-            .map(|i| self.term(i).nnz())
-            .sum()
     }
 }
 
