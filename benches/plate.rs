@@ -30,10 +30,13 @@ fn spin_up(t: f64, omega: f64) -> HubMotion {
     HubMotion::paper_spin_up(t, 5.0, omega)
 }
 
-/// Communication step (= internal step) of the whole spin-up: the largest that keeps the
-/// peak tip deflection within 0.2 % of the fine reference on every mesh (the summary prints
-/// the error it gives).
-const SPIN_UP_STEP: f64 = 0.025;
+/// Communication step (= internal step) of the whole spin-up on a mesh: the largest 1/k s that
+/// keeps the peak tip deflection within 0.2 % of the fine reference (the summary prints the
+/// error it gives). Newmark's error is about -9 dt² cm on the 5.2 cm peak; the 8×4 mesh's own
+/// error, +0.06 %, leaves room for a larger step there than on the finer meshes.
+fn spin_up_step(nx: i32) -> f64 {
+    if nx <= 8 { 1.0 / 30.0 } else { 1.0 / 32.0 }
+}
 
 /// A plate for the whole spin-up: internal step = communication step = `step`.
 fn spin_up_plate(p: &Params, step: f64) -> Plate {
@@ -168,9 +171,10 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("paper_spin_up_omega20_10s");
     g.sample_size(10);
     for (nx, ny) in MESHES {
-        let mut plate = spin_up_plate(&params(nx, ny), SPIN_UP_STEP);
+        let step = spin_up_step(nx);
+        let mut plate = spin_up_plate(&params(nx, ny), step);
         g.bench_function(format!("{nx}x{ny}"), |b| {
-            b.iter(|| black_box(whole_spin_up(&mut plate, SPIN_UP_STEP)))
+            b.iter(|| black_box(whole_spin_up(&mut plate, step)))
         });
     }
     g.finish();
@@ -193,7 +197,7 @@ fn best_time(calls: usize, mut f: impl FnMut()) -> f64 {
 /// whole spin-up and its accuracy against a fine-mesh, fine-step reference, and how the
 /// costs grow with the number of DOFs.
 fn summary() {
-    let (fine_mesh, fine_step) = ((32, 16), SPIN_UP_STEP / 10.0);
+    let (fine_mesh, fine_step) = ((32, 16), 0.0025);
     let mut fine = spin_up_plate(&params(fine_mesh.0, fine_mesh.1), fine_step);
     let (reference, _) = whole_spin_up(&mut fine, fine_step);
     println!(
@@ -230,9 +234,10 @@ fn summary() {
         let refactors = (after.refactorizations - before.refactorizations) as f64 / steps;
         let mut constant = stepping_plate(nx, ny, false);
         let t_const = best_time(calls, || constant.do_step(0.01).unwrap());
-        let mut plate = spin_up_plate(&params(nx, ny), SPIN_UP_STEP);
+        let step = spin_up_step(nx);
+        let mut plate = spin_up_plate(&params(nx, ny), step);
         let (mut peak, mut run) = (0.0, Stats::default());
-        let t_whole = best_time(1, || (peak, run) = whole_spin_up(&mut plate, SPIN_UP_STEP));
+        let t_whole = best_time(1, || (peak, run) = whole_spin_up(&mut plate, step));
         println!(
             "{:>6} {n:>5} {:>7.1} µs {:>9.1} µs {:>6.2}× {:>6.2} 1/{:<5.0} {:>9.1} µs {:>6.2}× {:>11.2} ms {:>10.3} %",
             format!("{nx}x{ny}"),
