@@ -51,13 +51,19 @@ fn spin_up_plate(p: &Params, step: f64) -> Plate {
 /// derivatives drives the FMU: at each communication point the hub motion and its rates are
 /// set, the plate ramps the inputs over the step, and the outputs are read. Construction
 /// (assembly, symbolic analysis: the `assembly` group) is not part of it. Returns the peak tip
-/// u3 and the solver's counters for this run.
-fn whole_spin_up(plate: &mut Plate, step: f64) -> (f64, Stats) {
+/// u3, the solver's counters for this run, and the seconds spent in the spin-up (t < 5 s; the
+/// rest of the run is at constant spin).
+fn whole_spin_up(plate: &mut Plate, step: f64) -> (f64, Stats, f64) {
     let before = plate.solver_stats();
+    let start = Instant::now();
+    let mut ramp = 0.0;
     plate.start_at(0.0, spin_up(0.0, 20.0)).unwrap();
     let mut peak: f64 = 0.0;
     for k in 0..(10.0 / step).round() as usize {
         let t = k as f64 * step;
+        if ramp == 0.0 && t >= 5.0 - 1e-9 {
+            ramp = start.elapsed().as_secs_f64();
+        }
         plate.set_hub(spin_up(t, 20.0)).unwrap();
         plate
             .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
@@ -71,7 +77,7 @@ fn whole_spin_up(plate: &mut Plate, step: f64) -> (f64, Stats) {
         refactorizations: after.refactorizations - before.refactorizations,
         refinement_iterations: after.refinement_iterations - before.refinement_iterations,
     };
-    (peak, run)
+    (peak, run, ramp)
 }
 
 /// The floor of a step: one product with the effective matrix and one pair of triangular
@@ -199,7 +205,7 @@ fn best_time(calls: usize, mut f: impl FnMut()) -> f64 {
 fn summary() {
     let (fine_mesh, fine_step) = ((32, 16), 0.0025);
     let mut fine = spin_up_plate(&params(fine_mesh.0, fine_mesh.1), fine_step);
-    let (reference, _) = whole_spin_up(&mut fine, fine_step);
+    let (reference, _, _) = whole_spin_up(&mut fine, fine_step);
     println!(
         "\nsummary (best of 5); reference peak tip u3 {:.5} cm ({}x{} mesh, step {fine_step} s)",
         100.0 * reference,
@@ -236,8 +242,17 @@ fn summary() {
         let t_const = best_time(calls, || constant.do_step(0.01).unwrap());
         let step = spin_up_step(nx);
         let mut plate = spin_up_plate(&params(nx, ny), step);
-        let (mut peak, mut run) = (0.0, Stats::default());
-        let t_whole = best_time(1, || (peak, run) = whole_spin_up(&mut plate, step));
+        // Best of five, with the spin-up's share of that run.
+        let (mut t_whole, mut peak, mut run, mut t_ramp) =
+            (f64::INFINITY, 0.0, Stats::default(), 0.0);
+        for _ in 0..5 {
+            let t = Instant::now();
+            let result = whole_spin_up(&mut plate, step);
+            let elapsed = t.elapsed().as_secs_f64();
+            if elapsed < t_whole {
+                (t_whole, (peak, run, t_ramp)) = (elapsed, result);
+            }
+        }
         println!(
             "{:>6} {n:>5} {:>7.1} µs {:>9.1} µs {:>6.2}× {:>6.2} 1/{:<5.0} {:>9.1} µs {:>6.2}× {:>11.2} ms {:>10.3} %",
             format!("{nx}x{ny}"),
@@ -252,13 +267,17 @@ fn summary() {
             100.0 * (peak - reference) / reference
         );
         rows.push((n as f64, t_floor, t_spin, t_whole));
+        let half = run.steps as f64 / 2.0;
         println!(
-            "{:>6} whole spin-up: {} steps, {:.2} sweeps per step, {} refactorizations, {:.0} floors",
+            "{:>6} whole spin-up: {} steps, {:.2} sweeps per step, {} refactorizations, {:.0} floors: \
+             {:.1} per step while spinning up, {:.1} at constant spin",
             "",
             run.steps,
             run.refinement_iterations as f64 / run.steps as f64,
             run.refactorizations,
-            t_whole / t_floor
+            t_whole / t_floor,
+            t_ramp / t_floor / half,
+            (t_whole - t_ramp) / t_floor / half
         );
     }
     for w in rows.windows(2) {
