@@ -12,7 +12,7 @@
 use criterion::{BenchmarkId, Criterion, criterion_group};
 use flexplate::solver::linear::SparseLu;
 use flexplate::solver::newmark::{Stats, effective_op};
-use flexplate::{HubMotion, Params, Plate, fem};
+use flexplate::{HubMotion, Params, Plate, Snapshot, fem};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -117,28 +117,66 @@ impl Floor {
     }
 }
 
-/// A plate ready to take internal steps of 0.01 s: at constant spin about a2 (the factors
-/// fit exactly), or in the fast part of the spin-up with ω2 ramping at 8 rad/s² (every step
-/// refines on factors of an earlier hub motion, and refactors when that is cheaper).
-fn stepping_plate(nx: i32, ny: i32, spinning_up: bool) -> Plate {
-    let p = Params {
-        max_internal_step: 0.01,
-        ..params(nx, ny)
-    };
-    let mut plate = Plate::try_new(&p).unwrap();
-    let (hub, rate) = if spinning_up {
-        let rates = HubMotion {
-            omega: [0.0, 8.0, 0.0],
-            ..Default::default()
+/// Steps of the ramp before the step bench restores the plate's state at t = 2.5 s: ω2 stays in
+/// 10-18 rad/s, the paper's range, however many steps the bench takes.
+const RAMP_STEPS: usize = 100;
+
+/// Internal steps of 0.01 s for the step benches: at constant spin about a2 (the factors fit
+/// exactly), or in the fast part of the paper's Ω = 20 spin-up. There the plate starts from
+/// its state at t = 2.5 s, reached from rest as a master drives it, and ω2 ramps at the
+/// spin-up's fastest rate, 8 rad/s²: every step refines on factors of an earlier hub motion,
+/// refactoring when that is cheaper; after `RAMP_STEPS` steps the state is restored (and the
+/// factors of its reference rebuilt, counted with the step's cost).
+struct Stepper {
+    plate: Plate,
+    start: Option<Snapshot>,
+    taken: usize,
+}
+
+impl Stepper {
+    fn new(nx: i32, ny: i32, spinning_up: bool) -> Self {
+        let p = Params {
+            max_internal_step: 0.01,
+            ..params(nx, ny)
         };
-        (spin_up(2.5, 20.0), rates)
-    } else {
-        (HubMotion::spin(1, 20.0), HubMotion::default())
-    };
-    plate.start_at(0.0, hub).unwrap();
-    plate.set_rates(rate).unwrap();
-    plate.do_step(0.01).unwrap();
-    plate
+        let mut plate = Plate::try_new(&p).unwrap();
+        if !spinning_up {
+            plate.start_at(0.0, HubMotion::spin(1, 20.0)).unwrap();
+            plate.do_step(0.01).unwrap();
+            return Stepper {
+                plate,
+                start: None,
+                taken: 0,
+            };
+        }
+        plate.start_at(0.0, spin_up(0.0, 20.0)).unwrap();
+        for k in 0..=250 {
+            let t = k as f64 * 0.01;
+            plate.set_hub(spin_up(t, 20.0)).unwrap();
+            plate
+                .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
+                .unwrap();
+            if k < 250 {
+                plate.do_step(0.01).unwrap();
+            }
+        }
+        Stepper {
+            start: Some(plate.snapshot()),
+            plate,
+            taken: 0,
+        }
+    }
+
+    fn step(&mut self) {
+        if let Some(start) = &self.start
+            && self.taken == RAMP_STEPS
+        {
+            self.plate.restore(start).unwrap();
+            self.taken = 0;
+        }
+        self.plate.do_step(0.01).unwrap();
+        self.taken += 1;
+    }
 }
 
 fn benches(c: &mut Criterion) {
@@ -166,10 +204,8 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("internal_step");
     for (nx, ny) in MESHES {
         for (label, spinning_up) in [("constant_spin", false), ("spin_up", true)] {
-            let mut plate = stepping_plate(nx, ny, spinning_up);
-            g.bench_function(format!("{label}_{nx}x{ny}"), |b| {
-                b.iter(|| plate.do_step(0.01).unwrap())
-            });
+            let mut stepper = Stepper::new(nx, ny, spinning_up);
+            g.bench_function(format!("{label}_{nx}x{ny}"), |b| b.iter(|| stepper.step()));
         }
     }
     g.finish();
@@ -231,15 +267,15 @@ fn summary() {
         let n = floor.plate.system().n();
         let calls = 40_000 / n;
         let t_floor = best_time(calls, || floor.run());
-        let mut stepping = stepping_plate(nx, ny, true);
-        let before = stepping.solver_stats();
-        let t_spin = best_time(calls, || stepping.do_step(0.01).unwrap());
-        let after = stepping.solver_stats();
+        let mut stepping = Stepper::new(nx, ny, true);
+        let before = stepping.plate.solver_stats();
+        let t_spin = best_time(calls, || stepping.step());
+        let after = stepping.plate.solver_stats();
         let steps = (after.steps - before.steps) as f64;
         let sweeps = (after.refinement_iterations - before.refinement_iterations) as f64 / steps;
         let refactors = (after.refactorizations - before.refactorizations) as f64 / steps;
-        let mut constant = stepping_plate(nx, ny, false);
-        let t_const = best_time(calls, || constant.do_step(0.01).unwrap());
+        let mut constant = Stepper::new(nx, ny, false);
+        let t_const = best_time(calls, || constant.step());
         let step = spin_up_step(nx);
         let mut plate = spin_up_plate(&params(nx, ny), step);
         // Best of five, with the spin-up's share of that run.
