@@ -152,7 +152,22 @@ def make_plots(out, runs, omegas, stop_time):
         fig.suptitle(title)
         return fig, axes[:, 0]
 
+    def finish_axis(ax, o, ylabel):
+        ax.set_title(f"Omega = {o:g} rad/s")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel(ylabel)
+        ax.grid(True)
+        ax.legend()
+
     files = []
+
+    def save(fig, name):
+        fig.tight_layout()
+        path = os.path.join(out, name)
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        files.append(path)
+
     # Figs. 3-4: present vs traditional.
     if any((o, "present") in runs or (o, "traditional") in runs for o in omegas):
         fig, axes = ax_grid("Tip deflection u3(L, 0): present vs traditional (paper Figs. 3-4)")
@@ -172,17 +187,9 @@ def make_plots(out, runs, omegas, stop_time):
                     ax.annotate(f"diverged: fmi2Error at t = {tf:.2f} s\n"
                                 f"(tip_u3 = {res['tip_u3'][-1]:.3g} m)", (tf, 0.8 * ymax),
                                 xytext=(6, 0), textcoords="offset points", color="r")
-            ax.set_title(f"Omega = {o:g} rad/s")
             ax.set_xlim(0, stop_time)
-            ax.set_xlabel("t [s]")
-            ax.set_ylabel("tip_u3 [m]")
-            ax.grid(True)
-            ax.legend()
-        fig.tight_layout()
-        path = os.path.join(out, "fig3_4_tip_present_vs_traditional.png")
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        files.append(path)
+            finish_axis(ax, o, "tip_u3 [m]")
+        save(fig, "fig3_4_tip_present_vs_traditional.png")
     # Figs. 5-6: FE vs assumed modes.
     if any((o, "assumed_modes") in runs for o in omegas):
         fig, axes = ax_grid("Tip deflection: finite elements vs assumed modes (paper Figs. 5-6)")
@@ -192,16 +199,8 @@ def make_plots(out, runs, omegas, stop_time):
                 if (o, variant) in runs:
                     res = runs[(o, variant)][0]
                     ax.plot(res["time"], res["tip_u3"], style, label=label)
-            ax.set_title(f"Omega = {o:g} rad/s")
-            ax.set_xlabel("t [s]")
-            ax.set_ylabel("tip_u3 [m]")
-            ax.grid(True)
-            ax.legend()
-        fig.tight_layout()
-        path = os.path.join(out, "fig5_6_fe_vs_assumed_modes.png")
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        files.append(path)
+            finish_axis(ax, o, "tip_u3 [m]")
+        save(fig, "fig5_6_fe_vs_assumed_modes.png")
     # Root moment.
     fig, axes = ax_grid("Root moment about a2 of the plate on the hub")
     for ax, o in zip(axes, omegas):
@@ -213,16 +212,8 @@ def make_plots(out, runs, omegas, stop_time):
         ref = next((runs[(o, v)][0] for v in VARIANTS if (o, v) in runs), None)
         if ref is not None and "rigid" in ref.dtype.names:
             ax.plot(ref["time"], ref["rigid"], "k:", label="rigid plate -J22 domega_2")
-        ax.set_title(f"Omega = {o:g} rad/s")
-        ax.set_xlabel("t [s]")
-        ax.set_ylabel("root_moment_2 [N m]")
-        ax.grid(True)
-        ax.legend()
-    fig.tight_layout()
-    path = os.path.join(out, "root_moment.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    files.append(path)
+        finish_axis(ax, o, "root_moment_2 [N m]")
+    save(fig, "root_moment.png")
     return files
 
 
