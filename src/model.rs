@@ -156,13 +156,15 @@ impl Plate {
         self.state.t
     }
 
-    /// Undeformed and at rest at time `t0` under hub motion `hub` (initial conditions).
+    /// Undeformed and at rest at time `t0` under hub motion `hub` (initial conditions). The run
+    /// that follows is the same, bit for bit, as that of a new plate.
     pub fn start_at(&mut self, t0: f64, hub: HubMotion) -> Result<()> {
         hub.validate()?;
         if !t0.is_finite() {
             return Err(Error::InvalidStep(format!("start time {t0} is not finite")));
         }
         self.state = State::at_rest(self.sys.n(), t0, hub);
+        self.solver.forget_factors();
         self.solver
             .consistent_acceleration(&self.sys, &mut self.state);
         self.rates = HubMotion::default();
@@ -344,5 +346,32 @@ impl Plate {
         self.rates = snap.rates;
         self.warned_deflection = snap.warned_deflection;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The final state of 1 s from rest at a spin of 20 rad/s about a2 that grows at 0.05 rad/s².
+    fn slow_spin_up_from_start(plate: &mut Plate) -> State {
+        plate.start_at(0.0, HubMotion::spin(1, 20.0)).unwrap();
+        let rates = HubMotion {
+            omega: [0.0, 0.05, 0.0],
+            ..Default::default()
+        };
+        plate.set_rates(rates).unwrap();
+        plate.do_step(1.0).unwrap();
+        plate.state().clone()
+    }
+
+    #[test]
+    fn a_restart_replays_a_fresh_plate_bit_for_bit() {
+        let p = Params::default();
+        let fresh = slow_spin_up_from_start(&mut Plate::try_new(&p).unwrap());
+        let mut reused = Plate::try_new(&p).unwrap();
+        slow_spin_up_from_start(&mut reused);
+        // Restarted with factors of a nearby hub motion, the end of the first run, in the solver.
+        assert!(slow_spin_up_from_start(&mut reused) == fresh);
     }
 }

@@ -133,6 +133,13 @@ impl Newmark {
         self.memo
     }
 
+    /// Forgets the factorization's reference, so that the next step factors at its own hub
+    /// motion as a new solver would: a run from new initial conditions does not depend on
+    /// what the solver did before.
+    pub fn forget_factors(&mut self) {
+        self.memo = FactorMemo::default();
+    }
+
     /// Factors at the memo's reference (used when a saved state is restored).
     pub fn restore_memo(&mut self, sys: &System, memo: &FactorMemo) -> Result<()> {
         if let Some(r) = memo.reference
