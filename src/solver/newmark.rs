@@ -330,6 +330,7 @@ impl Newmark {
         }
         self.correction.copy_from_slice(x);
         let mut previous = norm_inf(x);
+        let mut previous_theta: f64 = 0.0;
         for sweep in 1..=MAX_REFINEMENTS {
             self.product.fill(0.0);
             sys.mul_add_coefficients_into(&delta, &self.correction, &mut self.product);
@@ -343,11 +344,15 @@ impl Newmark {
             for (xi, ci) in x.iter_mut().zip(&self.correction) {
                 *xi += ci;
             }
-            // The sweeps contract by θ, so the error left is about θ/(1-θ) of the last
-            // correction. The first θ only compares S_ref⁻¹ ΔS x₀ with x₀, whose fast components the
-            // sweeps damp at once; from the second on θ is the contraction rate.
+            // The error left is the sum of the corrections still to come. They contract in
+            // alternation: ΔS couples the in-plane and bending DOFs (gyroscopic and dω terms),
+            // so a sweep that carries an in-plane correction into bending contracts by about
+            // 1e-1, one that carries it back, against the stiff membrane, by 1e-3. The next
+            // contraction is therefore that of the sweep before last, and the error left is
+            // below θ/(1-θ) of the last correction with θ the larger of the last two.
             let theta = size / previous;
-            if theta < 1.0 && size * theta / (1.0 - theta) <= SOLVE_TOL * norm_inf(x) {
+            let bound = theta.max(previous_theta);
+            if bound < 1.0 && size * bound / (1.0 - bound) <= SOLVE_TOL * norm_inf(x) {
                 return Some(sweep);
             }
             let stalled = theta >= if sweep == 1 { 1.0 } else { MAX_CONTRACTION };
@@ -356,6 +361,7 @@ impl Newmark {
                 return (size <= FLOOR_TOL * floor_scale.max(norm_inf(x))).then_some(sweep);
             }
             previous = size;
+            previous_theta = theta;
         }
         None
     }
@@ -442,6 +448,27 @@ mod tests {
         assert!(worst <= 1e-10 * scale, "{worst:e} of {scale:e}");
     }
 
+    /// Takes a step of `solver` and the same step by a new solver, which factors at `next`
+    /// (a direct solve); returns their difference in q̈₊ relative to the step's change Δ.
+    fn step_against_direct(
+        sys: &System,
+        solver: &mut Newmark,
+        st: &mut State,
+        h: f64,
+        next: &HubMotion,
+    ) -> f64 {
+        let mut direct = st.clone();
+        Newmark::new(sys)
+            .unwrap()
+            .step(sys, &mut direct, h, next)
+            .unwrap();
+        let a0 = st.a.clone();
+        solver.step(sys, st, h, next).unwrap();
+        let change: Vec<f64> = direct.a.iter().zip(&a0).map(|(a, b)| a - b).collect();
+        let error: Vec<f64> = st.a.iter().zip(&direct.a).map(|(a, b)| a - b).collect();
+        norm_inf(&error) / norm_inf(&change)
+    }
+
     #[test]
     fn refined_step_equals_a_direct_solve_within_the_tolerance() {
         // A step on factors of another hub motion against the same step on factors made at
@@ -454,18 +481,41 @@ mod tests {
         let mut st = moving_state(&sys, &mut solver, hub);
         solver.step(&sys, &mut st, h, &hub).unwrap(); // factors at `hub`
         let next = HubMotion::paper_spin_up(2.5 + 20.0 * h, 5.0, 20.0);
-        let mut direct = st.clone();
-        Newmark::new(&sys)
-            .unwrap()
-            .step(&sys, &mut direct, h, &next)
-            .unwrap();
-        let a0 = st.a.clone();
-        solver.step(&sys, &mut st, h, &next).unwrap();
+        let error = step_against_direct(&sys, &mut solver, &mut st, h, &next);
         assert!(solver.stats.refinement_iterations > 0, "the step refined");
-        let change: Vec<f64> = direct.a.iter().zip(&a0).map(|(a, b)| a - b).collect();
-        let error: Vec<f64> = st.a.iter().zip(&direct.a).map(|(a, b)| a - b).collect();
-        let (error, size) = (norm_inf(&error), norm_inf(&change));
-        println!("refined against direct: {:.2e} of Δ", error / size);
-        assert!(error <= SOLVE_TOL * size, "{error:e} vs {size:e}");
+        println!("refined against direct: {error:.2e} of Δ");
+        assert!(error <= SOLVE_TOL, "{error:e}");
+    }
+
+    #[test]
+    fn refinement_keeps_the_tolerance_through_the_paper_spin_up() {
+        // The paper's Ω = 20 spin-up on the default mesh, undamped, driven at 1/30 s as a
+        // master with input derivatives drives it (an input jump at each communication point).
+        // Its refinement contracts in alternation (about 1e-1 on a sweep that carries an
+        // in-plane correction into bending, 1e-3 on one that carries it back), so the error
+        // after a sweep is not its own contraction times its correction. Each step against a
+        // direct solve from the same state: within SOLVE_TOL |Δ| at every step.
+        let sys = System::new(crate::fem::assemble(&Params::default()), true, (0.0, 0.0));
+        let mut solver = Newmark::new(&sys).unwrap();
+        let (h, spin_up) = (1.0 / 30.0, |t| HubMotion::paper_spin_up(t, 5.0, 20.0));
+        let mut st = State::at_rest(sys.n(), 0.0, spin_up(0.0));
+        let mut worst: f64 = 0.0;
+        for k in 0..105 {
+            let t = k as f64 * h;
+            solver.change_hub(&sys, &mut st, &spin_up(t));
+            let next = st
+                .hub
+                .advanced(&HubMotion::paper_spin_up_rates(t, 5.0, 20.0), h);
+            worst = worst.max(step_against_direct(&sys, &mut solver, &mut st, h, &next));
+        }
+        println!(
+            "worst refined step against direct: {worst:.2e} of Δ ({} sweeps in {} steps)",
+            solver.stats.refinement_iterations, solver.stats.steps
+        );
+        assert!(
+            solver.stats.refinement_iterations > 100,
+            "the steps refined"
+        );
+        assert!(worst <= SOLVE_TOL, "{worst:e}");
     }
 }
