@@ -1162,7 +1162,7 @@ pub mod blob {
     use super::{CallResult, FmuState, GUID, fail};
 
     pub const MAGIC: &[u8; 8] = b"FLXPLATE";
-    pub const VERSION: u32 = 2; // 2: FactorMemo counts steps and sweeps on its factors
+    pub const VERSION: u32 = 3; // 2: FactorMemo counts steps and sweeps; 3: and held sweeps
 
     fn fnv1a(bytes: &[u8]) -> u64 {
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;

@@ -61,6 +61,8 @@ pub struct FactorMemo {
     pub sweeps: u32,
     /// Sweeps of the last step.
     pub last_sweeps: u32,
+    /// Sweeps spent since the hub motion last changed over a step.
+    pub held_sweeps: u32,
 }
 
 /// Counters for benchmarks and the closing notes.
@@ -162,11 +164,17 @@ impl Newmark {
 
     /// Refactor when the last step's sweeps exceed the average cost per step on the current
     /// factors, the refactorization included: the rule that minimizes the long-run cost when
-    /// the sweeps grow as the hub motion drifts from the reference.
-    fn refactor_is_cheaper(&self) -> bool {
+    /// the sweeps grow as the hub motion drifts from the reference. While the hub motion is
+    /// held (`held`: the step ends at the motion it starts from), the sweeps stay the same
+    /// and factors at the held motion would make every further step exact: refactor once the
+    /// sweeps spent at it reach the cost of a refactorization (rent or buy: at most twice the
+    /// cost of the better choice, however long the hold lasts).
+    fn refactor_is_cheaper(&self, held: bool) -> bool {
         let m = &self.memo;
         let (steps, sweeps) = (u64::from(m.steps), u64::from(m.sweeps));
-        steps > 0 && u64::from(m.last_sweeps) * steps > u64::from(REFACTOR_COST_IN_SWEEPS) + sweeps
+        let drifting = steps > 0
+            && u64::from(m.last_sweeps) * steps > u64::from(REFACTOR_COST_IN_SWEEPS) + sweeps;
+        drifting || (held && m.held_sweeps >= REFACTOR_COST_IN_SWEEPS)
     }
 
     /// Replaces `st.a` by the acceleration consistent with the equation of motion at
@@ -240,8 +248,9 @@ impl Newmark {
             ],
             &mut self.rhs,
         );
+        let held = st.hub == *hub_next;
         let mut change = std::mem::take(&mut self.change);
-        let solved = self.solve_effective(sys, hub_next, h, &mut change, norm_inf(&st.a));
+        let solved = self.solve_effective(sys, hub_next, held, h, &mut change, norm_inf(&st.a));
         self.change = change;
         solved?;
         let hh = 0.25 * h * h;
@@ -268,13 +277,14 @@ impl Newmark {
         &mut self,
         sys: &System,
         hub: &HubMotion,
+        held: bool,
         h: f64,
         x: &mut [f64],
         floor_scale: f64,
     ) -> Result<()> {
         let current = Reference { hub: *hub, h };
         let usable = self.memo.reference.is_some_and(|r| r.h == h);
-        if !usable || self.refactor_is_cheaper() {
+        if !usable || self.refactor_is_cheaper(held) {
             self.factor_at(sys, current)?;
         }
         x.copy_from_slice(&self.rhs);
@@ -288,6 +298,11 @@ impl Newmark {
                 m.steps = m.steps.saturating_add(1);
                 m.sweeps = m.sweeps.saturating_add(k);
                 m.last_sweeps = k;
+                m.held_sweeps = if held {
+                    m.held_sweeps.saturating_add(k)
+                } else {
+                    0
+                };
                 Ok(())
             }
             None => {
@@ -485,6 +500,52 @@ mod tests {
         assert!(solver.stats.refinement_iterations > 0, "the step refined");
         println!("refined against direct: {error:.2e} of Δ");
         assert!(error <= SOLVE_TOL, "{error:e}");
+    }
+
+    #[test]
+    fn a_held_hub_motion_gets_its_own_factors_once_its_sweeps_cost_a_refactorization() {
+        // A ramp leaves factors of an earlier hub motion. Held at the ramp's end, every step
+        // would refine as much as the one before for as long as the hold lasts; the solver
+        // refactors once the sweeps at the held motion reach the cost of a refactorization,
+        // and from then on the steps are exact.
+        let sys = system();
+        let mut solver = Newmark::new(&sys).unwrap();
+        let ramp = |k: usize| HubMotion::paper_spin_up(2.0 + 0.01 * k as f64, 5.0, 20.0);
+        let mut st = moving_state(&sys, &mut solver, ramp(0));
+        for k in 1..=40 {
+            solver.step(&sys, &mut st, 0.01, &ramp(k)).unwrap();
+        }
+        let held = ramp(40);
+        let sweeps = |s: &Newmark| (s.stats.refinement_iterations, s.stats.refactorizations);
+        let (sweeps_0, refactors_0) = sweeps(&solver);
+        solver.step(&sys, &mut st, 0.01, &held).unwrap();
+        let per_step = sweeps(&solver).0 - sweeps_0;
+        assert!(per_step > 0, "the first held step refines");
+        for _ in 0..100 {
+            solver.step(&sys, &mut st, 0.01, &held).unwrap();
+        }
+        let (sweeps_1, refactors_1) = sweeps(&solver);
+        for _ in 0..100 {
+            solver.step(&sys, &mut st, 0.01, &held).unwrap();
+        }
+        let (sweeps_2, refactors_2) = sweeps(&solver);
+        println!(
+            "held: {} sweeps per step before, {} in all, {} refactorizations",
+            per_step,
+            sweeps_1 - sweeps_0,
+            refactors_1 - refactors_0
+        );
+        assert_eq!(refactors_1 - refactors_0, 1, "refactored once for the hold");
+        let cost = u64::from(REFACTOR_COST_IN_SWEEPS);
+        assert!(
+            sweeps_1 - sweeps_0 <= cost + per_step,
+            "rent at most the cost"
+        );
+        assert_eq!(
+            (sweeps_2, refactors_2),
+            (sweeps_1, refactors_1),
+            "exact afterwards"
+        );
     }
 
     #[test]
