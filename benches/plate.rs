@@ -222,17 +222,13 @@ fn benches(c: &mut Criterion) {
     g.finish();
 }
 
-/// Best of five batches, seconds per call (the machine is shared; the minimum is the cost).
-fn best_time(calls: usize, mut f: impl FnMut()) -> f64 {
-    (0..5)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..calls {
-                f();
-            }
-            t.elapsed().as_secs_f64() / calls as f64
-        })
-        .fold(f64::INFINITY, f64::min)
+/// Seconds per call of `f`, over `calls` calls.
+fn seconds_per_call(calls: usize, mut f: impl FnMut()) -> f64 {
+    let t = Instant::now();
+    for _ in 0..calls {
+        f();
+    }
+    t.elapsed().as_secs_f64() / calls as f64
 }
 
 /// The table of the closing notes: per mesh the floor, the internal step against it, the
@@ -243,7 +239,7 @@ fn summary() {
     let mut fine = spin_up_plate(&params(fine_mesh.0, fine_mesh.1), fine_step);
     let (reference, _, _) = whole_spin_up(&mut fine, fine_step);
     println!(
-        "\nsummary (best of 5); reference peak tip u3 {:.5} cm ({}x{} mesh, step {fine_step} s)",
+        "\nsummary (best of 5 interleaved rounds); reference peak tip u3 {:.5} cm ({}x{} mesh, step {fine_step} s)",
         100.0 * reference,
         fine_mesh.0,
         fine_mesh.1
@@ -266,22 +262,20 @@ fn summary() {
         let mut floor = Floor::new(nx, ny);
         let n = floor.plate.system().n();
         let calls = 40_000 / n;
-        let t_floor = best_time(calls, || floor.run());
         let mut stepping = Stepper::new(nx, ny, true);
-        let before = stepping.plate.solver_stats();
-        let t_spin = best_time(calls, || stepping.step());
-        let after = stepping.plate.solver_stats();
-        let steps = (after.steps - before.steps) as f64;
-        let sweeps = (after.refinement_iterations - before.refinement_iterations) as f64 / steps;
-        let refactors = (after.refactorizations - before.refactorizations) as f64 / steps;
         let mut constant = Stepper::new(nx, ny, false);
-        let t_const = best_time(calls, || constant.step());
         let step = spin_up_step(nx);
         let mut plate = spin_up_plate(&params(nx, ny), step);
-        // Best of five, with the spin-up's share of that run.
-        let (mut t_whole, mut peak, mut run, mut t_ramp) =
-            (f64::INFINITY, 0.0, Stats::default(), 0.0);
+        let before = stepping.plate.solver_stats();
+        // Five rounds of each measurement, interleaved so that their minima come from the same
+        // minutes of the machine; the whole spin-up's counters and spin-up share from its best.
+        let (mut t_floor, mut t_spin, mut t_const, mut t_whole) =
+            (f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY);
+        let (mut peak, mut run, mut t_ramp) = (0.0, Stats::default(), 0.0);
         for _ in 0..5 {
+            t_floor = t_floor.min(seconds_per_call(calls, || floor.run()));
+            t_spin = t_spin.min(seconds_per_call(calls, || stepping.step()));
+            t_const = t_const.min(seconds_per_call(calls, || constant.step()));
             let t = Instant::now();
             let result = whole_spin_up(&mut plate, step);
             let elapsed = t.elapsed().as_secs_f64();
@@ -289,6 +283,10 @@ fn summary() {
                 (t_whole, (peak, run, t_ramp)) = (elapsed, result);
             }
         }
+        let after = stepping.plate.solver_stats();
+        let steps = (after.steps - before.steps) as f64;
+        let sweeps = (after.refinement_iterations - before.refinement_iterations) as f64 / steps;
+        let refactors = (after.refactorizations - before.refactorizations) as f64 / steps;
         println!(
             "{:>6} {n:>5} {:>7.1} µs {:>9.1} µs {:>6.2}× {:>6.2} 1/{:<5.0} {:>9.1} µs {:>6.2}× {:>11.2} ms {:>10.3} %",
             format!("{nx}x{ny}"),
