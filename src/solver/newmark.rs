@@ -9,8 +9,9 @@
 //! reference hub motion and reused: the step solves with the reference factors and refines,
 //! x ← x + S_ref⁻¹ (b - S x), until the error left is below [`SOLVE_TOL`] of Δ, a small
 //! fraction of the step's truncation error. The factors are renewed when that is cheaper on
-//! average than refining on them (or when the refinement stalls). At constant hub motion S
-//! equals the reference exactly and a step is one solve. The reference and the counts that
+//! average than refining on them, when a held hub motion has cost a refactorization in sweeps,
+//! or when the refinement stalls. At a hub motion held since its factorization S equals the
+//! reference exactly and a step is one solve. The reference and the counts that
 //! decide the next refactorization are part of the saved state, so a restored run takes the
 //! same path and replays bit for bit.
 
