@@ -62,7 +62,7 @@ pub struct FactorMemo {
     pub sweeps: u32,
     /// Sweeps of the last step.
     pub last_sweeps: u32,
-    /// Sweeps spent since the hub motion last changed over a step.
+    /// Sweeps spent since the hub motion last changed (over a step or by an input jump).
     pub held_sweeps: u32,
 }
 
@@ -219,6 +219,7 @@ impl Newmark {
             *a += c;
         }
         st.hub = *hub;
+        self.memo.held_sweeps = 0;
     }
 
     /// Advances `st` by `h` to the hub motion `hub_next` at t + h.
@@ -516,12 +517,19 @@ mod tests {
         for k in 1..=40 {
             solver.step(&sys, &mut st, 0.01, &ramp(k)).unwrap();
         }
-        let held = ramp(40);
         let sweeps = |s: &Newmark| (s.stats.refinement_iterations, s.stats.refactorizations);
         let (sweeps_0, refactors_0) = sweeps(&solver);
-        solver.step(&sys, &mut st, 0.01, &held).unwrap();
+        solver.step(&sys, &mut st, 0.01, &ramp(40)).unwrap();
         let per_step = sweeps(&solver).0 - sweeps_0;
         assert!(per_step > 0, "the first held step refines");
+        assert_eq!(u64::from(solver.memo().held_sweeps), per_step);
+        // An input jump (the hub starts accelerating along a3) starts a new hold.
+        let held = HubMotion {
+            accel: [0.0, 0.0, 0.1],
+            ..ramp(40)
+        };
+        solver.change_hub(&sys, &mut st, &held);
+        assert_eq!(solver.memo().held_sweeps, 0, "counted from the jump");
         for _ in 0..100 {
             solver.step(&sys, &mut st, 0.01, &held).unwrap();
         }
@@ -539,7 +547,7 @@ mod tests {
         assert_eq!(refactors_1 - refactors_0, 1, "refactored once for the hold");
         let cost = u64::from(REFACTOR_COST_IN_SWEEPS);
         assert!(
-            sweeps_1 - sweeps_0 <= cost + per_step,
+            sweeps_1 - sweeps_0 <= cost + 2 * per_step,
             "rent at most the cost"
         );
         assert_eq!(
