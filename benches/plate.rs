@@ -47,6 +47,15 @@ fn spin_up_plate(p: &Params, step: f64) -> Plate {
     .unwrap()
 }
 
+/// Sets the hub motion of the Ω = 20 spin-up at `t` and its rates, as a master with input
+/// derivatives does at a communication point.
+fn set_inputs_at(plate: &mut Plate, t: f64) {
+    plate.set_hub(spin_up(t, 20.0)).unwrap();
+    plate
+        .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
+        .unwrap();
+}
+
 /// The paper's Ω = 20 spin-up over 10 s from rest, driven as an FMI master with input
 /// derivatives drives the FMU: at each communication point the hub motion and its rates are
 /// set, the plate ramps the inputs over the step, and the outputs are read. Construction
@@ -64,10 +73,7 @@ fn whole_spin_up(plate: &mut Plate, step: f64) -> (f64, Stats, f64) {
         if ramp == 0.0 && t >= 5.0 - 1e-9 {
             ramp = start.elapsed().as_secs_f64();
         }
-        plate.set_hub(spin_up(t, 20.0)).unwrap();
-        plate
-            .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
-            .unwrap();
+        set_inputs_at(plate, t);
         plate.do_step(step).unwrap();
         peak = peak.max(plate.outputs().tip_u3);
     }
@@ -150,16 +156,11 @@ impl Stepper {
             };
         }
         plate.start_at(0.0, spin_up(0.0, 20.0)).unwrap();
-        for k in 0..=250 {
-            let t = k as f64 * 0.01;
-            plate.set_hub(spin_up(t, 20.0)).unwrap();
-            plate
-                .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
-                .unwrap();
-            if k < 250 {
-                plate.do_step(0.01).unwrap();
-            }
+        for k in 0..250 {
+            set_inputs_at(&mut plate, k as f64 * 0.01);
+            plate.do_step(0.01).unwrap();
         }
+        set_inputs_at(&mut plate, 250.0 * 0.01);
         Stepper {
             start: Some(plate.snapshot()),
             plate,
