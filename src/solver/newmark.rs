@@ -517,10 +517,10 @@ mod tests {
         for k in 1..=40 {
             solver.step(&sys, &mut st, 0.01, &ramp(k)).unwrap();
         }
-        let sweeps = |s: &Newmark| (s.stats.refinement_iterations, s.stats.refactorizations);
-        let (sweeps_0, refactors_0) = sweeps(&solver);
+        let counts = |s: &Newmark| (s.stats.refinement_iterations, s.stats.refactorizations);
+        let (sweeps_0, refactors_0) = counts(&solver);
         solver.step(&sys, &mut st, 0.01, &ramp(40)).unwrap();
-        let per_step = sweeps(&solver).0 - sweeps_0;
+        let per_step = counts(&solver).0 - sweeps_0;
         assert!(per_step > 0, "the first held step refines");
         assert_eq!(u64::from(solver.memo().held_sweeps), per_step);
         // An input jump (the hub starts accelerating along a3) starts a new hold.
@@ -533,11 +533,11 @@ mod tests {
         for _ in 0..100 {
             solver.step(&sys, &mut st, 0.01, &held).unwrap();
         }
-        let (sweeps_1, refactors_1) = sweeps(&solver);
+        let (sweeps_1, refactors_1) = counts(&solver);
         for _ in 0..100 {
             solver.step(&sys, &mut st, 0.01, &held).unwrap();
         }
-        let (sweeps_2, refactors_2) = sweeps(&solver);
+        let (sweeps_2, refactors_2) = counts(&solver);
         println!(
             "held: {} sweeps per step before, {} in all, {} refactorizations",
             per_step,
