@@ -190,6 +190,43 @@ impl Discrete {
     }
 }
 
+/// The nine load vectors Z_i, X_i, Y_i by their non-zero entries, for the moments of fields
+/// (∫ρ u = Z·q and the first moments X·q, Y·q) in one pass: a coordinate moves one displacement
+/// component, so at most three of its nine entries are non-zero.
+#[derive(Clone, Debug)]
+pub struct Moments {
+    /// (coordinate, component i, [Z_i, X_i, Y_i] there).
+    entries: Vec<(usize, usize, [f64; 3])>,
+}
+
+impl Moments {
+    pub fn new(disc: &Discrete) -> Self {
+        let mut entries = Vec::new();
+        for j in 0..disc.n() {
+            for i in 0..3 {
+                let values = [disc.z[i][j], disc.x[i][j], disc.y[i][j]];
+                if values != [0.0; 3] {
+                    entries.push((j, i, values));
+                }
+            }
+        }
+        Moments { entries }
+    }
+
+    /// For each field q: [Z_i · q, X_i · q, Y_i · q] as [[Z·q]_i, [X·q]_i, [Y·q]_i].
+    pub fn of<const K: usize>(&self, fields: [&[f64]; K]) -> [[[f64; 3]; 3]; K] {
+        let mut out = [[[0.0; 3]; 3]; K];
+        for &(j, i, values) in &self.entries {
+            for (field, moments) in fields.iter().zip(&mut out) {
+                for (moment, value) in moments.iter_mut().zip(values) {
+                    moment[i] += value * field[j];
+                }
+            }
+        }
+        out
+    }
+}
+
 pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }

@@ -58,15 +58,7 @@ pub fn inertial(sys: &System, st: &State) -> RootLoads {
     let hub = &st.hub;
     let rb = &disc.rigid;
     // Moments of the displacement field and its rates: [Z | X | Y][component] · (q, q̇, q̈).
-    let mom = |v: &[Vec<f64>; 3], q: &[f64]| -> [f64; 3] { std::array::from_fn(|i| dot(&v[i], q)) };
-    let (u, ud, udd) = (
-        mom(&disc.z, &st.d),
-        mom(&disc.z, &st.v),
-        mom(&disc.z, &st.a),
-    );
-    let (xu, yu) = (mom(&disc.x, &st.d), mom(&disc.y, &st.d));
-    let (xud, yud) = (mom(&disc.x, &st.v), mom(&disc.y, &st.v));
-    let (xudd, yudd) = (mom(&disc.x, &st.a), mom(&disc.y, &st.a));
+    let [[u, xu, yu], [ud, xud, yud], [udd, xudd, yudd]] = sys.moments.of([&st.d, &st.v, &st.a]);
     let (w, q) = (hub.omega, hub.q());
 
     let s_u: [f64; 3] = std::array::from_fn(|i| rb.first_moment[i] + u[i]);

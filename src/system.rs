@@ -4,9 +4,11 @@
 //! Each constant matrix is kept as a [`Term`]: its structurally non-zero entries, with their
 //! positions in the shared pattern (for combining values before a factorization) and their row
 //! and column (for products). A term whose coefficient is zero costs nothing, so a spin about
-//! one axis touches only the handful of matrices that axis excites.
+//! one axis touches only the handful of matrices that axis excites. The mass is not a term of
+//! its own: it is the sum of the diagonal blocks M_ii, which are hub terms anyway, so a product
+//! with m and the hub terms passes over those entries once.
 
-use crate::discrete::{Discrete, Pattern};
+use crate::discrete::{Discrete, Moments, Pattern};
 use crate::hub::HubMotion;
 
 /// One constant matrix: its non-zero entries by rows (products gather along a row and write
@@ -93,9 +95,9 @@ impl Term {
         self.row_dots(|c| x[c], |r, ax| y[r] += s * ax);
     }
 
-    /// y += A (s₀ x₀ + s₁ x₁ + s₂ x₂): three products in one pass over the entries.
-    fn mul_add3_into(&self, s: [f64; 3], x: [&[f64]; 3], y: &mut [f64]) {
-        let g = |c: usize| s[0] * x[0][c] + s[1] * x[1][c] + s[2] * x[2][c];
+    /// y += A (Σₖ sₖ xₖ): K products in one pass over the entries.
+    fn mul_add_sum_into<const K: usize>(&self, s: [f64; K], x: [&[f64]; K], y: &mut [f64]) {
+        let g = |c: usize| (0..K).map(|k| s[k] * x[k][c]).sum::<f64>();
         self.row_dots(g, |r, ax| y[r] += ax);
     }
 }
@@ -109,11 +111,6 @@ pub struct Combination {
 }
 
 impl Combination {
-    pub const ZERO: Self = Combination {
-        m: 0.0,
-        c: 0.0,
-        k: 0.0,
-    };
     pub const MASS: Self = Combination {
         m: 1.0,
         c: 0.0,
@@ -139,8 +136,8 @@ impl Combination {
     }
 }
 
-/// Number of constant terms: m, K, the nine M_ij and the six Kd.
-pub const TERMS: usize = 17;
+/// Number of constant terms: K, the nine M_ij (m = M_11 + M_22 + M_33) and the six Kd.
+pub const TERMS: usize = 16;
 
 /// One coefficient per constant term.
 pub type Coefficients = [f64; TERMS];
@@ -149,7 +146,8 @@ pub type Coefficients = [f64; TERMS];
 #[derive(Clone, Debug)]
 pub struct System {
     pub disc: Discrete,
-    mass: Term,
+    /// The load vectors by entries, for the root loads.
+    pub moments: Moments,
     stiffness: Term,
     blocks: [[Term; 3]; 3],
     kd: [Term; 6],
@@ -162,14 +160,8 @@ pub struct System {
 impl System {
     pub fn new(disc: Discrete, dynamic_stiffening: bool, rayleigh: (f64, f64)) -> Self {
         let p = &disc.pattern;
-        let mut m_total = disc.m[0][0].clone();
-        for i in 1..3 {
-            for (a, b) in m_total.iter_mut().zip(&disc.m[i][i]) {
-                *a += b;
-            }
-        }
         System {
-            mass: Term::new(p, &m_total),
+            moments: Moments::new(&disc),
             stiffness: Term::new(p, &disc.k),
             blocks: std::array::from_fn(|i| std::array::from_fn(|j| Term::new(p, &disc.m[i][j]))),
             kd: std::array::from_fn(|l| Term::new(p, &disc.kd[l])),
@@ -187,22 +179,23 @@ impl System {
         &self.disc.pattern
     }
 
-    /// Coefficient of every term of the operator, in the order [m, K, M_ij (row-major), Kd_l].
+    /// Coefficient of every term of the operator, in the order [K, M_ij (row-major), Kd_l].
     pub fn coefficients(&self, hub: &HubMotion, op: Combination) -> Coefficients {
         let mut c = [0.0; TERMS];
         let (alpha_r, beta_r) = self.rayleigh;
-        c[0] = op.m + op.c * alpha_r;
-        c[1] = op.k + op.c * beta_r;
+        c[0] = op.k + op.c * beta_r;
+        let mass = op.m + op.c * alpha_r;
         let (w, q) = (hub.w(), hub.q());
         for i in 0..3 {
             for j in 0..3 {
-                // c = 2 Σ W_ij M_ij, k ⊃ Σ Q_ij M_ij.
-                c[2 + 3 * i + j] = op.c * 2.0 * w[i][j] + op.k * q[i][j];
+                // m = Σ M_ii, c = 2 Σ W_ij M_ij, k ⊃ Σ Q_ij M_ij.
+                let diagonal = if i == j { mass } else { 0.0 };
+                c[1 + 3 * i + j] = diagonal + op.c * 2.0 * w[i][j] + op.k * q[i][j];
             }
         }
         if self.dynamic_stiffening {
             for (l, coef) in hub.kd_coefficients().into_iter().enumerate() {
-                c[11 + l] = op.k * coef;
+                c[10 + l] = op.k * coef;
             }
         }
         c
@@ -210,10 +203,9 @@ impl System {
 
     fn term(&self, index: usize) -> &Term {
         match index {
-            0 => &self.mass,
-            1 => &self.stiffness,
-            2..=10 => &self.blocks[(index - 2) / 3][(index - 2) % 3],
-            _ => &self.kd[index - 11],
+            0 => &self.stiffness,
+            1..=9 => &self.blocks[(index - 1) / 3][(index - 1) % 3],
+            _ => &self.kd[index - 10],
         }
     }
 
@@ -227,7 +219,9 @@ impl System {
     pub fn mass_matrix(&self) -> (Pattern, Vec<f64>) {
         let shared = self.pattern();
         let mut all = vec![0.0; shared.nnz()];
-        self.mass.add_scaled_into(1.0, &mut all);
+        for i in 0..3 {
+            self.blocks[i][i].add_scaled_into(1.0, &mut all);
+        }
         let mut pattern = Pattern {
             n: shared.n,
             col_ptr: vec![0],
@@ -271,23 +265,38 @@ impl System {
         }
     }
 
-    /// y += Σ opₖ(hub) xₖ for three operators in one pass over each term they share (a hub
-    /// term appears in both c and k, the mass in m and, with Rayleigh damping, in c).
-    pub fn mul_add_ops_into(
+    /// y += Σ opₖ(hub) xₖ for up to three operators in one pass over each term they share (a
+    /// hub term appears in both c and k, a diagonal block M_ii also in m).
+    pub fn mul_add_ops_into<const K: usize>(
         &self,
         hub: &HubMotion,
-        ops: [(Combination, &[f64]); 3],
+        ops: [(Combination, &[f64]); K],
         y: &mut [f64],
     ) {
         let c = ops.map(|(op, _)| self.coefficients(hub, op));
-        let x = ops.map(|(_, x)| x);
+        self.mul_add_sums_into(&c, ops.map(|(_, x)| x), y);
+    }
+
+    /// y += Σₖ (Σᵢ cₖᵢ Termᵢ) xₖ for up to three coefficient sets, one pass over each term.
+    pub fn mul_add_sums_into<const K: usize>(
+        &self,
+        c: &[Coefficients; K],
+        x: [&[f64]; K],
+        y: &mut [f64],
+    ) {
+        const { assert!(K <= 3, "at most three operators per pass") };
         for i in 0..TERMS {
-            let s = [c[0][i], c[1][i], c[2][i]];
-            let mut used = (0..3).filter(|&k| s[k] != 0.0);
-            match (used.next(), used.next()) {
-                (None, _) => {}
-                (Some(k), None) => self.term(i).mul_add_into(s[k], x[k], y),
-                _ => self.term(i).mul_add3_into(s, x, y),
+            let term = self.term(i);
+            let mut used = (0..K).filter(|&k| c[k][i] != 0.0);
+            match (used.next(), used.next(), used.next()) {
+                (None, ..) => {}
+                (Some(a), None, _) => term.mul_add_into(c[a][i], x[a], y),
+                (Some(a), Some(b), None) => {
+                    term.mul_add_sum_into([c[a][i], c[b][i]], [x[a], x[b]], y)
+                }
+                (Some(a), Some(b), Some(d)) => {
+                    term.mul_add_sum_into([c[a][i], c[b][i], c[d][i]], [x[a], x[b], x[d]], y)
+                }
             }
         }
     }
@@ -319,12 +328,16 @@ mod tests {
     use crate::params::Params;
 
     fn system() -> System {
+        damped_system((0.0, 0.0))
+    }
+
+    fn damped_system(rayleigh: (f64, f64)) -> System {
         let p = Params {
             n_elements_length: 3,
             n_elements_width: 2,
             ..Default::default()
         };
-        System::new(crate::fem::assemble(&p), true, (0.0, 0.0))
+        System::new(crate::fem::assemble(&p), true, rayleigh)
     }
 
     #[test]
@@ -338,9 +351,16 @@ mod tests {
         assert!(pattern.nnz() < sys.pattern().nnz() / 2);
     }
 
+    /// Undamped, a diagonal block M_ii carries two of the three operators (m and k), an
+    /// off-diagonal one two (c and k), K one; Rayleigh damping puts all three on M_ii.
     #[test]
     fn fused_products_equal_separate_ones() {
-        let sys = system();
+        for rayleigh in [(0.0, 0.0), (0.3, 2e-3)] {
+            fused_products_equal_separate_ones_with(damped_system(rayleigh));
+        }
+    }
+
+    fn fused_products_equal_separate_ones_with(sys: System) {
         let hub = HubMotion {
             omega: [0.3, -1.2, 0.7],
             domega: [0.1, 0.4, -0.2],

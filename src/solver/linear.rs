@@ -1,15 +1,20 @@
 //! Sparse LU on the fixed pattern of the plate (faer): the symbolic analysis (COLAMD ordering,
 //! elimination structure) is done once; numeric refactorizations and solves reuse it and work
-//! in buffers owned here, so neither allocates after construction.
+//! in buffers owned here, so neither allocates after construction. The constant, symmetric
+//! positive definite mass matrix gets a sparse Cholesky factorization instead ([`SparseLlt`]).
 
 use crate::discrete::Pattern;
 use crate::error::{Error, Result};
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::factor::PartialPivLuParams;
 use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::linalg::cholesky::{
+    CholeskySymbolicParams, LltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky,
+};
 use faer::sparse::linalg::lu::{LuSymbolicParams, NumericLu, SymbolicLu, factorize_symbolic_lu};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
-use faer::{Conj, MatMut, Par, Spec};
+use faer::{Conj, MatMut, Par, Side, Spec};
 
 pub struct SparseLu {
     pattern: Pattern,
@@ -109,6 +114,80 @@ impl SparseLu {
     }
 }
 
+/// Sparse Cholesky LLᵀ of a symmetric positive definite matrix, factored once (AMD ordering):
+/// a solve reads L twice, and L has the fill of the matrix's own pattern, not the larger one of
+/// AᵀA that a partial-pivoting LU must provide for.
+pub struct SparseLlt {
+    /// The matrix, kept to build a clone (faer's symbolic Cholesky is not `Clone`).
+    pattern: Pattern,
+    matrix: Vec<f64>,
+    symbolic: SymbolicCholesky<usize>,
+    values: Vec<f64>,
+    solve_scratch: MemBuffer,
+}
+
+impl std::fmt::Debug for SparseLlt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SparseLlt")
+            .field("n", &self.symbolic.nrows())
+            .finish()
+    }
+}
+
+impl Clone for SparseLlt {
+    fn clone(&self) -> Self {
+        SparseLlt::new(&self.pattern, &self.matrix).expect("factored before")
+    }
+}
+
+impl SparseLlt {
+    /// Factors the matrix with `values` on `pattern` (both triangles stored; the lower is read).
+    pub fn new(pattern: &Pattern, values: &[f64]) -> Result<Self> {
+        let structure = symbolic_ref(pattern);
+        let symbolic = factorize_symbolic_cholesky(
+            structure,
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            CholeskySymbolicParams::default(),
+        )
+        .map_err(|e| Error::Singular(format!("symbolic Cholesky failed: {e:?}")))?;
+        let mut factors = vec![0.0; symbolic.len_val()];
+        let params = Default::default();
+        let mut scratch =
+            MemBuffer::new(symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, params));
+        symbolic
+            .factorize_numeric_llt(
+                &mut factors,
+                SparseColMatRef::new(structure, values),
+                Side::Lower,
+                Default::default(),
+                Par::Seq,
+                MemStack::new(&mut scratch),
+                params,
+            )
+            .map_err(|e| Error::Singular(format!("Cholesky factorization failed: {e:?}")))?;
+        let solve_scratch = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(1, Par::Seq));
+        Ok(SparseLlt {
+            pattern: pattern.clone(),
+            matrix: values.to_vec(),
+            symbolic,
+            values: factors,
+            solve_scratch,
+        })
+    }
+
+    /// x ← A⁻¹ x.
+    pub fn solve_in_place(&mut self, x: &mut [f64]) {
+        let n = x.len();
+        LltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(x, n, 1),
+            Par::Seq,
+            MemStack::new(&mut self.solve_scratch),
+        );
+    }
+}
+
 fn symbolic_ref(p: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {
     SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.col_ptr, None, &p.row_idx)
 }
@@ -144,6 +223,31 @@ mod tests {
         lu.solve_in_place(&mut b);
         for (a, e) in b.iter().zip(&x_true) {
             assert!((a - e).abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn cholesky_solves_a_symmetric_positive_definite_system_and_its_clone_does_too() {
+        // The 1D Laplacian plus identity: tridiagonal (-1, 3, -1).
+        let n = 7;
+        let groups: Vec<Vec<usize>> = (0..n - 1).map(|i| vec![i, i + 1]).collect();
+        let p = Pattern::from_groups(n, &groups);
+        let mut vals = vec![0.0; p.nnz()];
+        for j in 0..n {
+            for q in p.col_ptr[j]..p.col_ptr[j + 1] {
+                vals[q] = if p.row_idx[q] == j { 3.0 } else { -1.0 };
+            }
+        }
+        let llt = SparseLlt::new(&p, &vals).unwrap();
+        let x_true: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
+        let mut b = vec![0.0; n];
+        p.mul_add_into(&vals, &x_true, &mut b);
+        for mut solver in [llt.clone(), llt] {
+            let mut x = b.clone();
+            solver.solve_in_place(&mut x);
+            for (a, e) in x.iter().zip(&x_true) {
+                assert!((a - e).abs() < 1e-14, "{a} vs {e}");
+            }
         }
     }
 }

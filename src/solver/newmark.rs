@@ -15,7 +15,7 @@
 //! decide the next refactorization are part of the saved state, so a restored run takes the
 //! same path and replays bit for bit.
 
-use super::linear::SparseLu;
+use super::linear::{SparseLlt, SparseLu};
 use crate::discrete::dot;
 use crate::error::{Error, Result};
 use crate::hub::HubMotion;
@@ -93,7 +93,7 @@ const REFACTOR_COST_IN_SWEEPS: u32 = 20;
 #[derive(Clone, Debug)]
 pub struct Newmark {
     effective: SparseLu,
-    mass: SparseLu,
+    mass: SparseLlt,
     memo: FactorMemo,
     values: Vec<f64>,
     rhs: Vec<f64>,
@@ -110,13 +110,12 @@ fn norm_inf(x: &[f64]) -> f64 {
 }
 
 impl Newmark {
-    /// Symbolic analysis once, and the factorization of the (constant) mass matrix on its own
-    /// pattern (it has no couplings between the displacement components).
+    /// Symbolic analysis once, and the Cholesky factorization of the (constant) mass matrix on
+    /// its own pattern (it has no couplings between the displacement components).
     pub fn new(sys: &System) -> Result<Self> {
         let n = sys.n();
         let (mass_pattern, mass_values) = sys.mass_matrix();
-        let mut mass = SparseLu::new(&mass_pattern)?;
-        mass.refactor(&mass_values)?;
+        let mass = SparseLlt::new(&mass_pattern, &mass_values)?;
         Ok(Newmark {
             effective: SparseLu::new(sys.pattern())?,
             mass,
@@ -188,7 +187,6 @@ impl Newmark {
             [
                 (minus(Combination::DAMPING), &st.v),
                 (minus(Combination::STIFFNESS), &st.d),
-                (Combination::ZERO, &st.d),
             ],
             &mut st.a,
         );
@@ -212,8 +210,7 @@ impl Newmark {
         for (c, p) in self.change.iter_mut().zip(&self.product) {
             *c -= p;
         }
-        sys.mul_add_coefficients_into(&dc, &st.v, &mut self.change);
-        sys.mul_add_coefficients_into(&dk, &st.d, &mut self.change);
+        sys.mul_add_sums_into(&[dc, dk], [&st.v, &st.d], &mut self.change);
         self.mass.solve_in_place(&mut self.change);
         for (a, c) in st.a.iter_mut().zip(&self.change) {
             *a += c;
