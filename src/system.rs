@@ -142,6 +142,25 @@ pub const TERMS: usize = 16;
 /// One coefficient per constant term.
 pub type Coefficients = [f64; TERMS];
 
+/// The upper triangle of the symmetric matrix with `values` on `pattern`, its off-diagonal
+/// entries doubled (the lower triangle zero): the same quadratic form.
+fn upper_doubled(pattern: &Pattern, values: &[f64]) -> Vec<f64> {
+    let mut upper = vec![0.0; values.len()];
+    for j in 0..pattern.n {
+        for p in pattern.col_ptr[j]..pattern.col_ptr[j + 1] {
+            let i = pattern.row_idx[p];
+            upper[p] = if i < j {
+                2.0 * values[p]
+            } else if i == j {
+                values[p]
+            } else {
+                0.0
+            };
+        }
+    }
+    upper
+}
+
 /// The plate's equation of motion.
 #[derive(Clone, Debug)]
 pub struct System {
@@ -149,6 +168,8 @@ pub struct System {
     /// The load vectors by entries, for the root loads.
     pub moments: Moments,
     stiffness: Term,
+    /// The upper triangle of K, off-diagonal entries doubled: qᵀ K q from half the entries.
+    stiffness_upper: Term,
     blocks: [[Term; 3]; 3],
     kd: [Term; 6],
     /// `true`: present model (Kd terms); `false`: traditional model.
@@ -163,6 +184,7 @@ impl System {
         System {
             moments: Moments::new(&disc),
             stiffness: Term::new(p, &disc.k),
+            stiffness_upper: Term::new(p, &upper_doubled(p, &disc.k)),
             blocks: std::array::from_fn(|i| std::array::from_fn(|j| Term::new(p, &disc.m[i][j]))),
             kd: std::array::from_fn(|l| Term::new(p, &disc.kd[l])),
             disc,
@@ -211,7 +233,7 @@ impl System {
 
     /// Strain energy ½ qᵀ K q.
     pub fn strain_energy(&self, q: &[f64]) -> f64 {
-        0.5 * self.stiffness.quadratic_form(q)
+        0.5 * self.stiffness_upper.quadratic_form(q)
     }
 
     /// The mass matrix on the pattern of its own non-zeros (no couplings between s, r and the
@@ -389,5 +411,19 @@ mod tests {
         for (a, b) in fused.iter().zip(&separate) {
             assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
         }
+    }
+
+    #[test]
+    fn strain_energy_from_the_upper_triangle_is_half_the_full_quadratic_form() {
+        let sys = system();
+        let q: Vec<f64> = (0..sys.n()).map(|i| ((i * 5) % 11) as f64 - 5.0).collect();
+        let mut kq = vec![0.0; sys.n()];
+        sys.mul_add_into(&HubMotion::default(), Combination::STIFFNESS, &q, &mut kq);
+        let full = 0.5 * crate::discrete::dot(&q, &kq);
+        let energy = sys.strain_energy(&q);
+        assert!(
+            (energy - full).abs() <= 1e-12 * full.abs(),
+            "{energy} vs {full}"
+        );
     }
 }
