@@ -1,0 +1,81 @@
+//! The workloads of `scripts/count_instructions.sh`, which counts their instructions under
+//! valgrind (deterministic, unlike timings on a shared machine): `whole` runs the Ω = 20 paper
+//! spin-up as benches/plate.rs does (8×4, communication step = internal step = 1/30 s, inputs
+//! and their rates set and outputs read at every communication point), `floor` one product
+//! with the effective matrix plus one pair of triangular solves, `refactor` one numeric
+//! factorization. `RUNS` repetitions after the set-up, so that two counts give one repetition.
+
+use flexplate::solver::linear::SparseLu;
+use flexplate::solver::newmark::effective_op;
+use flexplate::{HubMotion, Params, Plate};
+use std::hint::black_box;
+
+fn env(name: &str, default: usize) -> usize {
+    std::env::var(name)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+fn main() {
+    let nx = env("NX", 8) as i32;
+    let runs = env("RUNS", 1);
+    let workload = std::env::args().nth(1).unwrap_or_else(|| "whole".into());
+    let step = 1.0 / 30.0;
+    let p = Params {
+        n_elements_length: nx,
+        n_elements_width: nx / 2,
+        max_internal_step: step,
+        ..Default::default()
+    };
+    let mut plate = Plate::try_new(&p).unwrap();
+    match workload.as_str() {
+        "whole" => {
+            for _ in 0..runs {
+                plate
+                    .start_at(0.0, HubMotion::paper_spin_up(0.0, 5.0, 20.0))
+                    .unwrap();
+                for k in 0..(10.0 / step).round() as usize {
+                    let t = k as f64 * step;
+                    plate
+                        .set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0))
+                        .unwrap();
+                    let rates = HubMotion::paper_spin_up_rates(t, 5.0, 20.0);
+                    plate.set_rates(rates).unwrap();
+                    plate.do_step(step).unwrap();
+                    black_box(plate.outputs());
+                }
+            }
+            let s = plate.solver_stats();
+            let per_run = |v: u64| v as f64 / runs.max(1) as f64;
+            println!(
+                "whole spin-up {nx}x{}: {} steps, {} sweeps, {} refactorizations per run",
+                nx / 2,
+                per_run(s.steps),
+                per_run(s.refinement_iterations),
+                per_run(s.refactorizations)
+            );
+        }
+        "floor" | "refactor" => {
+            let sys = plate.system();
+            let pattern = sys.pattern();
+            let mut values = vec![0.0; pattern.nnz()];
+            let hub = HubMotion::paper_spin_up(2.5, 5.0, 20.0);
+            sys.assemble_into(&hub, effective_op(0.01), &mut values);
+            let mut lu = SparseLu::new(pattern).unwrap();
+            lu.refactor(&values).unwrap();
+            let (x, mut y) = (vec![1.0; sys.n()], vec![0.0; sys.n()]);
+            for _ in 0..runs {
+                if workload == "floor" {
+                    y.fill(0.0);
+                    pattern.mul_add_into(&values, &x, &mut y);
+                    lu.solve_in_place(&mut y);
+                } else {
+                    lu.refactor(&values).unwrap();
+                }
+                black_box(&y);
+            }
+        }
+        other => panic!("unknown workload {other}: whole, floor or refactor"),
+    }
+}
