@@ -196,30 +196,38 @@ fn symbolic_ref(p: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {
 mod tests {
     use super::*;
 
-    #[test]
-    fn solves_a_nonsymmetric_system() {
-        // Tridiagonal with unequal off-diagonals.
-        let n = 6;
+    /// An n × n tridiagonal matrix with `diagonal`, `upper` (i < j) and `lower` entries, and
+    /// the right-hand side of the solution x_true.
+    fn tridiagonal(
+        n: usize,
+        [lower, diagonal, upper]: [f64; 3],
+        x_true: &[f64],
+    ) -> (Pattern, Vec<f64>, Vec<f64>) {
         let groups: Vec<Vec<usize>> = (0..n - 1).map(|i| vec![i, i + 1]).collect();
         let p = Pattern::from_groups(n, &groups);
         let mut vals = vec![0.0; p.nnz()];
         for j in 0..n {
             for q in p.col_ptr[j]..p.col_ptr[j + 1] {
                 let i = p.row_idx[q];
-                vals[q] = if i == j {
-                    4.0
-                } else if i < j {
-                    1.0
-                } else {
-                    -2.0
+                vals[q] = match i.cmp(&j) {
+                    std::cmp::Ordering::Less => upper,
+                    std::cmp::Ordering::Equal => diagonal,
+                    std::cmp::Ordering::Greater => lower,
                 };
             }
         }
+        let mut b = vec![0.0; n];
+        p.mul_add_into(&vals, x_true, &mut b);
+        (p, vals, b)
+    }
+
+    #[test]
+    fn solves_a_nonsymmetric_system() {
+        // Unequal off-diagonals.
+        let x_true: Vec<f64> = (0..6).map(|i| i as f64 - 2.5).collect();
+        let (p, vals, mut b) = tridiagonal(6, [-2.0, 4.0, 1.0], &x_true);
         let mut lu = SparseLu::new(&p).unwrap();
         lu.refactor(&vals).unwrap();
-        let x_true: Vec<f64> = (0..n).map(|i| i as f64 - 2.5).collect();
-        let mut b = vec![0.0; n];
-        p.mul_add_into(&vals, &x_true, &mut b);
         lu.solve_in_place(&mut b);
         for (a, e) in b.iter().zip(&x_true) {
             assert!((a - e).abs() < 1e-13);
@@ -228,20 +236,10 @@ mod tests {
 
     #[test]
     fn cholesky_solves_a_symmetric_positive_definite_system_and_its_clone_does_too() {
-        // The 1D Laplacian plus identity: tridiagonal (-1, 3, -1).
-        let n = 7;
-        let groups: Vec<Vec<usize>> = (0..n - 1).map(|i| vec![i, i + 1]).collect();
-        let p = Pattern::from_groups(n, &groups);
-        let mut vals = vec![0.0; p.nnz()];
-        for j in 0..n {
-            for q in p.col_ptr[j]..p.col_ptr[j + 1] {
-                vals[q] = if p.row_idx[q] == j { 3.0 } else { -1.0 };
-            }
-        }
+        // The 1D Laplacian plus identity: (-1, 3, -1).
+        let x_true: Vec<f64> = (0..7).map(|i| (i as f64).sin()).collect();
+        let (p, vals, b) = tridiagonal(7, [-1.0, 3.0, -1.0], &x_true);
         let llt = SparseLlt::new(&p, &vals).unwrap();
-        let x_true: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
-        let mut b = vec![0.0; n];
-        p.mul_add_into(&vals, &x_true, &mut b);
         for mut solver in [llt.clone(), llt] {
             let mut x = b.clone();
             solver.solve_in_place(&mut x);
