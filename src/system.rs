@@ -65,9 +65,13 @@ impl Term {
     /// partial sums per row, so the additions do not wait on each other.
     #[inline(always)]
     fn row_dots(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
-        for (k, &r) in self.rows.iter().enumerate() {
-            let span = self.start[k] as usize..self.start[k + 1] as usize;
-            let (cols, vals) = (&self.col[span.clone()], &self.val[span]);
+        let (mut col, mut val) = (&self.col[..], &self.val[..]);
+        for (w, &r) in self.start.windows(2).zip(&self.rows) {
+            let len = (w[1] - w[0]) as usize;
+            let (cols, rest) = col.split_at(len);
+            col = rest;
+            let (vals, rest) = val.split_at(len);
+            val = rest;
             let mut acc = [0.0; 4];
             let (c4, v4) = (cols.chunks_exact(4), vals.chunks_exact(4));
             let (cr, vr) = (c4.remainder(), v4.remainder());
