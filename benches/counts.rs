@@ -1,7 +1,9 @@
 //! The workloads of `scripts/count_instructions.sh`, which counts their instructions under
 //! valgrind (deterministic, unlike timings on a shared machine): `whole` runs the Ω = 20 paper
 //! spin-up as benches/plate.rs does (8×4, communication step = internal step = 1/30 s, inputs
-//! and their rates set and outputs read at every communication point), `floor` one product
+//! and their rates set and outputs read at every communication point), `spin_step` and
+//! `constant_step` the internal steps of 0.01 s of the step bench (the spin-up from the plate's
+//! state at t = 2.5 s, restored every 100 steps; a held spin about a2), `floor` one product
 //! with the effective matrix plus one pair of triangular solves, `refactor` one numeric
 //! factorization. `RUNS` repetitions after the set-up, so that two counts give one repetition.
 
@@ -55,6 +57,47 @@ fn main() {
                 per_run(s.refinement_iterations),
                 per_run(s.refactorizations)
             );
+        }
+        "spin_step" => {
+            let h = 0.01;
+            let mut plate = Plate::try_new(&Params {
+                max_internal_step: h,
+                ..p.clone()
+            })
+            .unwrap();
+            plate
+                .start_at(0.0, HubMotion::paper_spin_up(0.0, 5.0, 20.0))
+                .unwrap();
+            for k in 0..=250 {
+                let t = k as f64 * h;
+                plate
+                    .set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0))
+                    .unwrap();
+                let rates = HubMotion::paper_spin_up_rates(t, 5.0, 20.0);
+                plate.set_rates(rates).unwrap();
+                if k < 250 {
+                    plate.do_step(h).unwrap();
+                }
+            }
+            let start = plate.snapshot();
+            for k in 0..runs {
+                if k > 0 && k % 100 == 0 {
+                    plate.restore(&start).unwrap();
+                }
+                plate.do_step(h).unwrap();
+            }
+        }
+        "constant_step" => {
+            let mut plate = Plate::try_new(&Params {
+                max_internal_step: 0.01,
+                ..p.clone()
+            })
+            .unwrap();
+            plate.start_at(0.0, HubMotion::spin(1, 20.0)).unwrap();
+            plate.do_step(0.01).unwrap();
+            for _ in 0..runs {
+                plate.do_step(0.01).unwrap();
+            }
         }
         "floor" | "refactor" => {
             let sys = plate.system();

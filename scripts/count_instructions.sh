@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Instructions (valgrind callgrind, deterministic) of one whole Ω = 20 paper spin-up, one floor
-# (product with the effective matrix + one pair of triangular solves) and one refactorization,
-# and the whole run in floors: the cost measure to compare code changes by on a machine whose
+# Instructions (valgrind callgrind, deterministic) of one whole Ω = 20 paper spin-up, of the
+# step bench's internal steps (spin-up and constant spin), of one floor (product with the
+# effective matrix + one pair of triangular solves) and of one refactorization, in floors: the cost measure to compare code changes by on a machine whose
 # timings drift. Each count is the difference of two runs of benches/counts.rs (set-up
 # excluded). Needs valgrind. Usage: scripts/count_instructions.sh [nx]   (ny = nx/2, default 8)
 set -euo pipefail
@@ -29,11 +29,14 @@ per() { # workload runs_a runs_b: instructions per repetition
 }
 NX="$nx" RUNS=1 "$bin" whole
 whole="$(per whole 1 3)"
+spin="$(per spin_step 100 300)"
+constant="$(per constant_step 100 300)"
 floor="$(per floor 100 300)"
 refactor="$(per refactor 5 15)"
-python3 - "$nx" "$whole" "$floor" "$refactor" <<'PY'
+python3 - "$nx" "$whole" "$spin" "$constant" "$floor" "$refactor" <<'PY'
 import sys
-nx, whole, floor, refactor = sys.argv[1], *map(int, sys.argv[2:])
-print(f"{nx}x{int(nx)//2}: whole spin-up {whole/1e6:.1f}M instructions = {whole/floor:.0f} floors; "
-      f"floor {floor/1e3:.0f}k; refactorization {refactor/1e6:.2f}M = {refactor/floor:.1f} floors")
+nx, whole, spin, constant, floor, refactor = sys.argv[1], *map(int, sys.argv[2:])
+print(f"{nx}x{int(nx)//2}: floor {floor/1e3:.0f}k instructions; whole spin-up {whole/1e6:.1f}M = "
+      f"{whole/floor:.0f} floors; spin-up step {spin/floor:.2f} floors, constant-spin step "
+      f"{constant/floor:.2f}; refactorization {refactor/floor:.1f}")
 PY
