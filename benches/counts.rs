@@ -19,31 +19,42 @@ fn env(name: &str, default: usize) -> usize {
         .unwrap_or(default)
 }
 
+/// A plate of the nx × nx/2 mesh whose internal step is `h`.
+fn plate(nx: i32, h: f64) -> Plate {
+    Plate::try_new(&Params {
+        n_elements_length: nx,
+        n_elements_width: nx / 2,
+        max_internal_step: h,
+        ..Default::default()
+    })
+    .unwrap()
+}
+
+/// Sets the hub motion of the Ω = 20 spin-up at `t` and its rates, as a master does at a
+/// communication point.
+fn set_inputs_at(plate: &mut Plate, t: f64) {
+    plate
+        .set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0))
+        .unwrap();
+    plate
+        .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
+        .unwrap();
+}
+
 fn main() {
     let nx = env("NX", 8) as i32;
     let runs = env("RUNS", 1);
     let workload = std::env::args().nth(1).unwrap_or_else(|| "whole".into());
-    let step = 1.0 / 30.0;
-    let p = Params {
-        n_elements_length: nx,
-        n_elements_width: nx / 2,
-        max_internal_step: step,
-        ..Default::default()
-    };
-    let mut plate = Plate::try_new(&p).unwrap();
     match workload.as_str() {
         "whole" => {
+            let step = 1.0 / 30.0;
+            let mut plate = plate(nx, step);
             for _ in 0..runs {
                 plate
                     .start_at(0.0, HubMotion::paper_spin_up(0.0, 5.0, 20.0))
                     .unwrap();
                 for k in 0..(10.0 / step).round() as usize {
-                    let t = k as f64 * step;
-                    plate
-                        .set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0))
-                        .unwrap();
-                    let rates = HubMotion::paper_spin_up_rates(t, 5.0, 20.0);
-                    plate.set_rates(rates).unwrap();
+                    set_inputs_at(&mut plate, k as f64 * step);
                     plate.do_step(step).unwrap();
                     black_box(plate.outputs());
                 }
@@ -60,25 +71,15 @@ fn main() {
         }
         "spin_step" => {
             let h = 0.01;
-            let mut plate = Plate::try_new(&Params {
-                max_internal_step: h,
-                ..p.clone()
-            })
-            .unwrap();
+            let mut plate = plate(nx, h);
             plate
                 .start_at(0.0, HubMotion::paper_spin_up(0.0, 5.0, 20.0))
                 .unwrap();
-            for k in 0..=250 {
-                let t = k as f64 * h;
-                plate
-                    .set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0))
-                    .unwrap();
-                let rates = HubMotion::paper_spin_up_rates(t, 5.0, 20.0);
-                plate.set_rates(rates).unwrap();
-                if k < 250 {
-                    plate.do_step(h).unwrap();
-                }
+            for k in 0..250 {
+                set_inputs_at(&mut plate, k as f64 * h);
+                plate.do_step(h).unwrap();
             }
+            set_inputs_at(&mut plate, 250.0 * h);
             let start = plate.snapshot();
             for k in 0..runs {
                 if k > 0 && k % 100 == 0 {
@@ -88,11 +89,7 @@ fn main() {
             }
         }
         "constant_step" => {
-            let mut plate = Plate::try_new(&Params {
-                max_internal_step: 0.01,
-                ..p.clone()
-            })
-            .unwrap();
+            let mut plate = plate(nx, 0.01);
             plate.start_at(0.0, HubMotion::spin(1, 20.0)).unwrap();
             plate.do_step(0.01).unwrap();
             for _ in 0..runs {
@@ -100,6 +97,7 @@ fn main() {
             }
         }
         "floor" | "refactor" => {
+            let plate = plate(nx, 0.01);
             let sys = plate.system();
             let pattern = sys.pattern();
             let mut values = vec![0.0; pattern.nnz()];
