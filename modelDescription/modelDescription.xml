@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{cb6428aa-0c30-7c63-87f3-d5f52c592018}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{8a2d9ca3-4a74-2af3-685b-b63103a603e8}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -129,64 +129,66 @@
     <ScalarVariable name="rayleigh_beta" valueReference="23" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_internal_step" valueReference="24" description="largest internal (Newmark) time step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_internal_step" valueReference="24" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3" valueReference="25" description="u3 at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="spectral_radius" valueReference="25" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_u3" valueReference="26" description="u3 at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_pos" valueReference="26" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_pos" valueReference="27" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_neg" valueReference="27" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_neg" valueReference="28" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_1" valueReference="28" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_1" valueReference="29" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_2" valueReference="29" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_2" valueReference="30" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_3" valueReference="30" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_3" valueReference="31" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_1" valueReference="31" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_1" valueReference="32" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_2" valueReference="32" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_2" valueReference="33" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_3" valueReference="33" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_3" valueReference="34" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_1" valueReference="34" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_1" valueReference="35" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_2" valueReference="35" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_2" valueReference="36" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_3" valueReference="36" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_3" valueReference="37" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_1" valueReference="37" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_1" valueReference="38" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_2" valueReference="38" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_2" valueReference="39" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_3" valueReference="39" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_3" valueReference="40" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="strain_energy" valueReference="40" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="strain_energy" valueReference="41" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9"/>
@@ -198,25 +200,26 @@
       <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="41" dependencies=""/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="42" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="41" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="42" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

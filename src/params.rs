@@ -48,6 +48,8 @@ pub struct Params {
     pub rayleigh_beta: f64,
     /// Largest internal Newmark step [s]; a communication step is split into equal substeps.
     pub max_internal_step: f64,
+    /// Generalized-α spectral radius ρ∞ ∈ [0, 1] (1: the trapezoidal rule, no numerical damping).
+    pub spectral_radius: f64,
 }
 
 fn start(name: &str) -> f64 {
@@ -78,6 +80,7 @@ impl Default for Params {
             rayleigh_alpha: start("rayleigh_alpha"),
             rayleigh_beta: start("rayleigh_beta"),
             max_internal_step: start("max_internal_step"),
+            spectral_radius: start("spectral_radius"),
         }
     }
 }
@@ -156,6 +159,7 @@ impl Params {
         check("rayleigh_alpha", self.rayleigh_alpha, Closed, Closed)?;
         check("rayleigh_beta", self.rayleigh_beta, Closed, Closed)?;
         check("max_internal_step", self.max_internal_step, Open, Closed)?;
+        check("spectral_radius", self.spectral_radius, Closed, Closed)?;
         check("n_modes_length", self.n_modes_length as f64, Closed, Closed)?;
         check("n_modes_width", self.n_modes_width as f64, Closed, Closed)?;
         check(

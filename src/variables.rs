@@ -73,6 +73,10 @@ pub const DISCRETIZATION_ITEMS: &[(&str, &str)] = &[
     ),
 ];
 
+/// Default generalized-alpha spectral radius rho_inf (see the integrator's module docs for
+/// how it was chosen).
+pub const SPECTRAL_RADIUS_DEFAULT: f64 = 0.8;
+
 pub const VARIABLES: &[Variable] = &[
     // Hub motion (inputs), body components.
     real(
@@ -292,7 +296,20 @@ pub const VARIABLES: &[Variable] = &[
             Parameter,
             "s",
             0.01,
-            "largest internal (Newmark) time step",
+            "largest internal (generalized-alpha) time step",
+        ),
+        Some(0.0),
+        Some(1.0),
+    ),
+    bounded(
+        real(
+            "spectral_radius",
+            Parameter,
+            "",
+            SPECTRAL_RADIUS_DEFAULT,
+            "generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule \
+             (no numerical damping), smaller values damp the unresolved in-plane modes that \
+             held inputs excite",
         ),
         Some(0.0),
         Some(1.0),

@@ -350,6 +350,7 @@ fn param_value(p: &Params, name: &str) -> Option<f64> {
         "rayleigh_alpha" => p.rayleigh_alpha,
         "rayleigh_beta" => p.rayleigh_beta,
         "max_internal_step" => p.max_internal_step,
+        "spectral_radius" => p.spectral_radius,
         _ => return None,
     })
 }
@@ -385,6 +386,7 @@ fn set_param_value(p: &mut Params, name: &str, value: f64) -> CallResult<()> {
         "rayleigh_alpha" => p.rayleigh_alpha = value,
         "rayleigh_beta" => p.rayleigh_beta = value,
         "max_internal_step" => p.max_internal_step = value,
+        "spectral_radius" => p.spectral_radius = value,
         _ => return fail(format!("parameter {name} is not wired to the model")),
     }
     Ok(())
