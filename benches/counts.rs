@@ -7,8 +7,8 @@
 //! with the effective matrix plus one pair of triangular solves, `refactor` one numeric
 //! factorization. `RUNS` repetitions after the set-up, so that two counts give one repetition.
 
+use flexplate::solver::Scheme;
 use flexplate::solver::linear::SparseLu;
-use flexplate::solver::newmark::effective_op;
 use flexplate::{HubMotion, Params, Plate};
 use std::hint::black_box;
 
@@ -102,7 +102,11 @@ fn main() {
             let pattern = sys.pattern();
             let mut values = vec![0.0; pattern.nnz()];
             let hub = HubMotion::paper_spin_up(2.5, 5.0, 20.0);
-            sys.assemble_into(&hub, effective_op(0.01), &mut values);
+            sys.assemble_into(
+                &hub,
+                Scheme::new(plate.params().spectral_radius).effective_op(0.01),
+                &mut values,
+            );
             let mut lu = SparseLu::new(pattern).unwrap();
             lu.refactor(&values).unwrap();
             let (x, mut y) = (vec![1.0; sys.n()], vec![0.0; sys.n()]);

@@ -11,7 +11,7 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group};
 use flexplate::solver::linear::SparseLu;
-use flexplate::solver::newmark::{Stats, effective_op};
+use flexplate::solver::{Scheme, generalized_alpha::Stats};
 use flexplate::{HubMotion, Params, Plate, Snapshot, fem};
 use std::hint::black_box;
 use std::time::Instant;
@@ -101,7 +101,11 @@ impl Floor {
         let plate = Plate::try_new(&params(nx, ny)).unwrap();
         let sys = plate.system();
         let mut values = vec![0.0; sys.pattern().nnz()];
-        sys.assemble_into(&spin_up(2.5, 20.0), effective_op(0.01), &mut values);
+        sys.assemble_into(
+            &spin_up(2.5, 20.0),
+            Scheme::new(plate.params().spectral_radius).effective_op(0.01),
+            &mut values,
+        );
         let mut lu = SparseLu::new(sys.pattern()).unwrap();
         lu.refactor(&values).unwrap();
         let n = sys.n();

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{8a2d9ca3-4a74-2af3-685b-b63103a603e8}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{fc771235-baed-f44e-3cd3-7d45560ea89f}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -133,7 +133,7 @@
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="spectral_radius" valueReference="25" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.8"/>
+      <Real min="0" max="1" start="0.7"/>
     </ScalarVariable>
     <ScalarVariable name="tip_u3" valueReference="26" description="u3 at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>

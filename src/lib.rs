@@ -15,7 +15,7 @@
 //! - [`hub`]: hub motion → coefficients; [`basis`]: integrands shared by both discretizations
 //! - [`fem`]: mesh, ACM/bilinear element, assembly; [`modes`]: assumed modes
 //! - [`discrete`]: the discretized plate; [`system`]: the combined equation of motion
-//! - [`solver`]: Newmark integration over a sparse LU; [`loads`]: root loads; [`modal`]: frequencies
+//! - [`solver`]: generalized-α integration over a sparse LU; [`loads`]: root loads; [`modal`]: frequencies
 //! - [`model`]: `Plate`, the co-simulation slave without FFI types
 //! - [`reference`]: published values (SPEC §4) the checks compare with
 //! - [`fmi2`]: the FMI 2.0 Co-Simulation instance; `fmi2::ffi` holds the only unsafe code

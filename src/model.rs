@@ -5,7 +5,7 @@ use crate::error::{Error, Result};
 use crate::hub::HubMotion;
 use crate::loads::{self, RootLoads};
 use crate::params::{Discretization, Params};
-use crate::solver::{FactorMemo, Newmark, State};
+use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State};
 use crate::system::System;
 use crate::{discrete::dot, fem, modes};
 use serde::{Deserialize, Serialize};
@@ -43,7 +43,7 @@ pub const DIVERGED_DEFLECTION: f64 = 1.0;
 pub struct Plate {
     params: Params,
     sys: System,
-    solver: Newmark,
+    solver: GeneralizedAlpha,
     state: State,
     /// State at the start of the current step, restored when the step fails.
     backup: State,
@@ -115,7 +115,7 @@ impl Plate {
             params.dynamic_stiffening,
             (params.rayleigh_alpha, params.rayleigh_beta),
         );
-        let solver = Newmark::new(&sys)?;
+        let solver = GeneralizedAlpha::new(&sys, Scheme::new(params.spectral_radius))?;
         let omega1 = if params.dynamic_stiffening {
             f64::NAN // only the traditional model loses stability by spinning
         } else {
@@ -148,7 +148,7 @@ impl Plate {
         &self.state
     }
 
-    pub fn solver_stats(&self) -> crate::solver::newmark::Stats {
+    pub fn solver_stats(&self) -> crate::solver::generalized_alpha::Stats {
         self.solver.stats
     }
 
@@ -264,7 +264,12 @@ impl Plate {
         let length = self.params.length;
         let st = &self.state;
         let tips = self.sys.disc.tip_rows.each_ref().map(|r| dot(r, &st.d));
-        let finite = st.d.iter().chain(&st.v).chain(&st.a).all(|v| v.is_finite());
+        let finite =
+            st.d.iter()
+                .chain(&st.v)
+                .chain(&st.a)
+                .chain(&st.a_alpha)
+                .all(|v| v.is_finite());
         let max_tip = tips.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if !finite || max_tip > DIVERGED_DEFLECTION * length {
             let reason = if finite {
@@ -323,14 +328,22 @@ impl Plate {
         }
         let n = self.sys.n();
         let st = &snap.state;
-        if st.d.len() != n || st.v.len() != n || st.a.len() != n {
+        if [&st.d, &st.v, &st.a, &st.a_alpha]
+            .iter()
+            .any(|x| x.len() != n)
+        {
             return Err(Error::BadState(format!(
                 "state has {} coordinates, the model {n}",
                 st.d.len()
             )));
         }
         let finite =
-            st.d.iter().chain(&st.v).chain(&st.a).all(|v| v.is_finite()) && st.t.is_finite();
+            st.d.iter()
+                .chain(&st.v)
+                .chain(&st.a)
+                .chain(&st.a_alpha)
+                .all(|v| v.is_finite())
+                && st.t.is_finite();
         if !finite || st.hub.validate().is_err() || snap.rates.validate().is_err() {
             return Err(Error::BadState("state holds non-finite values".into()));
         }

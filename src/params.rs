@@ -46,7 +46,7 @@ pub struct Params {
     pub rayleigh_alpha: f64,
     /// Rayleigh damping C_R = α M + β K.
     pub rayleigh_beta: f64,
-    /// Largest internal Newmark step [s]; a communication step is split into equal substeps.
+    /// Largest internal (generalized-α) step [s]; a communication step is split into equal substeps.
     pub max_internal_step: f64,
     /// Generalized-α spectral radius ρ∞ ∈ [0, 1] (1: the trapezoidal rule, no numerical damping).
     pub spectral_radius: f64,

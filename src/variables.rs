@@ -75,7 +75,7 @@ pub const DISCRETIZATION_ITEMS: &[(&str, &str)] = &[
 
 /// Default generalized-alpha spectral radius rho_inf (see the integrator's module docs for
 /// how it was chosen).
-pub const SPECTRAL_RADIUS_DEFAULT: f64 = 0.8;
+pub const SPECTRAL_RADIUS_DEFAULT: f64 = 0.7;
 
 pub const VARIABLES: &[Variable] = &[
     // Hub motion (inputs), body components.

@@ -6,7 +6,7 @@
 
 use flexplate::basis::{Basis, ShapeValues};
 use flexplate::modes::{self, AssumedModes};
-use flexplate::solver::{Newmark, State};
+use flexplate::solver::{GeneralizedAlpha, Scheme, State};
 use flexplate::system::System;
 use flexplate::{HubMotion, Params, Plate, modal};
 
@@ -37,7 +37,7 @@ fn tip_history_of(p: &Params, basis: &AssumedModes, omega: f64) -> Vec<f64> {
     let disc = modes::discretize(p, basis);
     let tip = disc.tip_rows[0].clone();
     let sys = System::new(disc, p.dynamic_stiffening, (0.0, 0.0));
-    let mut solver = Newmark::new(&sys).unwrap();
+    let mut solver = GeneralizedAlpha::new(&sys, Scheme::new(p.spectral_radius)).unwrap();
     let mut st = State::at_rest(sys.n(), 0.0, HubMotion::default());
     let steps = (T_END / H).round() as usize;
     let substeps = (H / p.max_internal_step).ceil() as usize;

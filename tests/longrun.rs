@@ -1,4 +1,4 @@
-//! Long runs: 10^6 internal Newmark steps at constant spin on a 4×2 mesh (1000 communication
+//! Long runs: 10^6 internal trapezoidal (ρ∞ = 1) steps at constant spin on a 4×2 mesh (1000 communication
 //! steps of 1 s, 1000 internal steps each), no NaN, the Jacobi (rotating-frame energy)
 //! integral drift against round-off growth, and memory flat. About 45 s in release, far
 //! more in debug: #[ignore]d, run by scripts/longrun.sh (release, --nocapture for the numbers).
@@ -7,7 +7,7 @@ mod common;
 
 use common::released_in_three_axis_spin;
 use flexplate::Params;
-use flexplate::solver::newmark::{jacobi_energy, kinetic_energy};
+use flexplate::solver::generalized_alpha::{jacobi_energy, kinetic_energy};
 
 /// Resident set size in pages (/proc/self/statm, second field).
 fn resident_pages() -> u64 {

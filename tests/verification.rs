@@ -9,7 +9,7 @@ use flexplate::basis::{Basis, Material, ShapeValues};
 use flexplate::fem::element::AcmElement;
 use flexplate::fem::mesh::Mesh;
 use flexplate::hub::HubMotion;
-use flexplate::solver::newmark::{jacobi_energy, kinetic_energy};
+use flexplate::solver::generalized_alpha::{jacobi_energy, kinetic_energy};
 use flexplate::{Error, Params, Plate, loads, modal};
 
 use flexplate::reference::{CANTILEVER_BETA1, PAPER_PLATE_LAMBDA as PAPER_LAMBDA, ROTATING_BEAM};
@@ -443,10 +443,28 @@ fn integrator_conserves_the_jacobi_integral_at_constant_spin() {
 }
 
 #[test]
-fn integrator_is_second_order_in_dt() {
-    // Smooth forcing (spin-up with linearly interpolated inputs), compared with a run at dt/16.
+fn integrator_is_second_order_in_dt_for_every_spectral_radius() {
+    for rho in [0.0, 0.5, 0.7, 0.8, 1.0] {
+        let (errors, rates) = convergence_in_dt(rho);
+        println!(
+            "ρ∞ = {rho}: errors {:.3e} {:.3e} {:.3e}, rates {:.3} {:.3}",
+            errors[0], errors[1], errors[2], rates[0], rates[1]
+        );
+        assert!(
+            rates.iter().all(|r| (r - 2.0).abs() < 0.25),
+            "ρ∞ = {rho}: rates {rates:?}"
+        );
+    }
+}
+
+/// Smooth forcing (spin-up with linearly interpolated inputs): the largest tip deflection
+/// error at dt = h/8, h/16, h/32 against a run at h/256, and the two observed rates.
+fn convergence_in_dt(rho: f64) -> ([f64; 3], [f64; 2]) {
     let run_dt = |dt: f64| -> Vec<f64> {
-        let p = paper(4, 2, dt);
+        let p = Params {
+            spectral_radius: rho,
+            ..paper(4, 2, dt)
+        };
         let mut plate = Plate::try_new(&p).unwrap();
         plate.start_at(0.0, spin_up(0.0, 1.0, 10.0)).unwrap();
         let h = 0.1;
@@ -472,12 +490,7 @@ fn integrator_is_second_order_in_dt() {
             .fold(0.0, |m, (a, b)| m.max((a - b).abs()))
     };
     let (e1, e2, e3) = (err(0.1 / 8.0), err(0.1 / 16.0), err(0.1 / 32.0));
-    let (r1, r2) = ((e1 / e2).log2(), (e2 / e3).log2());
-    println!("errors {e1:e} {e2:e} {e3:e}, rates {r1:.3} {r2:.3}");
-    assert!(
-        (r1 - 2.0).abs() < 0.25 && (r2 - 2.0).abs() < 0.25,
-        "rates {r1} {r2}"
-    );
+    ([e1, e2, e3], [(e1 / e2).log2(), (e2 / e3).log2()])
 }
 
 fn peak_tip(p: &Params, omega: f64) -> (f64, f64) {

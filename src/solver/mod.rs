@@ -1,6 +1,6 @@
 //! Time integration and the linear algebra under it.
 
+pub mod generalized_alpha;
 pub mod linear;
-pub mod newmark;
 
-pub use newmark::{FactorMemo, Newmark, Reference, State};
+pub use generalized_alpha::{FactorMemo, GeneralizedAlpha, Reference, Scheme, State};

@@ -1,7 +1,7 @@
 //! Shared helpers of the integration tests: the paper's spin-up and a driver loop.
 #![allow(dead_code)]
 
-use flexplate::solver::newmark::jacobi_energy;
+use flexplate::solver::generalized_alpha::jacobi_energy;
 use flexplate::{HubMotion, Outputs, Params, Plate};
 
 /// The paper's spin-up about a2 (see [`HubMotion::paper_spin_up`]).
@@ -41,8 +41,14 @@ pub fn paper(nx: i32, ny: i32, dt: f64) -> Params {
 
 /// A plate released from rest at a constant 3-axis spin ω = (0.5, 6, -1) rad/s, where it
 /// vibrates about the rotating equilibrium (the energy tests), and its Jacobi integral then.
+/// Integrated by the trapezoidal rule (ρ∞ = 1), which conserves that integral; ρ∞ < 1 would
+/// dissipate it.
 pub fn released_in_three_axis_spin(p: &Params) -> (Plate, f64) {
-    let mut plate = Plate::try_new(p).unwrap();
+    let trapezoidal = Params {
+        spectral_radius: 1.0,
+        ..p.clone()
+    };
+    let mut plate = Plate::try_new(&trapezoidal).unwrap();
     let hub = HubMotion {
         omega: [0.5, 6.0, -1.0],
         ..Default::default()

@@ -1,19 +1,44 @@
-//! Newmark average-acceleration integration (γ = 1/2, β = 1/4: implicit, second order,
-//! unconditionally stable, no numerical damping) of m q̈ + c(t) q̇ + k(t) q = f(t).
+//! Generalized-α integration (Chung & Hulbert 1993) of m q̈ + c(t) q̇ + k(t) q = f(t): implicit,
+//! second order and unconditionally stable for every spectral radius ρ∞ ∈ [0, 1]; ρ∞ = 1 is
+//! the trapezoidal rule (Newmark γ = 1/2, β = 1/4, no numerical damping), ρ∞ < 1 damps the
+//! modes the step does not resolve towards ρ∞ per step while the resolved ones keep their
+//! amplitude to third order in ωh.
 //!
-//! Each step solves for the change of acceleration Δ = q̈₊ - q̈ over the step:
-//! S(t+h) Δ = f₊ - m q̈ - c₊ v* - k₊ d*, with S = m + h/2 c + h²/4 k and the Taylor
-//! predictors v* = v + h q̈, d* = d + h v + h²/2 q̈.
+//! Why: a master holds its inputs over a communication step, so the hub motion jumps at
+//! communication points and excites the plate's in-plane modes (about 1e4 rad/s, ωh ≫ 1). The
+//! trapezoidal rule keeps them at full amplitude, aliased to an alternation at the Nyquist rate
+//! of the sampled outputs; with ρ∞ < 1 they decay like ρ∞ⁿ.
 //!
-//! S changes with the hub motion only through h/2 c and h²/4 k. So S is factored at a
-//! reference hub motion and reused: the step solves with the reference factors and refines,
+//! The scheme. With the Newmark updates of the acceleration-like variable a (Chung & Hulbert's
+//! a: it tracks q̈ at t + (α_m - α_f) h, not at t), d₊ = d + h v + h²[(1/2 - β) a + β a₊],
+//! v₊ = v + h[(1 - γ) a + γ a₊], the equation of motion is imposed in between the steps:
+//! m[(1 - α_m) a₊ + α_m a] = (1 - α_f) F₊ + α_f F, with F = f - c q̇ - k q each at its own time
+//! (the hub terms are evaluated at t and at t + h, not at an intermediate hub motion). F at
+//! the start of the step is m q̈ with q̈ the consistent acceleration, which the state keeps
+//! beside a (q̈ in `State::a`, a in `State::a_alpha`). Solving for Δ = a₊ - a:
+//!
+//!   S Δ = f₊ - c₊ v* - k₊ d* - m b,   S = μ m + γ h c + β h² k,
+//!   v* = v + h a,  d* = d + h v + h²/2 a,  b = (a - α_f q̈)/(1 - α_f),  μ = (1 - α_m)/(1 - α_f),
+//!
+//! and the consistent acceleration at t + h follows from the same equation with no solve:
+//! q̈₊ = b + μ Δ. So the root loads, which need q̈, stay consistent with the state at every
+//! communication point. At ρ∞ = 1 (α_m = α_f = 1/2) and a = q̈ this is the trapezoidal rule
+//! S = m + h/2 c + h²/4 k, term for term. At an input jump both q̈ and a change by the jump
+//! m Δq̈ = Δf - Δc q̇ - Δk q, so a held input is integrated exactly as held over the step and
+//! ρ∞ = 1 stays today's trapezoidal rule.
+//!
+//! S changes with the hub motion only through γh c and βh² k. So S is factored at a reference
+//! hub motion and reused: the step solves with the reference factors and refines,
 //! x ← x + S_ref⁻¹ (b - S x), until the error left is below [`SOLVE_TOL`] of Δ, a small
 //! fraction of the step's truncation error. The factors are renewed when that is cheaper on
 //! average than refining on them, when a held hub motion has cost a refactorization in sweeps,
-//! or when the refinement stalls. At a hub motion held since its factorization S equals the
-//! reference exactly and a step is one solve. The reference and the counts that
-//! decide the next refactorization are part of the saved state, so a restored run takes the
-//! same path and replays bit for bit.
+//! or when the refinement stalls. A step h that differs from the reference's by round-off
+//! ([`STEP_ROUNDOFF`]: masters compute h as a difference of communication points) uses the
+//! reference factors as they are; one that differs by up to [`STEP_REFINED`] is refined like a
+//! changed hub motion. At a hub motion held since its factorization S equals the reference
+//! exactly and a step is one solve. The reference and the counts that decide the next
+//! refactorization are part of the saved state, so a restored run takes the same path and
+//! replays bit for bit.
 
 use super::linear::{SparseLlt, SparseLu};
 use crate::discrete::dot;
@@ -23,13 +48,18 @@ use crate::system::{Combination, System};
 use serde::{Deserialize, Serialize};
 
 /// Integrator state: time, displacements, velocities and accelerations of the generalized
-/// coordinates, and the hub motion at `t` with which `a` is consistent.
+/// coordinates, the generalized-α acceleration variable, and the hub motion at `t` with which
+/// `a` is consistent.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct State {
     pub t: f64,
     pub d: Vec<f64>,
     pub v: Vec<f64>,
+    /// The consistent acceleration q̈ at `t` (m q̈ = f - c q̇ - k q): what the root loads read.
     pub a: Vec<f64>,
+    /// Chung & Hulbert's acceleration-like variable, which the Newmark updates carry; it equals
+    /// `a` at ρ∞ = 1 and at the start of a run.
+    pub a_alpha: Vec<f64>,
     pub hub: HubMotion,
 }
 
@@ -40,7 +70,56 @@ impl State {
             d: vec![0.0; n],
             v: vec![0.0; n],
             a: vec![0.0; n],
+            a_alpha: vec![0.0; n],
             hub,
+        }
+    }
+}
+
+/// Chung & Hulbert's parameters for the spectral radius ρ∞ at infinite frequency:
+/// α_m = (2ρ∞ - 1)/(ρ∞ + 1), α_f = ρ∞/(ρ∞ + 1), γ = 1/2 - α_m + α_f, β = (1 - α_m + α_f)²/4
+/// (second order, unconditionally stable, the high-frequency dissipation maximal for the given
+/// low-frequency one).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scheme {
+    pub spectral_radius: f64,
+    pub alpha_m: f64,
+    pub alpha_f: f64,
+    pub gamma: f64,
+    pub beta: f64,
+}
+
+impl Scheme {
+    /// `rho` in [0, 1] (validated with the parameters).
+    pub fn new(rho: f64) -> Self {
+        let alpha_m = (2.0 * rho - 1.0) / (rho + 1.0);
+        let alpha_f = rho / (rho + 1.0);
+        let shift = 1.0 - alpha_m + alpha_f;
+        Scheme {
+            spectral_radius: rho,
+            alpha_m,
+            alpha_f,
+            gamma: 0.5 - alpha_m + alpha_f,
+            beta: 0.25 * shift * shift,
+        }
+    }
+
+    /// The trapezoidal rule (ρ∞ = 1).
+    pub fn trapezoidal() -> Self {
+        Scheme::new(1.0)
+    }
+
+    /// μ = (1 - α_m)/(1 - α_f), the mass coefficient of S (1 for the trapezoidal rule).
+    fn mass_weight(&self) -> f64 {
+        (1.0 - self.alpha_m) / (1.0 - self.alpha_f)
+    }
+
+    /// S = μ m + γ h c + β h² k.
+    pub fn effective_op(&self, h: f64) -> Combination {
+        Combination {
+            m: self.mass_weight(),
+            c: self.gamma * h,
+            k: self.beta * h * h,
         }
     }
 }
@@ -78,20 +157,38 @@ pub struct Stats {
 const MAX_REFINEMENTS: u32 = 8;
 const MAX_CONTRACTION: f64 = 0.1;
 /// Refinement stops when the correction is below `SOLVE_TOL` of the step's change of
-/// acceleration Δ. The solve error δ moves d₊ by h²/4 δ, while the local truncation error of
-/// the average-acceleration rule is h²/12 |Δ| (Zienkiewicz & Xie's estimate), so the solve
-/// adds at most 3·SOLVE_TOL of the truncation error: the integrator keeps its order and its
-/// error constant. Refinement also stops when the correction has stopped shrinking below
-/// `FLOOR_TOL` of the acceleration: the round-off floor of a direct solve is about
-/// ε·cond(S), and cond(S) reaches 1e5-1e6 here (stiff membrane modes).
+/// acceleration Δ. The solve error δ moves d₊ by βh² δ, while the local truncation error is of
+/// order h² |Δ|/12 (Zienkiewicz & Xie's estimate for the trapezoidal rule; generalized-α's
+/// error constant is larger), so the solve adds a few SOLVE_TOL of the truncation error: the
+/// integrator keeps its order and its error constant. Refinement also stops when the
+/// correction has stopped shrinking below `FLOOR_TOL` of the acceleration: the round-off floor
+/// of a direct solve is about ε·cond(S), and cond(S) reaches 1e5-1e6 here (stiff membrane
+/// modes).
 pub const SOLVE_TOL: f64 = 1e-6;
 const FLOOR_TOL: f64 = 1e-10;
+/// The error estimate θ/(1-θ) of the last correction is a model of the alternating
+/// contraction, not a bound: over the paper's spin-up at ρ∞ = 0.8 the true error of the worst
+/// step was 1.2 times the estimate (a unit test compares every step with a direct solve), so
+/// refinement stops at half the tolerance (5 % more sweeps).
+const ESTIMATE_SAFETY: f64 = 2.0;
+/// A step whose length differs from the reference's by at most this fraction solves with the
+/// reference factors as they are. The c and k parts of S scale with h and h², and S⁻¹(γh c +
+/// βh² k) = 1 - μ S⁻¹ m has norm below one, so the solve error this leaves is below
+/// 2 STEP_ROUNDOFF |Δ|, 1/500 of SOLVE_TOL. Masters compute h as a difference of communication
+/// points, t_k+1 - t_k, which differs from the nominal step by round-off of t: 1e-13 of h at
+/// t = 10 s and 1e-9 at t = 1e5 s for h = 10 ms.
+pub const STEP_ROUNDOFF: f64 = 1e-9;
+/// A step whose length differs from the reference's by at most this fraction is refined on
+/// the reference factors (each sweep then multiplies by every term, K and m included, since
+/// their coefficients in S changed); a larger change refactors.
+pub const STEP_REFINED: f64 = 1e-2;
 /// Cost of a numeric refactorization in refinement sweeps (one product with ΔS and one
 /// solve): measured 13, 24 and 33 on the 8×4, 16×8 and 32×16 meshes (benches/plate.rs).
 const REFACTOR_COST_IN_SWEEPS: u32 = 20;
 
 #[derive(Clone, Debug)]
-pub struct Newmark {
+pub struct GeneralizedAlpha {
+    scheme: Scheme,
     effective: SparseLu,
     mass: SparseLlt,
     memo: FactorMemo,
@@ -99,6 +196,8 @@ pub struct Newmark {
     rhs: Vec<f64>,
     d_pred: Vec<f64>,
     v_pred: Vec<f64>,
+    /// b = (a - α_f q̈)/(1 - α_f), the acceleration the mass term of the step's equation sees.
+    a_mass: Vec<f64>,
     change: Vec<f64>,
     correction: Vec<f64>,
     product: Vec<f64>,
@@ -109,14 +208,15 @@ fn norm_inf(x: &[f64]) -> f64 {
     x.iter().fold(0.0, |m, v| m.max(v.abs()))
 }
 
-impl Newmark {
+impl GeneralizedAlpha {
     /// Symbolic analysis once, and the Cholesky factorization of the (constant) mass matrix on
     /// its own pattern (it has no couplings between the displacement components).
-    pub fn new(sys: &System) -> Result<Self> {
+    pub fn new(sys: &System, scheme: Scheme) -> Result<Self> {
         let n = sys.n();
         let (mass_pattern, mass_values) = sys.mass_matrix();
         let mass = SparseLlt::new(&mass_pattern, &mass_values)?;
-        Ok(Newmark {
+        Ok(GeneralizedAlpha {
+            scheme,
             effective: SparseLu::new(sys.pattern())?,
             mass,
             memo: FactorMemo::default(),
@@ -124,11 +224,16 @@ impl Newmark {
             rhs: vec![0.0; n],
             d_pred: vec![0.0; n],
             v_pred: vec![0.0; n],
+            a_mass: vec![0.0; n],
             change: vec![0.0; n],
             correction: vec![0.0; n],
             product: vec![0.0; n],
             stats: Stats::default(),
         })
+    }
+
+    pub fn scheme(&self) -> Scheme {
+        self.scheme
     }
 
     pub fn memo(&self) -> FactorMemo {
@@ -154,7 +259,8 @@ impl Newmark {
     }
 
     fn factor_at(&mut self, sys: &System, r: Reference) -> Result<()> {
-        sys.assemble_into(&r.hub, effective_op(r.h), &mut self.values);
+        let op = self.scheme.effective_op(r.h);
+        sys.assemble_into(&r.hub, op, &mut self.values);
         self.memo = FactorMemo::default();
         self.effective.refactor(&self.values)?;
         self.memo.reference = Some(r);
@@ -178,7 +284,8 @@ impl Newmark {
     }
 
     /// Replaces `st.a` by the acceleration consistent with the equation of motion at
-    /// `st.hub`: m q̈ = f - c q̇ - k q (m is constant, factored once).
+    /// `st.hub`, m q̈ = f - c q̇ - k q (m is constant, factored once), and starts the
+    /// generalized-α variable there.
     pub fn consistent_acceleration(&mut self, sys: &System, st: &mut State) {
         sys.load_into(&st.hub, &mut st.a);
         let minus = |op: Combination| op.scaled(-1.0);
@@ -191,11 +298,13 @@ impl Newmark {
             &mut st.a,
         );
         self.mass.solve_in_place(&mut st.a);
+        st.a_alpha.clone_from(&st.a);
     }
 
     /// Changes the hub motion of `st` to `hub` at the same instant: the acceleration jumps
-    /// with the inputs, m Δq̈ = Δf - Δc q̇ - Δk q. Only the hub terms change (K, m and the
-    /// Rayleigh damping cancel), so this touches a fraction of the matrices.
+    /// with the inputs, m Δq̈ = Δf - Δc q̇ - Δk q, and the generalized-α variable with it. Only
+    /// the hub terms change (K, m and the Rayleigh damping cancel), so this touches a fraction
+    /// of the matrices.
     pub fn change_hub(&mut self, sys: &System, st: &mut State, hub: &HubMotion) {
         let difference = |op: Combination| {
             let (new, old) = (sys.coefficients(hub, op), sys.coefficients(&st.hub, op));
@@ -212,19 +321,16 @@ impl Newmark {
         }
         sys.mul_add_sums_into(&[dc, dk], [&st.v, &st.d], &mut self.change);
         self.mass.solve_in_place(&mut self.change);
-        for (a, c) in st.a.iter_mut().zip(&self.change) {
+        for ((a, a_alpha), c) in st.a.iter_mut().zip(&mut st.a_alpha).zip(&self.change) {
             *a += c;
+            *a_alpha += c;
         }
         st.hub = *hub;
         self.memo.held_sweeps = 0;
     }
 
-    /// Advances `st` by `h` to the hub motion `hub_next` at t + h.
-    ///
-    /// The unknown is the change of acceleration over the step, Δ = q̈₊ - q̈: with the Taylor
-    /// predictors v* = v + h q̈ and d* = d + h v + h²/2 q̈ it solves
-    /// S Δ = f₊ - m q̈ - c₊ v* - k₊ d*, and q̈₊ = q̈ + Δ, v₊ = v + h/2 (q̈ + q̈₊),
-    /// d₊ = d + h v + h²/4 (q̈ + q̈₊).
+    /// Advances `st` by `h` to the hub motion `hub_next` at t + h (see the module docs for the
+    /// equations).
     pub fn step(
         &mut self,
         sys: &System,
@@ -232,16 +338,24 @@ impl Newmark {
         h: f64,
         hub_next: &HubMotion,
     ) -> Result<()> {
+        let Scheme {
+            alpha_f,
+            gamma,
+            beta,
+            ..
+        } = self.scheme;
+        let mu = self.scheme.mass_weight();
         for i in 0..st.d.len() {
-            self.v_pred[i] = st.v[i] + h * st.a[i];
-            self.d_pred[i] = st.d[i] + h * st.v[i] + 0.5 * h * h * st.a[i];
+            self.v_pred[i] = st.v[i] + h * st.a_alpha[i];
+            self.d_pred[i] = st.d[i] + h * st.v[i] + 0.5 * h * h * st.a_alpha[i];
+            self.a_mass[i] = (st.a_alpha[i] - alpha_f * st.a[i]) / (1.0 - alpha_f);
         }
         sys.load_into(hub_next, &mut self.rhs);
         let minus = |op: Combination| op.scaled(-1.0);
         sys.mul_add_ops_into(
             hub_next,
             [
-                (minus(Combination::MASS), &st.a),
+                (minus(Combination::MASS), &self.a_mass),
                 (minus(Combination::DAMPING), &self.v_pred),
                 (minus(Combination::STIFFNESS), &self.d_pred),
             ],
@@ -252,12 +366,13 @@ impl Newmark {
         let solved = self.solve_effective(sys, hub_next, held, h, &mut change, norm_inf(&st.a));
         self.change = change;
         solved?;
-        let hh = 0.25 * h * h;
+        let (h_gamma, hh_beta) = (gamma * h, beta * h * h);
         for i in 0..st.d.len() {
-            let sum = 2.0 * st.a[i] + self.change[i]; // q̈ + q̈₊
-            st.d[i] += h * st.v[i] + hh * sum;
-            st.v[i] += 0.5 * h * sum;
-            st.a[i] += self.change[i];
+            let delta = self.change[i];
+            st.d[i] = self.d_pred[i] + hh_beta * delta;
+            st.v[i] = self.v_pred[i] + h_gamma * delta;
+            st.a_alpha[i] += delta;
+            st.a[i] = self.a_mass[i] + mu * delta;
         }
         st.t += h;
         st.hub = *hub_next;
@@ -265,10 +380,20 @@ impl Newmark {
         Ok(())
     }
 
+    /// The reference a step of length `h` at `hub` solves against: `h` itself, or the
+    /// reference's step when the two differ by round-off only ([`STEP_ROUNDOFF`]).
+    fn target(&self, hub: &HubMotion, h: f64) -> Reference {
+        let h = match self.memo.reference {
+            Some(r) if (h - r.h).abs() <= STEP_ROUNDOFF * r.h => r.h,
+            _ => h,
+        };
+        Reference { hub: *hub, h }
+    }
+
     /// x = S(hub, h)⁻¹ rhs, by refinement on the reference factors or a refactorization.
     ///
     /// With x₀ = S_ref⁻¹ b the refinement corrections obey δ_{k+1} = -S_ref⁻¹ ΔS δ_k,
-    /// ΔS = S - S_ref, so each sweep is one product with ΔS (only the terms the hub motion
+    /// ΔS = S - S_ref, so each sweep is one product with ΔS (only the terms whose coefficients
     /// changed) and one pair of triangular solves. x is the step's change of acceleration, so
     /// the tolerance relative to |x| is a tolerance relative to the local truncation error
     /// (see [`SOLVE_TOL`]); `floor_scale` (|q̈|) sets the round-off floor.
@@ -281,8 +406,11 @@ impl Newmark {
         x: &mut [f64],
         floor_scale: f64,
     ) -> Result<()> {
-        let current = Reference { hub: *hub, h };
-        let usable = self.memo.reference.is_some_and(|r| r.h == h);
+        let current = self.target(hub, h);
+        let usable = self
+            .memo
+            .reference
+            .is_some_and(|r| (current.h - r.h).abs() <= STEP_REFINED * r.h);
         if !usable || self.refactor_is_cheaper(held) {
             self.factor_at(sys, current)?;
         }
@@ -334,11 +462,11 @@ impl Newmark {
         if reference == current {
             return Some(0);
         }
-        let h = current.h;
-        let mut delta = sys.coefficients(&current.hub, effective_op(h));
+        let s = self.scheme;
+        let mut delta = sys.coefficients(&current.hub, s.effective_op(current.h));
         for (d, r) in delta
             .iter_mut()
-            .zip(sys.coefficients(&reference.hub, effective_op(h)))
+            .zip(sys.coefficients(&reference.hub, s.effective_op(reference.h)))
         {
             *d = r - *d; // -(S - S_ref)
         }
@@ -366,7 +494,8 @@ impl Newmark {
             // below θ/(1-θ) of the last correction with θ the larger of the last two.
             let theta = size / previous;
             let bound = theta.max(previous_theta);
-            if bound < 1.0 && size * bound / (1.0 - bound) <= SOLVE_TOL * norm_inf(x) {
+            let estimate = size * bound / (1.0 - bound);
+            if bound < 1.0 && ESTIMATE_SAFETY * estimate <= SOLVE_TOL * norm_inf(x) {
                 return Some(sweep);
             }
             let stalled = theta >= if sweep == 1 { 1.0 } else { MAX_CONTRACTION };
@@ -381,19 +510,10 @@ impl Newmark {
     }
 }
 
-/// S = m + h/2 c + h²/4 k.
-pub fn effective_op(h: f64) -> Combination {
-    Combination {
-        m: 1.0,
-        c: 0.5 * h,
-        k: 0.25 * h * h,
-    }
-}
-
 /// Quadratic energy of the rotating frame at constant hub motion (the Jacobi integral),
 /// ½ q̇ᵀ m q̇ + ½ qᵀ k q - fᵀ q. With c skew-symmetric (gyroscopic, no damping) and k
-/// symmetric it is conserved by the exact flow and, to round-off, by the average-acceleration
-/// rule.
+/// symmetric it is conserved by the exact flow and, to round-off, by the trapezoidal rule
+/// (ρ∞ = 1); ρ∞ < 1 dissipates it.
 pub fn jacobi_energy(sys: &System, st: &State) -> f64 {
     let n = st.d.len();
     let (mut kd, mut f) = (vec![0.0; n], vec![0.0; n]);
@@ -414,6 +534,10 @@ mod tests {
     use super::*;
     use crate::params::Params;
 
+    fn default_scheme() -> Scheme {
+        Scheme::new(crate::variables::SPECTRAL_RADIUS_DEFAULT)
+    }
+
     fn system() -> System {
         let p = Params {
             n_elements_length: 4,
@@ -424,7 +548,7 @@ mod tests {
     }
 
     /// A deformed, moving state whose acceleration is consistent at `hub`.
-    fn moving_state(sys: &System, solver: &mut Newmark, hub: HubMotion) -> State {
+    fn moving_state(sys: &System, solver: &mut GeneralizedAlpha, hub: HubMotion) -> State {
         let n = sys.n();
         let mut st = State::at_rest(n, 0.0, hub);
         for i in 0..n {
@@ -438,7 +562,7 @@ mod tests {
     #[test]
     fn input_jump_through_the_hub_terms_equals_a_full_recomputation() {
         let sys = system();
-        let mut solver = Newmark::new(&sys).unwrap();
+        let mut solver = GeneralizedAlpha::new(&sys, default_scheme()).unwrap();
         let before = HubMotion {
             omega: [0.2, 3.0, -0.4],
             domega: [0.1, 2.0, 0.3],
@@ -463,23 +587,26 @@ mod tests {
     }
 
     /// Takes a step of `solver` and the same step by a new solver, which factors at `next`
-    /// (a direct solve); returns their difference in q̈₊ relative to the step's change Δ.
+    /// (a direct solve); returns their difference in the solved unknown, the generalized-α
+    /// acceleration a₊, relative to the step's change Δ = a₊ - a.
     fn step_against_direct(
         sys: &System,
-        solver: &mut Newmark,
+        solver: &mut GeneralizedAlpha,
         st: &mut State,
         h: f64,
         next: &HubMotion,
     ) -> f64 {
         let mut direct = st.clone();
-        Newmark::new(sys)
+        GeneralizedAlpha::new(sys, solver.scheme())
             .unwrap()
             .step(sys, &mut direct, h, next)
             .unwrap();
-        let a0 = st.a.clone();
+        let a0 = st.a_alpha.clone();
         solver.step(sys, st, h, next).unwrap();
-        let change: Vec<f64> = direct.a.iter().zip(&a0).map(|(a, b)| a - b).collect();
-        let error: Vec<f64> = st.a.iter().zip(&direct.a).map(|(a, b)| a - b).collect();
+        let change: Vec<f64> = direct.a_alpha.iter().zip(&a0).map(|(a, b)| a - b).collect();
+        let error: Vec<f64> = (st.a_alpha.iter().zip(&direct.a_alpha))
+            .map(|(a, b)| a - b)
+            .collect();
         norm_inf(&error) / norm_inf(&change)
     }
 
@@ -489,7 +616,7 @@ mod tests {
         // its own hub motion (a direct solve): the accelerations differ by no more than the
         // solve tolerance allows, SOLVE_TOL |Δ|; without refinement they differ by θ |Δ|.
         let sys = system();
-        let mut solver = Newmark::new(&sys).unwrap();
+        let mut solver = GeneralizedAlpha::new(&sys, default_scheme()).unwrap();
         let hub = HubMotion::paper_spin_up(2.5, 5.0, 20.0);
         let h = 0.01;
         let mut st = moving_state(&sys, &mut solver, hub);
@@ -508,13 +635,14 @@ mod tests {
         // refactors once the sweeps at the held motion reach the cost of a refactorization,
         // and from then on the steps are exact.
         let sys = system();
-        let mut solver = Newmark::new(&sys).unwrap();
+        let mut solver = GeneralizedAlpha::new(&sys, default_scheme()).unwrap();
         let ramp = |k: usize| HubMotion::paper_spin_up(2.0 + 0.01 * k as f64, 5.0, 20.0);
         let mut st = moving_state(&sys, &mut solver, ramp(0));
         for k in 1..=40 {
             solver.step(&sys, &mut st, 0.01, &ramp(k)).unwrap();
         }
-        let counts = |s: &Newmark| (s.stats.refinement_iterations, s.stats.refactorizations);
+        let counts =
+            |s: &GeneralizedAlpha| (s.stats.refinement_iterations, s.stats.refactorizations);
         let (sweeps_0, refactors_0) = counts(&solver);
         solver.step(&sys, &mut st, 0.01, &ramp(40)).unwrap();
         let per_step = counts(&solver).0 - sweeps_0;
@@ -563,7 +691,7 @@ mod tests {
         // after a sweep is not its own contraction times its correction. Each step against a
         // direct solve from the same state: within SOLVE_TOL |Δ| at every step.
         let sys = System::new(crate::fem::assemble(&Params::default()), true, (0.0, 0.0));
-        let mut solver = Newmark::new(&sys).unwrap();
+        let mut solver = GeneralizedAlpha::new(&sys, default_scheme()).unwrap();
         let (h, spin_up) = (1.0 / 30.0, |t| HubMotion::paper_spin_up(t, 5.0, 20.0));
         let mut st = State::at_rest(sys.n(), 0.0, spin_up(0.0));
         let mut worst: f64 = 0.0;
