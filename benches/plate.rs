@@ -32,10 +32,11 @@ fn spin_up(t: f64, omega: f64) -> HubMotion {
 
 /// Communication step (= internal step) of the whole spin-up on a mesh: the largest 1/k s that
 /// keeps the peak tip deflection within 0.2 % of the fine reference (the summary prints the
-/// error it gives). Newmark's error is about -9 dt² cm on the 5.2 cm peak; the 8×4 mesh's own
-/// error, +0.06 %, leaves room for a larger step there than on the finer meshes.
+/// error it gives). The integrator's error is about -9 dt² cm on the 5.2 cm peak (ρ∞ = 1;
+/// the default ρ∞ = 0.7 adds 0.03 % at 1/32 s); the 8×4 mesh's own error, +0.06 %, leaves room
+/// for a larger step there than on the finer meshes.
 fn spin_up_step(nx: i32) -> f64 {
-    if nx <= 8 { 1.0 / 30.0 } else { 1.0 / 32.0 }
+    if nx <= 8 { 1.0 / 30.0 } else { 1.0 / 34.0 }
 }
 
 /// A plate for the whole spin-up: internal step = communication step = `step`.
@@ -61,8 +62,9 @@ fn set_inputs_at(plate: &mut Plate, t: f64) {
 /// set, the plate ramps the inputs over the step, and the outputs are read. Construction
 /// (assembly, symbolic analysis: the `assembly` group) is not part of it. Returns the peak tip
 /// u3, the solver's counters for this run, and the seconds spent in the spin-up (t < 5 s; the
-/// rest of the run is at constant spin).
-fn whole_spin_up(plate: &mut Plate, step: f64) -> (f64, Stats, f64) {
+/// rest of the run is at constant spin). `timing` gives the step lengths: exact, or as a
+/// master computes them, differences of the communication points t_k = k · step.
+fn whole_spin_up(plate: &mut Plate, step: f64, timing: Timing) -> (f64, Stats, f64) {
     let before = plate.solver_stats();
     let start = Instant::now();
     let mut ramp = 0.0;
@@ -74,7 +76,11 @@ fn whole_spin_up(plate: &mut Plate, step: f64) -> (f64, Stats, f64) {
             ramp = start.elapsed().as_secs_f64();
         }
         set_inputs_at(plate, t);
-        plate.do_step(step).unwrap();
+        let h = match timing {
+            Timing::Exact => step,
+            Timing::Differences => (k + 1) as f64 * step - t,
+        };
+        plate.do_step(h).unwrap();
         peak = peak.max(plate.outputs().tip_u3);
     }
     let after = plate.solver_stats();
@@ -84,6 +90,14 @@ fn whole_spin_up(plate: &mut Plate, step: f64) -> (f64, Stats, f64) {
         refinement_iterations: after.refinement_iterations - before.refinement_iterations,
     };
     (peak, run, ramp)
+}
+
+/// How the whole spin-up's step lengths are computed.
+#[derive(Clone, Copy)]
+enum Timing {
+    Exact,
+    /// t_k+1 - t_k, as fmpy and most masters compute them (they differ by round-off).
+    Differences,
 }
 
 /// The floor of a step: one product with the effective matrix and one pair of triangular
@@ -221,7 +235,10 @@ fn benches(c: &mut Criterion) {
         let step = spin_up_step(nx);
         let mut plate = spin_up_plate(&params(nx, ny), step);
         g.bench_function(format!("{nx}x{ny}"), |b| {
-            b.iter(|| black_box(whole_spin_up(&mut plate, step)))
+            b.iter(|| black_box(whole_spin_up(&mut plate, step, Timing::Exact)))
+        });
+        g.bench_function(format!("jittered_h_{nx}x{ny}"), |b| {
+            b.iter(|| black_box(whole_spin_up(&mut plate, step, Timing::Differences)))
         });
     }
     g.finish();
@@ -242,7 +259,7 @@ fn seconds_per_call(calls: usize, mut f: impl FnMut()) -> f64 {
 fn summary() {
     let (fine_mesh, fine_step) = ((32, 16), 0.0025);
     let mut fine = spin_up_plate(&params(fine_mesh.0, fine_mesh.1), fine_step);
-    let (reference, _, _) = whole_spin_up(&mut fine, fine_step);
+    let (reference, _, _) = whole_spin_up(&mut fine, fine_step, Timing::Exact);
     println!(
         "\nsummary (best of 5 interleaved rounds); reference peak tip u3 {:.5} cm ({}x{} mesh, step {fine_step} s)",
         100.0 * reference,
@@ -250,7 +267,7 @@ fn summary() {
         fine_mesh.1
     );
     println!(
-        "{:>6} {:>5} {:>10} {:>12} {:>7} {:>14} {:>12} {:>7} {:>14} {:>11}",
+        "{:>6} {:>5} {:>10} {:>12} {:>7} {:>14} {:>12} {:>7} {:>14} {:>11} {:>13}",
         "mesh",
         "DOFs",
         "floor",
@@ -260,7 +277,8 @@ fn summary() {
         "const step",
         "ratio",
         "whole spin-up",
-        "peak error"
+        "peak error",
+        "jittered h ×"
     );
     let mut rows = Vec::new();
     for (nx, ny) in MESHES {
@@ -274,18 +292,30 @@ fn summary() {
         let before = stepping.plate.solver_stats();
         // Five rounds of each measurement, interleaved so that their minima come from the same
         // minutes of the machine; the whole spin-up's counters and spin-up share from its best.
-        let (mut t_floor, mut t_spin, mut t_const, mut t_whole) =
-            (f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY);
+        let (mut t_floor, mut t_spin, mut t_const, mut t_whole, mut t_jittered) = (
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::INFINITY,
+        );
+        let mut jittered_run = Stats::default();
         let (mut peak, mut run, mut t_ramp) = (0.0, Stats::default(), 0.0);
         for _ in 0..5 {
             t_floor = t_floor.min(seconds_per_call(calls, || floor.run()));
             t_spin = t_spin.min(seconds_per_call(calls, || stepping.step()));
             t_const = t_const.min(seconds_per_call(calls, || constant.step()));
             let t = Instant::now();
-            let result = whole_spin_up(&mut plate, step);
+            let result = whole_spin_up(&mut plate, step, Timing::Exact);
             let elapsed = t.elapsed().as_secs_f64();
             if elapsed < t_whole {
                 (t_whole, (peak, run, t_ramp)) = (elapsed, result);
+            }
+            let t = Instant::now();
+            let (_, counts, _) = whole_spin_up(&mut plate, step, Timing::Differences);
+            let elapsed = t.elapsed().as_secs_f64();
+            if elapsed < t_jittered {
+                (t_jittered, jittered_run) = (elapsed, counts);
             }
         }
         let after = stepping.plate.solver_stats();
@@ -293,7 +323,7 @@ fn summary() {
         let sweeps = (after.refinement_iterations - before.refinement_iterations) as f64 / steps;
         let refactors = (after.refactorizations - before.refactorizations) as f64 / steps;
         println!(
-            "{:>6} {n:>5} {:>7.1} µs {:>9.1} µs {:>6.2}× {:>6.2} 1/{:<5.0} {:>9.1} µs {:>6.2}× {:>11.2} ms {:>10.3} %",
+            "{:>6} {n:>5} {:>7.1} µs {:>9.1} µs {:>6.2}× {:>6.2} 1/{:<5.0} {:>9.1} µs {:>6.2}× {:>11.2} ms {:>10.3} % {:>12.2}×",
             format!("{nx}x{ny}"),
             1e6 * t_floor,
             1e6 * t_spin,
@@ -303,7 +333,8 @@ fn summary() {
             1e6 * t_const,
             t_const / t_floor,
             1e3 * t_whole,
-            100.0 * (peak - reference) / reference
+            100.0 * (peak - reference) / reference,
+            t_jittered / t_whole
         );
         rows.push((n as f64, t_floor, t_spin, t_whole));
         let half = run.steps as f64 / 2.0;
@@ -317,6 +348,14 @@ fn summary() {
             t_whole / t_floor,
             t_ramp / t_floor / half,
             (t_whole - t_ramp) / t_floor / half
+        );
+        println!(
+            "{:>6} with h = t_k+1 - t_k: {} sweeps, {} refactorizations (exact h: {}, {})",
+            "",
+            jittered_run.refinement_iterations,
+            jittered_run.refactorizations,
+            run.refinement_iterations,
+            run.refactorizations
         );
     }
     for w in rows.windows(2) {
