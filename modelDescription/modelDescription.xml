@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{fc771235-baed-f44e-3cd3-7d45560ea89f}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{362e7434-19b4-45b2-b74f-a05626b4a5dd}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -44,6 +44,7 @@
       <Enumeration>
         <Item name="finite_elements" value="1" description="ACM plate elements with bilinear membrane elements"/>
         <Item name="assumed_modes" value="2" description="products of beam functions (Yoo &amp; Chung 2001)"/>
+        <Item name="fe_modes" value="3" description="the finite elements projected on their lowest n_modes modes plus the static correction"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -114,7 +115,7 @@
     <ScalarVariable name="dynamic_stiffening" valueReference="18" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="discretization" valueReference="19" description="finite_elements (1) or assumed_modes (2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="discretization" valueReference="19" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Discretization" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="n_modes_length" valueReference="20" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact">
@@ -123,73 +124,75 @@
     <ScalarVariable name="n_modes_width" valueReference="21" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="rayleigh_alpha" valueReference="22" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_modes" valueReference="22" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="60" start="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="rayleigh_alpha" valueReference="23" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rayleigh_beta" valueReference="23" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rayleigh_beta" valueReference="24" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_internal_step" valueReference="24" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_internal_step" valueReference="25" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="spectral_radius" valueReference="25" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spectral_radius" valueReference="26" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3" valueReference="26" description="u3 at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3" valueReference="27" description="u3 at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_pos" valueReference="27" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_pos" valueReference="28" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_neg" valueReference="28" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_neg" valueReference="29" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_1" valueReference="29" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_1" valueReference="30" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_2" valueReference="30" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_2" valueReference="31" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_3" valueReference="31" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_3" valueReference="32" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_1" valueReference="32" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_1" valueReference="33" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_2" valueReference="33" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_2" valueReference="34" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_3" valueReference="34" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_3" valueReference="35" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_1" valueReference="35" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_1" valueReference="36" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_2" valueReference="36" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_2" valueReference="37" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_3" valueReference="37" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_3" valueReference="38" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_1" valueReference="38" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_1" valueReference="39" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_2" valueReference="39" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_2" valueReference="40" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_3" valueReference="40" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_3" valueReference="41" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="strain_energy" valueReference="41" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="strain_energy" valueReference="42" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9"/>
@@ -201,25 +204,26 @@
       <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="42" dependencies=""/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="43" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="42" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="43" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

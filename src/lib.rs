@@ -13,7 +13,8 @@
 //! - [`variables`]: the FMU's variable table (drives modelDescription.xml too)
 //! - [`params`]: parameters and validation; [`error`]: the error type
 //! - [`hub`]: hub motion → coefficients; [`basis`]: integrands shared by both discretizations
-//! - [`fem`]: mesh, ACM/bilinear element, assembly; [`modes`]: assumed modes
+//! - [`fem`]: mesh, ACM/bilinear element, assembly; [`modes`]: assumed modes; [`reduced`]: the
+//!   FE plate projected on its modes (fe_modes)
 //! - [`discrete`]: the discretized plate; [`system`]: the combined equation of motion
 //! - [`solver`]: generalized-α integration over a sparse LU; [`loads`]: root loads; [`modal`]: frequencies
 //! - [`model`]: `Plate`, the co-simulation slave without FFI types
@@ -38,6 +39,7 @@ pub mod modal;
 pub mod model;
 pub mod modes;
 pub mod params;
+pub mod reduced;
 pub mod reference;
 pub mod solver;
 pub mod system;

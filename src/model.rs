@@ -7,7 +7,7 @@ use crate::loads::{self, RootLoads};
 use crate::params::{Discretization, Params};
 use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State};
 use crate::system::System;
-use crate::{discrete::dot, fem, modes};
+use crate::{discrete::dot, fem, modes, reduced};
 use serde::{Deserialize, Serialize};
 
 /// What the plate reports after each step.
@@ -109,6 +109,9 @@ impl Plate {
         let disc = match params.discretization {
             Discretization::FiniteElements => fem::assemble(params),
             Discretization::AssumedModes => modes::assemble(params),
+            Discretization::FeModes => {
+                reduced::project(&fem::assemble(params), params.n_modes as usize)?.0
+            }
         };
         let sys = System::new(
             disc,

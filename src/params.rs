@@ -11,6 +11,31 @@ pub enum Discretization {
     FiniteElements,
     /// Products of beam functions (Yoo & Chung 2001), `n_modes_length × n_modes_width` for u3.
     AssumedModes,
+    /// The finite elements projected on their lowest `n_modes` modes at rest plus the static
+    /// correction (`crate::reduced`).
+    FeModes,
+}
+
+impl Discretization {
+    /// The enumeration value of the variable table (1-based item index).
+    pub fn index(self) -> i32 {
+        match self {
+            Discretization::FiniteElements => 1,
+            Discretization::AssumedModes => 2,
+            Discretization::FeModes => 3,
+        }
+    }
+
+    /// Inverse of [`Discretization::index`].
+    pub fn from_index(index: i32) -> Option<Self> {
+        [
+            Discretization::FiniteElements,
+            Discretization::AssumedModes,
+            Discretization::FeModes,
+        ]
+        .into_iter()
+        .find(|d| d.index() == index)
+    }
 }
 
 /// All parameters of a plate model. Field names are the FMU variable names.
@@ -42,6 +67,8 @@ pub struct Params {
     pub n_modes_length: i32,
     /// Assumed modes: free-free beam functions across the width (rigid 1 and y included).
     pub n_modes_width: i32,
+    /// fe_modes: free-vibration modes of the FE plate kept (the static correction is added).
+    pub n_modes: i32,
     /// Rayleigh damping C_R = α M + β K.
     pub rayleigh_alpha: f64,
     /// Rayleigh damping C_R = α M + β K.
@@ -70,13 +97,11 @@ impl Default for Params {
             n_elements_length: start("n_elements_length") as i32,
             n_elements_width: start("n_elements_width") as i32,
             dynamic_stiffening: start("dynamic_stiffening") != 0.0,
-            discretization: if start("discretization") == 2.0 {
-                Discretization::AssumedModes
-            } else {
-                Discretization::FiniteElements
-            },
+            discretization: Discretization::from_index(start("discretization") as i32)
+                .expect("the table's default is an item"),
             n_modes_length: start("n_modes_length") as i32,
             n_modes_width: start("n_modes_width") as i32,
+            n_modes: start("n_modes") as i32,
             rayleigh_alpha: start("rayleigh_alpha"),
             rayleigh_beta: start("rayleigh_beta"),
             max_internal_step: start("max_internal_step"),
@@ -162,6 +187,7 @@ impl Params {
         check("spectral_radius", self.spectral_radius, Closed, Closed)?;
         check("n_modes_length", self.n_modes_length as f64, Closed, Closed)?;
         check("n_modes_width", self.n_modes_width as f64, Closed, Closed)?;
+        check("n_modes", self.n_modes as f64, Closed, Closed)?;
         check(
             "n_elements_length",
             self.n_elements_length as f64,

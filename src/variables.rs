@@ -71,6 +71,10 @@ pub const DISCRETIZATION_ITEMS: &[(&str, &str)] = &[
         "assumed_modes",
         "products of beam functions (Yoo & Chung 2001)",
     ),
+    (
+        "fe_modes",
+        "the finite elements projected on their lowest n_modes modes plus the static correction",
+    ),
 ];
 
 /// Default generalized-alpha spectral radius rho_inf (see the integrator's module docs for
@@ -245,8 +249,8 @@ pub const VARIABLES: &[Variable] = &[
         unit: "",
         start: 1.0,
         min: Some(1.0),
-        max: Some(2.0),
-        description: "finite_elements (1) or assumed_modes (2)",
+        max: Some(3.0),
+        description: "finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)",
     },
     Variable {
         name: "n_modes_length",
@@ -267,6 +271,16 @@ pub const VARIABLES: &[Variable] = &[
         min: Some(1.0),
         max: Some(6.0),
         description: "assumed modes: free-free beam functions across the width (1 and y included)",
+    },
+    Variable {
+        name: "n_modes",
+        causality: Parameter,
+        ty: VarType::Integer,
+        unit: "",
+        start: 6.0,
+        min: Some(1.0),
+        max: Some(60.0),
+        description: "fe_modes: free-vibration modes kept (plus the static correction of the hub loads)",
     },
     bounded(
         real(

@@ -417,7 +417,7 @@ fn bad_parameters_are_refused_at_exit_initialization_mode() {
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
     assert!(f.last_message().contains("n_elements_width"));
     // Refused at once: an enumeration value outside the items, a non-finite parameter.
-    assert_eq!(f.set_integer("discretization", 3), ERROR);
+    assert_eq!(f.set_integer("discretization", 4), ERROR);
     assert!(f.last_message().contains("discretization"));
     assert_eq!(f.set_real("width", f64::INFINITY), ERROR);
     assert!(f.last_message().contains("width"));

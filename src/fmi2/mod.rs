@@ -341,12 +341,10 @@ fn param_value(p: &Params, name: &str) -> Option<f64> {
         "n_elements_length" => p.n_elements_length as f64,
         "n_elements_width" => p.n_elements_width as f64,
         "dynamic_stiffening" => p.dynamic_stiffening as i32 as f64,
-        "discretization" => match p.discretization {
-            Discretization::FiniteElements => 1.0,
-            Discretization::AssumedModes => 2.0,
-        },
+        "discretization" => p.discretization.index() as f64,
         "n_modes_length" => p.n_modes_length as f64,
         "n_modes_width" => p.n_modes_width as f64,
+        "n_modes" => p.n_modes as f64,
         "rayleigh_alpha" => p.rayleigh_alpha,
         "rayleigh_beta" => p.rayleigh_beta,
         "max_internal_step" => p.max_internal_step,
@@ -370,19 +368,17 @@ fn set_param_value(p: &mut Params, name: &str, value: f64) -> CallResult<()> {
         "n_elements_width" => p.n_elements_width = int,
         "dynamic_stiffening" => p.dynamic_stiffening = value != 0.0,
         "discretization" => {
-            p.discretization = match int {
-                1 => Discretization::FiniteElements,
-                2 => Discretization::AssumedModes,
-                _ => {
-                    return fail(format!(
-                        "discretization = {int}: valid values are 1 (finite_elements) and 2 \
-                         (assumed_modes)"
-                    ));
-                }
-            }
+            p.discretization = Discretization::from_index(int).ok_or_else(|| {
+                Fault::from(Error::InvalidParameter {
+                    name: "discretization",
+                    value,
+                    valid: "1 (finite_elements), 2 (assumed_modes) or 3 (fe_modes)".into(),
+                })
+            })?
         }
         "n_modes_length" => p.n_modes_length = int,
         "n_modes_width" => p.n_modes_width = int,
+        "n_modes" => p.n_modes = int,
         "rayleigh_alpha" => p.rayleigh_alpha = value,
         "rayleigh_beta" => p.rayleigh_beta = value,
         "max_internal_step" => p.max_internal_step = value,

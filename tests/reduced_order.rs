@@ -1,0 +1,161 @@
+//! The reduced-order variant (fe_modes) against the full finite-element model of the same
+//! mesh, an independent computation of the same physics: the paper's spin-up peaks, the first
+//! three frequencies at constant spin about a2 and a3 (with the gyroscopic coupling) and a
+//! general 3-axis motion with a translating hub. `cargo test --release --test reduced_order --
+//! --nocapture` prints the accuracy table of the README.
+
+mod common;
+
+use common::{run, spin_up};
+use flexplate::{Discretization, HubMotion, Outputs, Params, Plate, modal};
+
+fn reduced(n_modes: i32) -> Params {
+    Params {
+        discretization: Discretization::FeModes,
+        n_modes,
+        ..Params::default()
+    }
+}
+
+/// Peak tip_u3 and peak |root_moment_2| of the paper's spin-up to Ω (10 ms held steps, 10 s).
+fn spin_up_peaks(p: &Params, omega: f64) -> [f64; 2] {
+    let mut plate = Plate::try_new(p).unwrap();
+    let history = run(&mut plate, 0.01, 10.0, |t| spin_up(t, 5.0, omega)).unwrap();
+    history.iter().fold([0.0f64; 2], |[tip, moment], (_, o)| {
+        [tip.max(o.tip_u3), moment.max(o.root.moment[1].abs())]
+    })
+}
+
+/// Largest relative error of the first three frequencies over spins 0..=max about `axis`.
+fn frequency_error(full: &Plate, rom: &Plate, axis: usize, max: f64) -> f64 {
+    let mut worst: f64 = 0.0;
+    for k in 0..=(max / 5.0) as usize {
+        let mut omega = [0.0; 3];
+        omega[axis] = 5.0 * k as f64;
+        let f = modal::frequencies(full.system(), omega, true, 3).unwrap();
+        let r = modal::frequencies(rom.system(), omega, true, 3).unwrap();
+        for (a, b) in f.iter().zip(&r) {
+            worst = worst.max((b / a - 1.0).abs());
+        }
+    }
+    worst
+}
+
+/// A general motion: a 3-axis spin-up with cross-axis rates and a translating hub point.
+fn three_axis(t: f64) -> HubMotion {
+    let s = spin_up(t, 4.0, 1.0).omega[1]; // 0 → 1 smoothly over 4 s
+    let ds = spin_up(t, 4.0, 1.0).domega[1];
+    HubMotion {
+        omega: [2.0 * s, 8.0 * s, -3.0 * s],
+        domega: [2.0 * ds, 8.0 * ds, -3.0 * ds],
+        accel: [0.5 * (3.0 * t).sin(), -0.4 * s, 1.5 * (2.0 * t).cos()],
+    }
+}
+
+fn all_outputs(o: &Outputs) -> [f64; 9] {
+    let r = &o.root;
+    [
+        o.tip_u3,
+        o.tip_u3_corner_pos,
+        o.tip_u3_corner_neg,
+        r.force[0],
+        r.force[1],
+        r.force[2],
+        r.moment[0],
+        r.moment[1],
+        r.moment[2],
+    ]
+}
+
+/// Largest error of each output over the run, relative to that output's peak in the full run.
+fn three_axis_error(full: &Params, rom: &Params) -> f64 {
+    let history = |p: &Params| {
+        let mut plate = Plate::try_new(p).unwrap();
+        run(&mut plate, 0.01, 6.0, three_axis).unwrap()
+    };
+    let (f, r) = (history(full), history(rom));
+    (0..9)
+        .map(|i| {
+            let peak = f
+                .iter()
+                .fold(0.0f64, |m, (_, o)| m.max(all_outputs(o)[i].abs()));
+            let error = f.iter().zip(&r).fold(0.0f64, |m, ((_, a), (_, b))| {
+                m.max((all_outputs(a)[i] - all_outputs(b)[i]).abs())
+            });
+            error / peak
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn reduced_order_variant_matches_the_full_model_of_its_mesh() {
+    let full = Params::default();
+    let full_plate = Plate::try_new(&full).unwrap();
+    let reference = [10.0, 20.0].map(|omega| spin_up_peaks(&full, omega));
+    println!(
+        "| n_modes | DOFs | Ω = 10 tip, moment | Ω = 20 tip, moment | f1-3 about a2 / a3 ≤ 20 rad/s | ≤ 30 rad/s | 3-axis motion |"
+    );
+    let default = flexplate::variables::VARIABLES
+        [flexplate::variables::index_of("n_modes").unwrap()]
+    .start as i32;
+    for n_modes in [2, 3, 4, 6, 8, 12] {
+        let p = reduced(n_modes);
+        let rom = Plate::try_new(&p).unwrap();
+        let peaks = [10.0, 20.0].map(|omega| spin_up_peaks(&p, omega));
+        let peak_errors: Vec<f64> = (0..2)
+            .flat_map(|c| (0..2).map(move |i| (c, i)))
+            .map(|(c, i)| peaks[c][i] / reference[c][i] - 1.0)
+            .collect();
+        let to_20 = [1, 2].map(|axis| frequency_error(&full_plate, &rom, axis, 20.0));
+        let to_30 = [1, 2].map(|axis| frequency_error(&full_plate, &rom, axis, 30.0));
+        let motion = three_axis_error(&full, &p);
+        println!(
+            "| {n_modes} | {} | {:+.1e}, {:+.1e} | {:+.1e}, {:+.1e} | {:.1e} / {:.1e} | {:.1e} / {:.1e} | {:.1e} |",
+            rom.system().n(),
+            peak_errors[0],
+            peak_errors[1],
+            peak_errors[2],
+            peak_errors[3],
+            to_20[0],
+            to_20[1],
+            to_30[0],
+            to_30[1],
+            motion
+        );
+        if n_modes == default {
+            // The bounds for the default: peaks within 0.2 %, the first three
+            // frequencies within 0.5 % up to 20 rad/s.
+            assert!(
+                peak_errors.iter().all(|e| e.abs() < 2e-3),
+                "{peak_errors:?}"
+            );
+            assert!(to_20.iter().all(|e| *e < 5e-3), "{to_20:?}");
+            assert!(motion < 1e-2, "3-axis motion: {motion}");
+        }
+    }
+}
+
+#[test]
+fn the_static_correction_carries_the_centrifugal_stretch() {
+    // The in-plane stretch under a held spin, which only the static correction carries (the
+    // lowest modes are all bending): root_force_1's elastic part at rest in the spinning frame
+    // (Rayleigh damping settles the bending that the spin-up's Coriolis coupling excites).
+    let hub = HubMotion::spin(1, 15.0);
+    let settled_elastic_force = |p: &Params| {
+        let damped = Params {
+            rayleigh_alpha: 2.0 * 0.7 * 12.57,
+            ..p.clone()
+        };
+        let mut plate = Plate::try_new(&damped).unwrap();
+        plate.start_at(0.0, hub).unwrap();
+        let history = run(&mut plate, 0.01, 4.0, |_| hub).unwrap();
+        history.last().unwrap().1.root.force_elastic()[0]
+    };
+    let (f, r) = (
+        settled_elastic_force(&Params::default()),
+        settled_elastic_force(&reduced(2)),
+    );
+    println!("settled elastic root_force_1 at 15 rad/s: full {f:e} N, fe_modes(2) {r:e} N");
+    assert!(f.abs() > 1e-3, "{f}");
+    assert!((r / f - 1.0).abs() < 1e-3, "{r} vs {f}");
+}
