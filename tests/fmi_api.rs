@@ -4,8 +4,10 @@ mod capi;
 use capi::*;
 
 use flexplate::fmi2::ffi::*;
-use flexplate::fmi2::{FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE, GUID};
-use std::ffi::{CStr, CString, c_char};
+use flexplate::fmi2::{
+    FMI2_CO_SIMULATION, FMI2_LAST_SUCCESSFUL_TIME, FMI2_MODEL_EXCHANGE, FMI2_TERMINATED, GUID,
+};
+use std::ffi::{CStr, CString, c_char, c_int};
 use std::ptr::{null, null_mut};
 
 const OUTPUTS: [&str; 4] = ["tip_u3", "root_force_1", "root_moment_2", "strain_energy"];
@@ -85,13 +87,17 @@ fn happy_path_paper_spin_up() {
         "fmi2LastSuccessfulTime"
     );
     assert!((t - 0.5).abs() < 1e-12);
-    // The stop time is defined: a step past it is refused.
+    // The stop time is defined: a step past it is an error (the master's; left by setting
+    // the state saved at the stop time).
+    let at_stop = f.get_state();
     assert_eq!(f.step(0.5, h), ERROR);
     assert!(
         f.last_message().contains("stopTime"),
         "{}",
         f.last_message()
     );
+    f.assert_in_error_state();
+    assert_eq!(f.set_state(at_stop), OK);
     assert_eq!(unsafe { fmi2Terminate(f.c) }, OK);
     assert!(f.get_real("tip_u3").is_finite());
     assert_eq!(f.step(0.5, h), ERROR);
@@ -108,35 +114,71 @@ fn variable_step_sizes_and_communication_point_tolerance() {
     }
     // The master's time may differ from the FMU's by round-off (relative tolerance) ...
     assert_eq!(f.step(t * (1.0 + 1e-13), 0.01), OK);
-    // ... but not by a real gap.
-    assert_eq!(f.step(t + 0.5, 0.01), ERROR);
-    assert!(f.last_message().contains("currentCommunicationPoint"));
-    assert_eq!(f.step(t + 0.01, 0.0), ERROR);
-    assert_eq!(f.step(t + 0.01, -0.1), ERROR);
-    assert_eq!(f.step(t + 0.01, f64::NAN), ERROR);
+    t += 0.01;
+    // ... but not by a real gap; nor may a step be empty, negative or NaN. Each is an error
+    // (and the error state, left by setting the state saved at t).
+    let at_t = f.get_state();
+    for (t_bad, h, what) in [
+        (t + 0.5, 0.01, "currentCommunicationPoint"),
+        (t, 0.0, "communicationStepSize = 0"),
+        (t, -0.1, "communicationStepSize = -0.1"),
+        (t, f64::NAN, "communicationStepSize = NaN"),
+    ] {
+        assert_eq!(f.step(t_bad, h), ERROR, "{what}");
+        assert!(f.last_message().contains(what), "{}", f.last_message());
+        f.assert_in_error_state();
+        assert_eq!(f.set_state(at_t), OK);
+    }
+    assert_eq!(f.step(t, 0.01), OK);
+}
+
+/// Asserts that `status` is the fmi2Error of `call` (its message says `what`), that the
+/// instance is in the error state, and leaves that state by fmi2Reset.
+fn refused_then_reset(f: &Fmu, status: c_int, call: &str, what: &str) {
+    assert_eq!(status, ERROR, "{call}");
+    let msg = f.last_message();
+    assert!(
+        msg.starts_with(&format!("{call}: ")) && msg.contains(what),
+        "{msg}"
+    );
+    f.assert_in_error_state();
+    assert_eq!(f.reset(), OK);
 }
 
 #[test]
-fn illegal_call_order_is_refused_and_harmless() {
+fn illegal_calls_are_refused_and_enter_the_error_state() {
+    const ILLEGAL: &str = "illegal call sequence";
     let f = Fmu::new(false);
-    assert_eq!(f.step(0.0, 0.01), ERROR);
-    assert!(
-        f.last_message()
-            .contains("fmi2DoStep: illegal call sequence")
-    );
-    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
     let mut v = 0.0;
-    assert_eq!(unsafe { fmi2GetReal(f.c, &vr("tip_u3"), 1, &mut v) }, ERROR);
-    assert_eq!(unsafe { fmi2Terminate(f.c) }, ERROR);
-    assert_eq!(unsafe { fmi2CancelStep(f.c) }, ERROR);
-    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
-    assert_eq!(f.setup(0.0, None), ERROR);
-    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, ERROR);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
-    // Model Exchange is refused with a message.
-    assert_eq!(unsafe { fmi2SetTime(f.c, 0.0) }, ERROR);
-    assert!(f.last_message().contains("Model Exchange"));
+    // Instantiated.
+    refused_then_reset(&f, f.step(0.0, 0.01), "fmi2DoStep", ILLEGAL);
+    let status = unsafe { fmi2ExitInitializationMode(f.c) };
+    refused_then_reset(&f, status, "fmi2ExitInitializationMode", ILLEGAL);
+    let status = unsafe { fmi2GetReal(f.c, &vr("tip_u3"), 1, &mut v) };
+    refused_then_reset(&f, status, "fmi2GetReal", ILLEGAL);
+    let status = unsafe { fmi2Terminate(f.c) };
+    refused_then_reset(&f, status, "fmi2Terminate", ILLEGAL);
+    let status = unsafe { fmi2CancelStep(f.c) };
+    refused_then_reset(&f, status, "fmi2CancelStep", ILLEGAL);
+    // InitializationMode.
+    let enter = || unsafe { fmi2EnterInitializationMode(f.c) };
+    assert_eq!(enter(), OK);
+    refused_then_reset(&f, f.setup(0.0, None), "fmi2SetupExperiment", ILLEGAL);
+    assert_eq!(enter(), OK);
+    refused_then_reset(&f, enter(), "fmi2EnterInitializationMode", ILLEGAL);
+    // StepComplete.
+    assert_eq!(f.init(&[], &[], &[]), OK);
+    let status = unsafe { fmi2ExitInitializationMode(f.c) };
+    refused_then_reset(&f, status, "fmi2ExitInitializationMode", ILLEGAL);
+    // Terminated.
+    assert_eq!(f.init(&[], &[], &[]), OK);
+    assert_eq!(unsafe { fmi2Terminate(f.c) }, OK);
+    refused_then_reset(&f, f.step(0.0, 0.01), "fmi2DoStep", ILLEGAL);
+    // Unsupported functions are errors too; Model Exchange is refused with a message.
+    assert_eq!(f.init(&[], &[], &[]), OK);
+    let status = unsafe { fmi2SetTime(f.c, 0.0) };
+    refused_then_reset(&f, status, "fmi2SetTime", "Model Exchange");
+    assert_eq!(f.init(&[], &[], &[]), OK);
     let mut info = fmi2EventInfo {
         newDiscreteStatesNeeded: 0,
         terminateSimulation: 0,
@@ -145,17 +187,22 @@ fn illegal_call_order_is_refused_and_harmless() {
         nextEventTimeDefined: 0,
         nextEventTime: 0.0,
     };
-    assert_eq!(unsafe { fmi2NewDiscreteStates(f.c, &mut info) }, ERROR);
-    assert_eq!(unsafe { fmi2GetDerivatives(f.c, null_mut(), 0) }, ERROR);
+    let status = unsafe { fmi2NewDiscreteStates(f.c, &mut info) };
+    refused_then_reset(&f, status, "fmi2NewDiscreteStates", "Model Exchange");
+    assert_eq!(f.init(&[], &[], &[]), OK);
+    let status = unsafe { fmi2GetRealOutputDerivatives(f.c, null(), 0, null(), null_mut()) };
+    refused_then_reset(&f, status, "fmi2GetRealOutputDerivatives", "not provided");
+    // A status that cannot be given is fmi2Discard, which does not end the instance.
+    assert_eq!(f.init(&[], &[], &[]), OK);
     let mut status = 0;
     assert_eq!(unsafe { fmi2GetStatus(f.c, 0, &mut status) }, DISCARD);
-    assert_eq!(
-        unsafe { fmi2GetRealOutputDerivatives(f.c, null(), 0, null(), null_mut()) },
-        ERROR
-    );
-    // After all of that the instance still works.
     assert_eq!(f.step(0.0, 0.01), OK);
-    assert!(f.messages().iter().all(|m| m.0 == ERROR || m.0 == DISCARD));
+    // Logging off: only the errors were logged (the fmi2Discard is a debug message).
+    assert!(
+        f.messages().iter().all(|m| m.0 == ERROR),
+        "{:?}",
+        f.messages()
+    );
 }
 
 #[test]
@@ -191,6 +238,17 @@ fn null_arguments_are_refused_and_null_zero_arrays_accepted() {
     let f = Fmu::initialized(&[], &[], &[]);
     let mut v = 0.0;
     let r = vr("tip_u3");
+    let ok = f.get_state();
+    // Each refusal is an fmi2Error naming the argument; the state `ok` leaves the error state.
+    let refused = |status: c_int, what: &str| {
+        assert_eq!(status, ERROR, "{what}");
+        assert!(
+            f.last_message().contains(what),
+            "{what}: {}",
+            f.last_message()
+        );
+        assert_eq!(f.set_state(ok), OK);
+    };
     unsafe {
         assert_eq!(fmi2GetReal(f.c, null(), 0, null_mut()), OK);
         assert_eq!(fmi2SetReal(f.c, null(), 0, null()), OK);
@@ -202,40 +260,71 @@ fn null_arguments_are_refused_and_null_zero_arrays_accepted() {
             OK
         );
         assert_eq!(fmi2SetDebugLogging(f.c, 1, 0, null()), OK);
-        assert_eq!(fmi2GetReal(f.c, null(), 1, &mut v), ERROR);
-        assert!(f.last_message().contains("vr[] is NULL"));
-        assert_eq!(fmi2GetReal(f.c, &r, 1, null_mut()), ERROR);
-        assert!(f.last_message().contains("value[] is NULL"));
-        assert_eq!(fmi2SetReal(f.c, &vr("omega_1"), 1, null()), ERROR);
-        assert_eq!(fmi2SetDebugLogging(f.c, 1, 1, null()), ERROR);
-        assert_eq!(fmi2GetFMUstate(f.c, null_mut()), ERROR);
-        assert_eq!(fmi2FreeFMUstate(f.c, null_mut()), ERROR);
-        assert_eq!(
-            fmi2SerializedFMUstateSize(f.c, null_mut(), null_mut()),
-            ERROR
+        refused(fmi2GetReal(f.c, null(), 1, &mut v), "vr[] is NULL");
+        refused(fmi2GetReal(f.c, &r, 1, null_mut()), "value[] is NULL");
+        refused(
+            fmi2SetReal(f.c, &vr("omega_1"), 1, null()),
+            "value[] is NULL",
         );
-        assert_eq!(fmi2GetRealStatus(f.c, 2, null_mut()), ERROR);
+        refused(
+            fmi2SetDebugLogging(f.c, 1, 1, null()),
+            "categories[] is NULL",
+        );
+        refused(fmi2GetFMUstate(f.c, null_mut()), "FMUstate is NULL");
+        refused(
+            fmi2SerializedFMUstateSize(f.c, ok, null_mut()),
+            "size is NULL",
+        );
+        refused(fmi2GetRealStatus(f.c, 2, null_mut()), "value is NULL");
         let mut s: fmi2FMUstate = null_mut();
-        assert_eq!(fmi2DeSerializeFMUstate(f.c, null(), 10, &mut s), ERROR);
-        assert_eq!(fmi2SetFMUstate(f.c, null_mut()), ERROR);
-        // Freeing a NULL state is a no-op.
+        refused(
+            fmi2DeSerializeFMUstate(f.c, null(), 10, &mut s),
+            "serializedState[] is NULL",
+        );
+        refused(
+            fmi2SetFMUstate(f.c, null_mut()),
+            "FMUstate 0x0 does not belong",
+        );
+        // Freeing a NULL state, or through a NULL pointer, is a no-op.
         assert_eq!(fmi2FreeFMUstate(f.c, &mut s), OK);
+        assert_eq!(fmi2FreeFMUstate(f.c, null_mut()), OK);
         // Unknown value references and wrong types.
         let bad = 10_000u32;
-        assert_eq!(fmi2GetReal(f.c, &bad, 1, &mut v), ERROR);
-        assert!(f.last_message().contains("unknown value reference 10000"));
+        refused(
+            fmi2GetReal(f.c, &bad, 1, &mut v),
+            "unknown value reference 10000",
+        );
         let mut i = 0;
-        assert_eq!(fmi2GetInteger(f.c, &r, 1, &mut i), ERROR);
+        refused(
+            fmi2GetInteger(f.c, &r, 1, &mut i),
+            "tip_u3 is Real, it cannot be accessed as Integer",
+        );
         let mut s: fmi2String = null();
-        assert_eq!(fmi2GetString(f.c, &r, 1, &mut s), ERROR);
+        refused(
+            fmi2GetString(f.c, &r, 1, &mut s),
+            "tip_u3 is Real, it cannot be accessed as String",
+        );
     }
-    // A '%' in a message is printed, not interpreted (the logger asserts the "%s" format).
-    let cat = CString::new("100%s%n").unwrap();
-    assert_eq!(
-        unsafe { fmi2SetDebugLogging(f.c, 1, 1, &cat.as_ptr()) },
-        ERROR
-    );
-    assert!(f.last_message().contains("100%s%n"));
+    // A '%' in a message is printed, not interpreted (the logger asserts the "%s" format);
+    // a '#' is written '##' (FMI 2.0 §2.1.5: '#' starts a value-reference escape like #r12#).
+    let cat = CString::new("100%s%n #r12#").unwrap();
+    let status = unsafe { fmi2SetDebugLogging(f.c, 1, 1, &cat.as_ptr()) };
+    refused(status, "\"100%s%n ##r12##\"");
+}
+
+#[test]
+fn a_panic_in_instantiate_is_logged_before_null_is_returned() {
+    let log: Log = Default::default();
+    let functions = callbacks(&log);
+    let name = CString::new(NAME).unwrap();
+    // SAFETY: valid name and callbacks; `make` panics before making anything.
+    let c = unsafe { instantiate_guarded(name.as_ptr(), &functions, || panic!("boom #1")) };
+    assert!(c.is_null());
+    let log = log.lock().unwrap();
+    assert_eq!(log.len(), 1, "{log:?}");
+    assert_eq!(log[0].0, FATAL);
+    assert_eq!(log[0].1, "logStatusFatal");
+    assert_eq!(log[0].2, "fmi2Instantiate: internal error: boom ##1");
 }
 
 #[test]
@@ -302,6 +391,17 @@ fn fmu_state_round_trip_replays_bit_identically() {
     let mut s2 = s;
     assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s2) }, OK);
     assert_eq!(s2, s);
+    // Another instance's handle is refused, never used: its own handles differ.
+    let g = Fmu::initialized(&[], &[], &[]);
+    let sg = g.get_state();
+    assert_ne!(sg, s);
+    assert_eq!(g.set_state(s), ERROR);
+    assert!(
+        g.last_message()
+            .contains("does not belong to this instance"),
+        "{}",
+        g.last_message()
+    );
     let mut s3 = s;
     assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s3) }, OK);
     assert!(s3.is_null());
@@ -330,15 +430,11 @@ fn serialized_state_round_trip_and_refusals() {
     assert_eq!(unsafe { fmi2SetFMUstate(g.c, sg) }, OK);
     assert_eq!(bits(&first), bits(&run_spin_up(&g, 0.2, 0.01, 10, 10.0)));
 
-    // Another parameter set is refused, naming the parameter.
-    let other = Fmu::initialized(&[("thickness", 0.005)], &[], &[]);
-    let (status, _) = other.deserialize(&blob);
-    assert_eq!(status, ERROR);
-    assert!(
-        other.last_message().contains("thickness"),
-        "{}",
-        other.last_message()
-    );
+    // Into a buffer larger than the state: the state is its first bytes.
+    let mut large = vec![0xa5u8; blob.len() + 100];
+    let status = unsafe { fmi2SerializeFMUstate(f.c, s, large.as_mut_ptr().cast(), large.len()) };
+    assert_eq!(status, OK);
+    assert_eq!(large[..blob.len()], blob[..]);
 
     // Corrupt, truncated, padded or foreign bytes are refused with a message.
     let mut corrupt = blob.clone();
@@ -364,10 +460,11 @@ fn serialized_state_round_trip_and_refusals() {
             f.last_message()
         );
     }
-    // A buffer of the wrong size.
+    // A buffer too small.
     let mut small = vec![0u8; blob.len() - 1];
     let status = unsafe { fmi2SerializeFMUstate(f.c, s, small.as_mut_ptr().cast(), small.len()) };
     assert_eq!(status, ERROR);
+    assert!(f.last_message().contains("serializes to"));
 }
 
 #[test]
@@ -402,25 +499,27 @@ fn bad_parameters_are_refused_at_exit_initialization_mode() {
         assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
         let msg = f.last_message();
         assert!(msg.contains(name) && msg.contains(range), "{msg}");
-        // Fixed in initialization mode, it goes through.
-        assert_eq!(f.set_real(name, good), OK);
-        assert_eq!(
-            unsafe { fmi2ExitInitializationMode(f.c) },
-            OK,
-            "{:?}",
-            f.messages()
-        );
+        // An error: after fmi2Reset a valid value goes through.
+        f.assert_in_error_state();
+        assert_eq!(f.reset(), OK);
+        assert_eq!(f.init(&[(name, good)], &[], &[]), OK, "{:?}", f.messages());
+        assert_eq!(f.get_real(name), good);
     }
     let f = Fmu::new(false);
     assert_eq!(f.set_integer("n_elements_width", 3), OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, ERROR);
-    assert!(f.last_message().contains("n_elements_width"));
+    let status = unsafe { fmi2ExitInitializationMode(f.c) };
+    refused_then_reset(
+        &f,
+        status,
+        "fmi2ExitInitializationMode",
+        "n_elements_width = 3",
+    );
     // Refused at once: an enumeration value outside the items, a non-finite parameter.
-    assert_eq!(f.set_integer("discretization", 3), ERROR);
-    assert!(f.last_message().contains("discretization"));
-    assert_eq!(f.set_real("width", f64::INFINITY), ERROR);
-    assert!(f.last_message().contains("width"));
+    let status = f.set_integer("discretization", 3);
+    refused_then_reset(&f, status, "fmi2SetInteger", "discretization = 3");
+    let status = f.set_real("width", f64::INFINITY);
+    refused_then_reset(&f, status, "fmi2SetReal", "width = inf");
     // Parameters are fixed after initialization.
     let g = Fmu::initialized(&[], &[], &[]);
     assert_eq!(g.set_real("thickness", 0.003), ERROR);
@@ -432,15 +531,27 @@ fn bad_parameters_are_refused_at_exit_initialization_mode() {
 fn non_finite_inputs_are_refused_by_set_real() {
     let f = Fmu::initialized(&[], &[], &[]);
     assert_eq!(f.set_real("omega_2", 1.5), OK);
+    let before = f.get_state();
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         assert_eq!(f.set_real("omega_2", bad), ERROR);
         assert!(f.last_message().contains("omega_2"), "{}", f.last_message());
+        // The error state: the value is not stored, and readable for debugging.
         assert_eq!(f.get_real("omega_2"), 1.5);
+        f.assert_in_error_state();
+        assert_eq!(f.set_state(before), OK);
     }
-    let value = f64::NAN;
-    let order = 1;
-    let status = unsafe { fmi2SetRealInputDerivatives(f.c, &vr("omega_2"), 1, &order, &value) };
-    assert_eq!(status, ERROR);
+    for order in [1, 2] {
+        assert_eq!(
+            f.set_input_derivatives(&[("omega_2", order, f64::NAN)]),
+            ERROR
+        );
+        assert!(
+            f.last_message().contains("omega_2 = NaN"),
+            "{}",
+            f.last_message()
+        );
+        assert_eq!(f.set_state(before), OK);
+    }
     assert_eq!(f.step(0.0, 0.01), OK);
 }
 
@@ -458,12 +569,37 @@ fn input_derivatives_ramp_the_inputs() {
     assert_eq!(f.step(0.0, 0.1), OK);
     assert!((f.get_real("omega_2") - 0.2).abs() < 1e-14);
     assert!(f.get_real("tip_u3") > 0.0);
-    let order2 = 2;
-    let status = unsafe { fmi2SetRealInputDerivatives(f.c, &vrs[0], 1, &order2, &rates[0]) };
-    assert_eq!(status, ERROR);
-    assert!(f.last_message().contains("order 2"));
-    let status = unsafe { fmi2SetRealInputDerivatives(f.c, &vr("tip_u3"), 1, &1, &1.0) };
-    assert_eq!(status, ERROR);
+    // Orders 2 and 3 are accepted and ignored, with a warning (logged with logging off)
+    // naming each; the order-1 value of the same call is taken.
+    let n = f.messages().len();
+    let status = f.set_input_derivatives(&[
+        ("omega_2", 2, 5.0),
+        ("omega_2", 1, 3.0),
+        ("domega_2", 3, 7.0),
+    ]);
+    assert_eq!(status, WARNING);
+    let log = f.messages();
+    assert_eq!(log.len(), n + 1, "{log:?}");
+    assert_eq!((log[n].0, log[n].1.as_str()), (WARNING, "logStatusWarning"));
+    assert!(
+        log[n].2.starts_with("fmi2SetRealInputDerivatives: ")
+            && log[n].2.contains("omega_2 (order 2), domega_2 (order 3)"),
+        "{}",
+        log[n].2
+    );
+    assert_eq!(f.step(0.1, 0.1), OK);
+    assert!(
+        (f.get_real("omega_2") - 0.5).abs() < 1e-14,
+        "{}",
+        f.get_real("omega_2")
+    );
+    // Order 0 is no derivative; an output has none to set.
+    let ok = f.get_state();
+    assert_eq!(f.set_input_derivatives(&[("omega_2", 0, 1.0)]), ERROR);
+    assert!(f.last_message().contains("order 0 of omega_2"));
+    assert_eq!(f.set_state(ok), OK);
+    assert_eq!(f.set_input_derivatives(&[("tip_u3", 1, 1.0)]), ERROR);
+    assert!(f.last_message().contains("tip_u3 is not an input"));
 }
 
 #[test]
@@ -504,6 +640,12 @@ fn traditional_model_at_20_rad_per_s_ends_in_an_error_not_nan() {
         }
     }
     let t_fail = failed_at.expect("the traditional model must blow up beyond 12.57 rad/s");
+    // Before, its instability was reported as a warning, logged although logging is off.
+    let warnings = f.with_status(WARNING);
+    assert!(
+        warnings.iter().any(|w| w.1.contains("unstable there")),
+        "{warnings:?}"
+    );
     // It loses stability only once the spin exceeds the first natural frequency.
     assert!(
         spin_up(t_fail, 20.0, 5.0).0 > 12.0,
@@ -514,7 +656,8 @@ fn traditional_model_at_20_rad_per_s_ends_in_an_error_not_nan() {
         msg.contains("fmi2DoStep") && msg.contains("diverged"),
         "{msg}"
     );
-    // The last good state is kept, readable and retrievable; stepping on is refused. (The
+    // A blown-up solution is an error (a smaller step blows up too): the error state. The
+    // last good state is kept, readable and retrievable; stepping on is refused. (The
     // root loads feed through from the inputs set for the failed step, the deflection and
     // the strain energy are those of the last good step.)
     let kept = f.get_reals(&OUTPUTS);
@@ -526,7 +669,10 @@ fn traditional_model_at_20_rad_per_s_ends_in_an_error_not_nan() {
     assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, OK);
     assert_eq!(f.get_reals(&OUTPUTS), kept);
     assert_eq!(f.step(t_fail, h), ERROR, "the same step fails again");
-    assert_eq!(unsafe { fmi2Terminate(f.c) }, OK);
+    assert!(f.last_message().contains("diverged"));
+    // fmi2Terminate is not allowed in the error state (FMI 2.0 §4.2.4); fmi2Reset is.
+    let status = unsafe { fmi2Terminate(f.c) };
+    refused_then_reset(&f, status, "fmi2Terminate", "illegal call sequence");
 }
 
 #[test]
@@ -549,4 +695,132 @@ fn debug_logging_is_filtered_but_errors_always_logged() {
     let log = f.messages();
     assert_eq!(log.len(), n + 1);
     assert_eq!(log[n].1, "logStatusError");
+}
+
+// ---- a state restores into any instance of this build (FMI 2.0 §2.1.8) -------------------
+
+/// Non-default parameters: a thicker plate on an explicit 8×4 mesh ...
+const RUN_A: (&[(&str, f64)], &[(&str, i32)]) = (
+    &[("thickness", 0.003)],
+    &[("n_elements_length", 8), ("n_elements_width", 4)],
+);
+/// ... and another plate, with another number of coordinates.
+const RUN_B: (&[(&str, f64)], &[(&str, i32)]) = (
+    &[("thickness", 0.005), ("hub_radius", 0.1)],
+    &[("n_elements_length", 4), ("n_elements_width", 2)],
+);
+const SAVED_AFTER: usize = 15;
+const CONTINUED: usize = 15;
+const H: f64 = 0.01;
+
+/// The paper's spin-up with `params`, uninterrupted: the state serialized after
+/// [`SAVED_AFTER`] steps and the outputs of the [`CONTINUED`] steps after it.
+fn saved_run(params: (&[(&str, f64)], &[(&str, i32)])) -> (Vec<u8>, Vec<Vec<u64>>) {
+    let f = Fmu::initialized(params.0, params.1, &[]);
+    run_spin_up(&f, 0.0, H, SAVED_AFTER, 10.0);
+    let blob = f.serialize(f.get_state());
+    let tail = run_spin_up(&f, SAVED_AFTER as f64 * H, H, CONTINUED, 10.0);
+    (blob, bits(&tail))
+}
+
+/// Sets the serialized state into `f` and runs the rest of the spin-up.
+fn continued_in(f: &Fmu, blob: &[u8]) -> Vec<Vec<u64>> {
+    f.set_serialized_state(blob);
+    bits(&run_spin_up(f, SAVED_AFTER as f64 * H, H, CONTINUED, 10.0))
+}
+
+fn assert_parameters_of_run_a(f: &Fmu) {
+    assert_eq!(f.get_real("thickness"), 0.003);
+    assert_eq!(f.get_real("hub_radius"), 0.0);
+    let mut n = [0; 2];
+    let vrs = [vr("n_elements_length"), vr("n_elements_width")];
+    assert_eq!(
+        unsafe { fmi2GetInteger(f.c, vrs.as_ptr(), 2, n.as_mut_ptr()) },
+        OK
+    );
+    assert_eq!(n, [8, 4]);
+}
+
+#[test]
+fn a_state_continues_its_run_in_a_fresh_instance_of_default_parameters() {
+    // What fmpy's simulate_fmu(fmu_state=...) does: instantiate, set the state, step.
+    let (blob, uninterrupted) = saved_run(RUN_A);
+    let f = Fmu::new(false);
+    assert_eq!(continued_in(&f, &blob), uninterrupted);
+    assert_parameters_of_run_a(&f);
+}
+
+#[test]
+fn a_state_continues_its_run_in_a_reset_instance() {
+    let (blob, uninterrupted) = saved_run(RUN_A);
+    let f = Fmu::initialized(&[], &[], &[]);
+    run_spin_up(&f, 0.0, H, 5, 10.0);
+    assert_eq!(f.reset(), OK);
+    assert_eq!(continued_in(&f, &blob), uninterrupted);
+    assert_parameters_of_run_a(&f);
+}
+
+#[test]
+fn a_state_continues_its_run_in_an_instance_of_other_parameters() {
+    let (blob, uninterrupted) = saved_run(RUN_A);
+    let f = Fmu::initialized(RUN_B.0, RUN_B.1, &[]);
+    run_spin_up(&f, 0.0, H, 5, 10.0);
+    assert_eq!(continued_in(&f, &blob), uninterrupted);
+    assert_parameters_of_run_a(&f);
+}
+
+#[test]
+fn states_of_two_parameter_sets_alternate_in_one_instance() {
+    let (blob_a, uninterrupted_a) = saved_run(RUN_A);
+    let (blob_b, uninterrupted_b) = saved_run(RUN_B);
+    let f = Fmu::new(false);
+    for _ in 0..2 {
+        assert_eq!(continued_in(&f, &blob_a), uninterrupted_a);
+        assert_eq!(continued_in(&f, &blob_b), uninterrupted_b);
+        assert_eq!(f.get_real("thickness"), 0.005);
+    }
+}
+
+#[test]
+fn a_step_too_long_for_the_internal_steps_is_discarded_and_retried_from_the_last_good_state() {
+    let t = 10.0 * H; // the master's time after 10 steps
+    let reference = Fmu::initialized(&[], &[], &[]);
+    run_spin_up(&reference, 0.0, H, 10, 10.0);
+    let uninterrupted = bits(&run_spin_up(&reference, t, H, 10, 10.0));
+    let f = Fmu::new(true);
+    assert_eq!(f.init(&[], &[], &[]), OK);
+    run_spin_up(&f, 0.0, H, 10, 10.0);
+    let last_successful_time = || {
+        let mut time = f64::NAN;
+        let status = unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut time) };
+        assert_eq!(status, OK);
+        time
+    };
+    let before = last_successful_time();
+    // 1e8 s needs 1e10 internal steps: a smaller step would do.
+    let (w, dw) = spin_up(t, 10.0, 5.0);
+    assert_eq!(f.set_real("omega_2", w), OK);
+    assert_eq!(f.set_real("domega_2", dw), OK);
+    assert_eq!(f.step(t, 1e8), DISCARD);
+    let (category, msg) = f.with_status(DISCARD).pop().unwrap();
+    assert_eq!(category, "logStatusDiscard");
+    assert!(
+        msg.starts_with("fmi2DoStep: ") && msg.contains("a smaller step may succeed"),
+        "{msg}"
+    );
+    // StepFailed: the last successful time is the start of the step, the master does not
+    // ask to terminate, stepping on is not allowed (FMI 2.0 §4.2.4); the state of the start
+    // of the step is saved and continues the run.
+    assert_eq!(last_successful_time(), before);
+    let mut terminated = 1;
+    let status = unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut terminated) };
+    assert_eq!((status, terminated), (OK, 0));
+    let start_of_step = f.get_state();
+    assert_eq!(f.step(t, H), ERROR);
+    assert!(
+        f.last_message()
+            .contains("illegal call sequence (the instance is in StepFailed)")
+    );
+    assert_eq!(f.set_state(start_of_step), OK);
+    assert_eq!(bits(&run_spin_up(&f, t, H, 10, 10.0)), uninterrupted);
 }

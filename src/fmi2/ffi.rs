@@ -12,7 +12,7 @@
 
 #![allow(non_camel_case_types, non_snake_case, clippy::missing_safety_doc)]
 
-use super::{Call, Fault, Instance, LogSink, Logger, Status};
+use super::{Call, Category, Fault, Instance, LogSink, Logger, Status, panic_message};
 use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
 
 pub type fmi2Component = *mut c_void;
@@ -141,15 +141,25 @@ fn handle(token: usize) -> fmi2FMUstate {
     std::ptr::without_provenance_mut(token)
 }
 
+/// A C string of `s`, NUL bytes replaced by spaces.
+fn c_string(s: &str) -> CString {
+    CString::new(s.replace('\0', " ")).unwrap_or_default()
+}
+
+/// A message as FMI 2.0 §2.1.5 wants it: '#' starts a value-reference escape (#r12#), so a
+/// literal '#' is written '##'.
+fn escape_hashes(message: &str) -> String {
+    message.replace('#', "##")
+}
+
 /// Wraps the importer's logger: format "%s" with the message as its argument, so a '%' in
 /// a message is printed, never interpreted.
 fn sink(name: &str, functions: &fmi2CallbackFunctions) -> LogSink {
     let (logger, env) = (functions.logger, functions.componentEnvironment);
-    let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
-    let name = clean(name);
+    let name = c_string(name);
     Box::new(move |status, category, message| {
         if let Some(logger) = logger {
-            let (category, message) = (clean(category), clean(message));
+            let (category, message) = (c_string(category), c_string(&escape_hashes(message)));
             // SAFETY: the importer's logger accepts (env, instanceName, status, category,
             // format, ...) with a printf format; "%s" consumes exactly the one string passed.
             unsafe {
@@ -188,32 +198,62 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    let made = std::panic::catch_unwind(|| {
-        // SAFETY: a non-NULL callback struct is valid for the duration of the call and its
-        // members for the instance's lifetime (FMI 2.0 §2.1.5).
-        let functions = unsafe { functions.as_ref() }?;
-        // SAFETY: NUL-terminated strings or NULL.
-        let (name, guid, resources) = unsafe {
-            (
+    // SAFETY: see `instantiate_guarded`; the strings are NUL-terminated or NULL.
+    unsafe {
+        instantiate_guarded(instanceName, functions, || {
+            let (name, guid, resources) = (
                 string(instanceName),
                 string(fmuGUID),
                 string(fmuResourceLocation),
-            )
-        };
-        let logger = Logger::new(
-            sink(name.as_deref().unwrap_or("(NULL)"), functions),
-            loggingOn != 0,
-        );
-        let Some(name) = name else {
-            logger.log(Status::Error, "fmi2Instantiate: instanceName is NULL");
-            return None;
-        };
-        let guid = guid.unwrap_or_default();
-        Instance::new(&name, fmuType, &guid, resources.as_deref(), logger).ok()
-    });
-    match made {
+            );
+            let functions = functions.as_ref()?;
+            let logger = Logger::new(
+                sink(name.as_deref().unwrap_or("(NULL)"), functions),
+                loggingOn != 0,
+            );
+            let Some(name) = name else {
+                logger.log(Status::Error, "fmi2Instantiate: instanceName is NULL");
+                return None;
+            };
+            let guid = guid.unwrap_or_default();
+            Instance::new(&name, fmuType, &guid, resources.as_deref(), logger).ok()
+        })
+    }
+}
+
+/// Runs `make` behind `catch_unwind`: the new instance boxed, or NULL. A panic is logged
+/// through the callbacks' logger (if one was given) before NULL is returned. Public only
+/// for tests/fmi_api.rs, which makes `make` panic.
+///
+/// Safety: `functions` is NULL or valid for the duration of the call and its members for
+/// the instance's lifetime (FMI 2.0 §2.1.5); `instanceName` is NULL or NUL-terminated.
+#[doc(hidden)]
+pub unsafe fn instantiate_guarded(
+    instanceName: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    make: impl FnOnce() -> Option<Instance>,
+) -> fmi2Component {
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(make)) {
         Ok(Some(instance)) => Box::into_raw(Box::new(instance)).cast(),
-        _ => std::ptr::null_mut(),
+        Ok(None) => std::ptr::null_mut(),
+        Err(panic) => {
+            let message = format!(
+                "fmi2Instantiate: internal error: {}",
+                panic_message(&*panic)
+            );
+            let _ = std::panic::catch_unwind(|| {
+                // SAFETY: as promised by the caller.
+                let (name, functions) = unsafe { (string(instanceName), functions.as_ref()) };
+                if let Some(functions) = functions {
+                    sink(name.as_deref().unwrap_or("(NULL)"), functions)(
+                        Status::Fatal,
+                        Category::StatusFatal.name(),
+                        &message,
+                    );
+                }
+            });
+            std::ptr::null_mut()
+        }
     }
 }
 
@@ -451,6 +491,10 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     // SAFETY: see `guard` and `out_ref`.
     unsafe {
         guard(c, Call::FreeFMUstate, |i| {
+            // fmi2FreeFMUstate(c, NULL) is ignored, like a NULL handle.
+            if FMUstate.is_null() {
+                return Ok(Status::Ok);
+            }
             let s = out_ref(FMUstate, "FMUstate")?;
             i.free_fmu_state(token(*s))?;
             *s = std::ptr::null_mut();

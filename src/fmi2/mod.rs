@@ -12,12 +12,21 @@
 //!   ramped values at the new time, which is where the plate's hub motion is.
 //! - The plate is built from the parameters when first needed in InitializationMode (an
 //!   output is read) and at fmi2ExitInitializationMode; outputs are valid from then on.
-//! - A failed step (blown up, singular) returns fmi2Error and moves to StepFailed: the plate
-//!   keeps the state at the start of the step, readable and retrievable by fmi2GetFMUstate;
-//!   fmi2SetFMUstate returns to StepComplete.
-//! - FMU states are owned by the instance and handed out as opaque non-zero tokens, so a
-//!   stale or foreign handle is refused with a message instead of being dereferenced.
-//!   Serialized states: see [`blob`].
+//! - Every fmi2Error leaves the instance in the error state of FMI 2.0 §4.2.4 ([`Phase::Error`]):
+//!   only getters (for debugging), the FMU-state functions, fmi2SetDebugLogging, fmi2Reset and
+//!   fmi2FreeInstance are accepted there; fmi2SetFMUstate or fmi2Reset leave it.
+//! - A step that a smaller step could complete (singular effective matrix, too many internal
+//!   steps) returns fmi2Discard and moves to StepFailed; a blown-up solution returns fmi2Error.
+//!   Either way the plate keeps the state at the start of the step (fmi2LastSuccessfulTime),
+//!   readable and retrievable by fmi2GetFMUstate as a StepComplete state.
+//! - FMU states are owned by the instance and handed out as opaque handles unique in the
+//!   process, so a stale or another instance's handle is refused with a message instead of
+//!   being dereferenced. A state carries its parameters: fmi2SetFMUstate rebuilds the plate
+//!   when they differ from the instance's, and puts the instance in the phase the state was
+//!   saved in (a state saved while stepping, set into a just instantiated instance, continues
+//!   stepping, as fmpy's simulate_fmu(fmu_state=...) does). Serialized states: see [`blob`].
+//! - Logging: a returned fmi2Warning or fmi2Error has always called the logger (FMI 2.0
+//!   §2.1.3); events and fmi2Discard messages follow loggingOn and fmi2SetDebugLogging.
 //! - A panic inside a call is caught ([`Instance::call`]): fmi2Fatal, and the instance refuses
 //!   everything but fmi2FreeInstance afterwards.
 
@@ -32,6 +41,7 @@ use crate::variables::{Causality, VARIABLES, VarType, Variable};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The GUID of this build, rendered by build.rs into modelDescription.xml.
 pub const GUID: &str = env!("FLEXPLATE_GUID");
@@ -61,7 +71,8 @@ pub const FMI2_LAST_SUCCESSFUL_TIME: i32 = 2;
 pub const FMI2_TERMINATED: i32 = 3;
 
 /// The phases of the Co-Simulation state machine. `StartAndEnd` is before fmi2Instantiate
-/// and after fmi2FreeInstance: no instance is ever in it.
+/// and after fmi2FreeInstance: no instance is ever in it. `StepFailed` follows an fmi2Discard
+/// of fmi2DoStep, `Error` any fmi2Error (FMI 2.0 §4.2.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     StartAndEnd,
@@ -70,6 +81,7 @@ pub enum Phase {
     StepComplete,
     StepFailed,
     Terminated,
+    Error,
 }
 
 impl Phase {
@@ -83,7 +95,8 @@ const INIT: u32 = Phase::InitializationMode.bit();
 const COMPLETE: u32 = Phase::StepComplete.bit();
 const FAILED: u32 = Phase::StepFailed.bit();
 const TERMINATED: u32 = Phase::Terminated.bit();
-const ANY: u32 = INSTANTIATED | INIT | COMPLETE | FAILED | TERMINATED;
+const ERROR: u32 = Phase::Error.bit();
+const ANY: u32 = INSTANTIATED | INIT | COMPLETE | FAILED | TERMINATED | ERROR;
 
 /// Every fmi2 function that takes an instance.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -124,7 +137,9 @@ pub enum Call {
 }
 
 impl Call {
-    /// The phases in which the call is allowed (Reference FMUs' masks, Co-Simulation part).
+    /// The phases in which the call is allowed (the table of FMI 2.0 §4.2.4, Co-Simulation
+    /// part: the error state allows getters, the FMU-state functions, fmi2SetDebugLogging,
+    /// fmi2Reset and fmi2FreeInstance; not fmi2Terminate).
     pub const fn mask(self) -> u32 {
         use Call::*;
         match self {
@@ -132,7 +147,9 @@ impl Call {
             SetupExperiment | EnterInitializationMode => INSTANTIATED,
             ExitInitializationMode => INIT,
             Terminate => COMPLETE | FAILED,
-            GetReal | GetInteger | GetBoolean | GetString => INIT | COMPLETE | FAILED | TERMINATED,
+            GetReal | GetInteger | GetBoolean | GetString => {
+                INIT | COMPLETE | FAILED | TERMINATED | ERROR
+            }
             SetReal | SetInteger | SetBoolean | SetString => INSTANTIATED | INIT | COMPLETE,
             GetFMUstate
             | SetFMUstate
@@ -140,9 +157,9 @@ impl Call {
             | SerializedFMUstateSize
             | SerializeFMUstate
             | DeSerializeFMUstate => ANY,
-            GetDirectionalDerivative => INIT | COMPLETE | FAILED | TERMINATED,
+            GetDirectionalDerivative => INIT | COMPLETE | FAILED | TERMINATED | ERROR,
             SetRealInputDerivatives => INSTANTIATED | INIT | COMPLETE,
-            GetRealOutputDerivatives => COMPLETE | FAILED | TERMINATED,
+            GetRealOutputDerivatives => COMPLETE | FAILED | TERMINATED | ERROR,
             DoStep => COMPLETE,
             // Only after fmi2DoStep returned fmi2Pending, which never happens.
             CancelStep => 0,
@@ -231,8 +248,10 @@ pub const LOG_ALL: &str = "logAll";
 /// Where messages go: (status, category, message). `ffi` wraps the importer's callback.
 pub type LogSink = Box<dyn Fn(Status, &str, &str)>;
 
-/// The importer's logger, filtered by fmi2SetDebugLogging. Errors and fatal errors are
-/// always passed on.
+/// The importer's logger, filtered by fmi2SetDebugLogging. Warnings, errors and fatal errors
+/// are always passed on: the status returned with them says the logger was called (FMI 2.0
+/// §2.1.3), also with loggingOn = false. Events and fmi2Discard messages are shown only in
+/// debug mode ("otherwise, logger should not show a message", §2.1.3).
 pub struct Logger {
     sink: LogSink,
     enabled: [bool; Category::ALL.len()],
@@ -247,8 +266,10 @@ impl Logger {
     }
 
     pub fn enabled(&self, category: Category) -> bool {
-        matches!(category, Category::StatusError | Category::StatusFatal)
-            || self.enabled[category as usize]
+        matches!(
+            category,
+            Category::StatusWarning | Category::StatusError | Category::StatusFatal
+        ) || self.enabled[category as usize]
     }
 
     pub fn log(&self, status: Status, message: &str) {
@@ -263,6 +284,34 @@ impl Logger {
         if self.enabled(Category::Events) {
             (self.sink)(Status::Ok, Category::Events.name(), &message());
         }
+    }
+
+    /// fmi2SetDebugLogging: without categories every category is switched; with categories,
+    /// `on` enables exactly those (the others are switched off) and `!on` disables those.
+    /// An unknown name changes nothing and is an error naming it and the valid ones.
+    fn configure(&mut self, on: bool, names: &[&str]) -> CallResult {
+        let mut listed = [names.is_empty(); Category::ALL.len()];
+        for &name in names {
+            if name == LOG_ALL {
+                listed = [true; Category::ALL.len()];
+            } else if let Some(cat) = Category::ALL.iter().find(|k| k.name() == name) {
+                listed[*cat as usize] = true;
+            } else {
+                let known: Vec<&str> = Category::ALL.iter().map(|k| k.name()).collect();
+                return fail(format!(
+                    "unknown log category \"{name}\"; the categories are {}, {LOG_ALL}",
+                    known.join(", ")
+                ));
+            }
+        }
+        for (enabled, listed) in self.enabled.iter_mut().zip(listed) {
+            if on {
+                *enabled = listed;
+            } else if listed {
+                *enabled = false;
+            }
+        }
+        Ok(Status::Ok)
     }
 }
 
@@ -437,6 +486,8 @@ pub struct Instance {
     name: String,
     logger: Logger,
     phase: Phase,
+    /// In the error state: the phase the error happened in, whose state fmi2GetFMUstate saves.
+    phase_before_error: Phase,
     /// Set after a caught panic: only fmi2FreeInstance is accepted.
     poisoned: bool,
     params: Params,
@@ -449,7 +500,24 @@ pub struct Instance {
     time: f64,
     plate: Option<Plate>,
     states: BTreeMap<usize, FmuState>,
-    next_token: usize,
+}
+
+/// The next FMU-state handle. Process-wide, so that handles are unique across instances: a
+/// per-instance count would give two instances the same handles, and one instance would take
+/// the other's handle for its own state. Only an id source; no model data is shared.
+static NEXT_STATE_HANDLE: AtomicUsize = AtomicUsize::new(1);
+
+fn new_state_handle() -> usize {
+    NEXT_STATE_HANDLE.fetch_add(1, Ordering::Relaxed)
+}
+
+/// The message of a caught panic.
+pub fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
+    panic
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
 }
 
 fn start_inputs() -> [f64; 9] {
@@ -500,6 +568,7 @@ impl Instance {
             name: name.to_string(),
             logger,
             phase: Phase::Instantiated,
+            phase_before_error: Phase::Instantiated,
             poisoned: false,
             params: Params::default(),
             inputs: start_inputs(),
@@ -510,7 +579,6 @@ impl Instance {
             time: 0.0,
             plate: None,
             states: BTreeMap::new(),
-            next_token: 1,
         })
     }
 
@@ -526,7 +594,8 @@ impl Instance {
         self.time
     }
 
-    /// The one guard: poisoned check, state check, `catch_unwind`, fault → status + log.
+    /// The one guard: poisoned check, state check, `catch_unwind`, fault → status + log. An
+    /// fmi2Error, an illegal call included, leaves the instance in the error state.
     pub fn call(&mut self, call: Call, body: impl FnOnce(&mut Instance) -> CallResult) -> Status {
         if self.poisoned {
             self.logger.log(
@@ -539,15 +608,17 @@ impl Instance {
             return Status::Error;
         }
         if !call.allowed(self.phase) {
-            self.logger.log(
-                Status::Error,
-                &format!(
-                    "{}: illegal call sequence (the instance is in {:?})",
-                    call.name(),
-                    self.phase
-                ),
+            let msg = format!(
+                "{}: illegal call sequence (the instance is in {:?}{})",
+                call.name(),
+                self.phase,
+                if self.phase == Phase::Error {
+                    "; fmi2SetFMUstate or fmi2Reset leave it"
+                } else {
+                    ""
+                }
             );
-            return Status::Error;
+            return self.fail_with(&msg);
         }
         match catch_unwind(AssertUnwindSafe(|| body(self))) {
             Ok(Ok(status)) => status,
@@ -556,49 +627,45 @@ impl Instance {
                     .log(Status::Discard, &format!("{}: {msg}", call.name()));
                 Status::Discard
             }
-            Ok(Err(Fault::Error(msg))) => {
-                self.logger
-                    .log(Status::Error, &format!("{}: {msg}", call.name()));
-                Status::Error
-            }
+            Ok(Err(Fault::Error(msg))) => self.fail_with(&format!("{}: {msg}", call.name())),
             Err(panic) => {
-                let what = panic
-                    .downcast_ref::<&str>()
-                    .map(|s| s.to_string())
-                    .or_else(|| panic.downcast_ref::<String>().cloned())
-                    .unwrap_or_else(|| "unknown panic".into());
                 self.poisoned = true;
                 self.logger.log(
                     Status::Fatal,
-                    &format!("{}: internal error: {what}", call.name()),
+                    &format!(
+                        "{}: internal error: {}",
+                        call.name(),
+                        panic_message(&*panic)
+                    ),
                 );
                 Status::Fatal
             }
         }
     }
 
+    /// Logs `msg` as an error and enters the error state.
+    fn fail_with(&mut self, msg: &str) -> Status {
+        self.logger.log(Status::Error, msg);
+        if self.phase != Phase::Error {
+            self.phase_before_error = self.phase;
+            self.phase = Phase::Error;
+        }
+        Status::Error
+    }
+
+    /// The phase whose state the instance holds: in the error state, the phase it failed in.
+    fn working_phase(&self) -> Phase {
+        if self.phase == Phase::Error {
+            self.phase_before_error
+        } else {
+            self.phase
+        }
+    }
+
     // ---- logging and experiment -------------------------------------------------------
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> CallResult {
-        let mut enabled = self.logger.enabled;
-        if categories.is_empty() {
-            enabled = [on; Category::ALL.len()];
-        }
-        for &c in categories {
-            if c == LOG_ALL {
-                enabled = [on; Category::ALL.len()];
-            } else if let Some(cat) = Category::ALL.iter().find(|k| k.name() == c) {
-                enabled[*cat as usize] = on;
-            } else {
-                let known: Vec<&str> = Category::ALL.iter().map(|k| k.name()).collect();
-                return fail(format!(
-                    "unknown log category \"{c}\"; the categories are {}, {LOG_ALL}",
-                    known.join(", ")
-                ));
-            }
-        }
-        self.logger.enabled = enabled;
-        Ok(Status::Ok)
+        self.logger.configure(on, categories)
     }
 
     pub fn setup_experiment(
@@ -738,17 +805,35 @@ impl Instance {
         // Validity warnings raised by the new inputs are passed on even when the step fails.
         let warned = self.forward_warnings(Call::DoStep);
         if let Err(e) = result {
-            self.phase = Phase::StepFailed;
-            return fail(format!(
-                "{e}. The state at t = {} s is kept (fmi2GetFMUstate retrieves it)",
-                self.time
-            ));
+            return Err(self.step_fault(e));
         }
         if let Some(plate) = self.plate.as_ref() {
             self.inputs = plate.hub().as_array();
         }
         self.time = t_end;
         Ok(if warned { Status::Warning } else { Status::Ok })
+    }
+
+    /// The status of a failed step, whose start state the plate has kept. A blown-up
+    /// solution is an error: a smaller step would blow up too. A singular effective matrix
+    /// (S = m + h/2 c + h²/4 k depends on the step) or a step too long for the internal
+    /// steps is discarded: a smaller step can succeed, so the master may retry from the
+    /// state of fmi2LastSuccessfulTime (fmi2GetFMUstate in StepFailed saves it).
+    fn step_fault(&mut self, e: Error) -> Fault {
+        let kept = format!(
+            "The state at t = {} s is kept (fmi2GetFMUstate retrieves it)",
+            self.time
+        );
+        match e {
+            Error::Singular(_) | Error::InvalidStep(_) => {
+                self.phase = Phase::StepFailed;
+                Fault::Discard(format!(
+                    "{e}. {kept}; a smaller step may succeed (fmi2LastSuccessfulTime = {} s)",
+                    self.time
+                ))
+            }
+            _ => Fault::Error(format!("{e}. {kept}")),
+        }
     }
 
     /// Logs the plate's pending validity warnings (category logStatusWarning); true if any.
@@ -788,7 +873,7 @@ impl Instance {
                     .ok_or_else(|| Fault::Error(format!("parameter {} is not wired", v.name)))?,
                 Slot::Output => {
                     if outputs.is_none() {
-                        outputs = Some(self.sync()?.outputs());
+                        outputs = Some(self.current_outputs()?);
                     }
                     let o = outputs.as_ref().expect("computed above");
                     output_value(o, v.name)
@@ -798,6 +883,18 @@ impl Instance {
             put(k, value);
         }
         Ok(Status::Ok)
+    }
+
+    /// The outputs now. In the error state they are the plate's as it is (for debugging:
+    /// nothing is recomputed for inputs set before the error).
+    fn current_outputs(&mut self) -> CallResult<Outputs> {
+        if self.phase != Phase::Error {
+            return Ok(self.sync()?.outputs());
+        }
+        match &self.plate {
+            Some(plate) => Ok(plate.outputs()),
+            None => fail("no outputs: the error happened before the plate was built"),
+        }
     }
 
     /// Checks every value before storing any, so a refused call changes nothing.
@@ -882,7 +979,9 @@ impl Instance {
         self.set_values(vrs, &zeros, Access::String)
     }
 
-    /// Rates of the inputs (order 1 only): the hub motion is ramped over the next steps.
+    /// Rates of the inputs (order 1): the hub motion is ramped over the next steps. Higher
+    /// orders are accepted and ignored with a warning (the hub motion inside a step is
+    /// linear in time). The whole call is checked before anything changes.
     pub fn set_real_input_derivatives(
         &mut self,
         vrs: &[u32],
@@ -890,30 +989,47 @@ impl Instance {
         values: &[f64],
     ) -> CallResult {
         let mut rates = self.rates;
+        let mut ignored = Vec::new();
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             let (v, slot) = variable(vr)?;
             let Slot::Input(i) = slot else {
                 return fail(format!("{} is not an input", v.name));
             };
-            if order != 1 {
+            if order < 1 {
                 return fail(format!(
-                    "derivative order {order} of {}: only order 1 (linear interpolation) is supported",
+                    "derivative order {order} of {}: the order must be at least 1",
                     v.name
                 ));
             }
             if !value.is_finite() {
                 return fail(format!(
-                    "derivative of input {} = {value}: must be a finite number",
+                    "derivative of order {order} of input {} = {value}: must be a finite number",
                     v.name
                 ));
             }
-            rates[i] = value;
+            if order == 1 {
+                rates[i] = value;
+            } else {
+                ignored.push(format!("{} (order {order})", v.name));
+            }
         }
         if rates != self.rates {
             self.rates = rates;
             self.dirty = true;
         }
-        Ok(Status::Ok)
+        if ignored.is_empty() {
+            return Ok(Status::Ok);
+        }
+        self.logger.log(
+            Status::Warning,
+            &format!(
+                "{}: derivatives of order 2 and higher are ignored, the inputs are interpolated \
+                 linearly over a step: {}",
+                Call::SetRealInputDerivatives.name(),
+                ignored.join(", ")
+            ),
+        );
+        Ok(Status::Warning)
     }
 
     pub fn get_real_output_derivatives(&mut self) -> CallResult {
@@ -944,7 +1060,7 @@ impl Instance {
     pub fn get_status(&mut self, kind: i32) -> CallResult {
         Err(Fault::Discard(format!(
             "{} is not available: fmi2DoStep completes synchronously and never returns \
-             fmi2Pending or fmi2Discard",
+             fmi2Pending",
             Self::status_kind(kind)
         )))
     }
@@ -969,15 +1085,21 @@ impl Instance {
     // ---- FMU state --------------------------------------------------------------------
 
     fn capture(&mut self) -> CallResult<FmuState> {
-        let plate = if matches!(self.phase, Phase::Instantiated | Phase::InitializationMode) {
-            None
-        } else {
-            Some(self.sync()?.snapshot())
-        };
-        let phase = match self.phase {
+        let phase = match self.working_phase() {
             // The plate holds the last good state: restoring it allows stepping again.
             Phase::StepFailed => Phase::StepComplete,
             p => p,
+        };
+        let plate = if matches!(phase, Phase::Instantiated | Phase::InitializationMode) {
+            None
+        } else if self.phase == Phase::Error {
+            // As it is: no input set before the error is applied now (restore applies them).
+            match &self.plate {
+                Some(plate) => Some(plate.snapshot()),
+                None => return fail("no plate to save: it could not be built"),
+            }
+        } else {
+            Some(self.sync()?.snapshot())
         };
         Ok(FmuState {
             phase,
@@ -991,37 +1113,14 @@ impl Instance {
         })
     }
 
-    /// Names the first parameter in which `other` differs from this instance's.
-    fn param_mismatch(&self, other: &Params) -> Option<String> {
-        if other == &self.params {
-            return None;
-        }
-        for v in VARIABLES
-            .iter()
-            .filter(|v| v.causality == Causality::Parameter)
-        {
-            let (a, b) = (
-                param_value(other, v.name),
-                param_value(&self.params, v.name),
-            );
-            if a.map(f64::to_bits) != b.map(f64::to_bits) {
-                return Some(format!(
-                    "the FMU state was saved with {} = {}, this instance has {} = {}",
-                    v.name,
-                    a.unwrap_or(f64::NAN),
-                    v.name,
-                    b.unwrap_or(f64::NAN)
-                ));
-            }
-        }
-        Some("the FMU state was saved with other parameters".into())
-    }
-
-    /// Checks a state before it replaces the instance's: sane values, and for a running
-    /// plate the same parameters as this instance.
+    /// Checks a state before it replaces the instance's: sane values, a phase it can be
+    /// restored in, and for a running plate a snapshot of the state's own parameters.
     fn check_state(&self, s: &FmuState) -> CallResult<()> {
         let bad = |msg: String| fail(format!("unusable FMU state: {msg}"));
-        if matches!(s.phase, Phase::StartAndEnd | Phase::StepFailed) {
+        if matches!(
+            s.phase,
+            Phase::StartAndEnd | Phase::StepFailed | Phase::Error
+        ) {
             return bad(format!("phase {:?} cannot be restored", s.phase));
         }
         let finite = s.inputs.iter().chain(&s.rates).all(|v| v.is_finite())
@@ -1039,9 +1138,6 @@ impl Instance {
                 if snap.params != s.params {
                     return bad("its plate and parameters disagree".into());
                 }
-                if let Some(msg) = self.param_mismatch(&s.params) {
-                    return bad(msg);
-                }
                 s.params.validate()?;
                 Ok(())
             }
@@ -1049,26 +1145,17 @@ impl Instance {
         }
     }
 
+    /// Continues from `s`, with its parameters and in its phase, whatever this instance's
+    /// parameters and phase were (fresh, reset, failed or parameterized otherwise).
     fn restore(&mut self, s: &FmuState) -> CallResult {
         self.check_state(s)?;
-        match &s.plate {
+        self.dirty = match &s.plate {
             Some(snap) => {
-                if self
-                    .plate
-                    .as_ref()
-                    .is_none_or(|p| p.params() != &snap.params)
-                {
-                    self.plate = None;
-                    self.plate = Some(Plate::try_new(&snap.params)?);
-                }
-                let plate = self.plate.as_mut().expect("built above");
-                plate.restore(snap)?;
-                self.dirty = s.inputs != plate.hub().as_array();
+                let plate = self.restore_plate(snap)?;
+                s.inputs != plate.hub().as_array() || s.rates != snap.rates.as_array()
             }
-            None => {
-                self.dirty = true;
-            }
-        }
+            None => true,
+        };
         self.phase = s.phase;
         self.params = s.params.clone();
         self.inputs = s.inputs;
@@ -1079,28 +1166,47 @@ impl Instance {
         Ok(Status::Ok)
     }
 
+    /// Puts the plate at `snap`, first rebuilt from the snapshot's parameters when they are
+    /// not the plate's (a state carries its parameters, FMI 2.0 §2.1.8).
+    fn restore_plate(&mut self, snap: &Snapshot) -> CallResult<&Plate> {
+        if self
+            .plate
+            .as_ref()
+            .is_none_or(|p| p.params() != &snap.params)
+        {
+            self.plate = None; // the old plate's memory is freed before the new one is built
+            self.plate = Some(Plate::try_new(&snap.params)?);
+        }
+        let plate = self.plate.as_mut().expect("built above");
+        plate.restore(snap)?;
+        Ok(plate)
+    }
+
+    fn not_ours(handle: usize) -> Fault {
+        Fault::Error(format!(
+            "FMUstate {handle:#x} does not belong to this instance (it is another instance's, \
+             or was freed); it is not used"
+        ))
+    }
+
     fn store(&mut self, reuse: usize, state: FmuState) -> CallResult<usize> {
         if reuse != 0 {
-            let Some(slot) = self.states.get_mut(&reuse) else {
-                return fail(format!(
-                    "FMUstate {reuse:#x} does not belong to this instance (or was freed)"
-                ));
-            };
+            let slot = self
+                .states
+                .get_mut(&reuse)
+                .ok_or_else(|| Self::not_ours(reuse))?;
             *slot = state;
             return Ok(reuse);
         }
-        let token = self.next_token;
-        self.next_token += 1;
-        self.states.insert(token, state);
-        Ok(token)
+        let handle = new_state_handle();
+        self.states.insert(handle, state);
+        Ok(handle)
     }
 
-    fn stored(&self, token: usize) -> CallResult<&FmuState> {
-        self.states.get(&token).ok_or_else(|| {
-            Fault::Error(format!(
-                "FMUstate {token:#x} does not belong to this instance (or was freed)"
-            ))
-        })
+    fn stored(&self, handle: usize) -> CallResult<&FmuState> {
+        self.states
+            .get(&handle)
+            .ok_or_else(|| Self::not_ours(handle))
     }
 
     /// fmi2GetFMUstate: a new state (`reuse` = 0) or overwrites the state `reuse`.
@@ -1109,35 +1215,34 @@ impl Instance {
         self.store(reuse, state)
     }
 
-    pub fn set_fmu_state(&mut self, token: usize) -> CallResult {
-        let state = self.stored(token)?.clone();
+    pub fn set_fmu_state(&mut self, handle: usize) -> CallResult {
+        let state = self.stored(handle)?.clone();
         self.restore(&state)
     }
 
-    /// fmi2FreeFMUstate; token 0 (NULL) is a no-op.
-    pub fn free_fmu_state(&mut self, token: usize) -> CallResult {
-        if token != 0 && self.states.remove(&token).is_none() {
-            return fail(format!(
-                "FMUstate {token:#x} does not belong to this instance (or was freed)"
-            ));
+    /// fmi2FreeFMUstate; handle 0 (NULL) is a no-op.
+    pub fn free_fmu_state(&mut self, handle: usize) -> CallResult {
+        if handle != 0 && self.states.remove(&handle).is_none() {
+            return Err(Self::not_ours(handle));
         }
         Ok(Status::Ok)
     }
 
-    pub fn serialized_fmu_state_size(&mut self, token: usize) -> CallResult<usize> {
-        Ok(blob::encode(self.stored(token)?)?.len())
+    pub fn serialized_fmu_state_size(&mut self, handle: usize) -> CallResult<usize> {
+        Ok(blob::encode(self.stored(handle)?)?.len())
     }
 
-    pub fn serialize_fmu_state(&mut self, token: usize, buffer: &mut [u8]) -> CallResult {
-        let bytes = blob::encode(self.stored(token)?)?;
-        if buffer.len() != bytes.len() {
+    /// Writes the state to the start of `buffer`, which may be larger than the state.
+    pub fn serialize_fmu_state(&mut self, handle: usize, buffer: &mut [u8]) -> CallResult {
+        let bytes = blob::encode(self.stored(handle)?)?;
+        let Some(start) = buffer.get_mut(..bytes.len()) else {
             return fail(format!(
                 "size = {} bytes, but the state serializes to {} bytes (fmi2SerializedFMUstateSize)",
                 buffer.len(),
                 bytes.len()
             ));
-        }
-        buffer.copy_from_slice(&bytes);
+        };
+        start.copy_from_slice(&bytes);
         Ok(Status::Ok)
     }
 
@@ -1164,7 +1269,9 @@ pub mod blob {
     use super::{CallResult, FmuState, GUID, fail};
 
     pub const MAGIC: &[u8; 8] = b"FLXPLATE";
-    pub const VERSION: u32 = 3; // 2: FactorMemo counts steps and sweeps; 3: and held sweeps
+    /// 2: FactorMemo counts steps and sweeps; 3: and held sweeps; 4: the integrator's State
+    /// gains a field, and a state restores into an instance of other parameters.
+    pub const VERSION: u32 = 4;
 
     fn fnv1a(bytes: &[u8]) -> u64 {
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -1231,7 +1338,8 @@ pub mod blob {
         let version = u32_at(bytes, &mut at, "the format version")?;
         if version != VERSION {
             return fail(format!(
-                "serialized FMU state has format version {version}; this build reads version {VERSION}"
+                "serialized FMU state has format version {version}; this build reads version \
+                 {VERSION} only (save the state again with this build)"
             ));
         }
         let guid_len = u32_at(bytes, &mut at, "the GUID length")? as usize;
@@ -1411,16 +1519,124 @@ mod tests {
     }
 
     #[test]
-    fn debug_logging_filters_but_errors_always_pass() {
+    fn warnings_and_errors_always_pass_the_categories_filter_the_rest() {
+        let (mut inst, log) = instance(); // loggingOn = false
+        let all = |inst: &Instance| {
+            inst.logger.event(|| "event".into());
+            for (status, text) in [
+                (Status::Warning, "warning"),
+                (Status::Discard, "discard"),
+                (Status::Error, "error"),
+            ] {
+                inst.logger.log(status, text);
+            }
+        };
+        let logged = |log: &Rc<RefCell<Vec<String>>>| -> Vec<String> {
+            let m = log
+                .borrow()
+                .iter()
+                .map(|m| m.rsplit(' ').next().unwrap().to_string())
+                .collect();
+            log.borrow_mut().clear();
+            m
+        };
+        // FMI 2.0 §2.1.3: a returned fmi2Warning or fmi2Error has called the logger.
+        all(&inst);
+        assert_eq!(logged(&log), ["warning", "error"]);
+        inst.set_debug_logging(true, &[]).unwrap();
+        all(&inst);
+        assert_eq!(logged(&log), ["event", "warning", "discard", "error"]);
+        // On with categories: only those from then on.
+        inst.set_debug_logging(true, &["logStatusDiscard"]).unwrap();
+        all(&inst);
+        assert_eq!(logged(&log), ["warning", "discard", "error"]);
+        inst.set_debug_logging(true, &["logEvents"]).unwrap();
+        all(&inst);
+        assert_eq!(logged(&log), ["event", "warning", "error"]);
+        // Off with categories: those off, the others as they were.
+        inst.set_debug_logging(true, &[LOG_ALL]).unwrap();
+        inst.set_debug_logging(false, &["logEvents"]).unwrap();
+        all(&inst);
+        assert_eq!(logged(&log), ["warning", "discard", "error"]);
+        // An unknown category changes nothing and names itself and the valid ones.
+        let err = inst.set_debug_logging(false, &["logStatusDiscard", "nonsense"]);
+        assert!(
+            matches!(&err, Err(Fault::Error(m)) if m.contains("\"nonsense\"")
+                && m.contains("logEvents, logStatusWarning, logStatusDiscard, logStatusError, logStatusFatal, logAll")),
+            "{err:?}"
+        );
+        all(&inst);
+        assert_eq!(logged(&log), ["warning", "discard", "error"]);
+    }
+
+    #[test]
+    fn the_error_state_allows_what_the_standard_allows() {
+        let allowed_in_error = [
+            Call::SetDebugLogging,
+            Call::Reset,
+            Call::FreeInstance,
+            Call::GetReal,
+            Call::GetInteger,
+            Call::GetBoolean,
+            Call::GetString,
+            Call::GetFMUstate,
+            Call::SetFMUstate,
+            Call::FreeFMUstate,
+            Call::SerializedFMUstateSize,
+            Call::SerializeFMUstate,
+            Call::DeSerializeFMUstate,
+            Call::GetDirectionalDerivative,
+            Call::GetRealOutputDerivatives,
+        ];
+        let refused_in_error = [
+            Call::SetupExperiment,
+            Call::EnterInitializationMode,
+            Call::ExitInitializationMode,
+            Call::Terminate,
+            Call::SetReal,
+            Call::SetInteger,
+            Call::SetBoolean,
+            Call::SetString,
+            Call::SetRealInputDerivatives,
+            Call::DoStep,
+            Call::CancelStep,
+            Call::GetStatus,
+            Call::GetRealStatus,
+            Call::GetIntegerStatus,
+            Call::GetBooleanStatus,
+            Call::GetStringStatus,
+        ];
+        assert!(allowed_in_error.iter().all(|c| c.allowed(Phase::Error)));
+        assert!(refused_in_error.iter().all(|c| !c.allowed(Phase::Error)));
+        // An fmi2Error, an illegal call included, enters it; fmi2Reset leaves it.
         let (mut inst, log) = instance();
-        inst.logger.log(Status::Warning, "w1");
-        inst.logger.log(Status::Error, "e1");
-        inst.set_debug_logging(true, &["logStatusWarning"]).unwrap();
-        inst.logger.log(Status::Warning, "w2");
-        assert!(inst.set_debug_logging(true, &["nonsense"]).is_err());
-        let log = log.borrow();
-        assert_eq!(log.len(), 2, "{log:?}");
-        assert!(log[0].contains("logStatusError e1"));
-        assert!(log[1].contains("logStatusWarning w2"));
+        assert_eq!(
+            inst.call(Call::DoStep, |i| i.do_step(0.0, 0.1)),
+            Status::Error
+        );
+        assert_eq!(inst.phase(), Phase::Error);
+        assert_eq!(inst.call(Call::Reset, Instance::reset), Status::Ok);
+        assert_eq!(inst.phase(), Phase::Instantiated);
+        let status = inst.call(Call::SetReal, |i| i.set_real(&[0], &[f64::NAN]));
+        assert_eq!(status, Status::Error);
+        let status = inst.call(Call::SetReal, |i| i.set_real(&[0], &[1.0]));
+        assert_eq!(status, Status::Error);
+        assert!(log.borrow().last().unwrap().contains(
+            "fmi2SetReal: illegal call sequence (the instance is in Error; fmi2SetFMUstate or \
+             fmi2Reset leave it)"
+        ));
+    }
+
+    #[test]
+    fn handles_are_unique_across_instances() {
+        let (mut a, _) = instance();
+        let (mut b, _) = instance();
+        let ha = a.get_fmu_state(0).unwrap();
+        let hb = b.get_fmu_state(0).unwrap();
+        assert_ne!(ha, hb);
+        let err = b.set_fmu_state(ha).unwrap_err();
+        assert!(matches!(err, Fault::Error(m) if m.contains("does not belong to this instance")));
+        assert!(b.free_fmu_state(ha).is_err());
+        assert!(a.set_fmu_state(ha).is_ok());
     }
 }

@@ -61,6 +61,17 @@ fn logger() -> fmi2CallbackLogger {
     })
 }
 
+/// Callbacks whose logger records into `log` (which must outlive every use of them).
+pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        logger: logger(),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: (log as *const Log).cast_mut().cast(),
+    }
+}
+
 pub fn vr(name: &str) -> u32 {
     index_of(name).unwrap_or_else(|| panic!("no variable {name}")) as u32
 }
@@ -84,13 +95,7 @@ impl Fmu {
         logging: bool,
     ) -> (fmi2Component, Box<Log>) {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-        let callbacks = fmi2CallbackFunctions {
-            logger: logger(),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: (&*log as *const Log).cast_mut().cast(),
-        };
+        let callbacks = callbacks(&log);
         let name = CString::new(name).unwrap();
         let guid = CString::new(guid).unwrap();
         // SAFETY: valid strings and callbacks; the log outlives the instance (Fmu owns both).
@@ -221,6 +226,50 @@ impl Fmu {
         let status =
             unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
         (status, s)
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn set_state(&self, s: fmi2FMUstate) -> c_int {
+        unsafe { fmi2SetFMUstate(self.c, s) }
+    }
+
+    /// fmi2DeSerializeFMUstate then fmi2SetFMUstate of `bytes`; panics unless both return
+    /// fmi2OK.
+    pub fn set_serialized_state(&self, bytes: &[u8]) {
+        let (status, s) = self.deserialize(bytes);
+        assert_eq!(status, OK, "{:?}", self.messages());
+        assert_eq!(self.set_state(s), OK, "{:?}", self.messages());
+    }
+
+    pub fn reset(&self) -> c_int {
+        unsafe { fmi2Reset(self.c) }
+    }
+
+    /// fmi2SetRealInputDerivatives of (input, order, value) triples.
+    pub fn set_input_derivatives(&self, derivatives: &[(&str, i32, f64)]) -> c_int {
+        let vrs: Vec<u32> = derivatives.iter().map(|d| vr(d.0)).collect();
+        let orders: Vec<c_int> = derivatives.iter().map(|d| d.1).collect();
+        let values: Vec<f64> = derivatives.iter().map(|d| d.2).collect();
+        unsafe {
+            fmi2SetRealInputDerivatives(
+                self.c,
+                vrs.as_ptr(),
+                vrs.len(),
+                orders.as_ptr(),
+                values.as_ptr(),
+            )
+        }
+    }
+
+    /// Panics unless the instance is in the error state of FMI 2.0 §4.2.4: setting an input,
+    /// allowed in every stepping phase, is an illegal call there.
+    pub fn assert_in_error_state(&self) {
+        assert_eq!(self.set_real("omega_1", 0.0), ERROR);
+        let msg = self.last_message();
+        assert!(
+            msg.contains("fmi2SetReal: illegal call sequence (the instance is in Error"),
+            "{msg}"
+        );
     }
 
     pub fn messages(&self) -> Vec<(c_int, String, String)> {
