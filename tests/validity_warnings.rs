@@ -51,14 +51,9 @@ fn traditional_model_spun_past_its_first_frequency_warns_once_with_the_numbers()
 #[test]
 fn spin_up_to_20_warns_before_the_traditional_model_diverges() {
     use std::f64::consts::TAU;
+    // Logging off, as in fmpy's simulate_fmu: a returned fmi2Warning is logged all the same
+    // (FMI 2.0 §2.1.3).
     let f = Fmu::new(false);
-    // Warnings are filtered by fmi2SetDebugLogging: switch the category on.
-    let cat = std::ffi::CString::new("logStatusWarning").unwrap();
-    let cats = [cat.as_ptr()];
-    assert_eq!(
-        unsafe { flexplate::fmi2::ffi::fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) },
-        OK
-    );
     assert_eq!(f.init(&[], &[], &[("dynamic_stiffening", false)]), OK);
     let (omega, period, h) = (20.0, 5.0, 0.01);
     let mut first_warning = None;

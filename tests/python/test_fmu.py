@@ -147,8 +147,97 @@ def test_nan_input_raises_fmi_error(slave, vr):
     _start(s, vr)
     with pytest.raises(FMICallException):
         s.setReal([vr["domega_2"]], [float("nan")])
-    # The instance is still usable after the refused input.
+    # fmi2Error leaves the instance in the error state (FMI 2.0 §4.2.4): no more steps ...
+    with pytest.raises(FMICallException):
+        _run(s, vr, 0.0, 1)
+    # ... until fmi2Reset.
+    s.reset()
+    _start(s, vr)
     assert np.all(np.isfinite(_run(s, vr, 0.0, 5)))
+
+
+SPINUP_OUTPUTS = ["tip_u3", "tip_u3_corner_pos", "root_force_1", "root_moment_2", "strain_energy"]
+NON_DEFAULT = {"thickness": 0.003, "n_elements_length": 8, "n_elements_width": 4}
+
+
+@pytest.mark.parametrize("h", [1 / 64, 0.01], ids=["dyadic interval", "interval 0.01"])
+def test_simulate_fmu_continues_a_serialized_state_of_other_parameters(fmu_path, slave, h):
+    """fmpy's simulate_fmu(fmu_state=blob) instantiates with the default parameters, sets the
+    state and steps on: the run saved with non-default parameters must continue as if it had
+    not been interrupted. With the dyadic interval 1/64 the restarted run's communication
+    points t_save + k h are the uninterrupted run's k' h to the bit, so the same steps with the
+    same inputs are taken and the outputs are equal bit for bit. With 0.01 the points differ
+    in the last bit (0.5 + 0.01 k is not 0.01 (50 + k) for every k), so do the step sizes and
+    the inputs. The effective matrix depends on the step, so the restarted run refines its
+    solves (to 1e-6 of each step's change of acceleration) where the uninterrupted one reused
+    exact factors: the outputs agree to 1e-11 of their peak (deflections, strain energy) and
+    5e-10 (root_force_1, which carries the accelerations), not to the bit; 1e-8 is asserted,
+    inside the solver's tolerance and far below any parameter or state mix-up."""
+    stop, t_save = 1.0, 0.5
+    sig = spinup_signals(10.0, 5.0, stop, h)
+    fmu = slave("uninterrupted")
+    saved = {}
+
+    def save_at_t_save(time, recorder):
+        if math.isclose(time, t_save, rel_tol=0.0, abs_tol=1e-12):
+            state = fmu.getFMUstate()
+            saved["blob"] = fmu.serializeFMUstate(state)
+            fmu.freeFMUstate(state)
+        return True
+
+    full = simulate_fmu(fmu_path, stop_time=stop, output_interval=h, input=sig,
+                        start_values=NON_DEFAULT, output=SPINUP_OUTPUTS, fmu_instance=fmu,
+                        step_finished=save_at_t_save)
+    rest = simulate_fmu(fmu_path, start_time=t_save, stop_time=stop, output_interval=h,
+                        input=sig, output=SPINUP_OUTPUTS, fmu_state=saved["blob"])
+    tail = full[full["time"] >= t_save - 1e-12]
+    assert len(rest) == len(tail) == round((stop - t_save) / h) + 1
+    assert np.max(np.abs(tail["tip_u3"])) > 1e-4  # the plate is really deflecting
+    for name in ["time"] + SPINUP_OUTPUTS:
+        if h == 1 / 64:
+            assert np.array_equal(rest[name], tail[name]), name
+        else:
+            np.testing.assert_allclose(rest[name], tail[name], rtol=1e-8,
+                                       atol=1e-8 * np.max(np.abs(tail[name])), err_msg=name)
+
+
+def test_simulate_fmu_state_carries_its_parameters(fmu_path, slave, vr):
+    """The instance's parameters read back as the state's after fmi2SetFMUstate."""
+    s = slave("saved")
+    _start(s, vr, thickness=0.003, n_elements_length=6, n_elements_width=2)
+    _run(s, vr, 0.0, 10)
+    state = s.getFMUstate()
+    blob = s.serializeFMUstate(state)
+    s.freeFMUstate(state)
+    fresh = slave("fresh")
+    restored = fresh.deSerializeFMUstate(blob)
+    fresh.setFMUstate(restored)
+    fresh.freeFMUstate(restored)
+    assert fresh.getReal([vr["thickness"]]) == [0.003]
+    assert fresh.getInteger([vr["n_elements_length"], vr["n_elements_width"]]) == [6, 2]
+    assert np.array_equal(_run(fresh, vr, 0.1, 10), _run(s, vr, 0.1, 10))
+
+
+def test_warnings_reach_a_simulate_fmu_user_with_logging_off(fmu_path):
+    """A returned fmi2Warning has called the logger (FMI 2.0 §2.1.3), also with fmpy's default
+    debug_logging=False; events are not logged then."""
+    messages = []
+
+    def logger(env, name, status, category, message):
+        messages.append((status, category.decode(), message.decode()))
+
+    stop, h = 6.0, 0.01
+    with pytest.raises(FMICallException):
+        simulate_fmu(fmu_path, stop_time=stop, output_interval=h,
+                     input=spinup_signals(20.0, 5.0, stop, h),
+                     start_values={"dynamic_stiffening": False}, output=["tip_u3"],
+                     logger=logger)
+    warnings = [m for s, c, m in messages if (s, c) == (1, "logStatusWarning")]
+    assert any("the traditional model (dynamic_stiffening = false) is unstable there" in m
+               for m in warnings), messages
+    errors = [m for s, c, m in messages if (s, c) == (3, "logStatusError")]
+    assert any(m.startswith("fmi2DoStep: solution diverged") for m in errors), messages
+    assert all(s in (1, 3) for s, _, _ in messages), messages
 
 
 def test_process_survives_bad_inputs(fmu_path):
