@@ -1,9 +1,10 @@
 /* Lifecycle driver for valgrind: loads the release libflexplate.so with dlopen, as an
  * importer does, and runs instantiate / setup / initialize / step / get-set-free state /
  * serialize / deserialize / reset / free cycles, error paths included: wrong GUID, bad
- * parameter, NaN input, wrong call order, NULL arguments, a corrupt and a foreign state
- * blob, a blown-up traditional model at 20 rad/s about a2, freeing with states still
- * allocated. Value references and the GUID are read from modelDescription.xml.
+ * parameter, NaN input, wrong call order (each fmi2Error left by fmi2Reset or
+ * fmi2SetFMUstate), NULL arguments, a discarded step, a corrupt blob and a state of other
+ * parameters set into another instance, a blown-up traditional model at 20 rad/s about a2,
+ * freeing with states still allocated. Value references and the GUID are read from modelDescription.xml.
  *   leakcheck <path/to/libflexplate.so> <path/to/modelDescription.xml> [cycles]
  * Exit 0 when every call returned what it should. */
 #include <dlfcn.h>
@@ -100,13 +101,15 @@ static void cycle(int k) {
 
     C c = instantiate(guid);
     if (!c) { failures++; return; }
-    /* wrong call order */
+    /* wrong call order: fmi2Error and the error state, left by fmi2Reset */
     EXPECT(fmi2DoStep(c, 0, 0.01, 1), 3);
     EXPECT(fmi2ExitInitializationMode(c), 3);
     /* NULL arguments */
     EXPECT(fmi2GetReal(c, NULL, 2, NULL), 3);
     EXPECT(fmi2GetFMUstate(c, NULL), 3);
+    EXPECT(fmi2FreeFMUstate(c, NULL), 0);
     EXPECT(fmi2DoStep(NULL, 0, 0.01, 1), 3);
+    EXPECT(fmi2Reset(c), 0);
     /* bad parameter: refused at fmi2ExitInitializationMode, then fixed */
     EXPECT(fmi2SetupExperiment(c, 0, 0, 0, 1, 100.0), 0);
     small(c);
@@ -120,14 +123,23 @@ static void cycle(int k) {
     set(c, "omega_2", 2.0 + k, 0);
     EXPECT(fmi2EnterInitializationMode(c), 0);
     EXPECT(fmi2ExitInitializationMode(c), 0);
-    /* NaN input refused, stepping goes on */
+    /* NaN input refused (error state), stepping goes on from a state saved before */
+    S s0 = NULL;
+    EXPECT(fmi2GetFMUstate(c, &s0), 0);
     set(c, "omega_1", NAN, 3);
     set(c, "omega_1", INFINITY, 3);
+    EXPECT(fmi2SetFMUstate(c, s0), 0);
     double t = 0, h = 0.01;
     for (int i = 0; i < 20; i++, t += h) EXPECT_OK_OR_WARN(fmi2DoStep(c, t, h, 1));
+    EXPECT(fmi2GetFMUstate(c, &s0), 0);
     EXPECT(fmi2DoStep(c, t, 0.0, 1), 3);
     EXPECT(fmi2DoStep(c, t, -1.0, 1), 3);
     EXPECT(fmi2DoStep(c, t + 5.0, h, 1), 3);
+    EXPECT(fmi2SetFMUstate(c, s0), 0);
+    /* a step too long for the internal steps: fmi2Discard, StepFailed */
+    EXPECT(fmi2DoStep(c, t, 1e8, 1), 2);
+    EXPECT(fmi2SetFMUstate(c, s0), 0);
+    EXPECT(fmi2FreeFMUstate(c, &s0), 0);
     /* states: get, overwrite, set, serialize, deserialize (good, corrupt, truncated) */
     S s1 = NULL, s2 = NULL, s3 = NULL, leftover = NULL;
     EXPECT(fmi2GetFMUstate(c, &s1), 0);
@@ -152,7 +164,8 @@ static void cycle(int k) {
     EXPECT(fmi2FreeFMUstate(c, &s1), 0);
     EXPECT(fmi2GetFMUstate(c, &leftover), 0); /* freed with the instance */
     (void)s3;
-    /* foreign state: another instance with other parameters */
+    /* another instance, with other parameters: the handle is refused, the serialized state
+     * accepted (the plate is rebuilt from the state's parameters) */
     C other = instantiate(guid);
     EXPECT(fmi2SetupExperiment(other, 0, 0, 0, 0, 0), 0);
     unsigned v[2] = {vr("n_elements_length"), vr("n_elements_width")};
@@ -165,9 +178,14 @@ static void cycle(int k) {
     buf = malloc(size);
     EXPECT(fmi2SerializeFMUstate(c, leftover, buf, size), 0);
     S foreign = NULL;
+    EXPECT(fmi2DeSerializeFMUstate(other, buf, size, &foreign), 0);
+    EXPECT(fmi2SetFMUstate(other, foreign), 0);
+    EXPECT_OK_OR_WARN(fmi2DoStep(other, t, h, 1));
+    buf[size / 2] ^= 0x55;
     EXPECT(fmi2DeSerializeFMUstate(other, buf, size, &foreign), 3);
     free(buf);
     fmi2FreeInstance(other);
+    EXPECT(fmi2SetFMUstate(c, leftover), 0);
     EXPECT(fmi2Terminate(c), 0);
     EXPECT(fmi2DoStep(c, t, h, 1), 3);
     EXPECT(fmi2Reset(c), 0);

@@ -699,24 +699,30 @@ fn debug_logging_is_filtered_but_errors_always_logged() {
 
 // ---- a state restores into any instance of this build (FMI 2.0 §2.1.8) -------------------
 
+/// Start values of a run: Real and Integer parameters.
+struct Params {
+    reals: &'static [(&'static str, f64)],
+    ints: &'static [(&'static str, i32)],
+}
+
 /// Non-default parameters: a thicker plate on an explicit 8×4 mesh ...
-const RUN_A: (&[(&str, f64)], &[(&str, i32)]) = (
-    &[("thickness", 0.003)],
-    &[("n_elements_length", 8), ("n_elements_width", 4)],
-);
+const RUN_A: Params = Params {
+    reals: &[("thickness", 0.003)],
+    ints: &[("n_elements_length", 8), ("n_elements_width", 4)],
+};
 /// ... and another plate, with another number of coordinates.
-const RUN_B: (&[(&str, f64)], &[(&str, i32)]) = (
-    &[("thickness", 0.005), ("hub_radius", 0.1)],
-    &[("n_elements_length", 4), ("n_elements_width", 2)],
-);
+const RUN_B: Params = Params {
+    reals: &[("thickness", 0.005), ("hub_radius", 0.1)],
+    ints: &[("n_elements_length", 4), ("n_elements_width", 2)],
+};
 const SAVED_AFTER: usize = 15;
 const CONTINUED: usize = 15;
 const H: f64 = 0.01;
 
 /// The paper's spin-up with `params`, uninterrupted: the state serialized after
 /// [`SAVED_AFTER`] steps and the outputs of the [`CONTINUED`] steps after it.
-fn saved_run(params: (&[(&str, f64)], &[(&str, i32)])) -> (Vec<u8>, Vec<Vec<u64>>) {
-    let f = Fmu::initialized(params.0, params.1, &[]);
+fn saved_run(params: Params) -> (Vec<u8>, Vec<Vec<u64>>) {
+    let f = Fmu::initialized(params.reals, params.ints, &[]);
     run_spin_up(&f, 0.0, H, SAVED_AFTER, 10.0);
     let blob = f.serialize(f.get_state());
     let tail = run_spin_up(&f, SAVED_AFTER as f64 * H, H, CONTINUED, 10.0);
@@ -763,7 +769,7 @@ fn a_state_continues_its_run_in_a_reset_instance() {
 #[test]
 fn a_state_continues_its_run_in_an_instance_of_other_parameters() {
     let (blob, uninterrupted) = saved_run(RUN_A);
-    let f = Fmu::initialized(RUN_B.0, RUN_B.1, &[]);
+    let f = Fmu::initialized(RUN_B.reals, RUN_B.ints, &[]);
     run_spin_up(&f, 0.0, H, 5, 10.0);
     assert_eq!(continued_in(&f, &blob), uninterrupted);
     assert_parameters_of_run_a(&f);
