@@ -1628,6 +1628,29 @@ mod tests {
     }
 
     #[test]
+    fn a_step_a_smaller_step_could_complete_is_discarded_a_blow_up_is_an_error() {
+        let (mut inst, _) = instance();
+        inst.phase = Phase::StepComplete;
+        let singular = inst.step_fault(Error::Singular("pivot 0".into()));
+        assert!(matches!(singular, Fault::Discard(m) if m.contains("a smaller step may succeed")));
+        assert_eq!(inst.phase(), Phase::StepFailed);
+        inst.phase = Phase::StepComplete;
+        let too_long = inst.step_fault(Error::InvalidStep("1e10 internal steps".into()));
+        assert!(matches!(too_long, Fault::Discard(_)));
+        inst.phase = Phase::StepComplete;
+        let diverged = Error::Diverged {
+            time: 1.0,
+            reason: "tip deflection".into(),
+        };
+        assert!(matches!(inst.step_fault(diverged), Fault::Error(m) if m.contains("is kept")));
+        assert_eq!(
+            inst.phase(),
+            Phase::StepComplete,
+            "the guard enters the error state"
+        );
+    }
+
+    #[test]
     fn handles_are_unique_across_instances() {
         let (mut a, _) = instance();
         let (mut b, _) = instance();
