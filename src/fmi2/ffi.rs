@@ -198,7 +198,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
-    // SAFETY: see `instantiate_guarded`; the strings are NUL-terminated or NULL.
+    // SAFETY: the importer's arguments meet `instantiate_guarded`'s contract: a non-NULL
+    // callback struct is valid for the call and its members for the instance's lifetime
+    // (FMI 2.0 §2.1.5), and the strings are NUL-terminated or NULL.
     unsafe {
         instantiate_guarded(instanceName, functions, || {
             let (name, guid, resources) = (
