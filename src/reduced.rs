@@ -32,6 +32,8 @@ const MAX_ITERATIONS: usize = 200;
 /// A static correction vector whose M-norm after orthogonalization is below this fraction of
 /// its norm before adds nothing the basis does not already hold.
 const DEPENDENT: f64 = 1e-8;
+/// Projected entries below this fraction of their matrix's largest are round-off.
+const ROUND_OFF: f64 = 1e-12;
 
 /// The full FE plate `full` projected on its lowest `n_modes` modes plus the static
 /// correction; also the natural frequencies [rad/s] of the modes at rest.
@@ -213,13 +215,24 @@ fn full_pattern(r: usize) -> Pattern {
     }
 }
 
-/// Φᵀ A Φ in column-major order (the full pattern's value order).
+/// Φᵀ A Φ in column-major order (the full pattern's value order), with the entries at
+/// round-off level (below [`ROUND_OFF`] of the largest) set to zero: the bending and in-plane
+/// basis vectors are uncoupled in K and in each M_ii, and M is the identity, to round-off. The
+/// zeros are exact then, so the products skip them (`System`'s terms keep non-zeros only) and
+/// the mass solve is diagonal.
 fn project_matrix(d: &Discrete, basis: &[Vec<f64>], values: &[f64]) -> Vec<f64> {
     let a_phi: Vec<Vec<f64>> = basis.iter().map(|b| mul(&d.pattern, values, b)).collect();
-    a_phi
+    let mut projected: Vec<f64> = a_phi
         .iter()
         .flat_map(|col| basis.iter().map(move |row| dot(row, col)))
-        .collect()
+        .collect();
+    let largest = projected.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for v in projected.iter_mut() {
+        if v.abs() <= ROUND_OFF * largest {
+            *v = 0.0;
+        }
+    }
+    projected
 }
 
 fn project_vector(basis: &[Vec<f64>], v: &[f64]) -> Vec<f64> {

@@ -2,7 +2,7 @@
 //! mesh, an independent computation of the same physics: the paper's spin-up peaks, the first
 //! three frequencies at constant spin about a2 and a3 (with the gyroscopic coupling) and a
 //! general 3-axis motion with a translating hub. `cargo test --release --test reduced_order --
-//! --nocapture` prints the accuracy table of the README.
+//! --ignored --nocapture` prints the accuracy table of the README.
 
 mod common;
 
@@ -87,51 +87,78 @@ fn three_axis_error(full: &Params, rom: &Params) -> f64 {
         .fold(0.0, f64::max)
 }
 
-#[test]
-fn reduced_order_variant_matches_the_full_model_of_its_mesh() {
+/// The accuracy of fe_modes(n_modes) against the full model of the same mesh: the four
+/// spin-up peak errors (Ω = 10 tip, moment, Ω = 20 tip, moment), the frequency errors about
+/// a2 and a3 up to 20 and to 30 rad/s, the 3-axis motion's error, and the DOFs.
+struct Accuracy {
+    dofs: usize,
+    peaks: Vec<f64>,
+    to_20: [f64; 2],
+    to_30: [f64; 2],
+    motion: f64,
+}
+
+fn accuracy(n_modes: i32) -> Accuracy {
     let full = Params::default();
     let full_plate = Plate::try_new(&full).unwrap();
-    let reference = [10.0, 20.0].map(|omega| spin_up_peaks(&full, omega));
+    let p = reduced(n_modes);
+    let rom = Plate::try_new(&p).unwrap();
+    let peaks = [10.0, 20.0]
+        .iter()
+        .flat_map(|&omega| {
+            let (f, r) = (spin_up_peaks(&full, omega), spin_up_peaks(&p, omega));
+            [r[0] / f[0] - 1.0, r[1] / f[1] - 1.0]
+        })
+        .collect();
+    Accuracy {
+        dofs: rom.system().n(),
+        peaks,
+        to_20: [1, 2].map(|axis| frequency_error(&full_plate, &rom, axis, 20.0)),
+        to_30: [1, 2].map(|axis| frequency_error(&full_plate, &rom, axis, 30.0)),
+        motion: three_axis_error(&full, &p),
+    }
+}
+
+fn print_row(n_modes: i32, a: &Accuracy) {
     println!(
-        "| n_modes | DOFs | Ω = 10 tip, moment | Ω = 20 tip, moment | f1-3 about a2 / a3 ≤ 20 rad/s | ≤ 30 rad/s | 3-axis motion |"
+        "| {n_modes} | {} | {:+.1e}, {:+.1e} | {:+.1e}, {:+.1e} | {:.1e} / {:.1e} | {:.1e} / {:.1e} | {:.1e} |",
+        a.dofs,
+        a.peaks[0],
+        a.peaks[1],
+        a.peaks[2],
+        a.peaks[3],
+        a.to_20[0],
+        a.to_20[1],
+        a.to_30[0],
+        a.to_30[1],
+        a.motion
     );
+}
+
+const TABLE_HEADER: &str = "| n_modes | DOFs | Ω = 10 tip, moment | Ω = 20 tip, moment | f1-3 about a2 / a3 ≤ 20 rad/s | ≤ 30 rad/s | 3-axis motion |";
+
+#[test]
+fn the_default_n_modes_meets_the_accuracy_bounds() {
     let default = flexplate::variables::VARIABLES
         [flexplate::variables::index_of("n_modes").unwrap()]
     .start as i32;
+    let a = accuracy(default);
+    println!("{TABLE_HEADER}");
+    print_row(default, &a);
+    // The bounds the issue sets for the default: peaks within 0.2 %, the first three
+    // frequencies within 0.5 % up to 20 rad/s; and the general motion within 1 % of each
+    // output's peak.
+    assert!(a.peaks.iter().all(|e| e.abs() < 2e-3), "{:?}", a.peaks);
+    assert!(a.to_20.iter().all(|e| *e < 5e-3), "{:?}", a.to_20);
+    assert!(a.motion < 1e-2, "3-axis motion: {}", a.motion);
+}
+
+#[test]
+#[ignore = "the README's table: cargo test --release --test reduced_order -- --ignored --nocapture"]
+fn accuracy_table_by_n_modes() {
+    println!("{TABLE_HEADER}");
     for n_modes in [2, 3, 4, 6, 8, 12] {
-        let p = reduced(n_modes);
-        let rom = Plate::try_new(&p).unwrap();
-        let peaks = [10.0, 20.0].map(|omega| spin_up_peaks(&p, omega));
-        let peak_errors: Vec<f64> = (0..2)
-            .flat_map(|c| (0..2).map(move |i| (c, i)))
-            .map(|(c, i)| peaks[c][i] / reference[c][i] - 1.0)
-            .collect();
-        let to_20 = [1, 2].map(|axis| frequency_error(&full_plate, &rom, axis, 20.0));
-        let to_30 = [1, 2].map(|axis| frequency_error(&full_plate, &rom, axis, 30.0));
-        let motion = three_axis_error(&full, &p);
-        println!(
-            "| {n_modes} | {} | {:+.1e}, {:+.1e} | {:+.1e}, {:+.1e} | {:.1e} / {:.1e} | {:.1e} / {:.1e} | {:.1e} |",
-            rom.system().n(),
-            peak_errors[0],
-            peak_errors[1],
-            peak_errors[2],
-            peak_errors[3],
-            to_20[0],
-            to_20[1],
-            to_30[0],
-            to_30[1],
-            motion
-        );
-        if n_modes == default {
-            // The issue's bounds for the default: peaks within 0.2 %, the first three
-            // frequencies within 0.5 % up to 20 rad/s.
-            assert!(
-                peak_errors.iter().all(|e| e.abs() < 2e-3),
-                "{peak_errors:?}"
-            );
-            assert!(to_20.iter().all(|e| *e < 5e-3), "{to_20:?}");
-            assert!(motion < 1e-2, "3-axis motion: {motion}");
-        }
+        print_row(n_modes, &accuracy(n_modes));
     }
 }
 
