@@ -10,7 +10,7 @@
 //! criterion groups (no bench matches that filter) and prints the summary only.
 
 use criterion::{BenchmarkId, Criterion, criterion_group};
-use flexplate::solver::linear::SparseLu;
+use flexplate::solver::linear::{DenseLu, EffectiveLu, SparseLu};
 use flexplate::solver::{Scheme, generalized_alpha::Stats};
 use flexplate::{HubMotion, Params, Plate, Snapshot, fem};
 use std::hint::black_box;
@@ -101,17 +101,22 @@ enum Timing {
 }
 
 /// The floor of a step: one product with the effective matrix and one pair of triangular
-/// solves with its factors (faer, supernodal), at the hub motion of mid spin-up.
+/// solves with its factors (faer's supernodal sparse LU, or the dense LU), at the hub motion
+/// of mid spin-up.
 struct Floor {
     plate: Plate,
     values: Vec<f64>,
-    lu: SparseLu,
+    lu: EffectiveLu,
     x: Vec<f64>,
     y: Vec<f64>,
 }
 
 impl Floor {
     fn new(nx: i32, ny: i32) -> Self {
+        Self::with_kernel(nx, ny, false)
+    }
+
+    fn with_kernel(nx: i32, ny: i32, dense: bool) -> Self {
         let plate = Plate::try_new(&params(nx, ny)).unwrap();
         let sys = plate.system();
         let mut values = vec![0.0; sys.pattern().nnz()];
@@ -120,7 +125,11 @@ impl Floor {
             Scheme::new(plate.params().spectral_radius).effective_op(0.01),
             &mut values,
         );
-        let mut lu = SparseLu::new(sys.pattern()).unwrap();
+        let mut lu = if dense {
+            EffectiveLu::Dense(DenseLu::new(sys.pattern()))
+        } else {
+            EffectiveLu::Sparse(Box::new(SparseLu::new(sys.pattern()).unwrap()))
+        };
         lu.refactor(&values).unwrap();
         let n = sys.n();
         Floor {
@@ -358,6 +367,7 @@ fn summary() {
             run.refactorizations
         );
     }
+    kernels();
     for w in rows.windows(2) {
         let growth = |a: f64, b: f64| (b / a).ln() / (w[1].0 / w[0].0).ln();
         println!(
@@ -367,6 +377,53 @@ fn summary() {
             growth(w[0].1, w[1].1),
             growth(w[0].2, w[1].2),
             growth(w[0].3, w[1].3)
+        );
+    }
+}
+
+/// The dense and the sparse LU of the effective matrix on the small meshes, same minutes: the
+/// floor (product + solve) and a refactorization, and their ratios (dense / sparse). The
+/// crossover sets `linear::DENSE_MAX`.
+fn kernels() {
+    println!("\nLU kernels (best of 5 interleaved rounds): dense / sparse");
+    println!(
+        "{:>6} {:>5} {:>12} {:>12} {:>7} {:>14} {:>14} {:>7}",
+        "mesh",
+        "DOFs",
+        "floor sparse",
+        "floor dense",
+        "ratio",
+        "refac sparse",
+        "refac dense",
+        "ratio"
+    );
+    for (nx, ny) in [(2, 2), (4, 2), (8, 4), (16, 8)] {
+        let mut sparse = Floor::with_kernel(nx, ny, false);
+        let mut dense = Floor::with_kernel(nx, ny, true);
+        let n = sparse.plate.system().n();
+        let calls = (40_000 / n).max(10);
+        let refactors = (4_000_000 / (n * n)).clamp(3, 2000);
+        let mut best = [f64::INFINITY; 4];
+        for _ in 0..5 {
+            let times = [
+                seconds_per_call(calls, || sparse.run()),
+                seconds_per_call(calls, || dense.run()),
+                seconds_per_call(refactors, || sparse.lu.refactor(&sparse.values).unwrap()),
+                seconds_per_call(refactors, || dense.lu.refactor(&dense.values).unwrap()),
+            ];
+            for (b, t) in best.iter_mut().zip(times) {
+                *b = b.min(t);
+            }
+        }
+        println!(
+            "{:>6} {n:>5} {:>9.2} µs {:>9.2} µs {:>6.2}× {:>11.2} µs {:>11.2} µs {:>6.2}×",
+            format!("{nx}x{ny}"),
+            1e6 * best[0],
+            1e6 * best[1],
+            best[1] / best[0],
+            1e6 * best[2],
+            1e6 * best[3],
+            best[3] / best[2]
         );
     }
 }

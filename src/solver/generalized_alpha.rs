@@ -40,7 +40,7 @@
 //! refactorization are part of the saved state, so a restored run takes the same path and
 //! replays bit for bit.
 
-use super::linear::{SparseLlt, SparseLu};
+use super::linear::{EffectiveLu, SparseLlt};
 use crate::discrete::dot;
 use crate::error::{Error, Result};
 use crate::hub::HubMotion;
@@ -189,7 +189,7 @@ const REFACTOR_COST_IN_SWEEPS: u32 = 20;
 #[derive(Clone, Debug)]
 pub struct GeneralizedAlpha {
     scheme: Scheme,
-    effective: SparseLu,
+    effective: EffectiveLu,
     mass: SparseLlt,
     memo: FactorMemo,
     values: Vec<f64>,
@@ -217,7 +217,7 @@ impl GeneralizedAlpha {
         let mass = SparseLlt::new(&mass_pattern, &mass_values)?;
         Ok(GeneralizedAlpha {
             scheme,
-            effective: SparseLu::new(sys.pattern())?,
+            effective: EffectiveLu::for_pattern(sys.pattern())?,
             mass,
             memo: FactorMemo::default(),
             values: vec![0.0; sys.pattern().nnz()],

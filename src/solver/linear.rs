@@ -2,6 +2,9 @@
 //! elimination structure) is done once; numeric refactorizations and solves reuse it and work
 //! in buffers owned here, so neither allocates after construction. The constant, symmetric
 //! positive definite mass matrix gets a sparse Cholesky factorization instead ([`SparseLlt`]).
+//! Small systems (the reduced-order variant, the coarsest meshes) are factored dense
+//! ([`DenseLu`]): below [`DENSE_MAX`] unknowns a dense solve costs less than the sparse
+//! solver's bookkeeping ([`EffectiveLu`] picks).
 
 use crate::discrete::Pattern;
 use crate::error::{Error, Result};
@@ -15,6 +18,7 @@ use faer::sparse::linalg::cholesky::{
 use faer::sparse::linalg::lu::{LuSymbolicParams, NumericLu, SymbolicLu, factorize_symbolic_lu};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side, Spec};
+use nalgebra::DMatrix;
 
 pub struct SparseLu {
     pattern: Pattern,
@@ -188,6 +192,118 @@ impl SparseLlt {
     }
 }
 
+/// Dense LU with partial pivoting of a matrix given on a [`Pattern`], for systems small enough
+/// that the factors' fill does not matter. nalgebra's elimination steps (`gauss_step`, the
+/// pivot search and row swaps of its `LU::new`) and triangular solves, applied in place to a
+/// matrix allocated once: no allocation per refactorization. faer's dense LU has several
+/// thousand instructions of set-up per solve, more than the whole solve of a 15 × 15 system.
+#[derive(Clone, Debug)]
+pub struct DenseLu {
+    pattern: Pattern,
+    factors: DMatrix<f64>,
+    /// The row swaps (i, pivot row) of the elimination, in order.
+    swaps: Vec<(usize, usize)>,
+    factored: bool,
+}
+
+impl DenseLu {
+    pub fn new(pattern: &Pattern) -> Self {
+        let n = pattern.n;
+        DenseLu {
+            pattern: pattern.clone(),
+            factors: DMatrix::zeros(n, n),
+            swaps: Vec::with_capacity(n),
+            factored: false,
+        }
+    }
+
+    /// Factors the matrix with `values` on the pattern; refuses a singular or non-finite one.
+    pub fn refactor(&mut self, values: &[f64]) -> Result<()> {
+        self.factored = false;
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Singular(
+                "non-finite entry in the effective matrix".into(),
+            ));
+        }
+        let (p, a) = (&self.pattern, &mut self.factors);
+        a.fill(0.0);
+        for j in 0..p.n {
+            for q in p.col_ptr[j]..p.col_ptr[j + 1] {
+                a[(p.row_idx[q], j)] = values[q];
+            }
+        }
+        self.swaps.clear();
+        for i in 0..p.n {
+            let pivot = a.view_range(i.., i).icamax() + i;
+            let diag = a[(pivot, i)];
+            if diag == 0.0 {
+                return Err(Error::Singular("dense LU: zero pivot".into()));
+            }
+            if pivot != i {
+                self.swaps.push((i, pivot));
+                a.columns_range_mut(..i).swap_rows(i, pivot);
+                nalgebra::linalg::gauss_step_swap(a, diag, i, pivot);
+            } else {
+                nalgebra::linalg::gauss_step(a, diag, i);
+            }
+        }
+        self.factored = true;
+        Ok(())
+    }
+
+    /// x ← A⁻¹ x.
+    pub fn solve_in_place(&mut self, x: &mut [f64]) {
+        assert!(self.factored, "solve before factorization");
+        for &(i, pivot) in &self.swaps {
+            x.swap(i, pivot);
+        }
+        let n = x.len();
+        let mut b = nalgebra::DVectorViewMut::from_slice(x, n);
+        self.factors
+            .solve_lower_triangular_with_diag_mut(&mut b, 1.0);
+        self.factors.solve_upper_triangular_mut(&mut b);
+    }
+}
+
+/// Systems up to this size are factored dense. Measured (`cargo bench --bench plate --
+/// summary`, the LU kernels table: dense / sparse in the same minutes): the floor 0.73× and
+/// 0.70×, a refactorization 0.61× and 0.95× at 30 and 60 DOFs (2×2, 4×2 meshes); at 200 DOFs
+/// (8×4) the dense floor is 1.10× and its refactorization 4.0× the sparse one's, at 720 2.9×
+/// and 28×. The reduced-order variant (15-30 DOFs) is always dense.
+pub const DENSE_MAX: usize = 64;
+
+/// The effective matrix's LU: dense for small systems, sparse (symbolic analysis once) else.
+#[derive(Clone, Debug)]
+pub enum EffectiveLu {
+    Dense(DenseLu),
+    Sparse(Box<SparseLu>),
+}
+
+impl EffectiveLu {
+    /// The kernel that is cheaper for a system on `pattern` ([`DENSE_MAX`]).
+    pub fn for_pattern(pattern: &Pattern) -> Result<Self> {
+        Ok(if pattern.n <= DENSE_MAX {
+            EffectiveLu::Dense(DenseLu::new(pattern))
+        } else {
+            EffectiveLu::Sparse(Box::new(SparseLu::new(pattern)?))
+        })
+    }
+
+    pub fn refactor(&mut self, values: &[f64]) -> Result<()> {
+        match self {
+            EffectiveLu::Dense(lu) => lu.refactor(values),
+            EffectiveLu::Sparse(lu) => lu.refactor(values),
+        }
+    }
+
+    pub fn solve_in_place(&mut self, x: &mut [f64]) {
+        match self {
+            EffectiveLu::Dense(lu) => lu.solve_in_place(x),
+            EffectiveLu::Sparse(lu) => lu.solve_in_place(x),
+        }
+    }
+}
+
 fn symbolic_ref(p: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {
     SymbolicSparseColMatRef::new_checked(p.n, p.n, &p.col_ptr, None, &p.row_idx)
 }
@@ -225,13 +341,32 @@ mod tests {
     fn solves_a_nonsymmetric_system() {
         // Unequal off-diagonals.
         let x_true: Vec<f64> = (0..6).map(|i| i as f64 - 2.5).collect();
-        let (p, vals, mut b) = tridiagonal(6, [-2.0, 4.0, 1.0], &x_true);
-        let mut lu = SparseLu::new(&p).unwrap();
+        let (p, vals, b) = tridiagonal(6, [-2.0, 4.0, 1.0], &x_true);
+        let mut sparse = EffectiveLu::Sparse(Box::new(SparseLu::new(&p).unwrap()));
+        let mut dense = EffectiveLu::Dense(DenseLu::new(&p));
+        for lu in [&mut sparse, &mut dense] {
+            let mut x = b.clone();
+            lu.refactor(&vals).unwrap();
+            lu.solve_in_place(&mut x);
+            for (a, e) in x.iter().zip(&x_true) {
+                assert!((a - e).abs() < 1e-13, "{lu:?}: {a} vs {e}");
+            }
+        }
+    }
+
+    #[test]
+    fn dense_lu_pivots_and_refuses_a_singular_matrix() {
+        // A zero leading diagonal needs a row exchange.
+        let x_true = [1.0, -2.0, 3.0, 0.5];
+        let (p, mut vals, mut b) = tridiagonal(4, [1.0, 0.0, 2.0], &x_true);
+        let mut lu = DenseLu::new(&p);
         lu.refactor(&vals).unwrap();
         lu.solve_in_place(&mut b);
         for (a, e) in b.iter().zip(&x_true) {
-            assert!((a - e).abs() < 1e-13);
+            assert!((a - e).abs() < 1e-13, "{a} vs {e}");
         }
+        vals.iter_mut().for_each(|v| *v = 0.0);
+        assert!(lu.refactor(&vals).is_err());
     }
 
     #[test]
