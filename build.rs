@@ -47,6 +47,9 @@ const STATE_ONLY_OUTPUTS: &[&str] = &[
     "tip_u3",
     "tip_u3_corner_pos",
     "tip_u3_corner_neg",
+    "tip_position_1",
+    "tip_position_2",
+    "tip_position_3",
     "strain_energy",
 ];
 /// Outputs built from the plate's acceleration field: they feed through from every input.
@@ -57,6 +60,7 @@ fn base_unit(unit: &str) -> [i32; 8] {
     match unit {
         "1" => [0, 0, 0, 0, 0, 0, 0, 0],
         "m" => [0, 1, 0, 0, 0, 0, 0, 0],
+        "rad" => [0, 0, 0, 0, 0, 0, 0, 1],
         "s" => [0, 0, 1, 0, 0, 0, 0, 0],
         "1/s" => [0, 0, -1, 0, 0, 0, 0, 0],
         "rad/s" => [0, 0, -1, 0, 0, 0, 0, 1],

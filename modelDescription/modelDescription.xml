@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{fc771235-baed-f44e-3cd3-7d45560ea89f}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{8089eaf7-07ec-a1b7-25f3-2ad83aaab0ee}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -22,6 +22,9 @@
     </Unit>
     <Unit name="kg/m2">
       <BaseUnit kg="1" m="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -57,13 +60,13 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
   <ModelVariables>
-    <ScalarVariable name="omega_1" valueReference="0" description="hub angular velocity about a1 (along the length)" causality="input" variability="continuous">
+    <ScalarVariable name="omega_1" valueReference="0" description="hub angular velocity about a1 (along the length at the default mount)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_2" valueReference="1" description="hub angular velocity about a2 (along the clamped edge)" causality="input" variability="continuous">
+    <ScalarVariable name="omega_2" valueReference="1" description="hub angular velocity about a2 (along the clamped edge at the default mount)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_3" valueReference="2" description="hub angular velocity about a3 (plate normal)" causality="input" variability="continuous">
+    <ScalarVariable name="omega_3" valueReference="2" description="hub angular velocity about a3 (the plate normal at the default mount)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="domega_1" valueReference="3" description="hub angular acceleration about a1" causality="input" variability="continuous">
@@ -84,10 +87,10 @@
     <ScalarVariable name="accel_3" valueReference="8" description="acceleration a0 of the hub point O along a3" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="length" valueReference="9" description="plate length along a1 (root to free edge)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="length" valueReference="9" description="plate length along b1 (root to free edge)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="width" valueReference="10" description="plate width along a2 (clamped edge)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="width" valueReference="10" description="plate width along b2 (clamped edge)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="thickness" valueReference="11" description="plate thickness" causality="parameter" variability="fixed" initial="exact">
@@ -102,124 +105,157 @@
     <ScalarVariable name="areal_density" valueReference="14" description="mass per unit area of the plate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m2" min="0" start="7.5"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_radius" valueReference="15" description="distance R from O to the clamped edge along a1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub_radius" valueReference="15" description="distance R from the plate-frame origin O_p to the clamped edge along b1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_elements_length" valueReference="16" description="finite elements along the length" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_position_1" valueReference="16" description="plate-frame origin O_p relative to O, a1 component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount_position_2" valueReference="17" description="plate-frame origin O_p relative to O, a2 component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount_position_3" valueReference="18" description="plate-frame origin O_p relative to O, a3 component" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount_yaw" valueReference="19" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount_pitch" valueReference="20" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mount_roll" valueReference="21" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="n_elements_length" valueReference="22" description="finite elements along the length" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="200" start="8"/>
     </ScalarVariable>
-    <ScalarVariable name="n_elements_width" valueReference="17" description="finite elements across the width (even: a node line on the centreline)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_elements_width" valueReference="23" description="finite elements across the width (even: a node line on the centreline)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="2" max="100" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="dynamic_stiffening" valueReference="18" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dynamic_stiffening" valueReference="24" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="discretization" valueReference="19" description="finite_elements (1) or assumed_modes (2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="discretization" valueReference="25" description="finite_elements (1) or assumed_modes (2)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Discretization" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="n_modes_length" valueReference="20" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_modes_length" valueReference="26" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="n_modes_width" valueReference="21" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_modes_width" valueReference="27" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="rayleigh_alpha" valueReference="22" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rayleigh_alpha" valueReference="28" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rayleigh_beta" valueReference="23" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rayleigh_beta" valueReference="29" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_internal_step" valueReference="24" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_internal_step" valueReference="30" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="spectral_radius" valueReference="25" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spectral_radius" valueReference="31" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3" valueReference="26" description="u3 at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3" valueReference="32" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_pos" valueReference="27" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_pos" valueReference="33" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_neg" valueReference="28" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_neg" valueReference="34" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_1" valueReference="29" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_position_1" valueReference="35" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_position_2" valueReference="36" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_position_3" valueReference="37" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_force_1" valueReference="38" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_2" valueReference="30" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_2" valueReference="39" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_3" valueReference="31" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_3" valueReference="40" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_1" valueReference="32" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_1" valueReference="41" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_2" valueReference="33" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_2" valueReference="42" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_3" valueReference="34" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_3" valueReference="43" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_1" valueReference="35" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_1" valueReference="44" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_2" valueReference="36" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_2" valueReference="45" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_3" valueReference="37" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_3" valueReference="46" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_1" valueReference="38" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_1" valueReference="47" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_2" valueReference="39" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_2" valueReference="48" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_3" valueReference="40" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_3" valueReference="49" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="strain_energy" valueReference="41" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="strain_energy" valueReference="50" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="42" dependencies=""/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="51" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="42" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="51" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -132,6 +132,8 @@ pub struct Discrete {
     pub y: [Vec<f64>; 3],
     /// u3 at the tip midpoint, the +W/2 corner and the -W/2 corner: row · q.
     pub tip_rows: [Vec<f64>; 3],
+    /// s and r (the in-plane displacements along b1, b2, to first order) at the tip midpoint.
+    pub tip_in_plane_rows: [Vec<f64>; 2],
     pub rigid: RigidBody,
     /// Present for the finite elements (which have clamped DOFs).
     pub clamp: Option<ClampProjections>,
@@ -156,6 +158,7 @@ impl Discrete {
             x: std::array::from_fn(|_| vz()),
             y: std::array::from_fn(|_| vz()),
             tip_rows: std::array::from_fn(|_| vz()),
+            tip_in_plane_rows: std::array::from_fn(|_| vz()),
             rigid,
             clamp: None,
         }

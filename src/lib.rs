@@ -16,6 +16,7 @@
 //! - [`fem`]: mesh, ACM/bilinear element, assembly; [`modes`]: assumed modes
 //! - [`discrete`]: the discretized plate; [`system`]: the combined equation of motion
 //! - [`solver`]: generalized-α integration over a sparse LU; [`loads`]: root loads; [`modal`]: frequencies
+//! - [`mount`]: the plate's pose on the hub: inputs to the plate frame, loads back to the hub
 //! - [`model`]: `Plate`, the co-simulation slave without FFI types
 //! - [`reference`]: published values (SPEC §4) the checks compare with
 //! - [`fmi2`]: the FMI 2.0 Co-Simulation instance; `fmi2::ffi` holds the only unsafe code
@@ -37,6 +38,7 @@ pub mod loads;
 pub mod modal;
 pub mod model;
 pub mod modes;
+pub mod mount;
 pub mod params;
 pub mod reference;
 pub mod solver;
@@ -46,4 +48,5 @@ pub mod variables;
 pub use error::{Error, Result};
 pub use hub::HubMotion;
 pub use model::{Outputs, Plate, Snapshot};
+pub use mount::Mount;
 pub use params::{Discretization, Params};

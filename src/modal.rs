@@ -1,6 +1,11 @@
 //! Natural frequencies at constant spin (the data of a Campbell diagram).
 //!
-//! At constant ω (dω = 0, a0 = 0) k(ω) is symmetric and c(ω) skew-symmetric.
+//! At a steady hub motion in the plate frame (ω and a0 constant, dω = 0) k(ω, a0) is symmetric
+//! and c(ω) skew-symmetric; the frequencies are those of the vibration about the steady
+//! deflection (f does not enter). A mounted plate spun at constant ω about any hub axis sees
+//! such a motion: ω_b = Cᵀω and the centripetal acceleration of its origin
+//! a0_b = Cᵀ ω × (ω × r), which enters k through the dynamic-stiffness terms
+//! (`Mount::to_plate` of the spin gives both; [`modes_at`] takes it).
 //! - Without the gyroscopic term: k x = λ m x, solved as L⁻¹ k L⁻ᵀ y = λ y with m = L Lᵀ.
 //!   λ < 0 is a divergent mode; it is reported as -sqrt(-λ), its growth rate, never as NaN.
 //! - With it: (s² m + s c + k) x = 0 as the first-order eigenproblem of
@@ -37,13 +42,33 @@ fn dense(sys: &System, hub: &HubMotion, op: Combination) -> Mat<f64> {
     a
 }
 
-/// The lowest `count` modes at constant spin `omega` (body components), sorted by frequency
-/// (divergent modes, negative, first).
+/// The lowest `count` modes at constant spin `omega` (plate components, a0 = 0), sorted by
+/// frequency (divergent modes, negative, first).
 pub fn modes(sys: &System, omega: [f64; 3], gyroscopic: bool, count: usize) -> Result<Vec<Mode>> {
     let hub = HubMotion {
         omega,
         ..Default::default()
     };
+    modes_at(sys, &hub, gyroscopic, count)
+}
+
+/// The lowest `count` modes at the steady hub motion `hub` (plate components; dω must be 0),
+/// sorted by frequency (divergent modes, negative, first).
+pub fn modes_at(
+    sys: &System,
+    hub: &HubMotion,
+    gyroscopic: bool,
+    count: usize,
+) -> Result<Vec<Mode>> {
+    hub.validate()?;
+    if hub.domega != [0.0; 3] {
+        return Err(Error::InvalidParameter {
+            name: "domega",
+            value: hub.domega.iter().fold(0.0f64, |m, v| m.max(v.abs())),
+            valid: "0 (a modal analysis needs a steady hub motion)".into(),
+        });
+    }
+    let hub = *hub;
     let n = sys.n();
     let m = dense(sys, &hub, Combination::MASS);
     let k = dense(sys, &hub, Combination::STIFFNESS);
@@ -116,7 +141,8 @@ pub fn modes(sys: &System, omega: [f64; 3], gyroscopic: bool, count: usize) -> R
     Ok(out)
 }
 
-/// Frequencies only (rad/s; negative = divergence growth rate).
+/// Frequencies only (rad/s; negative = divergence growth rate) at constant spin `omega`
+/// (plate components, a0 = 0).
 pub fn frequencies(
     sys: &System,
     omega: [f64; 3],
@@ -124,6 +150,19 @@ pub fn frequencies(
     count: usize,
 ) -> Result<Vec<f64>> {
     Ok(modes(sys, omega, gyroscopic, count)?
+        .into_iter()
+        .map(|m| m.frequency)
+        .collect())
+}
+
+/// Frequencies only at the steady hub motion `hub` (plate components, see [`modes_at`]).
+pub fn frequencies_at(
+    sys: &System,
+    hub: &HubMotion,
+    gyroscopic: bool,
+    count: usize,
+) -> Result<Vec<f64>> {
+    Ok(modes_at(sys, hub, gyroscopic, count)?
         .into_iter()
         .map(|m| m.frequency)
         .collect())

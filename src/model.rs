@@ -1,9 +1,16 @@
 //! The plate as a co-simulation slave, without any FMI type: `Plate::try_new(params)`, set the
 //! hub motion, `do_step(h)`, read `outputs()`. The FMU of `fmi2/` is a thin layer over this.
+//!
+//! The plate keeps the input as it is given, in hub components at O (what `hub()` returns and
+//! the FMU reads back), and its rates; the solver's state holds the motion in the plate frame,
+//! which [`Mount::to_plate`] makes of the input at every internal step's end point
+//! (hub_b(τ) = to_plate(hub + rates τ)). Root loads and the tip position go back to the hub
+//! through the same [`Mount`]; the tip deflections stay along the plate normal b3.
 
 use crate::error::{Error, Result};
 use crate::hub::HubMotion;
 use crate::loads::{self, RootLoads};
+use crate::mount::Mount;
 use crate::params::{Discretization, Params};
 use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State};
 use crate::system::System;
@@ -17,7 +24,11 @@ pub struct Outputs {
     pub tip_u3: f64,
     pub tip_u3_corner_pos: f64,
     pub tip_u3_corner_neg: f64,
-    /// Loads of the plate on the hub about O (rigid part included) and their rigid parts.
+    /// The deformed free-edge midpoint relative to O, hub components [m]:
+    /// O_p + C (p_tip + u_tip), p_tip = (R+L, 0, 0), u_tip = (s, r, u3) there.
+    pub tip_position: [f64; 3],
+    /// Loads of the plate on the hub about O, hub components (rigid part included) and their
+    /// rigid parts.
     pub root: RootLoads,
     /// Strain energy ½ qᵀ K q [J].
     pub strain_energy: f64,
@@ -27,8 +38,11 @@ pub struct Outputs {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Snapshot {
     pub params: Params,
+    /// The solver state; its hub motion is in the plate frame.
     pub state: State,
-    /// Input rates (for interpolation inside a step).
+    /// The input (hub components at O) the state was reached with.
+    pub hub: HubMotion,
+    /// Input rates, hub components (for interpolation inside a step).
     pub rates: HubMotion,
     /// The hub motion at which the effective matrix was factored (bit-identical replay).
     pub factor: FactorMemo,
@@ -42,11 +56,15 @@ pub const DIVERGED_DEFLECTION: f64 = 1.0;
 
 pub struct Plate {
     params: Params,
+    mount: Mount,
     sys: System,
     solver: GeneralizedAlpha,
+    /// Its hub motion is the plate-frame one, `mount.to_plate(&hub)`.
     state: State,
     /// State at the start of the current step, restored when the step fails.
     backup: State,
+    /// The input, hub components at O, and its rates.
+    hub: HubMotion,
     rates: HubMotion,
     warned_deflection: bool,
     /// First natural frequency at rest [rad/s] (inverse iteration at construction).
@@ -124,10 +142,12 @@ impl Plate {
         let state = State::at_rest(sys.n(), 0.0, HubMotion::default());
         Ok(Plate {
             params: params.clone(),
+            mount: Mount::of_params(params),
             backup: state.clone(),
             state,
             sys,
             solver,
+            hub: HubMotion::default(),
             rates: HubMotion::default(),
             warned_deflection: false,
             omega1,
@@ -144,8 +164,21 @@ impl Plate {
         &self.sys
     }
 
+    /// The solver state (its hub motion in the plate frame).
     pub fn state(&self) -> &State {
         &self.state
+    }
+
+    pub fn mount(&self) -> &Mount {
+        &self.mount
+    }
+
+    /// The input (hub components) as the plate frame sees it, validated.
+    fn plate_frame(&self, hub: &HubMotion) -> Result<HubMotion> {
+        hub.validate()?;
+        let hub_b = self.mount.to_plate(hub);
+        hub_b.validate()?; // finite inputs whose transform overflows
+        Ok(hub_b)
     }
 
     pub fn solver_stats(&self) -> crate::solver::generalized_alpha::Stats {
@@ -159,11 +192,12 @@ impl Plate {
     /// Undeformed and at rest at time `t0` under hub motion `hub` (initial conditions). The run
     /// that follows is the same, bit for bit, as that of a new plate.
     pub fn start_at(&mut self, t0: f64, hub: HubMotion) -> Result<()> {
-        hub.validate()?;
+        let hub_b = self.plate_frame(&hub)?;
         if !t0.is_finite() {
             return Err(Error::InvalidStep(format!("start time {t0} is not finite")));
         }
-        self.state = State::at_rest(self.sys.n(), t0, hub);
+        self.hub = hub;
+        self.state = State::at_rest(self.sys.n(), t0, hub_b);
         self.solver.forget_factors();
         self.solver
             .consistent_acceleration(&self.sys, &mut self.state);
@@ -179,19 +213,24 @@ impl Plate {
         self.omega1
     }
 
-    /// Once per run: the traditional model spun about an in-plane axis faster than its
-    /// first natural frequency at rest is unstable (centrifugal softening without the
-    /// dynamic-stiffness terms).
+    /// Once per run: the traditional model spun about an in-plane axis of the plate (b1, b2,
+    /// whatever the mount) faster than its first natural frequency at rest is unstable
+    /// (centrifugal softening without the dynamic-stiffness terms).
     fn check_spin(&mut self) {
         if self.warned_spin || !self.omega1.is_finite() {
             return;
         }
-        let [w1, w2, _] = self.state.hub.omega;
+        let [w1, w2, _] = self.state.hub.omega; // plate frame
         let in_plane = w1.hypot(w2);
         if in_plane > self.omega1 {
             self.warned_spin = true;
+            let components = if self.mount.is_identity() {
+                "sqrt(omega_1^2 + omega_2^2)"
+            } else {
+                "about the plate axes b1, b2 (mount_yaw/pitch/roll applied)"
+            };
             self.warnings.push(format!(
-                "t = {:.6} s: in-plane spin rate sqrt(omega_1^2 + omega_2^2) = {in_plane:.4} rad/s \
+                "t = {:.6} s: in-plane spin rate {components} = {in_plane:.4} rad/s \
                  exceeds the first natural frequency at rest {:.4} rad/s; the traditional model \
                  (dynamic_stiffening = false) is unstable there and will diverge (set \
                  dynamic_stiffening = true)",
@@ -203,19 +242,22 @@ impl Plate {
     /// The hub motion now. The acceleration is made consistent with it, so outputs that feed
     /// through (root loads) reflect the new inputs at once.
     pub fn set_hub(&mut self, hub: HubMotion) -> Result<()> {
-        hub.validate()?;
-        if hub != self.state.hub {
-            self.solver.change_hub(&self.sys, &mut self.state, &hub);
+        let hub_b = self.plate_frame(&hub)?;
+        self.hub = hub;
+        if hub_b != self.state.hub {
+            self.solver.change_hub(&self.sys, &mut self.state, &hub_b);
         }
         self.check_spin();
         Ok(())
     }
 
+    /// The input, hub components at O, as it was set (and advanced by the rates).
     pub fn hub(&self) -> &HubMotion {
-        &self.state.hub
+        &self.hub
     }
 
-    /// Rates of the inputs: during the next steps the hub motion is hub + rates · (τ - t).
+    /// Rates of the inputs (hub components): during the next steps the input is
+    /// hub + rates · (τ - t).
     pub fn set_rates(&mut self, rates: HubMotion) -> Result<()> {
         rates.validate()?;
         self.rates = rates;
@@ -241,19 +283,20 @@ impl Plate {
         let substeps = substeps as u64;
         let dt = h / substeps as f64;
         self.backup.clone_from(&self.state);
-        let (t0, hub0) = (self.state.t, self.state.hub);
+        let (t0, hub0) = (self.state.t, self.hub);
         for k in 1..=substeps {
             let tau = if k == substeps { h } else { dt * k as f64 };
-            let hub = hub0.advanced(&self.rates, tau);
+            // The end point transformed (a0_b is quadratic in ω: never transform a rate).
             let result = self
-                .solver
-                .step(&self.sys, &mut self.state, dt, &hub)
+                .plate_frame(&hub0.advanced(&self.rates, tau))
+                .and_then(|hub_b| self.solver.step(&self.sys, &mut self.state, dt, &hub_b))
                 .and_then(|_| self.check());
             if let Err(e) = result {
                 self.state.clone_from(&self.backup);
                 return Err(e);
             }
         }
+        self.hub = hub0.advanced(&self.rates, h);
         self.state.t = t0 + h; // no accumulated round-off in the communication time
         self.check_spin(); // the hub may have been ramped past the limit
         Ok(())
@@ -298,13 +341,17 @@ impl Plate {
 
     pub fn outputs(&self) -> Outputs {
         let st = &self.state;
+        let disc = &self.sys.disc;
         let [tip_u3, tip_u3_corner_pos, tip_u3_corner_neg] =
-            self.sys.disc.tip_rows.each_ref().map(|r| dot(r, &st.d));
+            disc.tip_rows.each_ref().map(|r| dot(r, &st.d));
+        let [tip_s, tip_r] = disc.tip_in_plane_rows.each_ref().map(|r| dot(r, &st.d));
+        let tip_b = [self.params.tip_x() + tip_s, tip_r, tip_u3];
         Outputs {
             tip_u3,
             tip_u3_corner_pos,
             tip_u3_corner_neg,
-            root: loads::inertial(&self.sys, st),
+            tip_position: self.mount.point_to_hub(&tip_b),
+            root: self.mount.loads_to_hub(&loads::inertial(&self.sys, st)),
             strain_energy: self.sys.strain_energy(&st.d),
         }
     }
@@ -313,6 +360,7 @@ impl Plate {
         Snapshot {
             params: self.params.clone(),
             state: self.state.clone(),
+            hub: self.hub,
             rates: self.rates,
             factor: self.solver.memo(),
             warned_deflection: self.warned_deflection,
@@ -344,8 +392,16 @@ impl Plate {
                 .chain(&st.a_alpha)
                 .all(|v| v.is_finite())
                 && st.t.is_finite();
-        if !finite || st.hub.validate().is_err() || snap.rates.validate().is_err() {
+        let inputs_finite = [&st.hub, &snap.hub, &snap.rates]
+            .iter()
+            .all(|h| h.validate().is_ok());
+        if !finite || !inputs_finite {
             return Err(Error::BadState("state holds non-finite values".into()));
+        }
+        if self.mount.to_plate(&snap.hub) != st.hub {
+            return Err(Error::BadState(
+                "the state's plate-frame hub motion is not its input's".into(),
+            ));
         }
         if let Some(r) = snap.factor.reference
             && (r.hub.validate().is_err() || !(r.h > 0.0 && r.h.is_finite()))
@@ -356,6 +412,7 @@ impl Plate {
         }
         self.solver.restore_memo(&self.sys, &snap.factor)?;
         self.state.clone_from(&snap.state);
+        self.hub = snap.hub;
         self.rates = snap.rates;
         self.warned_deflection = snap.warned_deflection;
         Ok(())

@@ -455,6 +455,9 @@ pub fn discretize(p: &Params, basis: &AssumedModes) -> Discrete {
         basis.eval(p.tip_x(), y, &mut s);
         row.copy_from_slice(&s.n3);
     }
+    basis.eval(p.tip_x(), 0.0, &mut s);
+    disc.tip_in_plane_rows[0].copy_from_slice(&s.n1);
+    disc.tip_in_plane_rows[1].copy_from_slice(&s.n2);
     disc.clamp = None;
     disc
 }

@@ -28,8 +28,17 @@ pub struct Params {
     pub poisson_ratio: f64,
     /// Mass per unit area ρ [kg/m²].
     pub areal_density: f64,
-    /// Distance R from the hub point O to the clamped edge [m].
+    /// Distance R from the plate-frame origin O_p to the clamped edge, along b1 [m].
     pub hub_radius: f64,
+    /// Plate-frame origin O_p − O in hub components [m] (SPEC §5 "Mounting"; 0: O_p = O).
+    pub mount_position_1: f64,
+    pub mount_position_2: f64,
+    pub mount_position_3: f64,
+    /// Plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll) [rad]; columns of C are b1, b2,
+    /// b3 in hub components (all 0: the plate frame is the hub frame).
+    pub mount_yaw: f64,
+    pub mount_pitch: f64,
+    pub mount_roll: f64,
     /// Elements along the length.
     pub n_elements_length: i32,
     /// Elements across the width; even, so that a node line lies on the centreline y = 0.
@@ -67,6 +76,12 @@ impl Default for Params {
             poisson_ratio: start("poisson_ratio"),
             areal_density: start("areal_density"),
             hub_radius: start("hub_radius"),
+            mount_position_1: start("mount_position_1"),
+            mount_position_2: start("mount_position_2"),
+            mount_position_3: start("mount_position_3"),
+            mount_yaw: start("mount_yaw"),
+            mount_pitch: start("mount_pitch"),
+            mount_roll: start("mount_roll"),
             n_elements_length: start("n_elements_length") as i32,
             n_elements_width: start("n_elements_width") as i32,
             dynamic_stiffening: start("dynamic_stiffening") != 0.0,
@@ -156,6 +171,16 @@ impl Params {
         }
         check("poisson_ratio", self.poisson_ratio, Open, Open)?;
         check("hub_radius", self.hub_radius, Closed, Closed)?;
+        for (name, v) in [
+            ("mount_position_1", self.mount_position_1),
+            ("mount_position_2", self.mount_position_2),
+            ("mount_position_3", self.mount_position_3),
+            ("mount_yaw", self.mount_yaw),
+            ("mount_pitch", self.mount_pitch),
+            ("mount_roll", self.mount_roll),
+        ] {
+            check(name, v, Closed, Closed)?; // unbounded, but finite
+        }
         check("rayleigh_alpha", self.rayleigh_alpha, Closed, Closed)?;
         check("rayleigh_beta", self.rayleigh_beta, Closed, Closed)?;
         check("max_internal_step", self.max_internal_step, Open, Closed)?;
@@ -270,6 +295,20 @@ mod tests {
                 },
                 "hub_radius",
             ),
+            (
+                Params {
+                    mount_position_2: f64::INFINITY,
+                    ..Default::default()
+                },
+                "mount_position_2",
+            ),
+            (
+                Params {
+                    mount_pitch: f64::NAN,
+                    ..Default::default()
+                },
+                "mount_pitch",
+            ),
         ];
         for (p, name) in cases {
             let e = p.validate().unwrap_err();
@@ -284,5 +323,16 @@ mod tests {
         .unwrap_err()
         .to_string();
         assert!(msg.contains("(-1, 0.5)"), "{msg}");
+        let msg = Params {
+            mount_yaw: f64::NEG_INFINITY,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err()
+        .to_string();
+        assert!(
+            msg.contains("mount_yaw") && msg.contains("(-inf, inf) rad"),
+            "{msg}"
+        );
     }
 }

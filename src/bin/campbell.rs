@@ -1,14 +1,18 @@
-//! Campbell diagram data: the lowest natural frequencies of the plate at constant spin about a2
-//! or a3, for the present model (with and without the gyroscopic coupling) and the traditional
-//! model (no dynamic stiffening, without the gyroscopic coupling), over `flexplate::modal::modes`.
+//! Campbell diagram data: the lowest natural frequencies of the plate at constant spin about a
+//! hub axis a1, a2 or a3, for the present model (with and without the gyroscopic coupling) and
+//! the traditional model (no dynamic stiffening, without the gyroscopic coupling), over
+//! `flexplate::modal::modes_at`.
 //!
-//! Usage: campbell [--axis 2|3] [--max-omega 30] [--points 61] [--count 4] [--mesh NX NY]
-//!                 [--out FILE.csv]
+//! Usage: campbell [--axis 1|2|3] [--max-omega 30] [--points 61] [--count 4] [--mesh NX NY]
+//!                 [--mount-position X Y Z] [--mount-angles YAW PITCH ROLL] [--out FILE.csv]
+//! The mount options place the plate on the hub as the FMU parameters mount_position_1..3 [m]
+//! and mount_yaw, mount_pitch, mount_roll [rad] do; the spin about the hub axis is then seen by
+//! the plate as ω_b = Cᵀω with its origin's centripetal acceleration (`Mount::to_plate`).
 //! CSV columns: omega, present_gyro_1..k, present_1..k, traditional_1..k, in rad/s; a negative
 //! value is the growth rate of a divergent (statically unstable) mode. Without --out the CSV goes
 //! to stdout. The plate is the default paper plate (SPEC Table 1).
 
-use flexplate::{Params, Plate, cli, modal};
+use flexplate::{HubMotion, Params, Plate, cli, modal};
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -27,6 +31,16 @@ fn main() -> ExitCode {
             "--count" => count = args.integer(option)?,
             "--out" => out = Some(args.value(option, "FILE")?),
             "--mesh" => (params.n_elements_length, params.n_elements_width) = args.mesh(option)?,
+            "--mount-position" => {
+                params.mount_position_1 = args.number(option)?;
+                params.mount_position_2 = args.number(option)?;
+                params.mount_position_3 = args.number(option)?;
+            }
+            "--mount-angles" => {
+                params.mount_yaw = args.number(option)?;
+                params.mount_pitch = args.number(option)?;
+                params.mount_roll = args.number(option)?;
+            }
             _ => return Ok(false),
         }
         Ok(true)
@@ -62,11 +76,11 @@ fn main() -> ExitCode {
     csv.push('\n');
     for j in 0..points {
         let w = max_omega * j as f64 / (points - 1) as f64;
-        let mut spin = [0.0; 3];
-        spin[axis - 1] = w;
+        // The same mount for both plates: the plate-frame motion of the hub spin.
+        let spin = present.mount().to_plate(&HubMotion::spin(axis - 1, w));
         csv.push_str(&format!("{w:.6}"));
         for (plate, gyro) in [(&present, true), (&present, false), (&traditional, false)] {
-            match modal::frequencies(plate.system(), spin, gyro, count) {
+            match modal::frequencies_at(plate.system(), &spin, gyro, count) {
                 Ok(f) => {
                     for k in 0..count {
                         match f.get(k) {

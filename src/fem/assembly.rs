@@ -59,6 +59,9 @@ pub fn assemble(p: &Params) -> Discrete {
     for (row, j) in sys.tip_rows.iter_mut().zip([ny / 2, ny, 0]) {
         row[mesh.free_dof(nx, j, 2).expect("tip is free")] = 1.0;
     }
+    for (row, k) in sys.tip_in_plane_rows.iter_mut().zip([0, 1]) {
+        row[mesh.free_dof(nx, ny / 2, k).expect("tip is free")] = 1.0;
+    }
     sys.clamp = Some(clamp);
     sys
 }

@@ -338,6 +338,12 @@ fn param_value(p: &Params, name: &str) -> Option<f64> {
         "poisson_ratio" => p.poisson_ratio,
         "areal_density" => p.areal_density,
         "hub_radius" => p.hub_radius,
+        "mount_position_1" => p.mount_position_1,
+        "mount_position_2" => p.mount_position_2,
+        "mount_position_3" => p.mount_position_3,
+        "mount_yaw" => p.mount_yaw,
+        "mount_pitch" => p.mount_pitch,
+        "mount_roll" => p.mount_roll,
         "n_elements_length" => p.n_elements_length as f64,
         "n_elements_width" => p.n_elements_width as f64,
         "dynamic_stiffening" => p.dynamic_stiffening as i32 as f64,
@@ -366,6 +372,12 @@ fn set_param_value(p: &mut Params, name: &str, value: f64) -> CallResult<()> {
         "poisson_ratio" => p.poisson_ratio = value,
         "areal_density" => p.areal_density = value,
         "hub_radius" => p.hub_radius = value,
+        "mount_position_1" => p.mount_position_1 = value,
+        "mount_position_2" => p.mount_position_2 = value,
+        "mount_position_3" => p.mount_position_3 = value,
+        "mount_yaw" => p.mount_yaw = value,
+        "mount_pitch" => p.mount_pitch = value,
+        "mount_roll" => p.mount_roll = value,
         "n_elements_length" => p.n_elements_length = int,
         "n_elements_width" => p.n_elements_width = int,
         "dynamic_stiffening" => p.dynamic_stiffening = value != 0.0,
@@ -411,6 +423,8 @@ fn output_value(o: &Outputs, name: &str) -> Option<f64> {
                 o.root.force[i]
             } else if let Some(i) = component("root_moment_") {
                 o.root.moment[i]
+            } else if let Some(i) = component("tip_position_") {
+                o.tip_position[i]
             } else {
                 return None;
             }
