@@ -93,9 +93,9 @@ impl Mount {
         let accel_op: [f64; 3] =
             std::array::from_fn(|i| hub.accel[i] + rotating[i] + centripetal[i]);
         HubMotion {
-            omega: self.to_plate_components(&hub.omega),
-            domega: self.to_plate_components(&hub.domega),
-            accel: self.to_plate_components(&accel_op),
+            omega: self.in_plate_components(&hub.omega),
+            domega: self.in_plate_components(&hub.domega),
+            accel: self.in_plate_components(&accel_op),
         }
     }
 
@@ -125,7 +125,7 @@ impl Mount {
         (self.position + self.rotation * Vector3::from(*p_b)).into()
     }
 
-    fn to_plate_components(&self, v: &[f64; 3]) -> [f64; 3] {
+    fn in_plate_components(&self, v: &[f64; 3]) -> [f64; 3] {
         (self.rotation.transpose() * Vector3::from(*v)).into()
     }
 

@@ -12,7 +12,7 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// A pose coded independently of the library: C from nalgebra's Euler angles.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 struct Pose {
     r: Vector3<f64>,
     c: Matrix3<f64>,

@@ -78,3 +78,39 @@ def test_attitude_control_quick(fmu_path, tmp_path):
     assert 0.0 < tip < 0.01
     assert np.max(np.abs(finals["present"]["theta"] - finals["rigid"]["theta"])) < 0.01
     assert (tmp_path / "attitude_control.png").stat().st_size > 10_000
+
+
+def test_spacecraft_quick(fmu_path, tmp_path):
+    run_example("spacecraft.py", "--fmu", fmu_path, "--out", str(tmp_path))
+    d = read_csv(tmp_path / "spacecraft.csv")
+    # Two wings clamped at +-0.5 m along a1: J = 2 rho W ((r+L)^3 - r^3)/3 about a2, hub 3 J.
+    j_wings = 2 * 7.5 * 0.5 * (1.5 ** 3 - 0.5 ** 3) / 3.0
+    j_hub = 3.0 * j_wings
+    t = d["time"]
+    for model in ("present", "traditional", "rigid"):
+        q = {k: d[f"{model}_{k}"] for k in ("attitude_error", "omega_2", "domega_2",
+                                            "wheel_torque", "root_moment_2_sum",
+                                            "tip_u3_wing_pos", "tip_u3_wing_neg")}
+        # The loop is closed exactly: J_hub dw = u + the summed moment the FMUs report at dw.
+        scale = np.max(np.abs(q["wheel_torque"]))
+        assert np.max(np.abs(j_hub * q["domega_2"] - q["wheel_torque"]
+                             - q["root_moment_2_sum"])) < 1e-9 * scale, model
+        # The slew settles on the target.
+        assert abs(q["attitude_error"][-1]) < math.radians(1e-3), model
+        assert abs(q["omega_2"][-1]) < 1e-3, model
+        if model == "rigid":
+            # Rigid wings: the summed moment is -J_wings dw (closed form).
+            assert np.allclose(q["root_moment_2_sum"], -j_wings * q["domega_2"], rtol=1e-12)
+            rigid_error = np.max(np.abs(q["attitude_error"]))
+            continue
+        # The wings bend in opposite senses along a3: the one at +a1 lags towards +a3 while
+        # the hub spins up about a2 (the paper's sense, u3 > 0), the one at -a1 towards -a3.
+        pos, neg = q["tip_u3_wing_pos"], q["tip_u3_wing_neg"]
+        assert np.max(np.abs(pos + neg)) < 1e-9 * np.max(np.abs(pos))
+        early = t < 0.5
+        assert np.max(pos[early]) > 1e-3 and np.min(neg[early]) < -1e-3
+        # Flexibility shows: the summed moment departs from the rigid -J_wings dw.
+        assert np.max(np.abs(q["root_moment_2_sum"] + j_wings * q["domega_2"])) > 0.05 * scale
+    for model in ("present", "traditional"):
+        assert np.max(np.abs(d[f"{model}_attitude_error"])) > 1.5 * rigid_error
+    assert (tmp_path / "spacecraft.png").stat().st_size > 10_000
