@@ -690,3 +690,29 @@ fn a_mounted_plate_restores_its_hub_frame_input_and_replays_bit_for_bit() {
     );
     assert!(run(&mut plate) == first);
 }
+
+#[test]
+fn the_spin_warning_is_about_the_plates_own_in_plane_axes() {
+    // Pitch π/2 turns the plate so that its normal b3 = a1 and b1 = −a3. The traditional model
+    // is unstable spun fast about an in-plane axis of the plate (b1, b2), whatever the hub calls
+    // it: about a3 (= −b1) it warns, about a1 (= b3, the normal) it does not, even though ω_1 is
+    // an in-plane component of the paper's (unmounted) plate.
+    let pose = Pose::new([0.0; 3], 0.0, FRAC_PI_2, 0.0);
+    let traditional = Params {
+        dynamic_stiffening: false,
+        ..Default::default()
+    };
+    let warned = |axis: usize, params: &Params| {
+        let mut plate = Plate::try_new(params).unwrap();
+        plate.start_at(0.0, HubMotion::default()).unwrap();
+        plate.set_hub(HubMotion::spin(axis, 13.0)).unwrap();
+        plate
+            .take_warnings()
+            .iter()
+            .any(|m| m.contains("in-plane spin"))
+    };
+    assert!(warned(2, &pose.params(&traditional)));
+    assert!(!warned(0, &pose.params(&traditional)));
+    // The unmounted plate: the other way round.
+    assert!(warned(0, &traditional) && !warned(2, &traditional));
+}
