@@ -250,6 +250,7 @@ fn project_on(d: &Discrete, basis: &[Vec<f64>]) -> Discrete {
     reduced.x = std::array::from_fn(|i| vector(&d.x[i]));
     reduced.y = std::array::from_fn(|i| vector(&d.y[i]));
     reduced.tip_rows = std::array::from_fn(|i| vector(&d.tip_rows[i]));
+    reduced.tip_in_plane_rows = std::array::from_fn(|i| vector(&d.tip_in_plane_rows[i]));
     // No clamped DOFs in modal coordinates: the root loads come from the inertial integral.
     reduced.clamp = None;
     reduced
