@@ -40,8 +40,10 @@ Outputs in --out (default results/):
 from __future__ import annotations
 
 import argparse
+import atexit
 import csv
 import hashlib
+import itertools
 import math
 import os
 import shutil
@@ -112,12 +114,12 @@ def fmu_identity(path):
 
 
 def worker_scratch_dir():
-    """The Dask worker's local directory (removed when the worker closes), else a temp dir."""
+    """The Dask worker's local directory (removed when the worker closes), else None."""
     try:
         from distributed import get_worker
         return get_worker().local_directory
     except (ImportError, ValueError):
-        return tempfile.gettempdir()
+        return None
 
 
 def cached_fmu(key, fmu_bytes):
@@ -126,7 +128,10 @@ def cached_fmu(key, fmu_bytes):
         if key not in _FMU_CACHE:
             from fmpy import extract, read_model_description
             tag = hashlib.sha1(repr(key).encode()).hexdigest()[:12]
-            folder = tempfile.mkdtemp(prefix=f"flexplate-{tag}-", dir=worker_scratch_dir())
+            scratch = worker_scratch_dir()
+            folder = tempfile.mkdtemp(prefix=f"flexplate-{tag}-", dir=scratch)
+            if scratch is None:  # not in a Dask worker: remove it when the process ends
+                atexit.register(shutil.rmtree, folder, True)
             fmu_file = os.path.join(folder, os.path.basename(key[0]))
             with open(fmu_file, "wb") as f:
                 f.write(fmu_bytes)
@@ -135,24 +140,46 @@ def cached_fmu(key, fmu_bytes):
         return _FMU_CACHE[key]
 
 
-def quiet_callbacks(messages):
-    """FMI callbacks whose logger appends (status, message) to `messages` instead of printing."""
-    from ctypes import byref
-    from fmpy import calloc, free
-    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-    from fmpy.logging import addLoggerProxy
+_QUIET_CALLBACKS = None  # one per process, never freed: fmpy's logger proxy is process-wide
+_MESSAGES: dict = {}  # instance name (bytes) -> that instance's recent log messages
+_INSTANCE_NUMBERS = itertools.count()
 
-    def logger(component, instance_name, status, category, message):
-        messages.append((status, message.decode("utf-8", "replace")))
-        del messages[:-20]
 
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(byref(callbacks))
-    return callbacks
+def log_to_instance_list(component, instance_name, status, category, message):
+    box = _MESSAGES.get(instance_name)
+    if box is not None:
+        box.append((status, message.decode("utf-8", "replace")))
+        del box[:-20]
+
+
+def quiet_callbacks():
+    """FMI callbacks whose logger files messages by instance name instead of printing them.
+
+    fmpy's native proxy, which formats the FMU's variadic log call, keeps ONE Python logger
+    per process (the last one registered), so a logger per instance would dangle once its
+    instance is gone: one logger lives for the whole process and dispatches by instance name."""
+    global _QUIET_CALLBACKS
+    with _FMU_CACHE_LOCK:
+        if _QUIET_CALLBACKS is None:
+            from ctypes import byref
+            from fmpy import calloc, free
+            from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                                   fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+            from fmpy.logging import addLoggerProxy
+            callbacks = fmi2CallbackFunctions()
+            callbacks.logger = fmi2CallbackLoggerTYPE(log_to_instance_list)
+            callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+            callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+            addLoggerProxy(byref(callbacks))
+            _QUIET_CALLBACKS = callbacks
+    return _QUIET_CALLBACKS
+
+
+def new_instance_name(prefix):
+    """A name unique in this process, under which the instance's log messages are kept."""
+    name = f"{prefix}-{os.getpid()}-{next(_INSTANCE_NUMBERS)}"
+    _MESSAGES[name.encode()] = []
+    return name
 
 
 def is_divergence(messages):
@@ -174,14 +201,16 @@ class PlateRunner:
         self.vr_stiffening = [vr["dynamic_stiffening"]]
         self.vr_inputs = [vr[n] for n in INPUTS]
         self.vr_outputs = [vr[n] for n in OUTPUTS]
-        self.messages = []
+        self.name = new_instance_name(name)
+        self.messages = _MESSAGES[self.name.encode()]
         self.slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
                                modelIdentifier=md.coSimulation.modelIdentifier,
-                               instanceName=name)
-        self.slave.instantiate(callbacks=quiet_callbacks(self.messages))
+                               instanceName=self.name)
+        self.slave.instantiate(callbacks=quiet_callbacks())
 
     def close(self):
         self.slave.freeInstance()
+        _MESSAGES.pop(self.name.encode(), None)
 
     def initialize(self, case, t0, w0, dw0, stop_time):
         """Reset, parameters, setupExperiment, initialization with the inputs at t0."""
@@ -199,7 +228,7 @@ class PlateRunner:
         s = self.slave
         t = communication_grid(case.stop_time, interval)
         w, dw = hub_motion(t, case.omega, case.period)
-        self.messages.clear()
+        del self.messages[:]
         self.initialize(case, t[0], w[0], dw[0], t[-1])
         tip, moment = s.getReal(self.vr_outputs)
         peak_tip, peak_moment = tip, abs(moment)
@@ -227,10 +256,11 @@ def run_with_simulate_fmu(fmu_file, md, case, interval):
     sig = np.zeros(len(t), dtype=[("time", float)] + [(n, float) for n in ALL_INPUTS])
     sig["time"], sig["omega_2"], sig["domega_2"] = t, w, dw
     unzipdir = extract(fmu_file)
-    messages = []
+    name = new_instance_name("simulate_fmu")
+    messages = _MESSAGES[name.encode()]
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="fresh")
-    slave.instantiate(callbacks=quiet_callbacks(messages))
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    slave.instantiate(callbacks=quiet_callbacks())
     holder = {}
 
     def keep_recorder(_, recorder):
@@ -250,6 +280,7 @@ def run_with_simulate_fmu(fmu_file, md, case, interval):
         t_diverged = float(t[len(res)])
     finally:
         slave.freeInstance()
+        _MESSAGES.pop(name.encode(), None)
         shutil.rmtree(unzipdir, ignore_errors=True)
     return case_row(case, np.max(res["tip_u3"]), np.max(np.abs(res["root_moment_2"])),
                     t_diverged)
@@ -341,8 +372,8 @@ def print_progress(done, total, runs, started):
 def run_sweep(client, fmu_key, fmu_data, cases, interval, chunk_size=None):
     """Rows of all cases, in the order of `cases`, with a progress bar over as_completed."""
     from distributed import as_completed
-    n_workers = max(1, len(client.scheduler_info()["workers"]))
-    n_chunks = (math.ceil(len(cases) / chunk_size) if chunk_size else 4 * n_workers)
+    n_slots = max(1, sum(client.nthreads().values()))  # worker threads, all workers
+    n_chunks = (math.ceil(len(cases) / chunk_size) if chunk_size else 4 * n_slots)
     chunks = split_into_chunks(cases, n_chunks)
     futures = [client.submit(run_chunk, fmu_key, fmu_data, chunk, interval, pure=False)
                for chunk in chunks]
@@ -465,7 +496,7 @@ def benchmark_cases(cases, limit):
 
 def measure_mode(client, fmu_key, fmu_data, cases, interval, mode):
     """Every worker runs the same cases at the same time; runs/s per worker and their mean."""
-    workers = list(client.scheduler_info()["workers"])
+    workers = list(client.nthreads())
     futures = [client.submit(run_chunk, fmu_key, fmu_data, cases, interval, mode,
                              workers=[w], pure=False) for w in workers]
     results = client.gather(futures)
@@ -473,23 +504,36 @@ def measure_mode(client, fmu_key, fmu_data, cases, interval, mode):
     return rates, [r["rows"] for r in results]
 
 
-def run_benchmark(client, fmu_key, fmu_data, cases, interval, limit=12):
+BENCHMARK_MODES = {
+    "reuse": "one instance per task, fmi2Reset between runs",
+    "new_instance": "instantiate per run, extraction cached per worker",
+    "fresh": "extract + instantiate per run, same driver",
+    "simulate_fmu": "extract + instantiate + fmpy.simulate_fmu per run",
+}
+
+
+def run_benchmark(client, fmu_key, fmu_data, cases, interval, rounds=3, limit=12):
+    """Runs/s per worker of every mode: the modes take turns (in a rotated order), `rounds`
+    times, and each worker's best round counts (other load only ever slows a round down)."""
     chosen = benchmark_cases(cases, limit)
     steps = sum(len(communication_grid(c.stop_time, interval)) - 1 for c in chosen)
     lines = [f"benchmark: {len(chosen)} cases per worker ({steps / len(chosen):.0f} steps of "
-             f"{interval:g} s per run on average), {len(client.scheduler_info()['workers'])} "
-             f"workers running at once, os.cpu_count() = {os.cpu_count()}"]
-    rows_by_mode, mean_rate = {}, {}
-    for mode, text in (("reuse", "one instance per task, fmi2Reset between runs"),
-                       ("new_instance", "instantiate per run, extraction cached per worker"),
-                       ("fresh", "extract + instantiate per run, same driver"),
-                       ("simulate_fmu", "extract + instantiate + fmpy.simulate_fmu per run")):
-        rates, rows = measure_mode(client, fmu_key, fmu_data, chosen, interval, mode)
-        rows_by_mode[mode], mean_rate[mode] = rows[0], float(np.mean(rates))
+             f"{interval:g} s per run on average), {len(client.nthreads())} "
+             f"workers running at once, best of {rounds} rounds, os.cpu_count() = "
+             f"{os.cpu_count()}"]
+    best, rows_by_mode = {}, {}
+    modes = list(BENCHMARK_MODES)
+    for k in range(rounds):
+        for mode in modes[k % len(modes):] + modes[:k % len(modes)]:  # a new order each round
+            rates, rows = measure_mode(client, fmu_key, fmu_data, chosen, interval, mode)
+            best[mode] = np.maximum(best.get(mode, 0.0), rates)
+            rows_by_mode[mode] = rows[0]
+    mean_rate = {mode: float(np.mean(r)) for mode, r in best.items()}
+    for mode, text in BENCHMARK_MODES.items():
         lines.append(f"  {mode:<13} {mean_rate[mode]:7.2f} runs/s per worker "
                      f"({1000 / mean_rate[mode]:6.1f} ms/run; workers: "
-                     f"{', '.join(f'{r:.2f}' for r in rates)})  {text}")
-    for mode in ("new_instance", "fresh", "simulate_fmu"):
+                     f"{', '.join(f'{r:.2f}' for r in best[mode])})  {text}")
+    for mode in list(BENCHMARK_MODES)[1:]:
         lines.append(f"  reuse / {mode}: {mean_rate['reuse'] / mean_rate[mode]:.2f}x; "
                      f"set-up saved {1000 / mean_rate[mode] - 1000 / mean_rate['reuse']:.1f} "
                      f"ms/run")
@@ -520,7 +564,7 @@ def parse_args(argv):
     ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
                     help="address of an existing Dask scheduler (no local cluster is started)")
     ap.add_argument("--chunk-size", type=int, default=None,
-                    help="cases per task (default: about 4 tasks per worker)")
+                    help="cases per task (default: about 4 tasks per worker thread)")
     ap.add_argument("--benchmark", action="store_true",
                     help="also measure runs/s per worker with and without instance reuse")
     ap.add_argument("--fmu", default=DEFAULT_FMU, help="path of FlexPlate.fmu")
@@ -542,7 +586,7 @@ def main(argv=None):
     try:
         client.upload_file(os.path.abspath(__file__))  # `import sweep` on every worker
         fmu_key, fmu_data = ship_fmu(client, args.fmu)
-        n_workers = len(client.scheduler_info()["workers"])
+        n_workers = len(client.nthreads())
         print(f"sweep: {len(cases)} cases ({len(args.omega)} Omega x {len(args.period)} T x "
               f"{len(MODELS)} models) on {n_workers} workers at {client.scheduler.address}")
         started = wallclock.time()
