@@ -6,6 +6,7 @@ FMU2Slave per case, fed by the main job's own input signals (examples/paper_spin
 import csv
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -19,7 +20,8 @@ from conftest import ROOT
 SWEEP = os.path.join(ROOT, "examples", "sweep.py")
 INTERVAL = 0.01
 SETTLE = 1.0  # s after the spin-up, as --quick
-DASK = os.path.join(os.path.dirname(sys.executable), "dask")
+DASK = next((c for c in (os.path.join(os.path.dirname(sys.executable), "dask"),
+                         shutil.which("dask")) if c and os.path.isfile(c)), "dask")
 
 
 def run_sweep(out, *args, timeout=120):
