@@ -105,3 +105,28 @@ def cargo_bin(name, *args):
     p = subprocess.run(["cargo", "run", "--quiet", "--release", "--bin", name, "--", *args],
                        cwd=ROOT, capture_output=True, text=True, timeout=900)
     return p.returncode, p.stdout, p.stderr
+
+
+def paper_spin_up(t, omega=20.0, period=5.0):
+    """SPEC §1's spin-up about a2 at times t: omega_2 = (Ω/T)(t - (T/2π) sin(2πt/T)) up to T,
+    Ω after, and its derivative domega_2. Returns (omega_2, domega_2)."""
+    t = np.asarray(t, dtype=float)
+    a = 2.0 * np.pi * t / period
+    w = np.where(t <= period, omega / period * (t - period / (2.0 * np.pi) * np.sin(a)), omega)
+    dw = np.where(t <= period, omega / period * (1.0 - np.cos(a)), 0.0)
+    return w, dw
+
+
+def initialize(s, vr, **params):
+    """An instantiated (or reset) FMU2Slave through initialization at t = 0 with the given
+    parameters; bool -> setBoolean, int -> setInteger, float -> setReal."""
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    for k, v in params.items():
+        if isinstance(v, bool):
+            s.setBoolean([vr[k]], [v])
+        elif isinstance(v, int):
+            s.setInteger([vr[k]], [v])
+        else:
+            s.setReal([vr[k]], [v])
+    s.exitInitializationMode()
