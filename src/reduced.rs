@@ -27,7 +27,7 @@ use faer::{Mat, Side};
 /// Largest n_modes (the variable table's bound).
 pub const MAX_MODES: usize = 60;
 /// Relative change of the wanted eigenvalues at which subspace iteration stops.
-const EIGEN_TOL: f64 = 1e-12;
+const EIGEN_TOL: f64 = 1e-10;
 const MAX_ITERATIONS: usize = 200;
 /// A static correction vector whose M-norm after orthogonalization is below this fraction of
 /// its norm before adds nothing the basis does not already hold.

@@ -130,3 +130,24 @@ def initialize(s, vr, **params):
         else:
             s.setReal([vr[k]], [v])
     s.exitInitializationMode()
+
+
+_KEEP_ALIVE = []  # ctypes callbacks registered with fmpy's process-wide logger proxy
+
+
+@pytest.fixture(autouse=True)
+def fmpy_default_logger_afterwards():
+    """fmpy's native proxy that formats messages keeps ONE process-wide Python logger (the
+    last one passed to simulate_fmu(logger=...) or addLoggerProxy), and every instance's
+    messages go to it, also those of instances with fmpy's default callbacks. Once the run that
+    registered a logger has returned, that ctypes thunk is freed, and the next message any FMU
+    logs (warnings are always logged) segfaults the process. So fmpy's own printer is
+    registered again after every test."""
+    yield
+    from ctypes import byref
+    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
+    from fmpy.logging import addLoggerProxy
+    callbacks = fmi2CallbackFunctions()
+    callbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
+    addLoggerProxy(byref(callbacks))
+    _KEEP_ALIVE.append(callbacks)

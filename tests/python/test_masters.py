@@ -262,28 +262,7 @@ def test_two_interleaved_instances_equal_their_solo_runs(slave, vr, md):
 # ---- logging off, state restore ------------------------------------------------------------------
 
 FMI2_WARNING, FMI2_ERROR = 1, 3
-_KEEP_ALIVE = []  # ctypes callbacks registered with fmpy's process-wide logger proxy
-
-
-@pytest.fixture
-def fmpy_default_logger_afterwards():
-    """fmpy's native proxy that formats messages keeps ONE process-wide Python logger (the
-    last one passed to simulate_fmu(logger=...) or addLoggerProxy), and every instance's
-    messages go to it, also those of instances with fmpy's default callbacks. Once the run that
-    registered a logger has returned, that ctypes thunk is freed: the next message logged by any
-    FMU segfaults the process. So fmpy's own printer is registered again after the test."""
-    yield
-    from ctypes import byref
-    from fmpy.fmi2 import fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, printLogMessage
-    from fmpy.logging import addLoggerProxy
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(printLogMessage)
-    addLoggerProxy(byref(callbacks))
-    _KEEP_ALIVE.append(callbacks)
-
-
-def test_instability_warning_reaches_the_logger_with_logging_off(fmu_path,
-                                                                 fmpy_default_logger_afterwards):
+def test_instability_warning_reaches_the_logger_with_logging_off(fmu_path):
     # ω2 passes 12.57 rad/s at t = 2.83 s; the traditional model then diverges (t ≈ 3.04 s).
     stop, h = 3.2, 0.01
     t = np.arange(int(round(stop / h)) + 1) * h
