@@ -484,6 +484,16 @@ fn reset_returns_to_the_freshly_instantiated_state() {
         bits(&reference),
         bits(&run_spin_up(&f, 0.0, 0.01, 10, 10.0))
     );
+    // Reset again with the same (default) parameters: the instance keeps its plate and
+    // restarts it at rest, and the run is still a fresh instance's, bit for bit.
+    for _ in 0..2 {
+        assert_eq!(f.reset(), OK);
+        assert_eq!(f.init(&[], &[], &[]), OK);
+        assert_eq!(
+            bits(&reference),
+            bits(&run_spin_up(&f, 0.0, 0.01, 10, 10.0))
+        );
+    }
 }
 
 #[test]

@@ -736,7 +736,10 @@ impl Instance {
     }
 
     /// Back to the freshly instantiated state with start values (logging settings and
-    /// allocated FMU states are kept).
+    /// allocated FMU states are kept). The plate is kept too: initialization rebuilds it only
+    /// if the parameters then differ from its own, else it restarts it at rest, which replays
+    /// a new plate bit for bit (`Plate::start_at`). A sweep that resets one instance between
+    /// runs of the same plate so skips the assembly (and fe_modes' modal analysis).
     pub fn reset(&mut self) -> CallResult {
         self.phase = Phase::Instantiated;
         self.params = Params::default();
@@ -746,7 +749,6 @@ impl Instance {
         self.start_time = 0.0;
         self.stop_time = None;
         self.time = 0.0;
-        self.plate = None;
         Ok(Status::Ok)
     }
 
