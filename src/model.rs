@@ -342,6 +342,28 @@ impl Plate {
         std::mem::take(&mut self.warnings)
     }
 
+    /// The deflection u3 at every mesh node, as (x, y, u3) in the plate frame, nodes along the
+    /// length first (the clamped root included, u3 = 0 there): the deformed plate to draw.
+    /// `None` unless the discretization is the finite elements (the others' coordinates are
+    /// not nodal values).
+    pub fn nodal_deflection(&self) -> Option<Vec<[f64; 3]>> {
+        if self.params.discretization != Discretization::FiniteElements {
+            return None;
+        }
+        const U3: usize = 2; // the node's DOFs are (s, r, u3, θx, θy)
+        let mesh = fem::mesh::Mesh::new(&self.params);
+        let d = &self.state.d;
+        Some(
+            (0..=mesh.nx)
+                .flat_map(|i| (0..=mesh.ny).map(move |j| (i, j)))
+                .map(|(i, j)| {
+                    let u3 = mesh.free_dof(i, j, U3).map_or(0.0, |k| d[k]);
+                    [mesh.x[i], mesh.y[j], u3]
+                })
+                .collect(),
+        )
+    }
+
     pub fn outputs(&self) -> Outputs {
         let st = &self.state;
         let disc = &self.sys.disc;
@@ -436,6 +458,31 @@ mod tests {
         plate.set_rates(rates).unwrap();
         plate.do_step(1.0).unwrap();
         plate.state().clone()
+    }
+
+    #[test]
+    fn nodal_deflections_hold_the_tip_outputs_and_a_clamped_root() {
+        let p = Params::default();
+        let mut plate = Plate::try_new(&p).unwrap();
+        slow_spin_up_from_start(&mut plate);
+        let nodes = plate.nodal_deflection().unwrap();
+        let (nx, ny) = (p.n_elements_length as usize, p.n_elements_width as usize);
+        assert_eq!(nodes.len(), (nx + 1) * (ny + 1));
+        let at = |x: f64, y: f64| {
+            nodes
+                .iter()
+                .find(|n| (n[0] - x).abs() < 1e-12 && (n[1] - y).abs() < 1e-12)
+                .unwrap()[2]
+        };
+        let (tip, half) = (p.hub_radius + p.length, 0.5 * p.width);
+        let o = plate.outputs();
+        assert!(o.tip_u3.abs() > 0.0);
+        assert_eq!(at(tip, 0.0), o.tip_u3);
+        assert_eq!(at(tip, half), o.tip_u3_corner_pos);
+        assert_eq!(at(tip, -half), o.tip_u3_corner_neg);
+        assert!(nodes.iter().filter(|n| n[0] == p.hub_radius).all(|n| n[2] == 0.0));
+        let am = Plate::try_new(&Params::assumed_modes(4, 3)).unwrap();
+        assert!(am.nodal_deflection().is_none());
     }
 
     #[test]
