@@ -1,6 +1,7 @@
 //! Command-line options of the binaries (`campbell`, `spinup`): `--name value…` read in order,
-//! each bad option reported with its name and the form it expects.
+//! each bad option reported with its name and the form it expects; `--help` prints the usage.
 
+use std::process::ExitCode;
 use std::str::FromStr;
 
 /// The arguments not yet read.
@@ -25,6 +26,16 @@ impl Args {
         self.value(option, "a non-negative integer")
     }
 
+    /// An integer of at least `min`.
+    pub fn integer_from(&mut self, option: &str, min: usize) -> Result<usize, String> {
+        let form = format!("an integer >= {min}");
+        let n = self.value(option, &form)?;
+        if n < min {
+            return Err(format!("{option} needs {form}, not \"{n}\""));
+        }
+        Ok(n)
+    }
+
     /// One of `choices`, given by their spelling (`true|false`, `1|2`).
     pub fn choice<T: Copy>(&mut self, option: &str, choices: &[(&str, T)]) -> Result<T, String> {
         let names: Vec<&str> = choices.iter().map(|c| c.0).collect();
@@ -42,20 +53,57 @@ impl Args {
     }
 }
 
+/// What the arguments ask for.
+#[derive(Debug, PartialEq)]
+pub enum Parsed {
+    Run,
+    Help,
+}
+
 /// Reads `args` (without the program name) front to back: each option is handed to `handle`
 /// with the arguments after it, to take its values from; `handle` returns `Ok(false)` for an
-/// option it does not know. The first bad or unknown option is the error.
+/// option it does not know. `--help` or `-h` anywhere asks for the usage instead. The first
+/// bad or unknown option is the error.
 pub fn parse(
     args: impl IntoIterator<Item = String>,
     mut handle: impl FnMut(&str, &mut Args) -> Result<bool, String>,
-) -> Result<(), String> {
-    let mut args = Args(args.into_iter().collect::<Vec<_>>().into_iter());
+) -> Result<Parsed, String> {
+    let args: Vec<String> = args.into_iter().collect();
+    if args.iter().any(|a| a == "--help" || a == "-h") {
+        return Ok(Parsed::Help);
+    }
+    let mut args = Args(args.into_iter());
     while let Some(option) = args.0.next() {
         if !handle(&option, &mut args)? {
-            return Err(format!("unknown argument {option}"));
+            return Err(if option.starts_with('-') {
+                format!("unknown option {option}")
+            } else {
+                format!("unexpected argument \"{option}\" (every value follows its option)")
+            });
         }
     }
-    Ok(())
+    Ok(Parsed::Run)
+}
+
+/// [`parse`] of the process arguments for a binary's `main`: `None` to go on, or the exit code
+/// to return with after printing the usage (`--help`: stdout, code 0) or the error (stderr,
+/// code 1). `usage` is the binary's usage text.
+pub fn options(
+    program: &str,
+    usage: &str,
+    handle: impl FnMut(&str, &mut Args) -> Result<bool, String>,
+) -> Option<ExitCode> {
+    match parse(std::env::args().skip(1), handle) {
+        Ok(Parsed::Run) => None,
+        Ok(Parsed::Help) => {
+            println!("{usage}");
+            Some(ExitCode::SUCCESS)
+        }
+        Err(e) => {
+            eprintln!("{program}: {e} (`{program} --help` lists the options)");
+            Some(ExitCode::from(1))
+        }
+    }
 }
 
 #[cfg(test)]
@@ -64,16 +112,18 @@ mod tests {
 
     fn run(line: &str) -> Result<(f64, usize, (i32, i32), bool), String> {
         let (mut x, mut n, mut mesh, mut flag) = (0.0, 0, (0, 0), false);
-        parse(line.split_whitespace().map(String::from), |option, args| {
+        let parsed = parse(line.split_whitespace().map(String::from), |option, args| {
             match option {
                 "--x" => x = args.number(option)?,
                 "--n" => n = args.integer(option)?,
+                "--k" => n = args.integer_from(option, 2)?,
                 "--mesh" => mesh = args.mesh(option)?,
                 "--flag" => flag = args.choice(option, &[("true", true), ("false", false)])?,
                 _ => return Ok(false),
             }
             Ok(true)
         })?;
+        assert_eq!(parsed, Parsed::Run);
         Ok((x, n, mesh, flag))
     }
 
@@ -103,6 +153,22 @@ mod tests {
             run("--flag yes"),
             Err("--flag needs true|false, not \"yes\"".into())
         );
-        assert_eq!(run("--x 1 --y 2"), Err("unknown argument --y".into()));
+        assert_eq!(
+            run("--k 1"),
+            Err("--k needs an integer >= 2, not \"1\"".into())
+        );
+        assert_eq!(run("--x 1 --y 2"), Err("unknown option --y".into()));
+        assert_eq!(
+            run("--x 1 2"),
+            Err("unexpected argument \"2\" (every value follows its option)".into())
+        );
+    }
+
+    #[test]
+    fn help_wins_over_everything_else() {
+        for line in ["--help", "--x 1 -h", "--bogus --help", "--mesh 8x4 --help"] {
+            let parsed = parse(line.split_whitespace().map(String::from), |_, _| Ok(false));
+            assert_eq!(parsed, Ok(Parsed::Help), "{line}");
+        }
     }
 }

@@ -2,8 +2,7 @@
 //! or a3, for the present model (with and without the gyroscopic coupling) and the traditional
 //! model (no dynamic stiffening, without the gyroscopic coupling), over `flexplate::modal::modes`.
 //!
-//! Usage: campbell [--axis 2|3] [--max-omega 30] [--points 61] [--count 4] [--mesh NX NY]
-//!                 [--out FILE.csv]
+//! Usage: see [`USAGE`] (`campbell --help`).
 //! CSV columns: omega, present_gyro_1..k, present_1..k, traditional_1..k, in rad/s; a negative
 //! value is the growth rate of a divergent (statically unstable) mode. Without --out the CSV goes
 //! to stdout. The plate is the default paper plate (SPEC Table 1).
@@ -12,6 +11,13 @@ use flexplate::{Params, Plate, cli, modal};
 use std::io::Write;
 use std::process::ExitCode;
 
+const USAGE: &str = "\
+Usage: campbell [--axis 1|2|3] [--max-omega 30] [--points 61] [--count 4] [--mesh NX NY]
+                [--out FILE.csv]
+Lowest natural frequencies [rad/s] of the paper plate at constant spin about the axis, from 0 to
+max-omega in points steps: present model with and without gyroscopic coupling, traditional model.
+CSV to FILE.csv, or stdout without --out; defaults as shown, mesh 8 4.";
+
 fn main() -> ExitCode {
     let mut axis = 2usize;
     let mut max_omega = 30.0;
@@ -19,25 +25,20 @@ fn main() -> ExitCode {
     let mut count = 4usize;
     let mut out: Option<String> = None;
     let mut params = Params::default();
-    let parsed = cli::parse(std::env::args().skip(1), |option, args| {
+    let exit = cli::options("campbell", USAGE, |option, args| {
         match option {
-            "--axis" => axis = args.integer(option)?,
+            "--axis" => axis = args.choice(option, &[("1", 1), ("2", 2), ("3", 3)])?,
             "--max-omega" => max_omega = args.number(option)?,
-            "--points" => points = args.integer(option)?,
-            "--count" => count = args.integer(option)?,
+            "--points" => points = args.integer_from(option, 2)?,
+            "--count" => count = args.integer_from(option, 1)?,
             "--out" => out = Some(args.value(option, "FILE")?),
             "--mesh" => (params.n_elements_length, params.n_elements_width) = args.mesh(option)?,
             _ => return Ok(false),
         }
         Ok(true)
     });
-    if let Err(e) = parsed {
-        eprintln!("campbell: {e}");
-        return ExitCode::from(1);
-    }
-    if !(1..=3).contains(&axis) || points < 2 || count == 0 {
-        eprintln!("campbell: need --axis 1|2|3, --points >= 2, --count >= 1");
-        return ExitCode::from(1);
+    if let Some(code) = exit {
+        return code;
     }
     let build = |dynamic: bool| {
         let p = Params {

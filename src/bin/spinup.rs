@@ -5,13 +5,19 @@
 //! each communication point t_k = k·h the inputs are set to ω2(t_k), dω2(t_k) and held over the
 //! step. ω2(t) = (Ω/T)(t − (T/2π) sin(2πt/T)) for t ≤ T, Ω after.
 //!
-//! Usage: spinup [--omega 10] [--period 5] [--stop-time 10] [--step 0.01]
-//!               [--dynamic-stiffening true|false] [--discretization 1|2] [--mesh NX NY]
+//! Usage: see [`USAGE`] (`spinup --help`).
 //! Prints CSV `time,tip_u3,root_moment_2,root_moment_elastic_2` on stdout. If the solution blows
 //! up, the rows so far are printed, the error goes to stderr and the exit code is 2.
 
 use flexplate::{Discretization, HubMotion, Params, Plate, cli};
 use std::process::ExitCode;
+
+const USAGE: &str = "\
+Usage: spinup [--omega 10] [--period 5] [--stop-time 10] [--step 0.01]
+              [--dynamic-stiffening true|false] [--discretization 1|2] [--mesh NX NY]
+The paper's spin-up about a2 to omega [rad/s] over period [s], held after, on the Rust core:
+CSV time,tip_u3,root_moment_2,root_moment_elastic_2 on stdout. Defaults as shown: the present
+model (dynamic stiffening), finite elements (1; 2 = assumed modes), mesh 8 4.";
 
 fn hub(omega: f64, period: f64, t: f64) -> HubMotion {
     HubMotion::paper_spin_up(t, period, omega)
@@ -23,7 +29,7 @@ fn main() -> ExitCode {
     let mut stop = 10.0;
     let mut step = 0.01;
     let mut params = Params::default();
-    let parsed = cli::parse(std::env::args().skip(1), |option, args| {
+    let exit = cli::options("spinup", USAGE, |option, args| {
         match option {
             "--omega" => omega = args.number(option)?,
             "--period" => period = args.number(option)?,
@@ -47,9 +53,8 @@ fn main() -> ExitCode {
         }
         Ok(true)
     });
-    if let Err(e) = parsed {
-        eprintln!("spinup: {e}");
-        return ExitCode::from(1);
+    if let Some(code) = exit {
+        return code;
     }
     let mut plate = match Plate::try_new(&params) {
         Ok(p) => p,
