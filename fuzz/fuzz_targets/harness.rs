@@ -1,9 +1,13 @@
 //! Shared by the fuzz targets: a logger for the C API and helpers to drive one instance.
 #![allow(dead_code)]
 
+use flexplate::Params;
+use flexplate::fmi2::Phase;
 use flexplate::fmi2::ffi::*;
+use flexplate::variables::{VARIABLES, VarType};
+use serde::Deserialize;
 use std::ffi::{CStr, CString, c_int, c_void};
-use std::ptr::null;
+use std::ptr::{null, null_mut};
 
 /// Reads every message (so a bad pointer would be caught by the sanitizer), keeps nothing.
 unsafe extern "C" fn read_message(
@@ -71,11 +75,13 @@ pub fn vr(name: &str) -> u32 {
     flexplate::variables::index_of(name).expect(name) as u32
 }
 
-/// A small mesh, so that each fuzz input runs in milliseconds.
+/// A small mesh (elements along the length and the width), so that a plate builds and steps
+/// fast.
+pub const SMALL_MESH: [i32; 2] = [2, 2];
+
 pub fn small_mesh(c: fmi2Component) {
     let vrs = [vr("n_elements_length"), vr("n_elements_width")];
-    let vals = [4, 2];
-    unsafe { fmi2SetInteger(c, vrs.as_ptr(), 2, vals.as_ptr()) };
+    unsafe { fmi2SetInteger(c, vrs.as_ptr(), 2, SMALL_MESH.as_ptr()) };
 }
 
 /// Instantiated, small mesh, spinning, initialized and stepped once.
@@ -92,6 +98,113 @@ pub fn running() -> fmi2Component {
         assert_eq!(fmi2DoStep(c, 0.0, 0.01, 1), 0);
     }
     c
+}
+
+/// Copies an FMU state of `c` into a fresh handle.
+pub fn get_state(c: fmi2Component) -> fmi2FMUstate {
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(c, &mut s) }, 0);
+    s
+}
+
+/// The serialized form of the state `s` of `c`.
+pub fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Vec<u8> {
+    unsafe {
+        let mut size = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut size), 0);
+        let mut buf = vec![0u8; size];
+        assert_eq!(
+            fmi2SerializeFMUstate(c, s, buf.as_mut_ptr().cast(), size),
+            0
+        );
+        buf
+    }
+}
+
+/// Every Real variable (inputs, parameters, outputs) and every Integer-like one, by value
+/// reference: what a state sets and a step computes.
+pub fn variables_by_type() -> (Vec<u32>, Vec<u32>) {
+    let (mut reals, mut ints) = (Vec::new(), Vec::new());
+    for (vr, v) in VARIABLES.iter().enumerate() {
+        match v.ty {
+            VarType::Real => reals.push(vr as u32),
+            VarType::Integer | VarType::Enumeration(..) => ints.push(vr as u32),
+            VarType::Boolean => {}
+        }
+    }
+    (reals, ints)
+}
+
+/// The instances of a process, built once: a plate build costs milliseconds (30 ms for the
+/// small mesh under the fuzzer's instrumentation), a state check microseconds.
+/// - `live` runs the small plate and returns to `base` (its state after one step) before each
+///   input, so that an input's outcome does not depend on the ones before;
+/// - `other` takes the states with other parameters than `live`'s and keeps the plate the last
+///   of them built (fmi2SetFMUstate rebuilds from a state's parameters), so that the mutants
+///   of one seed, which mostly keep its parameters, share one build;
+/// - `fresh` is reset (fmi2Reset) before each use.
+#[derive(Clone, Copy)]
+pub struct Instances {
+    pub live: fmi2Component,
+    pub base: fmi2FMUstate,
+    pub other: fmi2Component,
+    pub fresh: fmi2Component,
+}
+
+thread_local! {
+    static INSTANCES: Instances = {
+        let live = running();
+        let base = get_state(live);
+        let other = instantiate(flexplate::fmi2::GUID, 1, false);
+        let fresh = instantiate(flexplate::fmi2::GUID, 1, false);
+        assert!(!other.is_null() && !fresh.is_null());
+        small_mesh(other);
+        Instances { live, base, other, fresh }
+    };
+}
+
+/// The process's instances (libFuzzer calls the target on one thread).
+pub fn instances() -> Instances {
+    INSTANCES.with(|i| *i)
+}
+
+/// Puts `live` back into its baseline state. A state with other parameters is refused by
+/// an instance (before fmi2SetFMUstate rebuilds the plate from the state's parameters), so
+/// when a reset left other parameters behind they are set back first.
+pub fn rewind(i: Instances) {
+    unsafe {
+        if fmi2SetFMUstate(i.live, i.base) != 0 {
+            assert_eq!(fmi2Reset(i.live), 0);
+            small_mesh(i.live);
+            assert_eq!(fmi2SetFMUstate(i.live, i.base), 0);
+        }
+    }
+}
+
+/// The parameters of the small plate (`small_mesh` on the defaults).
+pub fn small_params() -> Params {
+    Params {
+        n_elements_length: SMALL_MESH[0],
+        n_elements_width: SMALL_MESH[1],
+        ..Params::default()
+    }
+}
+
+/// The parameters a serialized FMU state carries, if it decodes. The payload is postcard of
+/// `FmuState`, whose first fields are the phase and the parameters: postcard writes fields in
+/// order, so these two read its front. (Should that order change, states would only be
+/// routed to the wrong instance, which is slower, not wrong.)
+pub fn params_of(blob: &[u8]) -> Option<Params> {
+    #[derive(Deserialize)]
+    struct Front {
+        _phase: Phase,
+        params: Params,
+    }
+    let state = flexplate::fmi2::blob::decode(blob).ok()?;
+    let payload = postcard::to_allocvec(&state).ok()?;
+    postcard::take_from_bytes::<Front>(&payload)
+        .ok()
+        .map(|(f, _)| f.params)
 }
 
 /// A well-framed blob (magic, version, GUID, length, checksum) around `payload`, so that the
