@@ -20,8 +20,7 @@ use flexplate::fmi2::ffi::*;
 use libfuzzer_sys::fuzz_target;
 
 thread_local! {
-    /// Value references of every Real and every Integer/Enumeration variable.
-    static VRS: (Vec<u32>, Vec<u32>) = harness::variables_by_type();
+    static VRS: harness::Vrs = harness::variables();
 }
 
 /// What setting a state, one step and reading every variable gave: statuses and value bits.
@@ -29,32 +28,43 @@ thread_local! {
 struct Replay {
     set: i32,
     step: i32,
-    get: [i32; 2],
+    get: [i32; 3],
     reals: Vec<u64>,
     ints: Vec<i32>,
 }
 
-unsafe fn replay(
-    c: fmi2Component,
-    s: fmi2FMUstate,
-    (vr_reals, vr_ints): &(Vec<u32>, Vec<u32>),
-) -> Replay {
-    let mut reals = vec![0.0f64; vr_reals.len()];
-    let mut ints = vec![0; vr_ints.len()];
+unsafe fn replay(c: fmi2Component, s: fmi2FMUstate, vrs: &harness::Vrs) -> Replay {
+    let mut reals = vec![0.0f64; vrs.reals.len() + vrs.outputs.len()];
+    let mut ints = vec![0; vrs.ints.len()];
     unsafe {
         let set = fmi2SetFMUstate(c, s);
         assert!(set == 0 || set == 3, "fmi2SetFMUstate returned {set}");
         let mut t = 0.0;
         let k = flexplate::fmi2::FMI2_LAST_SUCCESSFUL_TIME;
-        let step = if set == 0 && fmi2GetRealStatus(c, k, &mut t) == 0 {
+        // The status exists once the plate runs (after initialization).
+        let running = set == 0 && fmi2GetRealStatus(c, k, &mut t) == 0;
+        let step = if running {
             fmi2DoStep(c, t, 0.01, 1)
         } else {
             -1
         };
         assert!(step <= 3, "fmi2DoStep returned {step}");
+        let (inputs, outputs) = reals.split_at_mut(vrs.reals.len());
         let get = [
-            fmi2GetReal(c, vr_reals.as_ptr(), vr_reals.len(), reals.as_mut_ptr()),
-            fmi2GetInteger(c, vr_ints.as_ptr(), vr_ints.len(), ints.as_mut_ptr()),
+            fmi2GetReal(c, vrs.reals.as_ptr(), vrs.reals.len(), inputs.as_mut_ptr()),
+            fmi2GetInteger(c, vrs.ints.as_ptr(), vrs.ints.len(), ints.as_mut_ptr()),
+            // Outputs before the plate runs would build it (in initialization mode, from the
+            // state's parameters: 10 ms under instrumentation); call_sequence covers that.
+            if running {
+                fmi2GetReal(
+                    c,
+                    vrs.outputs.as_ptr(),
+                    vrs.outputs.len(),
+                    outputs.as_mut_ptr(),
+                )
+            } else {
+                -1
+            },
         ];
         Replay {
             set,

@@ -4,7 +4,7 @@
 use flexplate::Params;
 use flexplate::fmi2::Phase;
 use flexplate::fmi2::ffi::*;
-use flexplate::variables::{VARIABLES, VarType};
+use flexplate::variables::{Causality, VARIABLES, VarType};
 use serde::Deserialize;
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
@@ -121,18 +121,30 @@ pub fn serialize(c: fmi2Component, s: fmi2FMUstate) -> Vec<u8> {
     }
 }
 
-/// Every Real variable (inputs, parameters, outputs) and every Integer-like one, by value
-/// reference: what a state sets and a step computes.
-pub fn variables_by_type() -> (Vec<u32>, Vec<u32>) {
-    let (mut reals, mut ints) = (Vec::new(), Vec::new());
+/// Value references of the variables a state sets and a step computes: the Real inputs and
+/// parameters, the Integer-like ones, and the outputs.
+pub struct Vrs {
+    pub reals: Vec<u32>,
+    pub ints: Vec<u32>,
+    pub outputs: Vec<u32>,
+}
+
+pub fn variables() -> Vrs {
+    let mut vrs = Vrs {
+        reals: Vec::new(),
+        ints: Vec::new(),
+        outputs: Vec::new(),
+    };
     for (vr, v) in VARIABLES.iter().enumerate() {
-        match v.ty {
-            VarType::Real => reals.push(vr as u32),
-            VarType::Integer | VarType::Enumeration(..) => ints.push(vr as u32),
-            VarType::Boolean => {}
-        }
+        let list = match v.ty {
+            _ if v.causality == Causality::Output => &mut vrs.outputs,
+            VarType::Real => &mut vrs.reals,
+            VarType::Integer | VarType::Enumeration(..) => &mut vrs.ints,
+            VarType::Boolean => continue,
+        };
+        list.push(vr as u32);
     }
-    (reals, ints)
+    vrs
 }
 
 /// The instances of a process, built once: a plate build costs milliseconds (30 ms for the
