@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs each cargo-fuzz target for a bounded time (default 60 s each) from the committed seed
 # corpora. Needs cargo-fuzz (`cargo install cargo-fuzz`); on a stable toolchain the nightly
-# flags it passes are allowed with RUSTC_BOOTSTRAP=1.
+# flags it passes are allowed with RUSTC_BOOTSTRAP=1. The seeds are real FMU states: after a
+# change of the state's format, regenerate them with the make_seeds this builds
+# (fuzz/target/x86_64-unknown-linux-gnu/release/make_seeds) and commit fuzz/corpus/.
 #   scripts/fuzz.sh [seconds] [target...]
 set -euo pipefail
 cd "$(dirname "$0")/../fuzz"

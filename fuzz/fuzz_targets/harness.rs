@@ -1,4 +1,5 @@
-//! Shared by the fuzz targets: a logger for the C API and helpers to drive one instance.
+//! Shared by the fuzz targets: a logger for the C API, helpers to drive an instance, and the
+//! instances deserialize_state keeps for the whole process.
 #![allow(dead_code)]
 
 use flexplate::Params;
@@ -147,8 +148,8 @@ pub fn variables() -> Vrs {
     vrs
 }
 
-/// The instances of a process, built once: a plate build costs milliseconds (30 ms for the
-/// small mesh under the fuzzer's instrumentation), a state check microseconds.
+/// The instances of a process, built once: a plate build costs milliseconds (10 ms for the
+/// 2×2 mesh under the fuzzer's instrumentation), a state check microseconds.
 /// - `live` runs the small plate and returns to `base` (its state after one step) before each
 ///   input, so that an input's outcome does not depend on the ones before;
 /// - `other` takes the states with other parameters than `live`'s and keeps the plate the last
@@ -180,9 +181,9 @@ pub fn instances() -> Instances {
     INSTANCES.with(|i| *i)
 }
 
-/// Puts `live` back into its baseline state. A state with other parameters is refused by
-/// an instance (before fmi2SetFMUstate rebuilds the plate from the state's parameters), so
-/// when a reset left other parameters behind they are set back first.
+/// Puts `live` back into its baseline state. Should an input have left other parameters in it,
+/// the baseline would be refused (until fmi2SetFMUstate rebuilds from a state's parameters),
+/// so then the parameters are set back first.
 pub fn rewind(i: Instances) {
     unsafe {
         if fmi2SetFMUstate(i.live, i.base) != 0 {
