@@ -142,6 +142,59 @@ def plate_j22(fmu, start_values=None):
     return rho * w * ((r + length) ** 3 - r ** 3) / 3.0
 
 
+def deformed_plates(out, omega, period, mesh=(16, 8)):
+    """The nodal deflections at each model's largest tip deflection of the spin-up to `omega`
+    (present and traditional), from the Rust core (`spinup --deformed`: FMI 2.0 has no array
+    outputs); {variant: (t, tip, x, y, u3 grids)}, or {} if the binary cannot run."""
+    import subprocess
+    plates = {}
+    for variant, stiffening in (("present", "true"), ("traditional", "false")):
+        path = os.path.join(out, f"deformed_{omega:g}_{variant}.csv")
+        cmd = ["cargo", "run", "--quiet", "--release", "--bin", "spinup", "--",
+               "--omega", f"{omega:g}", "--period", f"{period:g}", "--mesh", *map(str, mesh),
+               "--dynamic-stiffening", stiffening, "--deformed", path]
+        done = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                              text=True)
+        if done.returncode not in (0, 2) or not os.path.isfile(path):  # 2: diverged, file kept
+            print(f"paper_spinup: no deformed plate ({' '.join(cmd)}): {done.stderr.strip()}")
+            return {}
+        with open(path) as f:
+            words = f.readline().split()  # "# largest tip_u3 V m at t = T s"
+        tip, t = float(words[3]), float(words[8])
+        d = np.genfromtxt(path, delimiter=",", names=True, comments="#")
+        nx, ny = mesh[0] + 1, mesh[1] + 1  # nodes along the length first, then across
+        grid = [d[k].reshape(nx, ny) for k in ("x", "y", "u3")]
+        plates[variant] = (t, tip, *grid)
+    return plates
+
+
+def deformed_plate_figure(out, omega, plates):
+    """3D surfaces of the deformed plate, present beside traditional, on one u3 scale."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    top = max(np.max(np.abs(p[4])) for p in plates.values())
+    fig = plt.figure(figsize=(11, 4.6))
+    fig.suptitle(f"The deformed plate at the largest tip deflection of the spin-up to "
+                 f"Omega = {omega:g} rad/s (u3 to scale with the plate)")
+    for k, (variant, (t, tip, x, y, u3)) in enumerate(plates.items(), 1):
+        ax = fig.add_subplot(1, len(plates), k, projection="3d")
+        ax.plot_surface(x, y, u3, cmap="viridis", vmin=0.0, vmax=top, edgecolor="k",
+                        linewidth=0.2)
+        ax.set_title(f"{variant}: tip u3 = {100 * tip:.2f} cm at t = {t:.2f} s")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_zlabel("u3 [m]")
+        ax.set_zlim(0.0, top)
+        ax.set_box_aspect((1.0, 0.5, 0.25))
+        ax.view_init(elev=22, azim=-60)
+    fig.tight_layout()
+    path = os.path.join(out, "deformed_plate.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
 def make_plots(out, runs, omegas, stop_time):
     import matplotlib
     matplotlib.use("Agg")
@@ -284,6 +337,14 @@ def main(argv=None):
                          f"{ptxt}")
     lines.append(f"rigid-plate reference: J22 = rho W L^3 / 3 = {j22:.6g} kg m^2")
     files = make_plots(args.out, runs, omegas, stop_time)
+    # The traditional model stays bounded at Omega = 10 (below its 12.57 rad/s limit).
+    plates = deformed_plates(args.out, min(omegas), args.period)
+    if plates:
+        files.append(deformed_plate_figure(args.out, min(omegas), plates))
+        lines.append("deformed plate (16x8 mesh) at the largest tip deflection, Omega = "
+                     f"{min(omegas):g}: " + ", ".join(
+                         f"{v} {100 * p[1]:.3f} cm at t = {p[0]:.2f} s"
+                         for v, p in plates.items()))
     summary = "\n".join(lines)
     with open(os.path.join(args.out, "summary.txt"), "w") as f:
         f.write(summary + "\n")
