@@ -161,7 +161,7 @@ def deformed_plates(out, omega, period, mesh=(16, 8)):
         with open(path) as f:
             words = f.readline().split()  # "# largest tip_u3 V m at t = T s"
         tip, t = float(words[3]), float(words[8])
-        d = np.genfromtxt(path, delimiter=",", names=True, comments="#")
+        d = np.genfromtxt(path, delimiter=",", names=True, skip_header=1)
         nx, ny = mesh[0] + 1, mesh[1] + 1  # nodes along the length first, then across
         grid = [d[k].reshape(nx, ny) for k in ("x", "y", "u3")]
         plates[variant] = (t, tip, *grid)
@@ -174,9 +174,9 @@ def deformed_plate_figure(out, omega, plates):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     top = max(np.max(np.abs(p[4])) for p in plates.values())
-    fig = plt.figure(figsize=(11, 4.6))
+    fig = plt.figure(figsize=(11, 3.8))
     fig.suptitle(f"The deformed plate at the largest tip deflection of the spin-up to "
-                 f"Omega = {omega:g} rad/s (u3 to scale with the plate)")
+                 f"Omega = {omega:g} rad/s (u3 magnified about 8x)")
     for k, (variant, (t, tip, x, y, u3)) in enumerate(plates.items(), 1):
         ax = fig.add_subplot(1, len(plates), k, projection="3d")
         ax.plot_surface(x, y, u3, cmap="viridis", vmin=0.0, vmax=top, edgecolor="k",

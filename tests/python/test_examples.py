@@ -39,8 +39,15 @@ def test_paper_spinup_quick(fmu_path, tmp_path):
     with open(tmp_path / "spinup_20_traditional.csv") as f:
         assert f.readline().startswith("# run ended early")
     for png in ("fig3_4_tip_present_vs_traditional.png", "fig5_6_fe_vs_assumed_modes.png",
-                "root_moment.png"):
+                "root_moment.png", "deformed_plate.png"):
         assert (tmp_path / png).stat().st_size > 10_000
+    # The deformed plate (Rust core, 16x8 mesh) at its largest tip deflection: its tip node is
+    # the FMU's peak tip_u3 (8x4 mesh) to the mesh's convergence (SPEC §4: within 0.2 %).
+    nodes = np.genfromtxt(tmp_path / "deformed_10_present.csv", delimiter=",", names=True,
+                          skip_header=1)
+    tip = nodes["u3"][(nodes["x"] == nodes["x"].max()) & (nodes["y"] == 0.0)][0]
+    peak = np.max(read_csv(tmp_path / "spinup_10_present.csv")["tip_u3"])
+    assert abs(tip / peak - 1.0) < 2e-3, (tip, peak)
 
 
 def test_campbell_quick(tmp_path):
