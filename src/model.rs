@@ -480,7 +480,12 @@ mod tests {
         assert_eq!(at(tip, 0.0), o.tip_u3);
         assert_eq!(at(tip, half), o.tip_u3_corner_pos);
         assert_eq!(at(tip, -half), o.tip_u3_corner_neg);
-        assert!(nodes.iter().filter(|n| n[0] == p.hub_radius).all(|n| n[2] == 0.0));
+        assert!(
+            nodes
+                .iter()
+                .filter(|n| n[0] == p.hub_radius)
+                .all(|n| n[2] == 0.0)
+        );
         let am = Plate::try_new(&Params::assumed_modes(4, 3)).unwrap();
         assert!(am.nodal_deflection().is_none());
     }
