@@ -392,6 +392,25 @@ impl Plate {
         }
     }
 
+    /// Whether a plate of `params` can hold a state of `n` generalized coordinates, told
+    /// without building it (a cheap guard before rebuilding a plate for a saved state: a
+    /// corrupt state naming a large mesh would otherwise cost its whole assembly first).
+    pub fn holds_coordinates(params: &Params, n: usize) -> bool {
+        if params.validate().is_err() {
+            return false; // and the mesh sizes below are not to be trusted
+        }
+        let mesh = || fem::mesh::Mesh::new(params).n_free();
+        match params.discretization {
+            Discretization::FiniteElements => n == mesh(),
+            // The modes plus at most the nine static-correction vectors.
+            Discretization::FeModes => {
+                let modes = params.n_modes.max(0) as usize;
+                (modes..=modes + 9).contains(&n) && n <= mesh()
+            }
+            Discretization::AssumedModes => true, // at most a few dozen: cheap to build
+        }
+    }
+
     /// Continues from `snap`, which must come from a plate with the same parameters.
     pub fn restore(&mut self, snap: &Snapshot) -> Result<()> {
         if snap.params != self.params {
@@ -488,6 +507,34 @@ mod tests {
         );
         let am = Plate::try_new(&Params::assumed_modes(4, 3)).unwrap();
         assert!(am.nodal_deflection().is_none());
+    }
+
+    #[test]
+    fn the_coordinates_a_plate_holds_are_told_without_building_it() {
+        let p = Params::default();
+        let n = Plate::try_new(&p).unwrap().system().n();
+        assert!(Plate::holds_coordinates(&p, n));
+        assert!(!Plate::holds_coordinates(&p, n + 5));
+        let reduced = Params {
+            discretization: Discretization::FeModes,
+            ..p.clone()
+        };
+        let r = Plate::try_new(&reduced).unwrap().system().n();
+        assert!(Plate::holds_coordinates(&reduced, r) && !Plate::holds_coordinates(&reduced, n));
+        let huge = Params {
+            n_elements_length: 200,
+            n_elements_width: 100,
+            ..p.clone()
+        };
+        assert!(
+            !Plate::holds_coordinates(&huge, n),
+            "told at once, not built"
+        );
+        let invalid = Params {
+            n_elements_length: -3,
+            ..p
+        };
+        assert!(!Plate::holds_coordinates(&invalid, n));
     }
 
     #[test]

@@ -1186,6 +1186,12 @@ impl Instance {
             .as_ref()
             .is_none_or(|p| p.params() != &snap.params)
         {
+            let n = snap.state.d.len();
+            if !Plate::holds_coordinates(&snap.params, n) {
+                return fail(format!(
+                    "unusable FMU state: {n} generalized coordinates do not fit its parameters"
+                ));
+            }
             self.plate = None; // the old plate's memory is freed before the new one is built
             self.plate = Some(Plate::try_new(&snap.params)?);
         }
