@@ -538,6 +538,24 @@ fn bad_parameters_are_refused_at_exit_initialization_mode() {
 }
 
 #[test]
+fn outputs_that_overflow_are_an_error_not_a_nan() {
+    // Found by the call_sequence fuzz target: a finite but huge input (ω3 = 1.2e190) squares
+    // to inf in the root loads; reading them must fail with a message, never return NaN.
+    let f = Fmu::new(false);
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(f.set_real("omega_3", 1.1933787129165535e190), OK);
+    let mut v = 0.0;
+    let status = unsafe { fmi2GetReal(f.c, &vr("root_force_2"), 1, &mut v) };
+    refused_then_reset(&f, status, "fmi2GetReal", "root_force_2");
+    assert!(
+        f.messages()
+            .iter()
+            .any(|(_, _, m)| m.contains("not finite"))
+    );
+}
+
+#[test]
 fn non_finite_inputs_are_refused_by_set_real() {
     let f = Fmu::initialized(&[], &[], &[]);
     assert_eq!(f.set_real("omega_2", 1.5), OK);

@@ -888,8 +888,18 @@ impl Instance {
                         outputs = Some(self.current_outputs()?);
                     }
                     let o = outputs.as_ref().expect("computed above");
-                    output_value(o, v.name)
-                        .ok_or_else(|| Fault::Error(format!("output {} is not wired", v.name)))?
+                    let value = output_value(o, v.name)
+                        .ok_or_else(|| Fault::Error(format!("output {} is not wired", v.name)))?;
+                    // Finite inputs and parameters can still overflow (ω = 1e190 squares to
+                    // inf): never hand out a silent NaN or inf.
+                    if !value.is_finite() {
+                        return fail(format!(
+                            "output {} = {value} is not finite: the inputs or parameters are \
+                             too large for the model (they overflow double precision)",
+                            v.name
+                        ));
+                    }
+                    value
                 }
             };
             put(k, value);
