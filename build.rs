@@ -263,7 +263,8 @@ fn cosimulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         ("canNotUseMemoryManagementFunctions", t()),
         ("canGetAndSetFMUstate", t()),
         ("canSerializeFMUstate", t()),
-        ("providesDirectionalDerivative", f()),
+        // Exact partial derivatives of the outputs with respect to the inputs.
+        ("providesDirectionalDerivative", t()),
     ];
     empty(w, "CoSimulation", &attrs)
 }

@@ -131,8 +131,54 @@ impl HubMotion {
 
     /// Coefficients of the six dynamic-stiffness matrices [Kd1, Kd1X, Kd1Y, Kd2, Kd2X, Kd2Y].
     pub fn kd_coefficients(&self) -> [f64; 6] {
-        let q = self.q();
-        let a = self.accel;
+        self.terms().kd_coefficients()
+    }
+
+    /// W, Q and α: every hub term of c, k and f is linear in them.
+    pub fn terms(&self) -> HubTerms {
+        HubTerms {
+            w: self.w(),
+            q: self.q(),
+            alpha: self.accel,
+        }
+    }
+
+    /// The derivative of [`HubMotion::terms`] at `self` along the change `d` of the motion:
+    /// δW = skew(δω), δQ = skew(δdω) + skew(δω) skew(ω) + skew(ω) skew(δω), δα = δa0. Exact
+    /// (W and α are linear in the motion, Q quadratic).
+    pub fn terms_tangent(&self, d: &HubMotion) -> HubTerms {
+        let (w, dw) = (skew(&self.omega), skew(&d.omega));
+        let mut q = skew(&d.domega);
+        for i in 0..3 {
+            for j in 0..3 {
+                q[i][j] += (0..3)
+                    .map(|k| dw[i][k] * w[k][j] + w[i][k] * dw[k][j])
+                    .sum::<f64>();
+            }
+        }
+        HubTerms {
+            w: dw,
+            q,
+            alpha: d.accel,
+        }
+    }
+}
+
+/// The coefficients the hub motion gives the constant matrices (module docs): W = skew(ω),
+/// Q = skew(dω) + skew(ω)², α = a0. c, k − K − m and f are linear in (W, Q, α), so the same
+/// formulas applied to a [`HubMotion::terms_tangent`] give their exact derivatives.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct HubTerms {
+    pub w: [[f64; 3]; 3],
+    pub q: [[f64; 3]; 3],
+    pub alpha: [f64; 3],
+}
+
+impl HubTerms {
+    /// Coefficients of the six dynamic-stiffness matrices [Kd1, Kd1X, Kd1Y, Kd2, Kd2X, Kd2Y]:
+    /// [-α1, -Q11, -Q12, -α2, -Q21, -Q22].
+    pub fn kd_coefficients(&self) -> [f64; 6] {
+        let (q, a) = (self.q, self.alpha);
         [-a[0], -q[0][0], -q[0][1], -a[1], -q[1][0], -q[1][1]]
     }
 }
@@ -216,6 +262,37 @@ mod tests {
         let at_t = HubMotion::paper_spin_up(period, period, omega);
         assert!((at_t.omega[1] - omega).abs() < 1e-12 && at_t.domega[1].abs() < 1e-12);
         assert_eq!(HubMotion::paper_spin_up(7.0, period, omega).omega[1], omega);
+    }
+
+    #[test]
+    fn the_terms_tangent_is_the_derivative_of_the_terms() {
+        // Q is quadratic in the motion, so a central difference is exact up to round-off.
+        let h = HubMotion {
+            omega: [0.3, -1.2, 2.0],
+            domega: [0.7, 0.1, -0.4],
+            accel: [0.2, -0.5, 0.9],
+        };
+        let d = HubMotion {
+            omega: [-0.4, 0.25, 0.6],
+            domega: [0.3, -0.8, 0.5],
+            accel: [1.1, 0.4, -0.3],
+        };
+        let e = 1e-3;
+        let (plus, minus) = (h.advanced(&d, e).terms(), h.advanced(&d, -e).terms());
+        let t = h.terms_tangent(&d);
+        for i in 0..3 {
+            for j in 0..3 {
+                let fd = (plus.q[i][j] - minus.q[i][j]) / (2.0 * e);
+                assert!(
+                    (t.q[i][j] - fd).abs() < 1e-12,
+                    "Q{i}{j}: {} vs {fd}",
+                    t.q[i][j]
+                );
+                let fd = (plus.w[i][j] - minus.w[i][j]) / (2.0 * e);
+                assert!((t.w[i][j] - fd).abs() < 1e-12);
+            }
+            assert!((t.alpha[i] - (plus.alpha[i] - minus.alpha[i]) / (2.0 * e)).abs() < 1e-12);
+        }
     }
 
     #[test]

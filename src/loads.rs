@@ -66,14 +66,7 @@ pub fn inertial(sys: &System, st: &State) -> RootLoads {
     let wud = cross(&w, &ud);
     let force = std::array::from_fn(|i| -(rb.mass * hub.accel[i] + qsu[i] + 2.0 * wud[i] + udd[i]));
 
-    // J' = J + 2 (p·u) I - P - Pᵀ with P_kl = ∫ρ p_k u_l, p = (x, y, 0).
-    let pu = xu[0] + yu[1];
-    let p_rows = [xu, yu, [0.0; 3]];
-    let jp: [[f64; 3]; 3] = std::array::from_fn(|k| {
-        std::array::from_fn(|l| {
-            rb.inertia[k][l] + if k == l { 2.0 * pu } else { 0.0 } - p_rows[k][l] - p_rows[l][k]
-        })
-    });
+    let jp = deformed_inertia(&rb.inertia, &xu, &yu);
     // ∫ρ p × ü = (∫ρ y ü3, -∫ρ x ü3, ∫ρ (x ü2 - y ü1)).
     let p_x_udd = [yudd[2], -xudd[2], xudd[1] - yudd[0]];
     // ∫ρ p × (ω × u̇) = ω ∫ρ p·u̇ - ∫ρ u̇ (p·ω).
@@ -93,6 +86,85 @@ pub fn inertial(sys: &System, st: &State) -> RootLoads {
         force_rigid,
         moment_rigid,
     }
+}
+
+/// J' = J + 2 (p·u) I - P - Pᵀ with P_kl = ∫ρ p_k u_l, p = (x, y, 0), from the moments
+/// `xu` = ∫ρ x u and `yu` = ∫ρ y u.
+fn deformed_inertia(inertia: &[[f64; 3]; 3], xu: &[f64; 3], yu: &[f64; 3]) -> [[f64; 3]; 3] {
+    let pu = xu[0] + yu[1];
+    let p_rows = [*xu, *yu, [0.0; 3]];
+    std::array::from_fn(|k| {
+        std::array::from_fn(|l| {
+            inertia[k][l] + if k == l { 2.0 * pu } else { 0.0 } - p_rows[k][l] - p_rows[l][k]
+        })
+    })
+}
+
+/// The derivative of [`inertial`] at the state `st` (q, q̇ fixed) along the change
+/// `direction` of its hub motion, `accel_tangent` being the derivative of q̈ along it
+/// (`GeneralizedAlpha::acceleration_tangent_into`). F is linear in (α, Q, ω, q̈) and M in
+/// (α, dω, q̈) and ω × (J'ω) is quadratic in ω, so
+///
+///   δF = -[m δα + δQ (S + U) + 2 δω × U' + δU'']
+///   δM = -[(S + U) × δα + J' δdω + δω × (J' ω) + ω × (J' δω) + ∫ρ p × δü + 2 ∫ρ p × (δω × u̇)]
+///
+/// with δQ = skew(δdω) + skew(δω) skew(ω) + skew(ω) skew(δω); the rigid parts likewise with
+/// U = 0, J' = J.
+pub fn inertial_tangent(
+    sys: &System,
+    st: &State,
+    direction: &HubMotion,
+    accel_tangent: &[f64],
+) -> RootLoads {
+    let disc = &sys.disc;
+    let rb = &disc.rigid;
+    let (w, dw) = (st.hub.omega, direction.omega);
+    let dq = st.hub.terms_tangent(direction).q;
+    let [[u, xu, yu], [ud, xud, yud], [udd, xudd, yudd]] =
+        sys.moments.of([&st.d, &st.v, accel_tangent]);
+
+    let s_u: [f64; 3] = std::array::from_fn(|i| rb.first_moment[i] + u[i]);
+    let dqsu = mat_vec(&dq, &s_u);
+    let dw_ud = cross(&dw, &ud);
+    let force = std::array::from_fn(|i| {
+        -(rb.mass * direction.accel[i] + dqsu[i] + 2.0 * dw_ud[i] + udd[i])
+    });
+
+    let jp = deformed_inertia(&rb.inertia, &xu, &yu);
+    let p_x_udd = [yudd[2], -xudd[2], xudd[1] - yudd[0]];
+    let p_dot_ud = xud[0] + yud[1];
+    let p_x_dw_x_ud: [f64; 3] =
+        std::array::from_fn(|k| dw[k] * p_dot_ud - (dw[0] * xud[k] + dw[1] * yud[k]));
+    let moment = {
+        let sa = cross(&s_u, &direction.accel);
+        let jdw = mat_vec(&jp, &direction.domega);
+        let gyro = add(
+            &cross(&dw, &mat_vec(&jp, &w)),
+            &cross(&w, &mat_vec(&jp, &dw)),
+        );
+        std::array::from_fn(|i| -(sa[i] + jdw[i] + gyro[i] + p_x_udd[i] + 2.0 * p_x_dw_x_ud[i]))
+    };
+
+    let force_rigid = std::array::from_fn(|i| {
+        -(rb.mass * direction.accel[i] + mat_vec(&dq, &rb.first_moment)[i])
+    });
+    let moment_rigid = {
+        let sa = cross(&rb.first_moment, &direction.accel);
+        let jdw = mat_vec(&rb.inertia, &direction.domega);
+        let j = &rb.inertia;
+        let gyro = add(&cross(&dw, &mat_vec(j, &w)), &cross(&w, &mat_vec(j, &dw)));
+        std::array::from_fn(|i| -(sa[i] + jdw[i] + gyro[i]))
+    };
+    RootLoads {
+        force,
+        moment,
+        force_rigid,
+        moment_rigid,
+    }
+}
+
+fn add(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| a[i] + b[i])
 }
 
 /// Root loads from the clamp reactions: the hub's generalized force on the plate along rigid

@@ -359,6 +359,43 @@ impl Plate {
         }
     }
 
+    /// The derivative of the outputs along the change `direction` of the input (hub
+    /// components at O) at the current state, exactly: q and q̇ stay, q̈ jumps with the input
+    /// as [`Plate::set_hub`] makes it (`GeneralizedAlpha::acceleration_tangent_into`). The tip
+    /// deflections, the tip position and the strain energy are functions of q alone (zero).
+    /// The root loads are quadratic in ω and affine in dω and a0 at a given state
+    /// ([`loads::inertial_tangent`]); the mount's chain rule takes the direction to the plate
+    /// frame ([`Mount::tangent_to_plate`]) and the loads back ([`Mount::loads_to_hub`] is
+    /// linear in the loads).
+    pub fn output_derivative(&mut self, direction: &HubMotion) -> Result<Outputs> {
+        direction.validate()?;
+        let direction_b = self.mount.tangent_to_plate(&self.hub, direction);
+        let mut accel = vec![0.0; self.sys.n()];
+        self.solver
+            .acceleration_tangent_into(&self.sys, &self.state, &direction_b, &mut accel);
+        let loads = loads::inertial_tangent(&self.sys, &self.state, &direction_b, &accel);
+        Ok(Outputs {
+            tip_u3: 0.0,
+            tip_u3_corner_pos: 0.0,
+            tip_u3_corner_neg: 0.0,
+            tip_position: [0.0; 3],
+            root: self.mount.loads_to_hub(&loads),
+            strain_energy: 0.0,
+        })
+    }
+
+    /// ∂(outputs)/∂(inputs) at the current state: entry k is the derivative along input k
+    /// (the order of [`HubMotion::as_array`]: omega_1..3, domega_1..3, accel_1..3).
+    pub fn output_jacobian(&mut self) -> Result<[Outputs; 9]> {
+        let mut columns = [Outputs::default(); 9];
+        for (k, column) in columns.iter_mut().enumerate() {
+            let mut unit = [0.0; 9];
+            unit[k] = 1.0;
+            *column = self.output_derivative(&HubMotion::from_array(&unit))?;
+        }
+        Ok(columns)
+    }
+
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
             params: self.params.clone(),

@@ -99,6 +99,28 @@ impl Mount {
         }
     }
 
+    /// The derivative of [`Mount::to_plate`] at `hub` along the change `d` of the input:
+    /// δω_b = Cᵀ δω, δdω_b = Cᵀ δdω, δa0_b = Cᵀ (δa0 + δdω × r + δω × (ω × r) + ω × (δω × r)).
+    pub fn tangent_to_plate(&self, hub: &HubMotion, d: &HubMotion) -> HubMotion {
+        if self.identity {
+            return *d;
+        }
+        let r = self.position.into();
+        let rotating = cross(&d.domega, &r);
+        let centripetal = [
+            cross(&d.omega, &cross(&hub.omega, &r)),
+            cross(&hub.omega, &cross(&d.omega, &r)),
+        ];
+        let accel_op: [f64; 3] = std::array::from_fn(|i| {
+            d.accel[i] + rotating[i] + centripetal[0][i] + centripetal[1][i]
+        });
+        HubMotion {
+            omega: self.in_plate_components(&d.omega),
+            domega: self.in_plate_components(&d.domega),
+            accel: self.in_plate_components(&accel_op),
+        }
+    }
+
     /// Loads of the plate (b components, moments about O_p) as the hub sees them (hub
     /// components, moments about O); the rigid parts likewise.
     pub fn loads_to_hub(&self, loads: &RootLoads) -> RootLoads {
@@ -182,6 +204,32 @@ mod tests {
         );
         assert!(!Mount::new([0.0, 0.0, 1e-9], 0.0, 0.0, 0.0).is_identity());
         assert!(!Mount::new([0.0; 3], 0.0, 0.0, 1e-9).is_identity());
+    }
+
+    #[test]
+    fn the_tangent_of_the_transform_is_its_derivative() {
+        // a0_b is quadratic in ω: a central difference is exact up to round-off.
+        let m = Mount::new([0.3, -0.7, 0.2], 0.4, -0.9, 1.3);
+        let hub = HubMotion {
+            omega: [0.3, -1.2, 2.0],
+            domega: [0.7, 0.1, -0.4],
+            accel: [0.2, -0.5, 0.9],
+        };
+        let d = HubMotion {
+            omega: [-0.4, 0.25, 0.6],
+            domega: [0.3, -0.8, 0.5],
+            accel: [1.1, 0.4, -0.3],
+        };
+        let e = 1e-3;
+        let (plus, minus) = (
+            m.to_plate(&hub.advanced(&d, e)).as_array(),
+            m.to_plate(&hub.advanced(&d, -e)).as_array(),
+        );
+        let t = m.tangent_to_plate(&hub, &d).as_array();
+        for k in 0..9 {
+            let fd = (plus[k] - minus[k]) / (2.0 * e);
+            assert!((t[k] - fd).abs() < 1e-12, "{k}: {} vs {fd}", t[k]);
+        }
     }
 
     #[test]

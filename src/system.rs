@@ -9,7 +9,7 @@
 //! with m and the hub terms passes over those entries once.
 
 use crate::discrete::{Discrete, Moments, Pattern};
-use crate::hub::HubMotion;
+use crate::hub::{HubMotion, HubTerms};
 
 /// One constant matrix: its non-zero entries by rows (products gather along a row and write
 /// each output once), with their positions in the shared pattern (for combining values).
@@ -207,11 +207,34 @@ impl System {
 
     /// Coefficient of every term of the operator, in the order [K, M_ij (row-major), Kd_l].
     pub fn coefficients(&self, hub: &HubMotion, op: Combination) -> Coefficients {
+        self.coefficients_of(&hub.terms(), op, true)
+    }
+
+    /// The derivative of [`System::coefficients`] at `hub` along the change `direction` of the
+    /// hub motion: the hub parts of the coefficients are linear in (W, Q, α), so they are the
+    /// same formulas applied to the tangent of the terms, without the constant K, m and
+    /// Rayleigh parts.
+    pub fn coefficient_tangent(
+        &self,
+        hub: &HubMotion,
+        direction: &HubMotion,
+        op: Combination,
+    ) -> Coefficients {
+        self.coefficients_of(&hub.terms_tangent(direction), op, false)
+    }
+
+    /// The coefficients for the hub terms `t`; `constant`: with the parts that do not depend
+    /// on the hub motion (K, m, Rayleigh damping).
+    fn coefficients_of(&self, t: &HubTerms, op: Combination, constant: bool) -> Coefficients {
         let mut c = [0.0; TERMS];
         let (alpha_r, beta_r) = self.rayleigh;
-        c[0] = op.k + op.c * beta_r;
-        let mass = op.m + op.c * alpha_r;
-        let (w, q) = (hub.w(), hub.q());
+        let mass = if constant {
+            c[0] = op.k + op.c * beta_r;
+            op.m + op.c * alpha_r
+        } else {
+            0.0
+        };
+        let (w, q) = (t.w, t.q);
         for i in 0..3 {
             for j in 0..3 {
                 // m = Σ M_ii, c = 2 Σ W_ij M_ij, k ⊃ Σ Q_ij M_ij.
@@ -220,7 +243,7 @@ impl System {
             }
         }
         if self.dynamic_stiffening {
-            for (l, coef) in hub.kd_coefficients().into_iter().enumerate() {
+            for (l, coef) in t.kd_coefficients().into_iter().enumerate() {
                 c[10 + l] = op.k * coef;
             }
         }
@@ -272,6 +295,16 @@ impl System {
         for (i, &c) in self.coefficients(hub, op).iter().enumerate() {
             if c != 0.0 {
                 self.term(i).add_scaled_into(c, out);
+            }
+        }
+    }
+
+    /// Values on the shared pattern of Σ cᵢ Termᵢ.
+    pub fn assemble_coefficients_into(&self, c: &Coefficients, out: &mut [f64]) {
+        out.fill(0.0);
+        for (i, &ci) in c.iter().enumerate() {
+            if ci != 0.0 {
+                self.term(i).add_scaled_into(ci, out);
             }
         }
     }
@@ -329,12 +362,23 @@ impl System {
 
     /// f = -Σ_i (α_i Z_i + Q_i1 X_i + Q_i2 Y_i).
     pub fn load_into(&self, hub: &HubMotion, f: &mut [f64]) {
-        let q = hub.q();
+        self.load_of_into(&hub.terms(), f);
+    }
+
+    /// The derivative of f at `hub` along the change `direction` of the hub motion (f is
+    /// linear in Q and α).
+    pub fn load_tangent_into(&self, hub: &HubMotion, direction: &HubMotion, f: &mut [f64]) {
+        self.load_of_into(&hub.terms_tangent(direction), f);
+    }
+
+    /// The combination of the load vectors with the hub terms `t`.
+    pub fn load_of_into(&self, t: &HubTerms, f: &mut [f64]) {
+        let q = t.q;
         let d = &self.disc;
         f.fill(0.0);
         for i in 0..3 {
             for (vec, s) in [
-                (&d.z[i], hub.accel[i]),
+                (&d.z[i], t.alpha[i]),
                 (&d.x[i], q[i][0]),
                 (&d.y[i], q[i][1]),
             ] {

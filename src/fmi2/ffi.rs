@@ -561,20 +561,23 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: see `guard`; no argument is read.
+    // SAFETY: see `guard`, `input` and `output`.
     unsafe {
-        guard(
-            c,
-            Call::GetDirectionalDerivative,
-            Instance::get_directional_derivative,
-        )
+        guard(c, Call::GetDirectionalDerivative, |i| {
+            i.get_directional_derivative(
+                input(vUnknown_ref, nUnknown, "vUnknown_ref[]")?,
+                input(vKnown_ref, nKnown, "vKnown_ref[]")?,
+                input(dvKnown, nKnown, "dvKnown[]")?,
+                output(dvUnknown, nUnknown, "dvUnknown[]")?,
+            )
+        })
     }
 }
 

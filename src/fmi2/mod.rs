@@ -1046,8 +1046,63 @@ impl Instance {
         fail("output derivatives are not provided (maxOutputDerivativeOrder=\"0\")")
     }
 
-    pub fn get_directional_derivative(&mut self) -> CallResult {
-        fail("directional derivatives are not provided (providesDirectionalDerivative=\"false\")")
+    /// dvUnknown = ∂(unknowns)/∂(knowns) · dvKnown at the current state and inputs (the
+    /// partial derivatives of FMI 2.0 §4.2.1: outputs with respect to inputs, Co-Simulation),
+    /// exact (`Plate::output_derivative`). Knowns must be inputs and unknowns outputs, in any
+    /// number and order; a known listed twice adds its seeds. The whole call is checked
+    /// before anything is written.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        derivative: &mut [f64],
+    ) -> CallResult {
+        let mut direction = [0.0; 9];
+        for (&vr, &dv) in knowns.iter().zip(seed) {
+            let (v, slot) = variable(vr)?;
+            let Slot::Input(i) = slot else {
+                return fail(format!(
+                    "known {} is not an input: FlexPlate provides the derivatives of its \
+                     outputs with respect to its inputs",
+                    v.name
+                ));
+            };
+            if !dv.is_finite() {
+                return fail(format!("dvKnown of {} = {dv}: must be finite", v.name));
+            }
+            direction[i] += dv;
+        }
+        let mut names = Vec::with_capacity(unknowns.len());
+        for &vr in unknowns {
+            let (v, slot) = variable(vr)?;
+            if !matches!(slot, Slot::Output) {
+                return fail(format!(
+                    "unknown {} is not an output: FlexPlate provides the derivatives of its \
+                     outputs with respect to its inputs",
+                    v.name
+                ));
+            }
+            names.push(v.name);
+        }
+        let direction = HubMotion::from_array(&direction);
+        let plate = if self.phase == Phase::Error {
+            // As for the getters: the plate as it is, nothing recomputed.
+            match self.plate.as_mut() {
+                Some(plate) => plate,
+                None => {
+                    return fail("no derivatives: the error happened before the plate was built");
+                }
+            }
+        } else {
+            self.sync()?
+        };
+        let d = plate.output_derivative(&direction)?;
+        for (out, name) in derivative.iter_mut().zip(names) {
+            *out = output_value(&d, name)
+                .ok_or_else(|| Fault::Error(format!("output {name} is not wired")))?;
+        }
+        Ok(Status::Ok)
     }
 
     pub fn model_exchange(&mut self) -> CallResult {

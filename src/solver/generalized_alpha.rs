@@ -329,6 +329,27 @@ impl GeneralizedAlpha {
         self.memo.held_sweeps = 0;
     }
 
+    /// The derivative of the consistent acceleration of `st` along the change `direction` of
+    /// its hub motion, into `out`: the jump of [`GeneralizedAlpha::change_hub`] is
+    /// m Δq̈ = Δf − Δc q̇ − Δk q, and f, c − C_R and k − K are linear in the hub terms
+    /// (W, Q, α), so ∂q̈ = m⁻¹ (δf − δc q̇ − δk q) with the terms' tangent, exactly.
+    pub fn acceleration_tangent_into(
+        &mut self,
+        sys: &System,
+        st: &State,
+        direction: &HubMotion,
+        out: &mut [f64],
+    ) {
+        let minus = |op: Combination| sys.coefficient_tangent(&st.hub, direction, op).map(|c| -c);
+        sys.load_tangent_into(&st.hub, direction, out);
+        sys.mul_add_sums_into(
+            &[minus(Combination::DAMPING), minus(Combination::STIFFNESS)],
+            [&st.v, &st.d],
+            out,
+        );
+        self.mass.solve_in_place(out);
+    }
+
     /// Advances `st` by `h` to the hub motion `hub_next` at t + h (see the module docs for the
     /// equations).
     pub fn step(
@@ -557,6 +578,49 @@ mod tests {
         }
         solver.consistent_acceleration(sys, &mut st);
         st
+    }
+
+    #[test]
+    fn the_acceleration_tangent_is_the_derivative_of_the_jump() {
+        // The consistent acceleration is quadratic in the hub motion at a given (q, q̇), so a
+        // central difference of input jumps is exact up to round-off, whatever the step: a
+        // large one keeps the cancellation against the large in-plane part of q̈ small.
+        let sys = system();
+        let mut solver = GeneralizedAlpha::new(&sys, default_scheme()).unwrap();
+        let hub = HubMotion {
+            omega: [0.2, 3.0, -0.4],
+            domega: [0.1, 2.0, 0.3],
+            accel: [0.5, -0.1, 0.2],
+        };
+        let direction = HubMotion {
+            omega: [-0.3, 0.5, 0.6],
+            domega: [0.4, -1.0, 0.2],
+            accel: [0.7, 0.3, -0.4],
+        };
+        let st = moving_state(&sys, &mut solver, hub);
+        let mut tangent = vec![0.0; sys.n()];
+        solver.acceleration_tangent_into(&sys, &st, &direction, &mut tangent);
+        let e = 0.5;
+        let jumped = |solver: &mut GeneralizedAlpha, s: f64| {
+            let mut moved = st.clone();
+            solver.change_hub(&sys, &mut moved, &hub.advanced(&direction, s));
+            moved.a
+        };
+        let (plus, minus) = (jumped(&mut solver, e), jumped(&mut solver, -e));
+        let fd: Vec<f64> = plus
+            .iter()
+            .zip(&minus)
+            .map(|(p, m)| (p - m) / (2.0 * e))
+            .collect();
+        let worst = tangent
+            .iter()
+            .zip(&fd)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(
+            worst <= 1e-8 * norm_inf(&fd),
+            "{worst:e} of {:e}",
+            norm_inf(&fd)
+        );
     }
 
     #[test]
