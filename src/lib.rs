@@ -18,7 +18,10 @@
 //! - [`discrete`]: the discretized plate; [`system`]: the combined equation of motion
 //! - [`solver`]: generalized-α integration over a sparse LU; [`loads`]: root loads; [`modal`]: frequencies
 //! - [`mount`]: the plate's pose on the hub: inputs to the plate frame, loads back to the hub
-//! - [`model`]: `Plate`, the co-simulation slave without FFI types
+//! - [`model`]: `Plate`, the co-simulation slave without FFI types; its exact output-by-input
+//!   derivatives (`Plate::output_derivative`, fmi2GetDirectionalDerivative)
+//! - [`linear_model`]: A, B, C, D about a steady hub motion and the parts (LPV form) they are
+//!   built from (`linearize` binary)
 //! - [`reference`]: published values (SPEC §4) the checks compare with
 //! - [`fmi2`]: the FMI 2.0 Co-Simulation instance; `fmi2::ffi` holds the only unsafe code
 //! - [`cli`]: command-line options of the binaries (`campbell`, `spinup`)
@@ -35,6 +38,7 @@ pub mod error;
 pub mod fem;
 pub mod fmi2;
 pub mod hub;
+pub mod linear_model;
 pub mod loads;
 pub mod modal;
 pub mod model;

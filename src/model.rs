@@ -343,7 +343,12 @@ impl Plate {
     }
 
     pub fn outputs(&self) -> Outputs {
-        let st = &self.state;
+        self.outputs_of(&self.state)
+    }
+
+    /// The outputs of this plate in the state `st` (its hub motion in the plate frame), any
+    /// state: what [`Plate::outputs`] reports for its own.
+    pub fn outputs_of(&self, st: &State) -> Outputs {
         let disc = &self.sys.disc;
         let [tip_u3, tip_u3_corner_pos, tip_u3_corner_neg] =
             disc.tip_rows.each_ref().map(|r| dot(r, &st.d));

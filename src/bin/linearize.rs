@@ -1,0 +1,116 @@
+//! A linear model of the plate about a steady hub motion, for control design: A, B, C, D and
+//! the second-order parts they are built from, as JSON (`flexplate::linear_model`,
+//! docs/LINEAR_MODELS.md).
+//!
+//! Usage: linearize [--omega W1 W2 W3] [--accel A1 A2 A3] [--out FILE.json]
+//!                  [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N]
+//!                  [--am-modes NL NW] [--no-stiffening] [--rayleigh ALPHA BETA]
+//!                  [--length L] [--width W] [--thickness H] [--youngs-modulus E]
+//!                  [--poisson-ratio NU] [--areal-density RHO] [--hub-radius R]
+//!                  [--mount-position X Y Z] [--mount-angles YAW PITCH ROLL]
+//! ω [rad/s] and a0 [m/s²] are hub components at O, like the FMU's inputs (dω = 0: a steady
+//! motion). The plate options are the FMU parameters of the same names (SPEC Table 1 by
+//! default). Without --out the JSON goes to stdout.
+
+use flexplate::linear_model::{Parts, to_json};
+use flexplate::{Discretization, Params, Plate, cli};
+use std::io::Write;
+use std::process::ExitCode;
+
+fn three(args: &mut cli::Args, option: &str) -> Result<[f64; 3], String> {
+    Ok([
+        args.number(option)?,
+        args.number(option)?,
+        args.number(option)?,
+    ])
+}
+
+fn main() -> ExitCode {
+    let mut omega = [0.0; 3];
+    let mut accel = [0.0; 3];
+    let mut out: Option<String> = None;
+    let mut p = Params::default();
+    let parsed = cli::parse(std::env::args().skip(1), |option, args| {
+        match option {
+            "--omega" => omega = three(args, option)?,
+            "--accel" => accel = three(args, option)?,
+            "--out" => out = Some(args.value(option, "FILE")?),
+            "--mesh" => (p.n_elements_length, p.n_elements_width) = args.mesh(option)?,
+            "--discretization" => {
+                p.discretization = args.choice(
+                    option,
+                    &[
+                        ("fe", Discretization::FiniteElements),
+                        ("am", Discretization::AssumedModes),
+                        ("fe_modes", Discretization::FeModes),
+                    ],
+                )?
+            }
+            "--n-modes" => p.n_modes = args.value(option, "an integer")?,
+            "--am-modes" => {
+                p.n_modes_length = args.value(option, "NL NW (two integers)")?;
+                p.n_modes_width = args.value(option, "NL NW (two integers)")?;
+            }
+            "--no-stiffening" => p.dynamic_stiffening = false,
+            "--rayleigh" => {
+                p.rayleigh_alpha = args.number(option)?;
+                p.rayleigh_beta = args.number(option)?;
+            }
+            "--length" => p.length = args.number(option)?,
+            "--width" => p.width = args.number(option)?,
+            "--thickness" => p.thickness = args.number(option)?,
+            "--youngs-modulus" => p.youngs_modulus = args.number(option)?,
+            "--poisson-ratio" => p.poisson_ratio = args.number(option)?,
+            "--areal-density" => p.areal_density = args.number(option)?,
+            "--hub-radius" => p.hub_radius = args.number(option)?,
+            "--mount-position" => {
+                [p.mount_position_1, p.mount_position_2, p.mount_position_3] = three(args, option)?
+            }
+            "--mount-angles" => [p.mount_yaw, p.mount_pitch, p.mount_roll] = three(args, option)?,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    });
+    if let Err(e) = parsed {
+        eprintln!("linearize: {e}");
+        return ExitCode::from(1);
+    }
+    let result = Plate::try_new(&p).and_then(|plate| {
+        let parts = Parts::of(&plate);
+        let model = parts.linearize(omega, accel)?;
+        Ok((parts, model))
+    });
+    let (parts, model) = match result {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("linearize: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    let about = serde_json::to_value(&p).unwrap_or(serde_json::Value::Null);
+    let text = match serde_json::to_string(&to_json(&parts, &model, about)) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("linearize: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    match out {
+        Some(path) => {
+            if let Err(e) = std::fs::write(&path, text) {
+                eprintln!("linearize: cannot write {path}: {e}");
+                return ExitCode::from(1);
+            }
+            eprintln!(
+                "linearize: {} states, {} inputs, {} outputs -> {path}",
+                model.a.nrows(),
+                model.b.ncols(),
+                model.c.nrows()
+            );
+        }
+        None => {
+            let _ = std::io::stdout().write_all(text.as_bytes());
+        }
+    }
+    ExitCode::SUCCESS
+}
