@@ -16,9 +16,9 @@ The algebraic loop. root_moment_2 feeds through from domega_2 (the plate's rigid
 because the FMU makes q̈ consistent with the inputs), and dω2 is what the hub equation solves
 for. Because the plate model is linear in dω2 at a given state, M_plate(dω2) = M0 + G·dω2
 exactly. At each communication point, with the FMU at t_k (after its doStep, outputs valid for
-any new input), the master sets omega_2 = ω_k and probes domega_2 = 0 and 1: M0 and G = M(1) −
-M(0) (setReal/getReal only, the FMU state does not advance, so no get/set FMU state is needed).
-Then it solves the loop in closed form
+any new input), the master sets omega_2 = ω_k and domega_2 = 0 and reads M0, and asks the FMU
+for G = ∂root_moment_2/∂domega_2 (fmi2GetDirectionalDerivative, exact; no probing, the FMU
+state does not advance). Then it solves the loop in closed form
 
     (J_hub − G) dω_k = u_k + M0
 
@@ -99,6 +99,11 @@ class PlateSlave:
         self.fmu.setReal([self.vr["omega_2"], self.vr["domega_2"]], [omega, domega])
         return self.fmu.getReal([self.vr["root_moment_2"]])[0]
 
+    def moment_derivative(self):
+        """G = ∂root_moment_2/∂domega_2 at the current state and inputs."""
+        return self.fmu.getDirectionalDerivative([self.vr["root_moment_2"]],
+                                                 [self.vr["domega_2"]], [1.0])[0]
+
     def step(self, t, h, omega, domega):
         self.fmu.setReal([self.vr["omega_2"], self.vr["domega_2"]], [omega, domega])
         self.fmu.setRealInputDerivatives([self.vr["omega_2"]], [1], [domega])
@@ -137,7 +142,7 @@ def simulate(model, args, md, unzipdir, j_plate):
                 domega, m_plate, tip = u / j_tot, -j_plate * (u / j_tot), 0.0
             else:
                 m0 = slave.moment(omega, 0.0)
-                g = slave.moment(omega, 1.0) - m0
+                g = slave.moment_derivative()
                 g_seen.append(g)
                 domega = (u + m0) / (args.j_hub - g)
                 m_plate = slave.moment(omega, domega)
