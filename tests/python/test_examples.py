@@ -114,3 +114,33 @@ def test_spacecraft_quick(fmu_path, tmp_path):
     for model in ("present", "traditional"):
         assert np.max(np.abs(d[f"{model}_attitude_error"])) > 1.5 * rigid_error
     assert (tmp_path / "spacecraft.png").stat().st_size > 10_000
+
+
+def test_linear_model_quick(fmu_path, tmp_path):
+    out = run_example("linear_model.py", "--fmu", fmu_path, "--out", str(tmp_path))
+    bode = read_csv(tmp_path / "linear_bode.csv")
+    w = bode["w"]
+
+    def resonance(model, omega):
+        g = bode[f"{model}_{omega}_tip_u3_mag"]
+        i = int(np.argmax(g))
+        return w[i] if 0 < i < len(w) - 1 else None
+
+    # At rest both models resonate at the plate's first frequency (closed form, 300 points
+    # over two decades: 1.6 % apart); with spin the present model's first resonance moves up,
+    # the traditional model's down (omega_1^2 - Omega^2) and away past omega_1 (divergence).
+    f1 = first_frequency()
+    for model in ("present", "traditional"):
+        assert abs(resonance(model, 0) / f1 - 1) < 0.02, resonance(model, 0)
+    assert resonance("present", 0) < resonance("present", 10) < resonance("present", 20)
+    assert abs(resonance("traditional", 10) / math.sqrt(f1 ** 2 - 100.0) - 1) < 0.03
+    assert resonance("traditional", 20) is None or resonance("traditional", 20) > 2 * f1
+    poles = read_csv(tmp_path / "linear_poles.csv")
+    diverged = poles["omega"][poles["traditional_max_real"] > 1e-6]
+    assert abs(diverged[0] - f1) < 1.0 and np.all(poles["present_max_real"] < 1e-6)
+    # The step response of the linear model beside the FMU's.
+    step = read_csv(tmp_path / "linear_step.csv")
+    peak = np.max(np.abs(step["tip_u3_linear"]))
+    assert peak > 0 and np.max(np.abs(step["tip_u3_linear"] - step["tip_u3_fmu"])) < 0.01 * peak
+    assert "linear model vs FMU" in out
+    assert (tmp_path / "linear_model.png").stat().st_size > 10_000
