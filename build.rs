@@ -17,7 +17,18 @@ mod table {
 }
 use table::{Causality, VARIABLES, VarType, Variable};
 
+#[allow(dead_code)]
+mod capabilities {
+    include!("src/fmi3/capabilities.rs");
+}
+
+#[path = "build/fmi3.rs"]
+mod fmi3;
+
 const COMMITTED: &str = "modelDescription/modelDescription.xml";
+const COMMITTED_FMI3: &str = "modelDescription/fmi3/modelDescription.xml";
+/// Shared with the runtime (`src/fmi3/mod.rs`): what the FMI 3 description declares.
+const CAPABILITIES: &str = "src/fmi3/capabilities.rs";
 const UPDATE_ENV: &str = "FLEXPLATE_UPDATE_MODEL_DESCRIPTION";
 
 /// Log categories; the runtime (`src/fmi2/mod.rs`) uses these names.
@@ -81,38 +92,61 @@ const BASE_UNIT_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=src/variables.rs");
+    println!("cargo:rerun-if-changed={CAPABILITIES}");
+    println!("cargo:rerun-if-changed=build/fmi3.rs");
     println!("cargo:rerun-if-changed={COMMITTED}");
+    println!("cargo:rerun-if-changed={COMMITTED_FMI3}");
     println!("cargo:rerun-if-env-changed={UPDATE_ENV}");
 
     let version = std::env::var("CARGO_PKG_VERSION").unwrap_or_default();
     let guid = guid_of(&render("", &version));
     let xml = render(&guid, &version);
     println!("cargo:rustc-env=FLEXPLATE_GUID={guid}");
+    // The FMI 3 instantiationToken plays the GUID's role, derived the same way from the FMI 3
+    // description rendered with an empty token.
+    let token = guid_of(&fmi3::render("", &version));
+    let xml3 = fmi3::render(&token, &version);
+    println!("cargo:rustc-env=FLEXPLATE_FMI3_TOKEN={token}");
 
-    let manifest = std::env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR");
-    let path = Path::new(&manifest).join(COMMITTED);
-    let committed = std::fs::read_to_string(&path).ok();
-    if committed.as_deref() == Some(xml.as_str()) {
+    let stale: Vec<String> = [(COMMITTED, &xml, &guid), (COMMITTED_FMI3, &xml3, &token)]
+        .into_iter()
+        .filter_map(|(file, xml, id)| check_or_update(file, xml, id))
+        .collect();
+    if stale.is_empty() {
         return;
+    }
+    for what in &stale {
+        eprintln!("error: {what}.");
+    }
+    eprintln!(
+        "The model descriptions are generated from the variable table and committed. Rewrite them with\n\
+         \n    {UPDATE_ENV}=1 cargo build\n\n\
+         review the diff (`git diff modelDescription/`) and commit it."
+    );
+    std::process::exit(1);
+}
+
+/// Compares the committed `file` with `xml`; rewrites it when asked to. `Some(reason)` when it
+/// is stale and was not rewritten.
+fn check_or_update(file: &str, xml: &str, id: &str) -> Option<String> {
+    let manifest = std::env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR");
+    let path = Path::new(&manifest).join(file);
+    let committed = std::fs::read_to_string(&path).ok();
+    if committed.as_deref() == Some(xml) {
+        return None;
     }
     if std::env::var(UPDATE_ENV).is_ok_and(|v| v == "1") {
         std::fs::create_dir_all(path.parent().expect("parent")).expect("create modelDescription/");
-        std::fs::write(&path, &xml).expect("write modelDescription.xml");
-        println!("cargo:warning=rewrote {COMMITTED} (guid {guid}); commit it");
-        return;
+        std::fs::write(&path, xml).expect("write modelDescription.xml");
+        println!("cargo:warning=rewrote {file} ({id}); commit it");
+        return None;
     }
     let what = if committed.is_some() {
         "differs from the one rendered from src/variables.rs"
     } else {
         "is missing"
     };
-    eprintln!(
-        "error: {COMMITTED} {what}.\n\
-         The model description is generated from the variable table and committed. Rewrite it with\n\
-         \n    {UPDATE_ENV}=1 cargo build\n\n\
-         review the diff (`git diff {COMMITTED}`) and commit it."
-    );
-    std::process::exit(1);
+    Some(format!("{file} {what}"))
 }
 
 /// 128-bit FNV-1a of the text, formatted as a braced UUID.
