@@ -53,18 +53,9 @@ const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logAll", "all of the above"),
 ];
 
-/// Outputs that are functions of the displacement state alone: no direct feedthrough.
-const STATE_ONLY_OUTPUTS: &[&str] = &[
-    "tip_u3",
-    "tip_u3_corner_pos",
-    "tip_u3_corner_neg",
-    "tip_position_1",
-    "tip_position_2",
-    "tip_position_3",
-    "strain_energy",
-];
-/// Outputs built from the plate's acceleration field: they feed through from every input.
-const FEEDTHROUGH_PREFIX: &str = "root_";
+// Which outputs feed through (STATE_ONLY_OUTPUTS, FEEDTHROUGH_PREFIX) is shared with the FMI 3
+// runtime's fmi3GetVariableDependencies.
+use capabilities::{FEEDTHROUGH_PREFIX, STATE_ONLY_OUTPUTS};
 
 /// SI base-unit exponents [kg, m, s, A, K, mol, cd, rad] of every unit the table may use.
 fn base_unit(unit: &str) -> [i32; 8] {

@@ -6,7 +6,8 @@
 //! of FMI 3 (only those implemented; the capabilities come from `src/fmi3/capabilities.rs`).
 
 use super::capabilities::{
-    PROVIDES_ADJOINT_DERIVATIVES, PROVIDES_DIRECTIONAL_DERIVATIVES, TIME_VALUE_REFERENCE,
+    PARAMETER_ONLY_AT_INIT_PREFIX, PROVIDES_ADJOINT_DERIVATIVES, PROVIDES_DIRECTIONAL_DERIVATIVES,
+    TIME_VALUE_REFERENCE,
 };
 use super::table::{Causality, VARIABLES, VarType, Variable};
 use super::{Attrs, BASE_UNIT_NAMES, LOG_CATEGORIES, base_unit, empty, feeds_through, nested, num};
@@ -24,10 +25,6 @@ fn value_references(pred: impl Fn(&Variable) -> bool) -> String {
         .collect::<Vec<_>>()
         .join(" ")
 }
-
-/// Outputs whose initial value depends on the parameters although not on the inputs: the tip
-/// position at rest is the mount and the geometry.
-const PARAMETER_ONLY_AT_INIT: &str = "tip_position_";
 
 pub fn render(token: &str, version: &str) -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
@@ -98,7 +95,10 @@ fn cosimulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             "providesDirectionalDerivatives",
             b(PROVIDES_DIRECTIONAL_DERIVATIVES),
         ),
-        ("providesAdjointDerivatives", b(PROVIDES_ADJOINT_DERIVATIVES)),
+        (
+            "providesAdjointDerivatives",
+            b(PROVIDES_ADJOINT_DERIVATIVES),
+        ),
         ("canHandleVariableCommunicationStepSize", b(true)),
         ("maxOutputDerivativeOrder", "0".into()),
         // No Event Mode: fmi3DoStep never asks for event handling.
@@ -143,20 +143,25 @@ fn type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     }
     nested(w, "TypeDefinitions", &vec![], |w| {
         for (name, items) in enums {
-            nested(w, "EnumerationType", &vec![("name", name.to_string())], |w| {
-                for (i, (item, description)) in items.iter().enumerate() {
-                    empty(
-                        w,
-                        "Item",
-                        &vec![
-                            ("name", item.to_string()),
-                            ("value", (i + 1).to_string()),
-                            ("description", description.to_string()),
-                        ],
-                    )?;
-                }
-                Ok(())
-            })?;
+            nested(
+                w,
+                "EnumerationType",
+                &vec![("name", name.to_string())],
+                |w| {
+                    for (i, (item, description)) in items.iter().enumerate() {
+                        empty(
+                            w,
+                            "Item",
+                            &vec![
+                                ("name", item.to_string()),
+                                ("value", (i + 1).to_string()),
+                                ("description", description.to_string()),
+                            ],
+                        )?;
+                    }
+                    Ok(())
+                },
+            )?;
         }
         Ok(())
     })
@@ -237,9 +242,8 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     let inputs = value_references(|v| v.causality == Causality::Input);
     let parameters = value_references(|v| v.causality == Causality::Parameter);
     // At initialization the knowns are the inputs and the parameters (initial="exact").
-    let knowns_at_init = value_references(|v| {
-        matches!(v.causality, Causality::Input | Causality::Parameter)
-    });
+    let knowns_at_init =
+        value_references(|v| matches!(v.causality, Causality::Input | Causality::Parameter));
     let outputs: Vec<(usize, &Variable)> = VARIABLES
         .iter()
         .enumerate()
@@ -248,7 +252,11 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     nested(w, "ModelStructure", &vec![], |w| {
         // In Step Mode the feedthrough outputs depend on the inputs, the rest on the state.
         for (vr, v) in &outputs {
-            let deps = if feeds_through(v) { inputs.as_str() } else { "" };
+            let deps = if feeds_through(v) {
+                inputs.as_str()
+            } else {
+                ""
+            };
             empty(
                 w,
                 "Output",
@@ -264,7 +272,7 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         for (vr, v) in &outputs {
             let deps = if feeds_through(v) {
                 knowns_at_init.as_str()
-            } else if v.name.starts_with(PARAMETER_ONLY_AT_INIT) {
+            } else if v.name.starts_with(PARAMETER_ONLY_AT_INIT_PREFIX) {
                 parameters.as_str()
             } else {
                 ""

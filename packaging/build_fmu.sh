@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Builds the release library and packages target/fmu/FlexPlate.fmu (see packaging/packager).
+# Builds the release library and packages target/fmu/FlexPlate.fmu (FMI 2.0) and
+# target/fmu/FlexPlate-fmi3.fmu (FMI 3.0) around the same stripped library, which exports both
+# APIs (see packaging/packager).
 # Honours CARGO_TARGET_DIR. Usage: packaging/build_fmu.sh
 #
 # The FMU ships the library stripped: the release profile keeps debug info for the benches and
@@ -25,3 +27,8 @@ objcopy --strip-all --add-gnu-debuglink="$out/FlexPlate.so.debug" \
     --model-description "$root/modelDescription/modelDescription.xml" \
     --documentation "$root/packaging/documentation" \
     --output "$out/FlexPlate.fmu"
+"$target/release/flexplate-packager" \
+    --library "$out/FlexPlate.so" \
+    --model-description "$root/modelDescription/fmi3/modelDescription.xml" \
+    --documentation "$root/packaging/documentation" \
+    --output "$out/FlexPlate-fmi3.fmu"

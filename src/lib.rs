@@ -20,7 +20,8 @@
 //! - [`mount`]: the plate's pose on the hub: inputs to the plate frame, loads back to the hub
 //! - [`model`]: `Plate`, the co-simulation slave without FFI types
 //! - [`reference`]: published values (SPEC §4) the checks compare with
-//! - [`fmi2`]: the FMI 2.0 Co-Simulation instance; `fmi2::ffi` holds the only unsafe code
+//! - [`fmi2`]: the FMI 2.0 Co-Simulation instance; [`fmi3`]: FMI 3.0 Co-Simulation over it;
+//!   `fmi2::ffi` and `fmi3::ffi` hold the only unsafe code
 //! - [`cli`]: command-line options of the binaries (`campbell`, `spinup`)
 
 #![deny(unsafe_code)]
@@ -34,6 +35,7 @@ pub mod discrete;
 pub mod error;
 pub mod fem;
 pub mod fmi2;
+pub mod fmi3;
 pub mod hub;
 pub mod loads;
 pub mod modal;

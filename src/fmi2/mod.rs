@@ -494,7 +494,7 @@ pub struct FmuState {
 /// One FMU instance.
 pub struct Instance {
     name: String,
-    logger: Logger,
+    pub(crate) logger: Logger,
     phase: Phase,
     /// In the error state: the phase the error happened in, whose state fmi2GetFMUstate saves.
     phase_before_error: Phase,

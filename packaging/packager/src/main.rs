@@ -1,14 +1,17 @@
-//! Writes `FlexPlate.fmu`: a zip with forward-slash paths, deflated, with fixed timestamps
-//! (the same inputs give the same bytes).
+//! Writes `FlexPlate.fmu` (FMI 2.0) or `FlexPlate-fmi3.fmu` (FMI 3.0, by the `fmiVersion` of the
+//! model description): a zip with forward-slash paths, deflated, with fixed timestamps (the same
+//! inputs give the same bytes).
 //!
 //! ```text
 //! modelDescription.xml
-//! binaries/linux64/FlexPlate.so      (the cdylib, renamed from libflexplate.so)
+//! binaries/linux64/FlexPlate.so      (FMI 2; the cdylib, renamed from libflexplate.so)
+//! binaries/x86_64-linux/FlexPlate.so (FMI 3; the same library, which exports both APIs)
 //! documentation/index.html           (and any other file of the documentation folder)
 //! ```
 //!
-//! Before writing, it checks that the library carries the GUID of the model description, so
-//! a stale binary can never be packaged with a newer description.
+//! Before writing, it checks that the library carries the GUID (FMI 2) or instantiationToken
+//! (FMI 3) of the model description, so a stale binary can never be packaged with a newer
+//! description.
 //!
 //! Usage: `flexplate-packager --library L --model-description M --documentation D --output O`
 
@@ -55,16 +58,26 @@ fn parse_args() -> Result<Args, String> {
     })
 }
 
-/// The value of `guid="..."` in the model description.
-fn guid_of(xml: &str) -> Result<&str, String> {
+/// The value of `attribute="..."` in the model description.
+fn attribute<'a>(xml: &'a str, attribute: &str) -> Result<&'a str, String> {
+    let key = format!(" {attribute}=\"");
     let start = xml
-        .find("guid=\"")
-        .ok_or("modelDescription.xml has no guid attribute")?
-        + 6;
+        .find(&key)
+        .ok_or(format!("modelDescription.xml has no {attribute} attribute"))?
+        + key.len();
     let len = xml[start..]
         .find('"')
-        .ok_or("modelDescription.xml: unterminated guid")?;
+        .ok_or(format!("modelDescription.xml: unterminated {attribute}"))?;
     Ok(&xml[start..start + len])
+}
+
+/// The identity attribute and the binaries folder of the description's FMI version.
+fn layout(xml: &str) -> Result<(&'static str, &'static str), String> {
+    match attribute(xml, "fmiVersion")? {
+        "2.0" => Ok(("guid", "linux64")),
+        "3.0" => Ok(("instantiationToken", "x86_64-linux")),
+        other => Err(format!("fmiVersion {other} is not packaged (2.0 or 3.0)")),
+    }
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, String> {
@@ -98,7 +111,8 @@ fn documentation(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, String> {
 fn package(args: &Args) -> Result<(), String> {
     let xml = read(&args.model_description)?;
     let xml_text = std::str::from_utf8(&xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
-    let guid = guid_of(xml_text)?;
+    let (id_attribute, platform) = layout(xml_text)?;
+    let guid = attribute(xml_text, id_attribute)?;
     if !xml_text.contains(&format!("modelIdentifier=\"{MODEL_IDENTIFIER}\"")) {
         return Err(format!(
             "modelDescription.xml does not declare modelIdentifier {MODEL_IDENTIFIER}"
@@ -107,7 +121,7 @@ fn package(args: &Args) -> Result<(), String> {
     let library = read(&args.library)?;
     if !library.windows(guid.len()).any(|w| w == guid.as_bytes()) {
         return Err(format!(
-            "{} does not contain the GUID {guid} of {}: rebuild the library",
+            "{} does not contain the {id_attribute} {guid} of {}: rebuild the library",
             args.library.display(),
             args.model_description.display()
         ));
@@ -116,7 +130,7 @@ fn package(args: &Args) -> Result<(), String> {
     let mut files = vec![
         ("modelDescription.xml".to_string(), xml.clone(), 0o644),
         (
-            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+            format!("binaries/{platform}/{MODEL_IDENTIFIER}.so"),
             library,
             0o755,
         ),
@@ -142,7 +156,7 @@ fn package(args: &Args) -> Result<(), String> {
     }
     zip.finish().map_err(zerr)?;
     println!(
-        "wrote {} (guid {guid}): {}",
+        "wrote {} ({id_attribute} {guid}): {}",
         args.output.display(),
         files
             .iter()

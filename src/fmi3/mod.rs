@@ -1,0 +1,919 @@
+//! The FMI 3.0 Co-Simulation instance: FMI 3's rules over the FMI 2 instance's substance.
+//!
+//! [`crate::fmi2::Instance`] holds everything version-neutral (the plate, parameters, inputs,
+//! FMU states and their blob, the logger and its categories); this module owns what FMI 3 does
+//! differently, and [`ffi`] only turns C arguments into slices and forwards.
+//!
+//! - State machine (FMI 3.0 §2.3 and §4.2, Co-Simulation without Event Mode: `hasEventMode =
+//!   false`, `eventModeUsed` must be false): [`Phase`] and [`Call::mask`]. Instantiated →
+//!   fmi3EnterInitializationMode (which takes FMI 2's fmi2SetupExperiment arguments) →
+//!   InitializationMode → fmi3ExitInitializationMode → StepMode → fmi3Terminate → Terminated.
+//!   Every fmi3Error, an illegal call included, enters Terminated (FMI 3.0 §2.3.1, super state
+//!   FMU State Settable): getters (for debugging), the FMU-state functions, fmi3Reset and
+//!   fmi3FreeInstance remain. fmi3Discard of fmi3DoStep keeps the state of the start of the step
+//!   and stays in StepMode, so the importer can retry with a smaller step (FMI 3 has no
+//!   StepFailed). A caught panic is fmi3Fatal; then only fmi3FreeInstance is accepted.
+//! - Types: Float64 (the table's Real), Int32 (Integer), Boolean, and Enumeration through
+//!   fmi3Get/SetInt64 (FMI 3.0 §2.2.6.2); every other type has no variable, so any value
+//!   reference is refused with a message and (NULL, 0) is fine. `time` (the independent
+//!   variable, value reference [`capabilities::TIME_VALUE_REFERENCE`]) reads as the instance's
+//!   time and cannot be set. All variables are scalars: nValues must equal nValueReferences.
+//! - Messages go through the FMI 2 instance's logger: warnings, errors and fatal errors always
+//!   (as the Reference FMUs do: an error nobody sees helps nobody), events and discards as
+//!   loggingOn and fmi3SetDebugLogging say. The messages the FMI 2 core words itself (a
+//!   validity warning of fmi2DoStep, "set it before fmi2ExitInitializationMode") reach the
+//!   importer in FMI 3 names ([`fmi3_wording`]); that goes once the core moves to `slave/`.
+//! - Not provided, refused with fmi3Error and a message: Model Exchange, Scheduled Execution,
+//!   Event Mode (and what only it allows: fmi3EnterStepMode, fmi3UpdateDiscreteStates,
+//!   fmi3EvaluateDiscreteStates, clocks), Configuration Mode (no structural parameter),
+//!   output derivatives (`maxOutputDerivativeOrder = 0`), and for now directional and adjoint
+//!   derivatives (see [`capabilities`]).
+
+#[allow(unsafe_code)]
+pub mod ffi;
+
+pub mod capabilities;
+
+use crate::fmi2::{self, Fault, Logger, Phase as Phase2, Status as Status2, panic_message};
+use crate::variables::{Causality, VARIABLES, VarType, Variable};
+use capabilities::{
+    FEEDTHROUGH_PREFIX, PARAMETER_ONLY_AT_INIT_PREFIX, PROVIDES_ADJOINT_DERIVATIVES,
+    PROVIDES_DIRECTIONAL_DERIVATIVES, STATE_ONLY_OUTPUTS, TIME_VALUE_REFERENCE,
+};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+/// The instantiationToken of this build, rendered by build.rs into the FMI 3 description.
+pub const INSTANTIATION_TOKEN: &str = env!("FLEXPLATE_FMI3_TOKEN");
+
+/// fmi3Status. FMI 3 has no fmi2Pending.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+}
+
+impl From<Status2> for Status {
+    fn from(s: Status2) -> Self {
+        match s {
+            Status2::Ok => Status::Ok,
+            Status2::Warning => Status::Warning,
+            Status2::Discard => Status::Discard,
+            // The core never returns fmi2Pending; were it to, the step did not complete.
+            Status2::Error | Status2::Pending => Status::Error,
+            Status2::Fatal => Status::Fatal,
+        }
+    }
+}
+
+impl Status {
+    /// The FMI 2 status the shared logger takes (same numbers for the five FMI 3 statuses).
+    fn to_fmi2(self) -> Status2 {
+        match self {
+            Status::Ok => Status2::Ok,
+            Status::Warning => Status2::Warning,
+            Status::Discard => Status2::Discard,
+            Status::Error => Status2::Error,
+            Status::Fatal => Status2::Fatal,
+        }
+    }
+}
+
+/// fmi3DependencyKind.
+pub const FMI3_DEPENDENT: i32 = 5;
+
+/// The states of the Co-Simulation state machine this FMU can be in (no Event, Configuration,
+/// Intermediate Update or Clock Activation Mode).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepMode,
+    Terminated,
+}
+
+impl Phase {
+    const fn bit(self) -> u32 {
+        1 << self as u32
+    }
+
+    /// The FMI 3 state of the FMI 2 instance's phase (after fmi3SetFMUState).
+    fn of(p: Phase2) -> Phase {
+        match p {
+            Phase2::Instantiated => Phase::Instantiated,
+            Phase2::InitializationMode => Phase::InitializationMode,
+            Phase2::StepComplete | Phase2::StepFailed => Phase::StepMode,
+            Phase2::Terminated | Phase2::Error | Phase2::StartAndEnd => Phase::Terminated,
+        }
+    }
+}
+
+const INSTANTIATED: u32 = Phase::Instantiated.bit();
+const INIT: u32 = Phase::InitializationMode.bit();
+const STEP: u32 = Phase::StepMode.bit();
+const TERMINATED: u32 = Phase::Terminated.bit();
+const ANY: u32 = INSTANTIATED | INIT | STEP | TERMINATED;
+
+/// Every fmi3 function that takes an instance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Call {
+    SetDebugLogging,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    /// fmi3Get{type}; the type name as in the function name.
+    Get(&'static str),
+    /// fmi3Set{type}.
+    Set(&'static str),
+    GetNumberOfVariableDependencies,
+    GetVariableDependencies,
+    GetFMUState,
+    SetFMUState,
+    FreeFMUState,
+    SerializedFMUStateSize,
+    SerializeFMUState,
+    DeserializeFMUState,
+    GetDirectionalDerivative,
+    GetAdjointDerivative,
+    GetOutputDerivatives,
+    DoStep,
+    /// A function this FMU does not provide (its name without "fmi3"), refused in every state
+    /// with a message saying why.
+    Refused(&'static str),
+}
+
+impl Call {
+    /// The states in which the call is allowed (FMI 3.0 §2.3 and §4.2.1, Co-Simulation).
+    pub const fn mask(self) -> u32 {
+        use Call::*;
+        match self {
+            SetDebugLogging | Reset => ANY,
+            EnterInitializationMode => INSTANTIATED,
+            ExitInitializationMode => INIT,
+            Terminate => STEP,
+            Get(_) => ANY,
+            Set(_) => INSTANTIATED | INIT | STEP,
+            GetNumberOfVariableDependencies | GetVariableDependencies => ANY,
+            GetFMUState
+            | SetFMUState
+            | FreeFMUState
+            | SerializedFMUStateSize
+            | SerializeFMUState
+            | DeserializeFMUState => ANY,
+            GetDirectionalDerivative | GetAdjointDerivative => INIT | STEP | TERMINATED,
+            GetOutputDerivatives => STEP | TERMINATED,
+            DoStep => STEP,
+            Refused(_) => ANY,
+        }
+    }
+
+    pub const fn allowed(self, phase: Phase) -> bool {
+        self.mask() & phase.bit() != 0
+    }
+
+    pub fn name(self) -> String {
+        match self {
+            Call::Get(ty) => format!("fmi3Get{ty}"),
+            Call::Set(ty) => format!("fmi3Set{ty}"),
+            Call::Refused(name) => format!("fmi3{name}"),
+            other => format!("fmi3{other:?}"),
+        }
+    }
+}
+
+type CallResult<T = Status> = Result<T, Fault>;
+
+fn fail<T>(msg: impl Into<String>) -> CallResult<T> {
+    Err(Fault::Error(msg.into()))
+}
+
+/// The FMI 2 core's own wording in FMI 3 terms: its function names, fmi2 statuses and the
+/// FMUstate spelling. Applied to every message on its way to the importer.
+pub fn fmi3_wording(message: &str) -> String {
+    const RENAMES: &[(&str, &str)] = &[
+        ("fmi2Instantiate:", "fmi3InstantiateCoSimulation:"),
+        ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
+        ("fmi2LastSuccessfulTime", "lastSuccessfulTime"),
+        ("fmi2SetReal", "fmi3SetFloat64"),
+        ("fmi2GetReal", "fmi3GetFloat64"),
+        ("DeSerializeFMUstate", "DeserializeFMUState"),
+        ("FMUstate", "FMUState"),
+        ("fmi2", "fmi3"),
+    ];
+    if !message.contains("fmi2") && !message.contains("FMUstate") {
+        return message.to_string();
+    }
+    RENAMES
+        .iter()
+        .fold(message.to_string(), |m, (from, to)| m.replace(from, to))
+}
+
+/// The FMI 3 type a variable is accessed with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Type {
+    Float32,
+    Float64,
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    /// Also the access type of Enumeration variables.
+    Int64,
+    UInt64,
+    Boolean,
+    String,
+    Binary,
+    Clock,
+}
+
+/// A value reference: the independent variable or a row of the table.
+#[derive(Clone, Copy, Debug)]
+enum Var {
+    Time,
+    Row(u32, &'static Variable),
+}
+
+fn lookup(vr: u32) -> CallResult<Var> {
+    if vr == TIME_VALUE_REFERENCE {
+        return Ok(Var::Time);
+    }
+    match VARIABLES.get(vr as usize) {
+        Some(v) => Ok(Var::Row(vr, v)),
+        None => fail(format!(
+            "unknown value reference {vr} (this FMU has 0..{} and {TIME_VALUE_REFERENCE} for time)",
+            VARIABLES.len() - 1
+        )),
+    }
+}
+
+/// The type name of a variable in the FMI 3 description and the type it is accessed with.
+fn type_of(var: Var) -> (&'static str, Type) {
+    match var {
+        Var::Time => ("Float64", Type::Float64),
+        Var::Row(_, v) => match v.ty {
+            VarType::Real => ("Float64", Type::Float64),
+            VarType::Integer => ("Int32", Type::Int32),
+            VarType::Boolean => ("Boolean", Type::Boolean),
+            VarType::Enumeration(..) => ("Enumeration", Type::Int64),
+        },
+    }
+}
+
+fn name_of(var: Var) -> &'static str {
+    match var {
+        Var::Time => "time",
+        Var::Row(_, v) => v.name,
+    }
+}
+
+/// Checks that every value reference exists and is accessed with `want`; the variables.
+fn typed(vrs: &[u32], want: Type) -> CallResult<Vec<Var>> {
+    vrs.iter()
+        .map(|&vr| {
+            let var = lookup(vr)?;
+            let (declared, access) = type_of(var);
+            if access != want {
+                let with = match access {
+                    Type::Int64 => "fmi3GetInt64/fmi3SetInt64".to_string(),
+                    other => format!("fmi3Get{other:?}/fmi3Set{other:?}"),
+                };
+                return fail(format!(
+                    "{} (value reference {vr}) is {declared}: access it with {with}, not as {want:?}",
+                    name_of(var)
+                ));
+            }
+            Ok(var)
+        })
+        .collect()
+}
+
+/// For scalars nValues must equal nValueReferences (FMI 3.0 §2.2.6.2).
+fn check_counts(n_vrs: usize, n_values: usize) -> CallResult<()> {
+    if n_vrs != n_values {
+        return fail(format!(
+            "nValues = {n_values}, but the {n_vrs} value references are scalars and need \
+             {n_vrs} values"
+        ));
+    }
+    Ok(())
+}
+
+/// One FMI 3 Co-Simulation instance.
+pub struct Instance {
+    inner: fmi2::Instance,
+    phase: Phase,
+    /// Set after a caught panic: only fmi3FreeInstance is accepted.
+    poisoned: bool,
+}
+
+/// What fmi3InstantiateCoSimulation was asked for, beyond name, token and resources.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Requests {
+    pub event_mode_used: bool,
+    pub early_return_allowed: bool,
+    pub n_required_intermediate_variables: usize,
+}
+
+impl Instance {
+    /// fmi3InstantiateCoSimulation: checks the name, the token and what the importer requests.
+    /// On refusal the reason is logged (always, as an error) and returned.
+    pub fn new(
+        name: Option<&str>,
+        token: Option<&str>,
+        resource_path: Option<&str>,
+        requests: Requests,
+        logger: Logger,
+    ) -> Result<Instance, String> {
+        let refuse = |msg: String| {
+            let msg = format!("fmi3InstantiateCoSimulation: {msg}");
+            logger.log(Status2::Error, &msg);
+            Err(msg)
+        };
+        let Some(name) = name.filter(|n| !n.trim().is_empty()) else {
+            return refuse("instanceName is NULL or blank (FMI 3.0 §2.3.1)".into());
+        };
+        let token = token.unwrap_or("(NULL)");
+        if token != INSTANTIATION_TOKEN {
+            return refuse(format!(
+                "wrong instantiationToken {token}: this binary belongs to the FMI 3 \
+                 modelDescription.xml with instantiationToken {INSTANTIATION_TOKEN}"
+            ));
+        }
+        if requests.event_mode_used {
+            return refuse(
+                "eventModeUsed = true, but FlexPlate has no Event Mode (hasEventMode=\"false\")"
+                    .into(),
+            );
+        }
+        if requests.n_required_intermediate_variables > 0 {
+            return refuse(format!(
+                "{} requiredIntermediateVariables, but FlexPlate provides no intermediate update \
+                 (no variable has intermediateUpdate=\"true\")",
+                requests.n_required_intermediate_variables
+            ));
+        }
+        let inner = fmi2::Instance::new(
+            name,
+            fmi2::FMI2_CO_SIMULATION,
+            fmi2::GUID,
+            resource_path,
+            logger,
+        )?;
+        inner.logger.event(|| {
+            format!(
+                "fmi3InstantiateCoSimulation: FMI 3.0 Co-Simulation, instantiationToken \
+                 {INSTANTIATION_TOKEN}, earlyReturnAllowed = {} (fmi3DoStep never returns early)",
+                requests.early_return_allowed
+            )
+        });
+        Ok(Instance {
+            inner,
+            phase: Phase::Instantiated,
+            poisoned: false,
+        })
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    pub fn time(&self) -> f64 {
+        self.inner.time()
+    }
+
+    fn log(&self, status: Status, message: &str) {
+        self.inner.logger.log(status.to_fmi2(), message);
+    }
+
+    /// The one guard: poisoned check, state check, `catch_unwind`, fault → status + log. An
+    /// fmi3Error, an illegal call included, enters Terminated.
+    pub fn call(&mut self, call: Call, body: impl FnOnce(&mut Instance) -> CallResult) -> Status {
+        if self.poisoned {
+            self.log(
+                Status::Error,
+                &format!(
+                    "{}: the instance is unusable after a fatal error; only fmi3FreeInstance is \
+                     allowed",
+                    call.name()
+                ),
+            );
+            return Status::Error;
+        }
+        if !call.allowed(self.phase) {
+            let msg = format!(
+                "{}: illegal call sequence (the instance is in {:?})",
+                call.name(),
+                self.phase
+            );
+            return self.fail_with(&msg);
+        }
+        match catch_unwind(AssertUnwindSafe(|| body(self))) {
+            Ok(Ok(status)) => status,
+            Ok(Err(Fault::Discard(msg))) => {
+                self.log(Status::Discard, &format!("{}: {msg}", call.name()));
+                Status::Discard
+            }
+            Ok(Err(Fault::Error(msg))) => self.fail_with(&format!("{}: {msg}", call.name())),
+            Err(panic) => {
+                self.poisoned = true;
+                self.log(
+                    Status::Fatal,
+                    &format!(
+                        "{}: internal error: {}",
+                        call.name(),
+                        panic_message(&*panic)
+                    ),
+                );
+                Status::Fatal
+            }
+        }
+    }
+
+    /// Logs `msg` as an error and enters Terminated. The FMI 2 instance keeps its phase, so an
+    /// FMU state saved now is the one before the error (as FMI 2's error state saves it).
+    fn fail_with(&mut self, msg: &str) -> Status {
+        self.log(Status::Error, msg);
+        if self.phase != Phase::Terminated {
+            self.phase = Phase::Terminated;
+            self.log_event(|| {
+                "the instance is in Terminated after an fmi3Error (fmi3SetFMUState or fmi3Reset \
+                 leave it)"
+                    .into()
+            });
+        }
+        Status::Error
+    }
+
+    fn log_event(&self, message: impl FnOnce() -> String) {
+        self.inner.logger.event(message);
+    }
+
+    fn status(s: Status2) -> CallResult {
+        Ok(s.into())
+    }
+
+    // ---- common functions ---------------------------------------------------------------
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> CallResult {
+        self.inner
+            .set_debug_logging(on, categories)
+            .and_then(Self::status)
+    }
+
+    pub fn enter_initialization_mode(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> CallResult {
+        self.inner
+            .setup_experiment(tolerance, start_time, stop_time)?;
+        self.inner.enter_initialization_mode()?;
+        self.phase = Phase::InitializationMode;
+        Ok(Status::Ok)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        let status = self.inner.exit_initialization_mode()?;
+        // eventModeUsed = false: straight into Step Mode.
+        self.phase = Phase::StepMode;
+        Self::status(status)
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        self.inner.terminate()?;
+        self.phase = Phase::Terminated;
+        Ok(Status::Ok)
+    }
+
+    pub fn reset(&mut self) -> CallResult {
+        self.inner.reset()?;
+        self.phase = Phase::Instantiated;
+        Ok(Status::Ok)
+    }
+
+    // ---- get and set ----------------------------------------------------------------------
+
+    pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        let vars = typed(vrs, Type::Float64)?;
+        if vars.iter().all(|v| matches!(v, Var::Row(..))) {
+            return self.inner.get_real(vrs, values).and_then(Self::status);
+        }
+        // One core call for every row (the outputs are computed once), time filled in.
+        let rows: Vec<u32> = vars
+            .iter()
+            .filter_map(|v| match v {
+                Var::Row(vr, _) => Some(*vr),
+                Var::Time => None,
+            })
+            .collect();
+        let mut row_values = vec![0.0; rows.len()];
+        let status = self.inner.get_real(&rows, &mut row_values)?;
+        let mut from_rows = row_values.into_iter();
+        for (value, var) in values.iter_mut().zip(&vars) {
+            *value = match var {
+                Var::Time => self.inner.time(),
+                Var::Row(..) => from_rows.next().expect("one value per row"),
+            };
+        }
+        Self::status(status)
+    }
+
+    pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        let vars = typed(vrs, Type::Float64)?;
+        if vars.iter().any(|v| matches!(v, Var::Time)) {
+            return fail("time is the independent variable and cannot be set (FMI 3.0 §2.4.7.4)");
+        }
+        self.inner.set_real(vrs, values).and_then(Self::status)
+    }
+
+    pub fn get_int32(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        typed(vrs, Type::Int32)?;
+        self.inner.get_integer(vrs, values).and_then(Self::status)
+    }
+
+    pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        typed(vrs, Type::Int32)?;
+        self.inner.set_integer(vrs, values).and_then(Self::status)
+    }
+
+    /// Enumerations (FMI 3 accesses them with fmi3GetInt64).
+    pub fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        typed(vrs, Type::Int64)?;
+        let mut narrow = vec![0i32; vrs.len()];
+        let status = self.inner.get_integer(vrs, &mut narrow)?;
+        for (v, n) in values.iter_mut().zip(narrow) {
+            *v = n as i64;
+        }
+        Self::status(status)
+    }
+
+    pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        let vars = typed(vrs, Type::Int64)?;
+        let mut narrow = Vec::with_capacity(values.len());
+        for (&v, var) in values.iter().zip(&vars) {
+            match i32::try_from(v) {
+                Ok(n) => narrow.push(n),
+                Err(_) => {
+                    return fail(format!(
+                        "{} = {v}: not an item of its enumeration",
+                        name_of(*var)
+                    ));
+                }
+            }
+        }
+        self.inner.set_integer(vrs, &narrow).and_then(Self::status)
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        typed(vrs, Type::Boolean)?;
+        let mut ints = vec![0i32; vrs.len()];
+        let status = self.inner.get_boolean(vrs, &mut ints)?;
+        for (v, i) in values.iter_mut().zip(ints) {
+            *v = i != 0;
+        }
+        Self::status(status)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        typed(vrs, Type::Boolean)?;
+        let ints: Vec<i32> = values.iter().map(|&b| b as i32).collect();
+        self.inner.set_boolean(vrs, &ints).and_then(Self::status)
+    }
+
+    /// A type without variables (Float32, the other integers, String, Binary, Clock): only the
+    /// empty call succeeds; any value reference is refused, naming its type.
+    pub fn no_variables_of(&mut self, vrs: &[u32], ty: Type) -> CallResult {
+        typed(vrs, ty)?;
+        Ok(Status::Ok)
+    }
+
+    // ---- variable dependencies ------------------------------------------------------------
+
+    /// The dependencies of an output as the description declares them: `<InitialUnknown>`'s
+    /// before fmi3ExitInitializationMode, `<Output>`'s after.
+    fn dependencies(&self, vr: u32) -> CallResult<Vec<u32>> {
+        let var = lookup(vr)?;
+        let Var::Row(_, v) = var else {
+            return fail("time is the independent variable; it has no dependencies");
+        };
+        if v.causality != Causality::Output {
+            return fail(format!(
+                "{} is not an output; only unknowns have dependencies",
+                v.name
+            ));
+        }
+        let rows = |pred: &dyn Fn(&Variable) -> bool| -> Vec<u32> {
+            (0..VARIABLES.len() as u32)
+                .filter(|&i| pred(&VARIABLES[i as usize]))
+                .collect()
+        };
+        let initializing = matches!(self.phase, Phase::Instantiated | Phase::InitializationMode);
+        let feeds_through = v.name.starts_with(FEEDTHROUGH_PREFIX);
+        debug_assert!(feeds_through != STATE_ONLY_OUTPUTS.contains(&v.name));
+        Ok(if feeds_through && initializing {
+            rows(&|w| matches!(w.causality, Causality::Input | Causality::Parameter))
+        } else if feeds_through {
+            rows(&|w| w.causality == Causality::Input)
+        } else if initializing && v.name.starts_with(PARAMETER_ONLY_AT_INIT_PREFIX) {
+            rows(&|w| w.causality == Causality::Parameter)
+        } else {
+            Vec::new()
+        })
+    }
+
+    pub fn number_of_variable_dependencies(&mut self, vr: u32) -> CallResult<usize> {
+        Ok(self.dependencies(vr)?.len())
+    }
+
+    /// Fills the four arrays (each of the length the number of dependencies); scalars have
+    /// element index 0, every kind is fmi3Dependent.
+    pub fn variable_dependencies(
+        &mut self,
+        vr: u32,
+        element_of_dependent: &mut [usize],
+        independents: &mut [u32],
+        element_of_independents: &mut [usize],
+        kinds: &mut [i32],
+    ) -> CallResult {
+        let deps = self.dependencies(vr)?;
+        if independents.len() != deps.len() {
+            return fail(format!(
+                "nDependencies = {}, but the variable has {} (fmi3GetNumberOfVariableDependencies)",
+                independents.len(),
+                deps.len()
+            ));
+        }
+        element_of_dependent.fill(0);
+        independents.copy_from_slice(&deps);
+        element_of_independents.fill(0);
+        kinds.fill(FMI3_DEPENDENT);
+        Ok(Status::Ok)
+    }
+
+    // ---- FMU state ---------------------------------------------------------------------------
+
+    pub fn get_fmu_state(&mut self, reuse: usize) -> CallResult<usize> {
+        self.inner.get_fmu_state(reuse)
+    }
+
+    /// Takes the state's parameters and its state machine state (a state saved while stepping,
+    /// set into a just instantiated or terminated instance, continues stepping).
+    pub fn set_fmu_state(&mut self, handle: usize) -> CallResult {
+        let status = self.inner.set_fmu_state(handle)?;
+        self.phase = Phase::of(self.inner.phase());
+        Self::status(status)
+    }
+
+    pub fn free_fmu_state(&mut self, handle: usize) -> CallResult {
+        self.inner.free_fmu_state(handle).and_then(Self::status)
+    }
+
+    pub fn serialized_fmu_state_size(&mut self, handle: usize) -> CallResult<usize> {
+        self.inner.serialized_fmu_state_size(handle)
+    }
+
+    pub fn serialize_fmu_state(&mut self, handle: usize, buffer: &mut [u8]) -> CallResult {
+        self.inner
+            .serialize_fmu_state(handle, buffer)
+            .and_then(Self::status)
+    }
+
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], reuse: usize) -> CallResult<usize> {
+        self.inner.deserialize_fmu_state(bytes, reuse)
+    }
+
+    // ---- derivatives --------------------------------------------------------------------------
+
+    /// The Jacobian ∂unknowns/∂knowns (row-major, unknowns × knowns) at the current state.
+    /// Where the core's exact output-by-input Jacobian plugs in; until then the capability
+    /// is declared false and this refuses.
+    fn jacobian(&mut self, unknowns: &[u32], knowns: &[u32]) -> CallResult<Vec<f64>> {
+        for &vr in unknowns {
+            if !matches!(lookup(vr)?, Var::Row(_, v) if v.causality == Causality::Output) {
+                return fail(format!("unknown {vr} is not an output"));
+            }
+        }
+        for &vr in knowns {
+            if !matches!(lookup(vr)?, Var::Row(_, v) if v.causality == Causality::Input) {
+                return fail(format!("known {vr} is not an input"));
+            }
+        }
+        fail("the plate's output-by-input Jacobian is not available in this build")
+    }
+
+    /// fmi3GetDirectionalDerivative: sensitivity = J seed.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> CallResult {
+        if !PROVIDES_DIRECTIONAL_DERIVATIVES {
+            return fail(
+                "directional derivatives are not provided (providesDirectionalDerivatives=\"false\")",
+            );
+        }
+        if seed.len() != knowns.len() || sensitivity.len() != unknowns.len() {
+            return fail(format!(
+                "nSeed = {} and nSensitivity = {} must equal nKnowns = {} and nUnknowns = {}",
+                seed.len(),
+                sensitivity.len(),
+                knowns.len(),
+                unknowns.len()
+            ));
+        }
+        let j = self.jacobian(unknowns, knowns)?;
+        for (i, s) in sensitivity.iter_mut().enumerate() {
+            *s = (0..knowns.len())
+                .map(|k| j[i * knowns.len() + k] * seed[k])
+                .sum();
+        }
+        Ok(Status::Ok)
+    }
+
+    /// fmi3GetAdjointDerivative: sensitivity = Jᵀ seed.
+    pub fn get_adjoint_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> CallResult {
+        if !PROVIDES_ADJOINT_DERIVATIVES {
+            return fail(
+                "adjoint derivatives are not provided (providesAdjointDerivatives=\"false\")",
+            );
+        }
+        if seed.len() != unknowns.len() || sensitivity.len() != knowns.len() {
+            return fail(format!(
+                "nSeed = {} and nSensitivity = {} must equal nUnknowns = {} and nKnowns = {}",
+                seed.len(),
+                sensitivity.len(),
+                unknowns.len(),
+                knowns.len()
+            ));
+        }
+        let j = self.jacobian(unknowns, knowns)?;
+        for (k, s) in sensitivity.iter_mut().enumerate() {
+            *s = (0..unknowns.len())
+                .map(|i| j[i * knowns.len() + k] * seed[i])
+                .sum();
+        }
+        Ok(Status::Ok)
+    }
+
+    pub fn get_output_derivatives(&mut self) -> CallResult {
+        fail("output derivatives are not provided (maxOutputDerivativeOrder=\"0\")")
+    }
+
+    // ---- stepping -----------------------------------------------------------------------------
+
+    /// fmi3DoStep. Never early, never an event, never a request to terminate; the time reached
+    /// is [`Instance::time`] (the start of the step if it failed).
+    pub fn do_step(&mut self, current: f64, h: f64) -> CallResult {
+        self.inner.do_step(current, h).and_then(Self::status)
+    }
+
+    /// The reason a function this FMU does not provide is refused.
+    pub fn refuse(&mut self, why: Refusal) -> CallResult {
+        fail(match why {
+            Refusal::ModelExchange => {
+                "FlexPlate is a Co-Simulation FMU; Model Exchange functions are not supported"
+            }
+            Refusal::EventMode => {
+                "FlexPlate has no Event Mode (hasEventMode=\"false\"; instantiate with \
+                 eventModeUsed = false): after fmi3ExitInitializationMode it is in Step Mode"
+            }
+            Refusal::Clocks => "FlexPlate has no clocks",
+            Refusal::Configuration => {
+                "FlexPlate has no structural parameters, so there is no Configuration Mode \
+                 (n_elements_length and n_elements_width are fixed parameters: set them in \
+                 Instantiated or Initialization Mode)"
+            }
+            Refusal::ScheduledExecution => {
+                "FlexPlate is not a Scheduled Execution FMU; it has no model partitions"
+            }
+        })
+    }
+}
+
+/// Why a function is refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Refusal {
+    ModelExchange,
+    EventMode,
+    Clocks,
+    Configuration,
+    ScheduledExecution,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    fn instance() -> (Instance, Rc<RefCell<Vec<String>>>) {
+        let log = Rc::new(RefCell::new(Vec::new()));
+        let sink = log.clone();
+        let logger = Logger::new(
+            Box::new(move |s, c, m| {
+                sink.borrow_mut()
+                    .push(format!("{s:?} {c} {}", fmi3_wording(m)))
+            }),
+            false,
+        );
+        let inst = Instance::new(
+            Some("t"),
+            Some(INSTANTIATION_TOKEN),
+            None,
+            Requests::default(),
+            logger,
+        )
+        .unwrap();
+        (inst, log)
+    }
+
+    #[test]
+    fn wording_is_fmi3() {
+        assert_eq!(
+            fmi3_wording(
+                "fmi2DoStep: x. The state at t = 0 s is kept (fmi2GetFMUstate retrieves it); \
+                 (fmi2LastSuccessfulTime = 0 s)"
+            ),
+            "fmi3DoStep: x. The state at t = 0 s is kept (fmi3GetFMUState retrieves it); \
+             (lastSuccessfulTime = 0 s)"
+        );
+        assert_eq!(fmi3_wording("no names here"), "no names here");
+    }
+
+    #[test]
+    fn masks_follow_fmi3() {
+        assert!(Call::DoStep.allowed(Phase::StepMode));
+        assert!(!Call::DoStep.allowed(Phase::InitializationMode));
+        assert!(Call::Get("Float64").allowed(Phase::Terminated));
+        assert!(!Call::Set("Float64").allowed(Phase::Terminated));
+        assert!(!Call::Terminate.allowed(Phase::Instantiated));
+        assert_eq!(Call::Get("Int64").name(), "fmi3GetInt64");
+        assert_eq!(Call::GetFMUState.name(), "fmi3GetFMUState");
+        assert_eq!(Call::Refused("EnterEventMode").name(), "fmi3EnterEventMode");
+    }
+
+    #[test]
+    fn an_error_terminates_and_reset_leaves_it() {
+        let (mut inst, log) = instance();
+        let status = inst.call(Call::DoStep, |i| i.do_step(0.0, 0.1));
+        assert_eq!(status, Status::Error);
+        assert_eq!(inst.phase(), Phase::Terminated);
+        assert!(
+            log.borrow().iter().any(|m| m
+                .contains("fmi3DoStep: illegal call sequence (the instance is in Instantiated)")),
+            "{log:?}"
+        );
+        assert_eq!(inst.call(Call::Reset, Instance::reset), Status::Ok);
+        assert_eq!(inst.phase(), Phase::Instantiated);
+    }
+
+    #[test]
+    fn types_are_checked_with_fmi3_names() {
+        let (mut inst, _) = instance();
+        let disc = crate::variables::index_of("discretization").unwrap() as u32;
+        let n = crate::variables::index_of("n_elements_length").unwrap() as u32;
+        let err = inst.get_int32(&[disc], &mut [0]).unwrap_err();
+        assert!(
+            matches!(&err, Fault::Error(m) if m.contains("Enumeration") && m.contains("fmi3GetInt64")),
+            "{err:?}"
+        );
+        let mut v = [0i64];
+        inst.get_int64(&[disc], &mut v).unwrap();
+        assert_eq!(v[0], 1);
+        assert!(inst.set_int64(&[disc], &[1 << 40]).is_err());
+        let mut v = [0i32];
+        inst.get_int32(&[n], &mut v).unwrap();
+        assert_eq!(v[0], 8);
+        assert!(inst.no_variables_of(&[], Type::Float32).is_ok());
+        assert!(inst.no_variables_of(&[n], Type::Float32).is_err());
+        assert!(inst.get_float64(&[0, 1], &mut [0.0]).is_err(), "nValues");
+        let mut t = [f64::NAN, f64::NAN];
+        inst.get_float64(&[TIME_VALUE_REFERENCE, 0], &mut t)
+            .unwrap();
+        assert_eq!(t, [0.0, 0.0]);
+        assert!(inst.set_float64(&[TIME_VALUE_REFERENCE], &[1.0]).is_err());
+    }
+}
