@@ -60,12 +60,16 @@ def test_packaged_library_has_no_debug_info(fmu_path):
     assert os.path.isfile(os.path.join(os.path.dirname(fmu_path), "FlexPlate.so.debug"))
 
 
-def test_exports_the_cs_interface_and_only_fmi2_functions(fmu_path, unzipdir):
+def test_exports_the_cs_interface_and_only_fmi_functions(fmu_path, unzipdir):
     _, exports = elf(packaged_library(fmu_path))
     missing = [f"fmi2{f}" for f in FMI2_CS if f"fmi2{f}" not in exports]
     assert not missing, f"not exported: {missing}"
-    extra = sorted(s for s in exports if not s.startswith("fmi2"))
-    assert not extra, f"exports beyond the fmi2 functions: {extra}"
+    # One library serves both FMUs: the fmi3 functions (tests/python/test_fmi3.py) beside them.
+    extra = sorted(s for s in exports if not s.startswith(("fmi2", "fmi3")))
+    assert not extra, f"exports beyond the fmi2 and fmi3 functions: {extra}"
+    fmi3 = os.path.join(os.path.dirname(fmu_path), "FlexPlate-fmi3.fmu")
+    with zipfile.ZipFile(fmi3) as z:
+        assert z.read("binaries/x86_64-linux/FlexPlate.so") == packaged_library(fmu_path)
     # And the dynamic loader resolves them from the extracted FMU.
     lib = ctypes.CDLL(os.path.join(unzipdir, SO_PATH))
     for f in FMI2_CS:
