@@ -23,7 +23,8 @@
 //! - [`linear_model`]: A, B, C, D about a steady hub motion and the parts (LPV form) they are
 //!   built from (`linearize` binary)
 //! - [`reference`]: published values (SPEC §4) the checks compare with
-//! - [`fmi2`]: the FMI 2.0 Co-Simulation instance; `fmi2::ffi` holds the only unsafe code
+//! - [`fmi2`]: the FMI 2.0 Co-Simulation instance; [`fmi3`]: FMI 3.0 Co-Simulation over it;
+//!   `fmi2::ffi` and `fmi3::ffi` hold the only unsafe code
 //! - [`cli`]: command-line options of the binaries (`campbell`, `spinup`)
 
 #![deny(unsafe_code)]
@@ -37,6 +38,7 @@ pub mod discrete;
 pub mod error;
 pub mod fem;
 pub mod fmi2;
+pub mod fmi3;
 pub mod hub;
 pub mod linear_model;
 pub mod loads;
