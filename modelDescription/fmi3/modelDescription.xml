@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{4dbe3501-f4a3-8d1b-c1ca-d8bc815e5083}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{672abde4-528b-387e-22db-172e6e8b78e9}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>

@@ -699,9 +699,9 @@ impl Instance {
 
     // ---- derivatives --------------------------------------------------------------------------
 
-    /// The Jacobian ∂unknowns/∂knowns (row-major, unknowns × knowns) at the current state.
-    /// Where the core's exact output-by-input Jacobian plugs in; until then the capability
-    /// is declared false and this refuses.
+    /// The Jacobian ∂unknowns/∂knowns (row-major, unknowns × knowns) at the current state:
+    /// one column per known from the core's exact directional derivative (the FMI 2 one,
+    /// `fmi2::Instance::get_directional_derivative`) with a unit seed.
     fn jacobian(&mut self, unknowns: &[u32], knowns: &[u32]) -> CallResult<Vec<f64>> {
         for &vr in unknowns {
             if !matches!(lookup(vr)?, Var::Row(_, v) if v.causality == Causality::Output) {
@@ -713,7 +713,16 @@ impl Instance {
                 return fail(format!("known {vr} is not an input"));
             }
         }
-        fail("the plate's output-by-input Jacobian is not available in this build")
+        let mut jacobian = vec![0.0; unknowns.len() * knowns.len()];
+        let mut column = vec![0.0; unknowns.len()];
+        for (c, &known) in knowns.iter().enumerate() {
+            self.inner
+                .get_directional_derivative(unknowns, &[known], &[1.0], &mut column)?;
+            for (r, &value) in column.iter().enumerate() {
+                jacobian[r * knowns.len() + c] = value;
+            }
+        }
+        Ok(jacobian)
     }
 
     /// fmi3GetDirectionalDerivative: sensitivity = J seed.

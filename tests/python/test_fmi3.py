@@ -140,7 +140,8 @@ def test_same_table_same_names_and_value_references(md3):
         cs = ElementTree.fromstring(z.read("modelDescription.xml")).find("CoSimulation")
     assert cs.get("canHandleVariableCommunicationStepSize") == "true"
     assert cs.get("canGetAndSetFMUState") == "true" and cs.get("canSerializeFMUState") == "true"
-    assert cs.get("providesDirectionalDerivatives") == "false"
+    assert cs.get("providesDirectionalDerivatives") == "true"
+    assert cs.get("providesAdjointDerivatives") == "true"
     assert cs.get("hasEventMode") == "false"
     with zipfile.ZipFile(FMU3) as z:
         assert "binaries/x86_64-linux/FlexPlate.so" in z.namelist()
@@ -180,6 +181,39 @@ def test_fmu3slave_run_equals_fmu2slave_run(slave3, vr3, slave, vr):
         s2.doStep(t, H)
         rows2.append(s2.getReal([vr[o] for o in OUTPUTS]))
     np.testing.assert_array_equal(rows3, np.array(rows2))
+
+
+def test_derivatives_equal_the_fmi2_ones_and_the_adjoint_is_their_transpose(slave3, vr3, slave,
+                                                                          vr):
+    # After the same 50 steps through both APIs, at a general input: fmi3GetDirectionalDerivative
+    # equals fmi2GetDirectionalDerivative (one core, bit for bit), and fmi3GetAdjointDerivative
+    # with seed e_i returns row i of the same Jacobian.
+    ins = ["omega_1", "omega_2", "domega_3", "accel_1", "accel_3"]
+    outs = ["root_force_1", "root_force_3", "root_moment_2", "tip_u3"]
+    inputs = {"omega_1": 0.4, "omega_3": -0.7, "domega_3": 1.1, "accel_1": 0.3, "accel_3": -0.6}
+    s = slave3()
+    s.vr = vr3
+    initialize3(s)
+    run3(s, vr3, 0.0, 50)
+    s.setFloat64([vr3[k] for k in inputs], list(inputs.values()))
+    s2 = slave()
+    s2.setupExperiment(startTime=0.0)
+    s2.enterInitializationMode()
+    s2.exitInitializationMode()
+    for k in range(50):
+        w, dw = paper_spin_up(k * H, omega=20.0)
+        s2.setReal([vr["omega_2"], vr["domega_2"]], [float(w), float(dw)])
+        s2.doStep(k * H, H)
+    s2.setReal([vr[k] for k in inputs], list(inputs.values()))
+    jacobian3 = np.array([s.getDirectionalDerivative([vr3[o] for o in outs], [vr3[i]], [1.0])
+                          for i in ins]).T
+    jacobian2 = np.array([s2.getDirectionalDerivative([vr[o] for o in outs], [vr[i]], [1.0])
+                          for i in ins]).T
+    np.testing.assert_array_equal(jacobian3, jacobian2)
+    assert np.abs(jacobian3[:3]).max() > 0.0 and np.all(jacobian3[3] == 0.0)  # tip: no feedthrough
+    for r, o in enumerate(outs):
+        row = s.getAdjointDerivative([vr3[o]], [vr3[i] for i in ins], [1.0], nSensitivity=len(ins))
+        np.testing.assert_array_equal(row, jacobian3[r])
 
 
 def test_state_round_trip_and_serialization_replay_bit_for_bit(slave3, vr3):
@@ -289,12 +323,12 @@ def test_bad_input_is_refused_with_a_message(slave3, vr3, md3, unzip3):
     with pytest.raises(FMICallException):
         s.exitInitializationMode()
     assert "poisson_ratio" in s.log.errors()[-1]
-    # Directional derivatives are declared false and refused.
+    # Derivatives: the knowns must be inputs.
     s.reset()
     initialize3(s)
     with pytest.raises(FMICallException):
-        s.getDirectionalDerivative([vr3["root_force_1"]], [vr3["omega_2"]], [1.0])
-    assert "providesDirectionalDerivatives" in s.log.errors()[-1]
+        s.getDirectionalDerivative([vr3["root_force_1"]], [vr3["thickness"]], [1.0])
+    assert "not an input" in s.log.errors()[-1]
     # A wrong instantiation token and Event Mode requests are refused at instantiation.
     bad = FMU3Slave(guid="{not-the-token}", unzipDirectory=unzip3,
                     modelIdentifier=md3.coSimulation.modelIdentifier, instanceName="bad")
