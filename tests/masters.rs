@@ -10,21 +10,8 @@
 
 mod common;
 
-use common::run;
-use flexplate::{HubMotion, Outputs, Params, Plate};
-
-/// The six root loads (forces, then moments).
-fn loads(o: &Outputs) -> [f64; 6] {
-    let r = &o.root;
-    [
-        r.force[0],
-        r.force[1],
-        r.force[2],
-        r.moment[0],
-        r.moment[1],
-        r.moment[2],
-    ]
-}
+use common::{root_loads, run};
+use flexplate::{HubMotion, Params, Plate};
 
 /// The paper plate (ρ = 7.5 kg/m², L = 1, W = 0.5, R = 0): mass, first and second moments.
 const MASS: f64 = 3.75;
@@ -123,7 +110,7 @@ fn held_run(p: &Params, h: f64, t_end: f64, hub: HubMotion) -> Vec<(f64, [f64; 6
     let mut plate = Plate::try_new(p).unwrap();
     plate.start_at(0.0, HubMotion::default()).unwrap();
     let history = run(&mut plate, h, t_end, |_| hub).unwrap();
-    history.iter().map(|(t, o)| (*t, loads(o))).collect()
+    history.iter().map(|(t, o)| (*t, root_loads(o))).collect()
 }
 
 /// The last sample time at which any `reference` load is missed by more than `tol` of
@@ -214,7 +201,7 @@ fn ramped_run(p: &Params, h: f64, t_end: f64, target: HubMotion) -> Vec<(f64, [f
             plate.set_hub(at(t)).unwrap();
             plate.set_rates(rate).unwrap();
             plate.do_step(h).unwrap();
-            (t + h, loads(&plate.outputs()))
+            (t + h, root_loads(&plate.outputs()))
         })
         .collect()
 }

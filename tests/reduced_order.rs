@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{run, spin_up};
+use common::{root_loads, run, spin_up};
 use flexplate::{Discretization, HubMotion, Outputs, Params, Plate, modal};
 
 fn reduced(n_modes: i32) -> Params {
@@ -53,18 +53,13 @@ fn three_axis(t: f64) -> HubMotion {
 }
 
 fn all_outputs(o: &Outputs) -> [f64; 9] {
-    let r = &o.root;
-    [
-        o.tip_u3,
-        o.tip_u3_corner_pos,
-        o.tip_u3_corner_neg,
-        r.force[0],
-        r.force[1],
-        r.force[2],
-        r.moment[0],
-        r.moment[1],
-        r.moment[2],
-    ]
+    let loads = root_loads(o);
+    std::array::from_fn(|i| match i {
+        0 => o.tip_u3,
+        1 => o.tip_u3_corner_pos,
+        2 => o.tip_u3_corner_neg,
+        _ => loads[i - 3],
+    })
 }
 
 /// Largest error of each output over the run, relative to that output's peak in the full run.

@@ -80,11 +80,7 @@ impl SparseLu {
     /// Numeric factorization of the matrix with `values` on the pattern.
     pub fn refactor(&mut self, values: &[f64]) -> Result<()> {
         self.factored = false;
-        if values.iter().any(|v| !v.is_finite()) {
-            return Err(Error::Singular(
-                "non-finite entry in the effective matrix".into(),
-            ));
-        }
+        refuse_non_finite(values)?;
         let a = SparseColMatRef::new(symbolic_ref(&self.pattern), values);
         self.symbolic
             .factorize_numeric_lu(
@@ -220,11 +216,7 @@ impl DenseLu {
     /// Factors the matrix with `values` on the pattern; refuses a singular or non-finite one.
     pub fn refactor(&mut self, values: &[f64]) -> Result<()> {
         self.factored = false;
-        if values.iter().any(|v| !v.is_finite()) {
-            return Err(Error::Singular(
-                "non-finite entry in the effective matrix".into(),
-            ));
-        }
+        refuse_non_finite(values)?;
         let (p, a) = (&self.pattern, &mut self.factors);
         a.fill(0.0);
         for j in 0..p.n {
@@ -302,6 +294,16 @@ impl EffectiveLu {
             EffectiveLu::Sparse(lu) => lu.solve_in_place(x),
         }
     }
+}
+
+/// A matrix with a non-finite entry is not factored (the solution would be garbage).
+fn refuse_non_finite(values: &[f64]) -> Result<()> {
+    if values.iter().any(|v| !v.is_finite()) {
+        return Err(Error::Singular(
+            "non-finite entry in the effective matrix".into(),
+        ));
+    }
+    Ok(())
 }
 
 fn symbolic_ref(p: &Pattern) -> SymbolicSparseColMatRef<'_, usize> {

@@ -66,3 +66,16 @@ pub fn beam_unit(p: &Params) -> f64 {
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
+
+/// The six root loads (forces, then moments) of `o`.
+pub fn root_loads(o: &Outputs) -> [f64; 6] {
+    let r = &o.root;
+    [
+        r.force[0],
+        r.force[1],
+        r.force[2],
+        r.moment[0],
+        r.moment[1],
+        r.moment[2],
+    ]
+}

@@ -10,7 +10,8 @@ from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import PAPER, cargo_bin, dominant_frequency, first_frequency, inputs, pulse_response
+from conftest import (PAPER, cargo_bin, dominant_frequency, first_frequency, initialize, inputs,
+                      pulse_response)
 
 
 def spinup_signals(omega, period, stop, h):
@@ -77,19 +78,6 @@ def test_traditional_model_above_first_frequency_raises_fmi_error(fmu_path):
     assert np.all(np.isfinite(res["tip_u3"])) and 0 < np.max(res["tip_u3"]) < 0.1
 
 
-def _start(s, vr, **params):
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    for k, v in params.items():
-        if isinstance(v, bool):
-            s.setBoolean([vr[k]], [v])
-        elif isinstance(v, int):
-            s.setInteger([vr[k]], [v])
-        else:
-            s.setReal([vr[k]], [v])
-    s.exitInitializationMode()
-
-
 def _run(s, vr, t0, n, h=0.01):
     out = []
     for k in range(n):
@@ -102,7 +90,7 @@ def _run(s, vr, t0, n, h=0.01):
 
 def test_get_set_fmu_state_replays_bit_identically(slave, vr):
     s = slave()
-    _start(s, vr)
+    initialize(s, vr)
     _run(s, vr, 0.0, 50)
     state = s.getFMUstate()
     first = _run(s, vr, 0.5, 50)
@@ -119,14 +107,14 @@ def test_get_set_fmu_state_replays_bit_identically(slave, vr):
 
 def test_two_instances_in_one_process(slave, vr):
     a, b = slave("a"), slave("b")
-    _start(a, vr)
-    _start(b, vr, thickness=2 * PAPER["thickness"])
+    initialize(a, vr)
+    initialize(b, vr, thickness=2 * PAPER["thickness"])
     ra, rb = [], []
     for k in range(100):  # interleaved
         ra.append(_run(a, vr, k * 0.01, 1)[0])
         rb.append(_run(b, vr, k * 0.01, 1)[0])
     c = slave("c")
-    _start(c, vr)
+    initialize(c, vr)
     alone = _run(c, vr, 0.0, 100)
     assert np.array_equal(np.array(ra), alone)
     # The thicker plate is stiffer (8x D): it deflects clearly less under the same motion.
@@ -138,13 +126,13 @@ def test_two_instances_in_one_process(slave, vr):
 def test_bad_parameter_raises_fmi_error(slave, vr, params):
     s = slave()
     with pytest.raises(FMICallException):
-        _start(s, vr, **params)
+        initialize(s, vr, **params)
         _run(s, vr, 0.0, 1)
 
 
 def test_nan_input_raises_fmi_error(slave, vr):
     s = slave()
-    _start(s, vr)
+    initialize(s, vr)
     with pytest.raises(FMICallException):
         s.setReal([vr["domega_2"]], [float("nan")])
     # fmi2Error leaves the instance in the error state (FMI 2.0 §4.2.4): no more steps ...
@@ -152,7 +140,7 @@ def test_nan_input_raises_fmi_error(slave, vr):
         _run(s, vr, 0.0, 1)
     # ... until fmi2Reset.
     s.reset()
-    _start(s, vr)
+    initialize(s, vr)
     assert np.all(np.isfinite(_run(s, vr, 0.0, 5)))
 
 
@@ -204,7 +192,7 @@ def test_simulate_fmu_continues_a_serialized_state_of_other_parameters(fmu_path,
 def test_simulate_fmu_state_carries_its_parameters(fmu_path, slave, vr):
     """The instance's parameters read back as the state's after fmi2SetFMUstate."""
     s = slave("saved")
-    _start(s, vr, thickness=0.003, n_elements_length=6, n_elements_width=2)
+    initialize(s, vr, thickness=0.003, n_elements_length=6, n_elements_width=2)
     _run(s, vr, 0.0, 10)
     state = s.getFMUstate()
     blob = s.serializeFMUstate(state)
