@@ -10,7 +10,7 @@ cd "$(dirname "$0")/../fuzz"
 secs=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(deserialize_state call_sequence)
+[ ${#targets[@]} -eq 0 ] && targets=(deserialize_state call_sequence fmi3_call_sequence)
 export RUSTC_BOOTSTRAP=1
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz
 target_dir=${FUZZ_TARGET_DIR:-target}

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Builds the release library and a C lifecycle driver (scripts/leakcheck.c, dlopen like an
-# importer) and runs it under valgrind memcheck: any leak or invalid access fails.
+# Builds the release library and two C lifecycle drivers (dlopen like an importer):
+# scripts/leakcheck.c (FMI 2.0, GUID from modelDescription/modelDescription.xml) and
+# scripts/leakcheck3.c (FMI 3.0 Co-Simulation, instantiationToken from
+# modelDescription/fmi3/modelDescription.xml), and runs each under valgrind memcheck: any leak
+# or invalid access fails.
 #   scripts/leakcheck.sh [cycles]    (default 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,13 +12,29 @@ target=${CARGO_TARGET_DIR:-target}
 cargo build --release --lib
 out="$target/leakcheck"
 mkdir -p "$out"
-gcc -std=c11 -D_GNU_SOURCE -O1 -g -Wall -Wextra -Werror -o "$out/leakcheck" scripts/leakcheck.c -ldl -lm
-"$out/leakcheck" "$target/release/libflexplate.so" modelDescription/modelDescription.xml 1
+so="$target/release/libflexplate.so"
 status=0
-valgrind --leak-check=full --show-leak-kinds=definite,indirect,possible \
-  --errors-for-leak-kinds=definite,indirect,possible --error-exitcode=1 --track-origins=yes \
-  "$out/leakcheck" "$target/release/libflexplate.so" modelDescription/modelDescription.xml "$cycles" \
-  > "$out/valgrind.log" 2>&1 || status=$?
-grep -E "leakcheck:|ERROR SUMMARY|definitely|indirectly|possibly|still reachable|in use at exit|All heap" "$out/valgrind.log" || true
-[ "$status" -eq 0 ] && echo "leakcheck: valgrind clean" || echo "leakcheck: FAILED (see $out/valgrind.log)"
+for v in 2 3; do
+  if [ "$v" = 2 ]; then
+    driver=leakcheck; md=modelDescription/modelDescription.xml
+  else
+    driver=leakcheck3; md=modelDescription/fmi3/modelDescription.xml
+  fi
+  gcc -std=c11 -D_GNU_SOURCE -O1 -g -Wall -Wextra -Werror -o "$out/$driver" "scripts/$driver.c" -ldl -lm
+  # A plain run first: a failed expectation shows without valgrind's noise.
+  "$out/$driver" "$so" "$md" 1 || status=1
+  s=0
+  valgrind --leak-check=full --show-leak-kinds=definite,indirect,possible \
+    --errors-for-leak-kinds=definite,indirect,possible --error-exitcode=1 --track-origins=yes \
+    "$out/$driver" "$so" "$md" "$cycles" > "$out/valgrind$v.log" 2>&1 || s=$?
+  echo "== FMI $v.0 ($driver, $cycles cycles):"
+  grep -E "leakcheck3?:|ERROR SUMMARY|definitely|indirectly|possibly|still reachable|in use at exit|All heap" \
+    "$out/valgrind$v.log" || true
+  if [ "$s" -eq 0 ]; then
+    echo "leakcheck: FMI $v.0 valgrind clean"
+  else
+    echo "leakcheck: FMI $v.0 FAILED (see $out/valgrind$v.log)"
+    status=1
+  fi
+done
 exit "$status"

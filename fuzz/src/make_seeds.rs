@@ -12,6 +12,8 @@
 
 #[path = "../fuzz_targets/harness.rs"]
 mod harness;
+#[path = "../fuzz_targets/fmi3_ops.rs"]
+mod fmi3_ops;
 
 use flexplate::fmi2::ffi::*;
 use std::path::Path;
@@ -138,5 +140,186 @@ fn main() {
         }
         std::fs::write(cs.join(format!("random_{i}")), &bytes).unwrap();
     }
+    fmi3_seeds(&dir.join("fmi3_call_sequence"));
     println!("seeds written to {}", dir.display());
+}
+
+/// Writes the bytes of a fmi3_call_sequence input (see fuzz_targets/fmi3_ops.rs).
+#[derive(Default)]
+struct Enc(Vec<u8>);
+
+/// The variants of `fmi3_ops::Op`, in order.
+const OPS: &[&str] = &[
+    "Instantiate", "InstantiateOther", "Free", "Enter", "Exit", "Terminate", "Reset",
+    "DebugLogging", "SetFloat64", "GetFloat64", "SetInt32", "GetInt32", "SetInt64", "GetInt64",
+    "SetBoolean", "GetBoolean", "NoVariables", "DoStep", "GetState", "SetState", "FreeState",
+    "Serialize", "Derivative", "Dependencies", "Refused", "NullArgs",
+];
+
+impl Enc {
+    fn op(&mut self, name: &str) -> &mut Self {
+        let n = OPS.len() as u64;
+        let k = OPS.iter().position(|&o| o == name).expect(name) as u64;
+        let tag = ((k << 32) + n - 1) / n;
+        assert_eq!(tag * n >> 32, k);
+        // The target takes Vec<Op> from the rest of the input: a true byte before each op.
+        self.0.push(1);
+        self.0.extend_from_slice(&(tag as u32).to_le_bytes());
+        self
+    }
+    fn b(&mut self, v: bool) -> &mut Self {
+        self.0.push(v as u8);
+        self
+    }
+    fn u8(&mut self, v: u8) -> &mut Self {
+        self.0.push(v);
+        self
+    }
+    fn f64(&mut self, v: f64) -> &mut Self {
+        self.0.extend_from_slice(&v.to_le_bytes());
+        self
+    }
+    fn none(&mut self) -> &mut Self {
+        self.b(false)
+    }
+    /// Up to four value references, by name ("time" for the independent variable).
+    fn refs(&mut self, names: &[&str]) -> &mut Self {
+        let mut raw = [0u8; 4];
+        for (r, n) in raw.iter_mut().zip(names) {
+            *r = if *n == "time" { 254 } else { harness::vr(n) as u8 };
+        }
+        self.u8(names.len() as u8);
+        self.0.extend_from_slice(&raw);
+        self
+    }
+    fn slot(&mut self, name: &str, slot: bool) -> &mut Self {
+        self.op(name).b(slot)
+    }
+    /// A good instantiation: name, token, eventModeUsed, earlyReturnAllowed,
+    /// requiredIntermediate, logging, resources.
+    fn instantiate(&mut self, slot: bool, logging: bool) -> &mut Self {
+        self.slot("Instantiate", slot).u8(0).u8(0).b(false).b(false).b(false).b(logging).b(false)
+    }
+    /// Enter (no tolerance, start 0, no stop), set omega_2, exit.
+    fn initialize(&mut self, slot: bool, omega: f64) -> &mut Self {
+        self.slot("Enter", slot).none().f64(0.0).none();
+        self.slot("SetFloat64", slot).refs(&["omega_2"]).f64(omega).f64(0.0).f64(0.0).f64(0.0).b(false);
+        self.slot("Exit", slot)
+    }
+    fn step(&mut self, slot: bool, h: f64) -> &mut Self {
+        self.slot("DoStep", slot).b(true).f64(0.0).f64(h).b(true)
+    }
+    fn get_outputs(&mut self, slot: bool) -> &mut Self {
+        self.slot("GetFloat64", slot).refs(&["tip_u3", "root_force_1", "time", "omega_2"]).b(false)
+    }
+    fn serialize(&mut self, slot: bool, state: u8, flip: Option<(u16, u8)>, to_other: bool) -> &mut Self {
+        self.slot("Serialize", slot).u8(state).b(false);
+        match flip {
+            Some((at, x)) => {
+                self.b(true);
+                self.0.extend_from_slice(&at.to_le_bytes());
+                self.u8(x)
+            }
+            None => self.none(),
+        };
+        self.none().b(to_other).none()
+    }
+    fn derivative(&mut self, slot: bool, adjoint: bool) -> &mut Self {
+        self.slot("Derivative", slot).b(adjoint);
+        self.refs(&["tip_u3", "root_force_1"]).refs(&["omega_2", "omega_1"]);
+        self.f64(1.0).f64(0.5).f64(0.0).f64(0.0).b(false)
+    }
+}
+
+fn fmi3_seeds(dir: &Path) {
+    let _ = std::fs::remove_dir_all(dir);
+    std::fs::create_dir_all(dir).unwrap();
+    let mut seeds: Vec<(&str, Enc)> = Vec::new();
+
+    // One instance through its life: steps, getters of every type, states, derivatives.
+    let mut e = Enc::default();
+    e.instantiate(false, false).initialize(false, 3.0);
+    for _ in 0..3 {
+        e.step(false, 0.01);
+    }
+    e.get_outputs(false);
+    e.slot("GetInt32", false).refs(&["n_elements_length", "n_elements_width"]).b(false);
+    e.slot("GetInt64", false).refs(&["discretization"]).b(false);
+    e.slot("GetBoolean", false).refs(&["dynamic_stiffening"]).b(false);
+    e.slot("GetState", false).none();
+    e.step(false, 0.01);
+    e.slot("SetState", false).u8(0);
+    e.serialize(false, 0, None, false);
+    e.slot("SetState", false).u8(1);
+    e.derivative(false, false).derivative(false, true);
+    e.slot("Dependencies", false).u8(harness::vr("root_force_1") as u8);
+    e.step(false, 0.01);
+    e.slot("FreeState", false).u8(0);
+    e.slot("Terminate", false);
+    e.get_outputs(false);
+    e.slot("Reset", false);
+    e.initialize(false, 1.0).step(false, 0.02);
+    e.slot("Free", false);
+    seeds.push(("lifecycle", e));
+
+    // Two instances: states across them (handles refused, blobs accepted, a corrupt blob).
+    let mut e = Enc::default();
+    e.instantiate(false, true).instantiate(true, false);
+    e.initialize(false, 2.0).initialize(true, 5.0);
+    e.step(false, 0.01).step(true, 0.01);
+    e.slot("GetState", false).none();
+    e.slot("GetState", true).none();
+    e.serialize(false, 0, None, true);
+    e.slot("SetState", true).u8(2);
+    e.slot("SetState", true).u8(0);
+    e.serialize(true, 1, Some((100, 0x55)), false);
+    e.step(false, 0.01).step(true, 0.01);
+    e.get_outputs(true);
+    e.slot("Free", true);
+    e.slot("SetState", false).u8(0);
+    e.step(false, 0.01);
+    seeds.push(("two_instances", e));
+
+    // Error paths: refused functions, types without variables, bad steps, NULL arguments;
+    // each fmi3Error enters Terminated, left by fmi3Reset or fmi3SetFMUState.
+    let mut e = Enc::default();
+    e.instantiate(false, true);
+    e.slot("Refused", false).u8(0);
+    e.slot("Reset", false);
+    e.slot("NoVariables", false).u8(0).b(false).refs(&["omega_2"]);
+    e.slot("Reset", false);
+    e.slot("NoVariables", false).u8(7).b(true).refs(&[]);
+    e.initialize(false, 3.0).step(false, 0.01);
+    e.slot("GetState", false).none();
+    e.step(false, f64::NAN);
+    e.slot("SetState", false).u8(0);
+    e.step(false, -1.0);
+    e.slot("SetState", false).u8(0);
+    e.step(false, 1e8);
+    e.step(false, 0.0);
+    e.slot("NullArgs", false);
+    e.slot("Reset", false);
+    e.slot("Exit", false);
+    seeds.push(("error_paths", e));
+
+    // Refused instantiations.
+    let mut e = Enc::default();
+    e.slot("Instantiate", false).u8(0).u8(1).b(false).b(false).b(false).b(true).b(false);
+    e.slot("Instantiate", false).u8(0).u8(0).b(true).b(false).b(false).b(true).b(false);
+    e.slot("Instantiate", false).u8(2).u8(0).b(false).b(false).b(true).b(true).b(true);
+    e.op("InstantiateOther").b(true);
+    e.instantiate(true, true).step(true, 0.01);
+    seeds.push(("instantiate", e));
+
+    for (name, e) in seeds {
+        std::fs::write(dir.join(name), &e.0).unwrap();
+        // Decode as the target does and show it, so that a seed that no longer means what
+        // it says is seen.
+        use arbitrary::Arbitrary;
+        let ops = Vec::<fmi3_ops::Op>::arbitrary_take_rest(arbitrary::Unstructured::new(&e.0)).unwrap();
+        println!("fmi3_call_sequence/{name}: {} ops", ops.len());
+        for op in &ops {
+            println!("  {op:?}");
+        }
+    }
 }

@@ -1,0 +1,917 @@
+//! Arbitrary sequences of fmi3 calls on up to two instances, the FMI 3.0 Co-Simulation
+//! counterpart of call_sequence: fmi3InstantiateCoSimulation (right or wrong token, NULL or
+//! blank name, eventModeUsed, required intermediate variables, logging on or off), enter/exit
+//! initialization mode, get/set Float64 (time included), Int32, Int64 (the enumeration) and
+//! Boolean with random value references and counts, the types without variables, fmi3DoStep
+//! with random communication points and step sizes (0, negative, NaN, huge), get/set/free/
+//! serialize/deserialize FMU state (mutated and truncated blobs, handles of the other instance,
+//! freed handles), directional and adjoint derivatives with random knowns and unknowns,
+//! variable dependencies, reset, terminate, free, the refused functions (Event Mode, clocks,
+//! Model Exchange, Configuration Mode, output derivatives) and NULL arguments.
+//!
+//! After every call: the status is an fmi3Status other than fmi3Fatal (a panic, even a caught
+//! one, aborts: libfuzzer-sys's panic hook), and the instance is in the state a model of the
+//! FMI 3.0 state machine (written here from the standard, not taken from src/) predicts — a
+//! call in a state that does not allow it, a refused function, a handle that is not the
+//! instance's, a value reference of the wrong type or a count mismatch return fmi3Error and
+//! enter Terminated; every fmi3Error enters Terminated. A successful fmi3GetFloat64 returns
+//! finite values, fmi3GetBoolean writes 0 or 1, fmi3DoStep raises no event, early return or
+//! termination request, reports a finite lastSuccessfulTime and keeps the start time on
+//! fmi3Discard; an unmutated serialized state deserializes into either instance.
+//!
+//! The instance's actual state is read through the `fmi3Instance` (a `Box<fmi3::Instance>`,
+//! see src/fmi3/ffi.rs) and compared with the model after every operation.
+#![no_main]
+
+#[path = "harness.rs"]
+mod harness;
+#[path = "fmi3_ops.rs"]
+mod ops;
+
+use flexplate::fmi3::ffi::*;
+use flexplate::fmi3::{INSTANTIATION_TOKEN, Phase};
+use flexplate::variables::{Causality, VARIABLES};
+use libfuzzer_sys::fuzz_target;
+use std::ffi::{CStr, CString, c_void};
+use std::ptr::{null, null_mut};
+
+use ops::{Op, Refs, TIME};
+
+/// The FMI 3.0 Co-Simulation state machine without Event Mode, as the standard has it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    /// fmi3SetDebugLogging, fmi3Reset, fmi3Get{T}, the FMU-state functions, dependencies.
+    Anywhere,
+    Enter,
+    Exit,
+    Terminate,
+    Reset,
+    /// fmi3Set{T}: not in Terminated.
+    Set,
+    /// Directional and adjoint derivatives: not in Instantiated.
+    Derivative,
+    DoStep,
+    /// Not provided: fmi3Error in every state.
+    Refused,
+}
+
+fn allowed(kind: Kind, p: Phase) -> bool {
+    match kind {
+        Kind::Anywhere | Kind::Reset => true,
+        Kind::Enter => p == Phase::Instantiated,
+        Kind::Exit => p == Phase::InitializationMode,
+        Kind::Terminate | Kind::DoStep => p == Phase::StepMode,
+        Kind::Set => p != Phase::Terminated,
+        Kind::Derivative => p != Phase::Instantiated,
+        Kind::Refused => false,
+    }
+}
+
+const OK: i32 = 0;
+const DISCARD: i32 = 2;
+const ERROR: i32 = 3;
+
+/// The environment every instance is created with; the logger checks it comes back.
+static ENV: u8 = 0;
+
+fn env() -> *mut c_void {
+    (&raw const ENV).cast_mut().cast()
+}
+
+thread_local! {
+    /// The last fmi3Error message logged.
+    static LAST_ERROR: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+}
+
+fn last_error() -> String {
+    LAST_ERROR.with(|e| e.borrow().clone())
+}
+
+/// Reads every message (so a bad pointer would be caught by the sanitizer), keeps nothing.
+unsafe extern "C" fn log_message(
+    environment: *mut c_void,
+    status: fmi3Status,
+    category: fmi3String,
+    message: fmi3String,
+) {
+    assert_eq!(environment, env(), "logMessage got another instanceEnvironment");
+    assert!((0..=4).contains(&status), "logMessage status {status}");
+    unsafe {
+        let (category, message) = (CStr::from_ptr(category), CStr::from_ptr(message));
+        if trace() {
+            eprintln!("      [{status} {}] {}", category.to_string_lossy(), message.to_string_lossy());
+        }
+        std::hint::black_box(category.to_bytes().len() + message.to_bytes().len());
+        if status == ERROR {
+            LAST_ERROR.with(|e| *e.borrow_mut() = message.to_string_lossy().into_owned());
+        }
+    }
+}
+
+/// An FMU-state handle handed out, whose it is and whether it is still valid.
+#[derive(Clone, Copy, Debug)]
+struct Handle {
+    h: fmi3FMUState,
+    owner: u64,
+    live: bool,
+}
+
+#[derive(Clone, Copy)]
+struct Inst {
+    c: fmi3Instance,
+    /// Unique per instantiation (handles are the instance's, not the slot's).
+    id: u64,
+    /// What the model expects.
+    phase: Phase,
+}
+
+struct World {
+    slots: [Option<Inst>; 2],
+    next_id: u64,
+    handles: Vec<Handle>,
+}
+
+fn name_of(vr: u32) -> Option<&'static str> {
+    VARIABLES.get(vr as usize).map(|v| v.name)
+}
+
+/// Keeps a fuzz input fast, as call_sequence does: no mesh finer than 6 elements, internal
+/// step not below 1 ms, finite step sizes of at most 0.5 s (non-positive, NaN, inf and huge
+/// — past 1e9 internal steps, refused — are passed unchanged).
+fn tame_int(vr: u32, v: i64) -> i64 {
+    match name_of(vr) {
+        Some("n_elements_length" | "n_elements_width" | "n_modes_length" | "n_modes_width") => {
+            v % 7
+        }
+        _ => v,
+    }
+}
+
+fn tame_real(vr: u32, v: f64) -> f64 {
+    match name_of(vr) {
+        Some("max_internal_step") if v.is_finite() && v > 0.0 => v.max(1e-3),
+        Some("n_elements_length" | "n_elements_width" | "n_modes_length" | "n_modes_width") => {
+            v % 7.0
+        }
+        _ => v,
+    }
+}
+
+fn tame_h(h: f64) -> f64 {
+    if h.is_finite() && h > 0.5 && h < 1e12 {
+        0.5 * h / (1.0 + h)
+    } else {
+        h
+    }
+}
+
+fn is(vr: u32, causality: Causality) -> bool {
+    VARIABLES
+        .get(vr as usize)
+        .is_some_and(|v| v.causality == causality)
+}
+
+/// nValues: one per reference, or one short (which must be refused).
+fn count(n: usize, short: bool) -> usize {
+    if short && n > 0 { n - 1 } else { n }
+}
+
+fn actual(c: fmi3Instance) -> (Phase, f64) {
+    // SAFETY: a non-NULL fmi3Instance is a live Box<flexplate::fmi3::Instance> (src/fmi3/ffi.rs),
+    // not in use by any call now.
+    let i = unsafe { &*c.cast::<flexplate::fmi3::Instance>() };
+    (i.phase(), i.time())
+}
+
+impl World {
+    fn c(&self, slot: bool) -> fmi3Instance {
+        self.slots[slot as usize].map_or(null_mut(), |i| i.c)
+    }
+
+    fn id(&self, slot: bool) -> Option<u64> {
+        self.slots[slot as usize].map(|i| i.id)
+    }
+
+    /// Applies the model to a call's status; true if the call went through (not fmi3Error).
+    fn check(&mut self, slot: bool, kind: Kind, what: &str, status: fmi3Status) -> bool {
+        if trace() {
+            eprintln!("    {what} -> {status}");
+        }
+        assert!(
+            (OK..=ERROR).contains(&status),
+            "{what}: status {status} (fmi3Fatal or not an fmi3Status)"
+        );
+        let Some(inst) = self.slots[slot as usize].as_mut() else {
+            assert_eq!(status, ERROR, "{what} on a NULL instance");
+            return false;
+        };
+        if !allowed(kind, inst.phase) {
+            assert_eq!(
+                status, ERROR,
+                "{what} in {:?} must return fmi3Error",
+                inst.phase
+            );
+        }
+        if status == ERROR {
+            inst.phase = Phase::Terminated;
+            return false;
+        }
+        match kind {
+            Kind::Enter => inst.phase = Phase::InitializationMode,
+            Kind::Exit => inst.phase = Phase::StepMode,
+            Kind::Terminate => inst.phase = Phase::Terminated,
+            Kind::Reset => inst.phase = Phase::Instantiated,
+            _ => {}
+        }
+        true
+    }
+
+    /// Requires fmi3Error (a refused argument) and applies it.
+    fn refused(&mut self, slot: bool, what: &str, status: fmi3Status) {
+        assert_eq!(status, ERROR, "{what} must return fmi3Error");
+        self.check(slot, Kind::Anywhere, what, status);
+    }
+
+    /// The model's state against the instance's, after every operation.
+    fn sync(&self) {
+        for inst in self.slots.iter().flatten() {
+            let (phase, _) = actual(inst.c);
+            assert_eq!(phase, inst.phase, "instance {} is not in the state the model says", inst.id);
+        }
+    }
+
+    /// The handle the input picks (NULL one time in len + 1), and whether it is `slot`'s.
+    fn pick(&self, slot: bool, i: u8) -> (fmi3FMUState, bool) {
+        let k = i as usize % (self.handles.len() + 1);
+        match self.handles.get(k) {
+            None => (null_mut(), false),
+            Some(h) => (h.h, h.live && Some(h.owner) == self.id(slot)),
+        }
+    }
+
+    fn issue(&mut self, slot: bool, h: fmi3FMUState) {
+        assert!(!h.is_null(), "a successful call handed out a NULL FMU state");
+        assert!(
+            self.handles.iter().all(|k| !(k.live && k.h == h)),
+            "FMU state handle {h:?} handed out twice"
+        );
+        let owner = self.id(slot).expect("an instance");
+        if self.handles.len() >= 32 {
+            // Forget the oldest stale handle (a live one stays, to be freed with its instance).
+            if let Some(k) = self.handles.iter().position(|k| !k.live) {
+                self.handles.remove(k);
+            }
+        }
+        self.handles.push(Handle { h, owner, live: true });
+    }
+
+    fn small_mesh(&mut self, slot: bool) {
+        let vrs = [harness::vr("n_elements_length"), harness::vr("n_elements_width")];
+        let s = unsafe { fmi3SetInt32(self.c(slot), vrs.as_ptr(), 2, harness::SMALL_MESH.as_ptr(), 2) };
+        assert_eq!(s, OK, "small mesh");
+    }
+
+    fn free(&mut self, slot: bool) {
+        if let Some(inst) = self.slots[slot as usize].take() {
+            for h in &mut self.handles {
+                if h.owner == inst.id {
+                    h.live = false;
+                }
+            }
+            unsafe { fmi3FreeInstance(inst.c) };
+        }
+    }
+
+    unsafe fn run(&mut self, op: Op) {
+        unsafe {
+            match op {
+                Op::Instantiate {
+                    slot,
+                    name,
+                    token,
+                    event_mode_used,
+                    early_return_allowed,
+                    required_intermediate,
+                    logging,
+                    resources,
+                } => {
+                    self.free(slot);
+                    let name_c = match name {
+                        1 => Some(c" \t"),
+                        2 => None,
+                        _ => Some(c"fuzz"),
+                    };
+                    let good = CString::new(INSTANTIATION_TOKEN).unwrap();
+                    let token_c = match token {
+                        1 => Some(c"{00000000-0000-0000-0000-000000000000}".to_owned()),
+                        2 => None,
+                        _ => Some(good),
+                    };
+                    let required = [0u32];
+                    let c = fmi3InstantiateCoSimulation(
+                        name_c.map_or(null(), |n| n.as_ptr()),
+                        token_c.as_ref().map_or(null(), |t| t.as_ptr()),
+                        if resources { c"file:///nonexistent/".as_ptr() } else { null() },
+                        0,
+                        logging as fmi3Boolean,
+                        event_mode_used as fmi3Boolean,
+                        early_return_allowed as fmi3Boolean,
+                        required.as_ptr(),
+                        required_intermediate as usize,
+                        env(),
+                        Some(log_message),
+                        None,
+                    );
+                    let expect = name != 1
+                        && name != 2
+                        && token != 1
+                        && token != 2
+                        && !event_mode_used
+                        && !required_intermediate;
+                    assert_eq!(!c.is_null(), expect, "fmi3InstantiateCoSimulation");
+                    if !c.is_null() {
+                        self.next_id += 1;
+                        self.slots[slot as usize] = Some(Inst {
+                            c,
+                            id: self.next_id,
+                            phase: Phase::Instantiated,
+                        });
+                        assert_eq!(actual(c), (Phase::Instantiated, 0.0));
+                        self.small_mesh(slot);
+                    }
+                }
+                Op::InstantiateOther { scheduled } => {
+                    let (name, token) = (c"fuzz".as_ptr(), CString::new(INSTANTIATION_TOKEN).unwrap());
+                    let c = if scheduled {
+                        fmi3InstantiateScheduledExecution(
+                            name, token.as_ptr(), null(), 0, 1, env(), Some(log_message), None, None, None,
+                        )
+                    } else {
+                        fmi3InstantiateModelExchange(name, token.as_ptr(), null(), 0, 1, env(), Some(log_message))
+                    };
+                    assert!(c.is_null(), "Model Exchange / Scheduled Execution instantiated");
+                }
+                Op::Free { slot } => self.free(slot),
+                Op::Enter {
+                    slot,
+                    tol,
+                    start,
+                    stop,
+                } => {
+                    let s = fmi3EnterInitializationMode(
+                        self.c(slot),
+                        tol.is_some() as fmi3Boolean,
+                        tol.unwrap_or(0.0),
+                        start,
+                        stop.is_some() as fmi3Boolean,
+                        stop.unwrap_or(0.0),
+                    );
+                    self.check(slot, Kind::Enter, "fmi3EnterInitializationMode", s);
+                }
+                Op::Exit { slot } => {
+                    let s = fmi3ExitInitializationMode(self.c(slot));
+                    self.check(slot, Kind::Exit, "fmi3ExitInitializationMode", s);
+                }
+                Op::Terminate { slot } => {
+                    let s = fmi3Terminate(self.c(slot));
+                    self.check(slot, Kind::Terminate, "fmi3Terminate", s);
+                }
+                Op::Reset { slot } => {
+                    let s = fmi3Reset(self.c(slot));
+                    if self.check(slot, Kind::Reset, "fmi3Reset", s) {
+                        assert_eq!(actual(self.c(slot)).1, 0.0, "time after fmi3Reset");
+                        self.small_mesh(slot);
+                    }
+                }
+                Op::DebugLogging { slot, on, which } => {
+                    let names = [c"logEvents", c"logStatusError", c"logAll", c"nonsense"];
+                    let cat = names[which as usize % names.len()].as_ptr();
+                    let n = (which / 4) as usize % 2;
+                    let s = fmi3SetDebugLogging(self.c(slot), on as fmi3Boolean, n, &cat);
+                    self.check(slot, Kind::Anywhere, "fmi3SetDebugLogging", s);
+                }
+                Op::SetFloat64 {
+                    slot,
+                    refs,
+                    values,
+                    short,
+                } => {
+                    let vrs = refs.vrs();
+                    let v: Vec<f64> = vrs.iter().zip(values).map(|(&r, v)| tame_real(r, v)).collect();
+                    let n = count(vrs.len(), short);
+                    let s = fmi3SetFloat64(self.c(slot), vrs.as_ptr(), vrs.len(), v.as_ptr(), n);
+                    if n != vrs.len() || vrs.contains(&TIME) {
+                        self.refused(slot, "fmi3SetFloat64 (count mismatch or time)", s);
+                    } else {
+                        self.check(slot, Kind::Set, "fmi3SetFloat64", s);
+                    }
+                }
+                Op::GetFloat64 { slot, refs, short } => {
+                    let vrs = refs.vrs();
+                    let n = count(vrs.len(), short);
+                    let mut out = vec![f64::NAN; vrs.len()];
+                    let s = fmi3GetFloat64(self.c(slot), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n);
+                    if n != vrs.len() {
+                        self.refused(slot, "fmi3GetFloat64 (count mismatch)", s);
+                    } else if self.check(slot, Kind::Anywhere, "fmi3GetFloat64", s) && s == OK {
+                        assert!(out.iter().all(|v| v.is_finite()), "non-finite output {vrs:?} = {out:?}");
+                        let t = actual(self.c(slot)).1;
+                        for (&r, &v) in vrs.iter().zip(&out) {
+                            if r == TIME {
+                                assert_eq!(v, t, "time");
+                            }
+                        }
+                    }
+                }
+                Op::SetInt32 {
+                    slot,
+                    refs,
+                    values,
+                    short,
+                } => {
+                    let vrs = refs.vrs();
+                    let v: Vec<i32> = vrs
+                        .iter()
+                        .zip(values)
+                        .map(|(&r, v)| tame_int(r, v as i64) as i32)
+                        .collect();
+                    let n = count(vrs.len(), short);
+                    let s = fmi3SetInt32(self.c(slot), vrs.as_ptr(), vrs.len(), v.as_ptr(), n);
+                    if n != vrs.len() {
+                        self.refused(slot, "fmi3SetInt32 (count mismatch)", s);
+                    } else {
+                        self.check(slot, Kind::Set, "fmi3SetInt32", s);
+                    }
+                }
+                Op::GetInt32 { slot, refs, short } => {
+                    let vrs = refs.vrs();
+                    let n = count(vrs.len(), short);
+                    let mut out = vec![0; vrs.len()];
+                    let s = fmi3GetInt32(self.c(slot), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n);
+                    if n != vrs.len() {
+                        self.refused(slot, "fmi3GetInt32 (count mismatch)", s);
+                    } else {
+                        self.check(slot, Kind::Anywhere, "fmi3GetInt32", s);
+                    }
+                }
+                Op::SetInt64 {
+                    slot,
+                    refs,
+                    values,
+                    short,
+                } => {
+                    let vrs = refs.vrs();
+                    let v: Vec<i64> = vrs.iter().zip(values).map(|(&r, v)| tame_int(r, v)).collect();
+                    let n = count(vrs.len(), short);
+                    let s = fmi3SetInt64(self.c(slot), vrs.as_ptr(), vrs.len(), v.as_ptr(), n);
+                    if n != vrs.len() {
+                        self.refused(slot, "fmi3SetInt64 (count mismatch)", s);
+                    } else {
+                        self.check(slot, Kind::Set, "fmi3SetInt64", s);
+                    }
+                }
+                Op::GetInt64 { slot, refs, short } => {
+                    let vrs = refs.vrs();
+                    let n = count(vrs.len(), short);
+                    let mut out = vec![0; vrs.len()];
+                    let s = fmi3GetInt64(self.c(slot), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n);
+                    if n != vrs.len() {
+                        self.refused(slot, "fmi3GetInt64 (count mismatch)", s);
+                    } else {
+                        self.check(slot, Kind::Anywhere, "fmi3GetInt64", s);
+                    }
+                }
+                Op::SetBoolean {
+                    slot,
+                    refs,
+                    values,
+                    short,
+                } => {
+                    let vrs = refs.vrs();
+                    let n = count(vrs.len(), short);
+                    // Any byte: a malformed C bool must not be undefined behaviour.
+                    let s = fmi3SetBoolean(self.c(slot), vrs.as_ptr(), vrs.len(), values.as_ptr(), n);
+                    if n != vrs.len() {
+                        self.refused(slot, "fmi3SetBoolean (count mismatch)", s);
+                    } else {
+                        self.check(slot, Kind::Set, "fmi3SetBoolean", s);
+                    }
+                }
+                Op::GetBoolean { slot, refs, short } => {
+                    let vrs = refs.vrs();
+                    let n = count(vrs.len(), short);
+                    let mut out = vec![0xAAu8; vrs.len()];
+                    let s = fmi3GetBoolean(self.c(slot), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n);
+                    if n != vrs.len() {
+                        self.refused(slot, "fmi3GetBoolean (count mismatch)", s);
+                    } else if self.check(slot, Kind::Anywhere, "fmi3GetBoolean", s) && s == OK {
+                        assert!(out.iter().all(|&b| b <= 1), "fmi3GetBoolean wrote {out:?}");
+                    }
+                }
+                Op::NoVariables { slot, ty, set, refs } => {
+                    let vrs = refs.vrs();
+                    let n = vrs.len();
+                    let c = self.c(slot);
+                    let (p, k) = (vrs.as_ptr(), n);
+                    let mut buf = [0u64; 4];
+                    let b = buf.as_mut_ptr();
+                    let strs = [c"a".as_ptr(); 4];
+                    let bins = [c"a".as_ptr().cast::<u8>(); 4];
+                    let mut bin_out = [null::<u8>(); 4];
+                    let sizes = [1usize; 4];
+                    let mut sizes_out = [0usize; 4];
+                    let (name, s) = match (ty % 10, set) {
+                        (0, false) => ("fmi3GetFloat32", fmi3GetFloat32(c, p, k, b.cast(), n)),
+                        (0, true) => ("fmi3SetFloat32", fmi3SetFloat32(c, p, k, b.cast(), n)),
+                        (1, false) => ("fmi3GetInt8", fmi3GetInt8(c, p, k, b.cast(), n)),
+                        (1, true) => ("fmi3SetInt8", fmi3SetInt8(c, p, k, b.cast(), n)),
+                        (2, false) => ("fmi3GetUInt8", fmi3GetUInt8(c, p, k, b.cast(), n)),
+                        (2, true) => ("fmi3SetUInt8", fmi3SetUInt8(c, p, k, b.cast(), n)),
+                        (3, false) => ("fmi3GetInt16", fmi3GetInt16(c, p, k, b.cast(), n)),
+                        (3, true) => ("fmi3SetInt16", fmi3SetInt16(c, p, k, b.cast(), n)),
+                        (4, false) => ("fmi3GetUInt16", fmi3GetUInt16(c, p, k, b.cast(), n)),
+                        (4, true) => ("fmi3SetUInt16", fmi3SetUInt16(c, p, k, b.cast(), n)),
+                        (5, false) => ("fmi3GetUInt32", fmi3GetUInt32(c, p, k, b.cast(), n)),
+                        (5, true) => ("fmi3SetUInt32", fmi3SetUInt32(c, p, k, b.cast(), n)),
+                        (6, false) => ("fmi3GetUInt64", fmi3GetUInt64(c, p, k, b.cast(), n)),
+                        (6, true) => ("fmi3SetUInt64", fmi3SetUInt64(c, p, k, b.cast(), n)),
+                        (7, false) => {
+                            let mut out = [null(); 4];
+                            ("fmi3GetString", fmi3GetString(c, p, k, out.as_mut_ptr(), n))
+                        }
+                        (7, true) => ("fmi3SetString", fmi3SetString(c, p, k, strs.as_ptr(), n)),
+                        (8, false) => (
+                            "fmi3GetBinary",
+                            fmi3GetBinary(c, p, k, sizes_out.as_mut_ptr(), bin_out.as_mut_ptr(), n),
+                        ),
+                        (8, true) => (
+                            "fmi3SetBinary",
+                            fmi3SetBinary(c, p, k, sizes.as_ptr(), bins.as_ptr(), n),
+                        ),
+                        (_, false) => ("fmi3GetClock", fmi3GetClock(c, p, k, b.cast())),
+                        (_, true) => ("fmi3SetClock", fmi3SetClock(c, p, k, b.cast())),
+                    };
+                    if n > 0 {
+                        self.refused(slot, name, s);
+                    } else {
+                        let kind = if set { Kind::Set } else { Kind::Anywhere };
+                        if self.check(slot, kind, name, s) {
+                            assert_eq!(s, OK, "{name} of no value reference");
+                        }
+                    }
+                }
+                Op::DoStep {
+                    slot,
+                    at_time,
+                    t,
+                    h,
+                    results,
+                } => {
+                    let c = self.c(slot);
+                    let before = if c.is_null() { None } else { Some(actual(c).1) };
+                    let now = match before {
+                        Some(time) if at_time => time,
+                        _ => t,
+                    };
+                    let h = tame_h(h);
+                    let (mut event, mut terminate, mut early, mut last) = (7u8, 7u8, 7u8, f64::NAN);
+                    let s = if results {
+                        fmi3DoStep(c, now, h, 0, &mut event, &mut terminate, &mut early, &mut last)
+                    } else {
+                        fmi3DoStep(c, now, h, 1, null_mut(), null_mut(), null_mut(), null_mut())
+                    };
+                    let went = self.check(slot, Kind::DoStep, "fmi3DoStep", s);
+                    if went && results {
+                        assert_eq!((event, terminate, early), (0, 0, 0), "fmi3DoStep flags");
+                        assert!(last.is_finite(), "lastSuccessfulTime {last}");
+                        assert_eq!(last, actual(c).1, "lastSuccessfulTime is not the time reached");
+                    }
+                    if went && s == DISCARD {
+                        assert_eq!(Some(actual(c).1), before, "fmi3Discard moved the time");
+                    }
+                    if went && s <= 1 {
+                        let reached = actual(c).1;
+                        assert!(reached >= before.unwrap(), "time went back: {before:?} -> {reached}");
+                    }
+                }
+                Op::GetState { slot, reuse } => {
+                    let (mut s_h, own) = match reuse {
+                        Some(i) => self.pick(slot, i),
+                        None => (null_mut(), false),
+                    };
+                    let given = s_h;
+                    let s = fmi3GetFMUState(self.c(slot), &mut s_h);
+                    if self.c(slot).is_null() {
+                        self.check(slot, Kind::Anywhere, "fmi3GetFMUState", s);
+                    } else if !given.is_null() && !own {
+                        self.refused(slot, "fmi3GetFMUState into a handle not the instance's", s);
+                    } else {
+                        assert_eq!(s, OK, "fmi3GetFMUState");
+                        self.check(slot, Kind::Anywhere, "fmi3GetFMUState", s);
+                        if given.is_null() {
+                            self.issue(slot, s_h);
+                        } else {
+                            assert_eq!(s_h, given, "fmi3GetFMUState into a handle changed it");
+                        }
+                    }
+                }
+                Op::SetState { slot, state } => {
+                    let (h, own) = self.pick(slot, state);
+                    let s = fmi3SetFMUState(self.c(slot), h);
+                    if self.c(slot).is_null() {
+                        self.check(slot, Kind::Anywhere, "fmi3SetFMUState", s);
+                    } else if !own {
+                        self.refused(slot, "fmi3SetFMUState of a handle not the instance's", s);
+                    } else {
+                        // A state the instance handed out is its own. It may hold what cannot be
+                        // restored: finite but huge inputs (omega_2 = 6e175) are accepted and give
+                        // a plate of non-finite values, which fmi3GetFMUState saves with fmi3OK and
+                        // fmi3SetFMUState refuses ("unusable FMU state: state holds non-finite
+                        // values"; reported, src/ not changed here). Any other refusal is a bug.
+                        assert!(
+                            s <= 1 || last_error().contains("unusable FMU state"),
+                            "fmi3SetFMUState of the instance's own state: {s}: {}",
+                            last_error()
+                        );
+                        self.check(slot, Kind::Anywhere, "fmi3SetFMUState", s);
+                        // The state machine state is the saved one.
+                        let inst = self.slots[slot as usize].as_mut().unwrap();
+                        inst.phase = actual(inst.c).0;
+                    }
+                }
+                Op::FreeState { slot, state } => {
+                    let (given, own) = self.pick(slot, state);
+                    let mut h = given;
+                    let s = fmi3FreeFMUState(self.c(slot), &mut h);
+                    if self.c(slot).is_null() {
+                        self.check(slot, Kind::Anywhere, "fmi3FreeFMUState", s);
+                    } else if given.is_null() {
+                        assert_eq!(s, OK, "fmi3FreeFMUState of NULL");
+                        self.check(slot, Kind::Anywhere, "fmi3FreeFMUState", s);
+                    } else if !own {
+                        self.refused(slot, "fmi3FreeFMUState of a handle not the instance's", s);
+                    } else {
+                        assert_eq!(s, OK, "fmi3FreeFMUState");
+                        assert!(h.is_null(), "fmi3FreeFMUState left the handle");
+                        self.check(slot, Kind::Anywhere, "fmi3FreeFMUState", s);
+                        for k in &mut self.handles {
+                            if k.h == given {
+                                k.live = false;
+                            }
+                        }
+                    }
+                }
+                Op::Serialize {
+                    slot,
+                    state,
+                    short,
+                    flip,
+                    cut,
+                    to_other,
+                    reuse,
+                } => {
+                    let c = self.c(slot);
+                    let (h, own) = self.pick(slot, state);
+                    let mut size = usize::MAX;
+                    let s = fmi3SerializedFMUStateSize(c, h, &mut size);
+                    if c.is_null() {
+                        self.check(slot, Kind::Anywhere, "fmi3SerializedFMUStateSize", s);
+                        return;
+                    }
+                    if !own {
+                        self.refused(slot, "fmi3SerializedFMUStateSize of a handle not the instance's", s);
+                        return;
+                    }
+                    assert_eq!(s, OK, "fmi3SerializedFMUStateSize");
+                    self.check(slot, Kind::Anywhere, "fmi3SerializedFMUStateSize", s);
+                    assert!(size > 0 && size < 1 << 24, "size {size}");
+                    let mut buf = vec![0u8; size];
+                    if short {
+                        let s = fmi3SerializeFMUState(c, h, buf.as_mut_ptr(), size - 1);
+                        self.refused(slot, "fmi3SerializeFMUState into a short buffer", s);
+                        return;
+                    }
+                    let s = fmi3SerializeFMUState(c, h, buf.as_mut_ptr(), size);
+                    assert_eq!(s, OK, "fmi3SerializeFMUState");
+                    self.check(slot, Kind::Anywhere, "fmi3SerializeFMUState", s);
+                    let mut mutated = false;
+                    if let Some((at, x)) = flip
+                        && x != 0
+                    {
+                        let i = at as usize % buf.len();
+                        buf[i] ^= x;
+                        mutated = true;
+                    }
+                    if let Some(n) = cut
+                        && (n as usize) < buf.len()
+                    {
+                        buf.truncate(n as usize);
+                        mutated = true;
+                    }
+                    let target = if to_other { !slot } else { slot };
+                    let (given, reuse_own) = match reuse {
+                        Some(i) => self.pick(target, i),
+                        None => (null_mut(), false),
+                    };
+                    let mut out = given;
+                    let s = fmi3DeserializeFMUState(self.c(target), buf.as_ptr(), buf.len(), &mut out);
+                    if self.c(target).is_null() {
+                        self.check(target, Kind::Anywhere, "fmi3DeserializeFMUState", s);
+                    } else if !given.is_null() && !reuse_own {
+                        self.refused(target, "fmi3DeserializeFMUState into a handle not the instance's", s);
+                    } else if self.check(target, Kind::Anywhere, "fmi3DeserializeFMUState", s) {
+                        if given.is_null() {
+                            self.issue(target, out);
+                        } else {
+                            assert_eq!(out, given, "fmi3DeserializeFMUState into a handle changed it");
+                        }
+                    } else {
+                        assert!(mutated, "an unmutated serialized state was refused");
+                    }
+                }
+                Op::Derivative {
+                    slot,
+                    adjoint,
+                    unknowns,
+                    knowns,
+                    seed,
+                    short,
+                } => {
+                    let (u, k) = (unknowns.vrs(), knowns.vrs());
+                    let (n_seed, n_sens) = if adjoint { (u.len(), k.len()) } else { (k.len(), u.len()) };
+                    let n_seed_passed = count(n_seed, short);
+                    let mut sens = vec![f64::NAN; n_sens];
+                    let c = self.c(slot);
+                    let (f, name): (unsafe extern "C" fn(_, _, _, _, _, _, _, _, _) -> _, _) = if adjoint {
+                        (fmi3GetAdjointDerivative, "fmi3GetAdjointDerivative")
+                    } else {
+                        (fmi3GetDirectionalDerivative, "fmi3GetDirectionalDerivative")
+                    };
+                    let s = f(
+                        c,
+                        u.as_ptr(),
+                        u.len(),
+                        k.as_ptr(),
+                        k.len(),
+                        seed.as_ptr(),
+                        n_seed_passed,
+                        sens.as_mut_ptr(),
+                        n_sens,
+                    );
+                    let bad_refs = !u.iter().all(|&r| is(r, Causality::Output))
+                        || !k.iter().all(|&r| is(r, Causality::Input));
+                    if !c.is_null() && (bad_refs || n_seed_passed != n_seed) {
+                        self.refused(slot, &format!("{name} of non-outputs/non-inputs or a short seed"), s);
+                    } else if self.check(slot, Kind::Derivative, name, s)
+                        && s == OK
+                        && seed[..n_seed].iter().all(|v| v.is_finite() && v.abs() < 1e6)
+                    {
+                        assert!(sens.iter().all(|v| v.is_finite()), "{name}: {sens:?}");
+                    }
+                }
+                Op::Dependencies { slot, vr } => {
+                    let vr = Refs { n: 1, raw: [vr, 0, 0, 0] }.vrs()[0];
+                    let c = self.c(slot);
+                    let mut n = usize::MAX;
+                    let s = fmi3GetNumberOfVariableDependencies(c, vr, &mut n);
+                    if !self.check(slot, Kind::Anywhere, "fmi3GetNumberOfVariableDependencies", s) {
+                        return;
+                    }
+                    assert!(is(vr, Causality::Output), "dependencies of a non-output {vr}");
+                    assert!(n <= VARIABLES.len(), "{n} dependencies");
+                    let (mut e, mut ind, mut ei, mut kinds) = (vec![9; n], vec![u32::MAX; n], vec![9; n], vec![0; n]);
+                    let s = fmi3GetVariableDependencies(
+                        c,
+                        vr,
+                        e.as_mut_ptr(),
+                        ind.as_mut_ptr(),
+                        ei.as_mut_ptr(),
+                        kinds.as_mut_ptr(),
+                        n,
+                    );
+                    assert_eq!(s, OK, "fmi3GetVariableDependencies");
+                    self.check(slot, Kind::Anywhere, "fmi3GetVariableDependencies", s);
+                    assert!(e.iter().chain(&ei).all(|&x| x == 0));
+                    assert!(kinds.iter().all(|&x| x == flexplate::fmi3::FMI3_DEPENDENT));
+                    assert!(ind.iter().all(|&r| is(r, Causality::Input) || is(r, Causality::Parameter)), "{ind:?}");
+                }
+                Op::Refused { slot, which } => {
+                    let c = self.c(slot);
+                    let vr = 0u32;
+                    let (mut b, mut f, mut u, mut q, mut z) = ([0u8; 6], [0.0f64; 4], [0u64; 4], [0i32; 4], 0usize);
+                    let bp = b.as_mut_ptr();
+                    let (name, s) = match which % 26 {
+                        0 => ("fmi3EnterEventMode", fmi3EnterEventMode(c)),
+                        1 => ("fmi3EnterStepMode", fmi3EnterStepMode(c)),
+                        2 => ("fmi3EvaluateDiscreteStates", fmi3EvaluateDiscreteStates(c)),
+                        3 => (
+                            "fmi3UpdateDiscreteStates",
+                            fmi3UpdateDiscreteStates(c, bp, bp.add(1), bp.add(2), bp.add(3), bp.add(4), f.as_mut_ptr()),
+                        ),
+                        4 => ("fmi3EnterConfigurationMode", fmi3EnterConfigurationMode(c)),
+                        5 => ("fmi3ExitConfigurationMode", fmi3ExitConfigurationMode(c)),
+                        6 => (
+                            "fmi3GetIntervalDecimal",
+                            fmi3GetIntervalDecimal(c, &vr, 1, f.as_mut_ptr(), q.as_mut_ptr()),
+                        ),
+                        7 => (
+                            "fmi3GetIntervalFraction",
+                            fmi3GetIntervalFraction(c, &vr, 1, u.as_mut_ptr(), u.as_mut_ptr().add(1), q.as_mut_ptr()),
+                        ),
+                        8 => ("fmi3GetShiftDecimal", fmi3GetShiftDecimal(c, &vr, 1, f.as_mut_ptr())),
+                        9 => (
+                            "fmi3GetShiftFraction",
+                            fmi3GetShiftFraction(c, &vr, 1, u.as_mut_ptr(), u.as_mut_ptr().add(1)),
+                        ),
+                        10 => ("fmi3SetIntervalDecimal", fmi3SetIntervalDecimal(c, &vr, 1, f.as_ptr())),
+                        11 => (
+                            "fmi3SetIntervalFraction",
+                            fmi3SetIntervalFraction(c, &vr, 1, u.as_ptr(), u.as_ptr().add(1)),
+                        ),
+                        12 => ("fmi3SetShiftDecimal", fmi3SetShiftDecimal(c, &vr, 1, f.as_ptr())),
+                        13 => (
+                            "fmi3SetShiftFraction",
+                            fmi3SetShiftFraction(c, &vr, 1, u.as_ptr(), u.as_ptr().add(1)),
+                        ),
+                        14 => ("fmi3ActivateModelPartition", fmi3ActivateModelPartition(c, 0, 0.0)),
+                        15 => ("fmi3EnterContinuousTimeMode", fmi3EnterContinuousTimeMode(c)),
+                        16 => (
+                            "fmi3CompletedIntegratorStep",
+                            fmi3CompletedIntegratorStep(c, 1, bp, bp.add(1)),
+                        ),
+                        17 => ("fmi3SetTime", fmi3SetTime(c, 1.0)),
+                        18 => ("fmi3SetContinuousStates", fmi3SetContinuousStates(c, f.as_ptr(), 4)),
+                        19 => (
+                            "fmi3GetContinuousStateDerivatives",
+                            fmi3GetContinuousStateDerivatives(c, f.as_mut_ptr(), 4),
+                        ),
+                        20 => ("fmi3GetEventIndicators", fmi3GetEventIndicators(c, f.as_mut_ptr(), 4)),
+                        21 => ("fmi3GetContinuousStates", fmi3GetContinuousStates(c, f.as_mut_ptr(), 4)),
+                        22 => (
+                            "fmi3GetNominalsOfContinuousStates",
+                            fmi3GetNominalsOfContinuousStates(c, f.as_mut_ptr(), 4),
+                        ),
+                        23 => ("fmi3GetNumberOfEventIndicators", fmi3GetNumberOfEventIndicators(c, &mut z)),
+                        24 => ("fmi3GetNumberOfContinuousStates", fmi3GetNumberOfContinuousStates(c, &mut z)),
+                        _ => {
+                            let order = [1i32];
+                            (
+                                "fmi3GetOutputDerivatives",
+                                fmi3GetOutputDerivatives(c, &vr, 1, order.as_ptr(), f.as_mut_ptr(), 1),
+                            )
+                        }
+                    };
+                    self.check(slot, Kind::Refused, name, s);
+                    std::hint::black_box((&mut b, &mut f, &mut u, &mut q, &mut z));
+                }
+                Op::NullArgs { slot } => {
+                    let c = self.c(slot);
+                    let calls = [
+                        ("fmi3GetFloat64 NULL", fmi3GetFloat64(c, null(), 3, null_mut(), 3)),
+                        ("fmi3SetFloat64 NULL", fmi3SetFloat64(c, null(), 2, null(), 2)),
+                        ("fmi3GetFMUState NULL", fmi3GetFMUState(c, null_mut())),
+                        ("fmi3SerializedFMUStateSize NULL", fmi3SerializedFMUStateSize(c, null_mut(), null_mut())),
+                        ("fmi3DeserializeFMUState NULL", fmi3DeserializeFMUState(c, null(), 5, null_mut())),
+                        ("fmi3SetDebugLogging NULL", fmi3SetDebugLogging(c, 1, 2, null())),
+                        ("fmi3GetNumberOfVariableDependencies NULL", fmi3GetNumberOfVariableDependencies(c, 0, null_mut())),
+                    ];
+                    for (name, s) in calls {
+                        self.refused(slot, name, s);
+                    }
+                    // NULL with n = 0 is an empty array.
+                    let s = fmi3GetFloat64(c, null(), 0, null_mut(), 0);
+                    if self.check(slot, Kind::Anywhere, "fmi3GetFloat64 (NULL, 0)", s) {
+                        assert_eq!(s, OK, "fmi3GetFloat64 (NULL, 0)");
+                    }
+                    // fmi3FreeFMUState(instance, NULL) is ignored.
+                    let s = fmi3FreeFMUState(c, null_mut());
+                    self.check(slot, Kind::Anywhere, "fmi3FreeFMUState(NULL)", s);
+                    fmi3FreeInstance(null_mut());
+                }
+            }
+        }
+    }
+}
+
+/// FMI3_FUZZ_TRACE=1: each op and each call's status on stderr (to read a reproducer).
+fn trace() -> bool {
+    static TRACE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *TRACE.get_or_init(|| std::env::var_os("FMI3_FUZZ_TRACE").is_some())
+}
+
+fuzz_target!(|ops: Vec<Op>| {
+    let mut w = World {
+        slots: [None, None],
+        next_id: 0,
+        handles: Vec::new(),
+    };
+    for op in ops.into_iter().take(64) {
+        if trace() {
+            eprintln!("{op:?}");
+        }
+        unsafe { w.run(op) };
+        w.sync();
+    }
+    w.free(false);
+    w.free(true);
+});

@@ -1,0 +1,178 @@
+//! The operations of the fmi3_call_sequence target (shared with make_seeds, which writes seed
+//! inputs that decode to them). Fixed-size fields only, so that a seed is easy to write: each op
+//! of the input's Vec<Op> is preceded by a byte with the low bit set (more to come), an
+//! enum's variant is a u32 (little-endian) `t` with `t * variants >> 32` its index, then the
+//! fields in order (bool: a byte, low bit; Option: a bool, then the value; numbers
+//! little-endian).
+#![allow(dead_code)]
+
+use arbitrary::Arbitrary;
+use flexplate::variables::VARIABLES;
+
+pub const TIME: u32 = flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
+
+/// Up to four value references (`n` % 5 of them).
+#[derive(Arbitrary, Debug, Clone, Copy)]
+pub struct Refs {
+    pub n: u8,
+    pub raw: [u8; 4],
+}
+
+impl Refs {
+    pub fn vrs(self) -> Vec<u32> {
+        let n = VARIABLES.len() as u32;
+        self.raw[..(self.n % 5) as usize]
+            .iter()
+            .map(|&b| match b {
+                255 => u32::MAX,
+                254 | 253 => TIME,
+                252 => TIME + 1,
+                // Mostly valid references, some just past the table.
+                _ => b as u32 % (n + 3),
+            })
+            .collect()
+    }
+}
+
+#[derive(Arbitrary, Debug)]
+pub enum Op {
+    Instantiate {
+        slot: bool,
+        /// 0: "fuzz", 1: blank, 2: NULL (others "fuzz").
+        name: u8,
+        /// 0: the token, 1: a wrong one, 2: NULL (others the token).
+        token: u8,
+        event_mode_used: bool,
+        early_return_allowed: bool,
+        required_intermediate: bool,
+        logging: bool,
+        resources: bool,
+    },
+    /// fmi3InstantiateModelExchange / fmi3InstantiateScheduledExecution: always NULL.
+    InstantiateOther {
+        scheduled: bool,
+    },
+    Free {
+        slot: bool,
+    },
+    Enter {
+        slot: bool,
+        tol: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    },
+    Exit {
+        slot: bool,
+    },
+    Terminate {
+        slot: bool,
+    },
+    Reset {
+        slot: bool,
+    },
+    DebugLogging {
+        slot: bool,
+        on: bool,
+        which: u8,
+    },
+    SetFloat64 {
+        slot: bool,
+        refs: Refs,
+        values: [f64; 4],
+        short: bool,
+    },
+    GetFloat64 {
+        slot: bool,
+        refs: Refs,
+        short: bool,
+    },
+    SetInt32 {
+        slot: bool,
+        refs: Refs,
+        values: [i32; 4],
+        short: bool,
+    },
+    GetInt32 {
+        slot: bool,
+        refs: Refs,
+        short: bool,
+    },
+    SetInt64 {
+        slot: bool,
+        refs: Refs,
+        values: [i64; 4],
+        short: bool,
+    },
+    GetInt64 {
+        slot: bool,
+        refs: Refs,
+        short: bool,
+    },
+    SetBoolean {
+        slot: bool,
+        refs: Refs,
+        values: [u8; 4],
+        short: bool,
+    },
+    GetBoolean {
+        slot: bool,
+        refs: Refs,
+        short: bool,
+    },
+    /// fmi3Get/Set of a type without variables (Float32, Int8 … UInt64, String, Binary,
+    /// Clock): fmi3Error for any value reference, fmi3OK for none.
+    NoVariables {
+        slot: bool,
+        ty: u8,
+        set: bool,
+        refs: Refs,
+    },
+    DoStep {
+        slot: bool,
+        at_time: bool,
+        t: f64,
+        h: f64,
+        results: bool,
+    },
+    GetState {
+        slot: bool,
+        reuse: Option<u8>,
+    },
+    SetState {
+        slot: bool,
+        state: u8,
+    },
+    FreeState {
+        slot: bool,
+        state: u8,
+    },
+    Serialize {
+        slot: bool,
+        state: u8,
+        short: bool,
+        flip: Option<(u16, u8)>,
+        cut: Option<u16>,
+        to_other: bool,
+        reuse: Option<u8>,
+    },
+    Derivative {
+        slot: bool,
+        adjoint: bool,
+        unknowns: Refs,
+        knowns: Refs,
+        seed: [f64; 4],
+        short: bool,
+    },
+    Dependencies {
+        slot: bool,
+        vr: u8,
+    },
+    Refused {
+        slot: bool,
+        which: u8,
+    },
+    NullArgs {
+        slot: bool,
+    },
+}
+
