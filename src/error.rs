@@ -22,6 +22,9 @@ pub enum Error {
     Singular(String),
     /// A saved state does not fit this model (other build, parameters or a corrupt blob).
     BadState(String),
+    /// Finite inputs or parameters too large for double precision: the accelerations they
+    /// imply overflow.
+    Overflow(String),
 }
 
 impl fmt::Display for Error {
@@ -42,6 +45,7 @@ impl fmt::Display for Error {
             }
             Error::Singular(msg) => write!(f, "singular system: {msg}"),
             Error::BadState(msg) => write!(f, "unusable FMU state: {msg}"),
+            Error::Overflow(msg) => write!(f, "overflow: {msg}"),
         }
     }
 }

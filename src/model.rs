@@ -199,11 +199,11 @@ impl Plate {
         if !t0.is_finite() {
             return Err(Error::InvalidStep(format!("start time {t0} is not finite")));
         }
+        let mut state = State::at_rest(self.sys.n(), t0, hub_b);
+        self.solver.consistent_acceleration(&self.sys, &mut state)?;
         self.hub = hub;
-        self.state = State::at_rest(self.sys.n(), t0, hub_b);
+        self.state = state;
         self.solver.forget_factors();
-        self.solver
-            .consistent_acceleration(&self.sys, &mut self.state);
         self.rates = HubMotion::default();
         self.warned_deflection = false;
         self.warned_spin = false;
@@ -246,10 +246,10 @@ impl Plate {
     /// through (root loads) reflect the new inputs at once.
     pub fn set_hub(&mut self, hub: HubMotion) -> Result<()> {
         let hub_b = self.plate_frame(&hub)?;
-        self.hub = hub;
         if hub_b != self.state.hub {
-            self.solver.change_hub(&self.sys, &mut self.state, &hub_b);
+            self.solver.change_hub(&self.sys, &mut self.state, &hub_b)?;
         }
+        self.hub = hub;
         self.check_spin();
         Ok(())
     }

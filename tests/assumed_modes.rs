@@ -46,7 +46,7 @@ fn tip_history_of(p: &Params, basis: &AssumedModes, omega: f64) -> Vec<f64> {
         .map(|k| {
             let hub = spin_hub(k as f64 * H, omega);
             st.hub = hub;
-            solver.consistent_acceleration(&sys, &mut st);
+            solver.consistent_acceleration(&sys, &mut st).unwrap();
             for _ in 0..substeps {
                 solver.step(&sys, &mut st, dt, &hub).unwrap();
             }

@@ -540,19 +540,51 @@ fn bad_parameters_are_refused_at_exit_initialization_mode() {
 #[test]
 fn outputs_that_overflow_are_an_error_not_a_nan() {
     // Found by the call_sequence fuzz target: a finite but huge input (ω3 = 1.2e190) squares
-    // to inf in the root loads; reading them must fail with a message, never return NaN.
+    // to inf in the root loads; reading them must fail with a message, never return NaN. (The
+    // input jump's overflow check refuses it first; fmi2GetReal's check of every output it
+    // returns stays as the last line.)
     let f = Fmu::new(false);
     assert_eq!(f.setup(0.0, None), OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
     assert_eq!(f.set_real("omega_3", 1.1933787129165535e190), OK);
     let mut v = 0.0;
     let status = unsafe { fmi2GetReal(f.c, &vr("root_force_2"), 1, &mut v) };
-    refused_then_reset(&f, status, "fmi2GetReal", "root_force_2");
+    refused_then_reset(&f, status, "fmi2GetReal", "overflow");
     assert!(
         f.messages()
             .iter()
             .any(|(_, _, m)| m.contains("not finite"))
     );
+}
+
+#[test]
+fn inputs_whose_accelerations_overflow_are_refused_and_nothing_is_lost() {
+    // Found by the fmi3_call_sequence fuzz target: omega_2 = 6.2e175 in initialization made a
+    // plate of NaN accelerations with fmi2OK, whose saved state fmi2SetFMUstate then refused.
+    let huge = 6.2183289929786386e175;
+    let f = Fmu::new(false);
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(f.set_real("omega_2", huge), OK);
+    let status = unsafe { fmi2ExitInitializationMode(f.c) };
+    refused_then_reset(&f, status, "fmi2ExitInitializationMode", "overflow");
+    // In step mode the input jump is refused the same way, and the state before it is kept:
+    // it saves and restores.
+    let g = Fmu::initialized(&[], &[], &[]);
+    run_spin_up(&g, 0.0, 0.01, 5, 10.0);
+    let before = g.get_state();
+    assert_eq!(g.set_real("omega_2", huge), OK); // stored; applied at the next use
+    let mut v = 0.0;
+    let status = unsafe { fmi2GetReal(g.c, &vr("root_moment_2"), 1, &mut v) };
+    assert_eq!(status, ERROR);
+    assert!(
+        g.last_message().contains("overflow"),
+        "{}",
+        g.last_message()
+    );
+    assert_eq!(g.set_state(before), OK);
+    let saved = g.get_state();
+    assert_eq!(g.set_state(saved), OK, "{:?}", g.messages());
 }
 
 #[test]

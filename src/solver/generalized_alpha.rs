@@ -204,6 +204,19 @@ pub struct GeneralizedAlpha {
     pub stats: Stats,
 }
 
+/// An acceleration with a non-finite entry: the hub motion `hub` is too large.
+fn refuse_overflow(acceleration: &[f64], hub: &HubMotion) -> Result<()> {
+    if acceleration.iter().all(|v| v.is_finite()) {
+        return Ok(());
+    }
+    Err(Error::Overflow(format!(
+        "the hub motion (plate frame) omega = {:?} rad/s, domega = {:?} rad/s2, accel = {:?} \
+         m/s2 is too large for the model: the accelerations it implies are not finite in \
+         double precision",
+        hub.omega, hub.domega, hub.accel
+    )))
+}
+
 fn norm_inf(x: &[f64]) -> f64 {
     x.iter().fold(0.0, |m, v| m.max(v.abs()))
 }
@@ -285,8 +298,9 @@ impl GeneralizedAlpha {
 
     /// Replaces `st.a` by the acceleration consistent with the equation of motion at
     /// `st.hub`, m q̈ = f - c q̇ - k q (m is constant, factored once), and starts the
-    /// generalized-α variable there.
-    pub fn consistent_acceleration(&mut self, sys: &System, st: &mut State) {
+    /// generalized-α variable there. Refuses (`st.a` then garbage) a hub motion whose
+    /// acceleration overflows: finite but huge inputs (ω = 1e176 squares to inf).
+    pub fn consistent_acceleration(&mut self, sys: &System, st: &mut State) -> Result<()> {
         sys.load_into(&st.hub, &mut st.a);
         let minus = |op: Combination| op.scaled(-1.0);
         sys.mul_add_ops_into(
@@ -298,14 +312,16 @@ impl GeneralizedAlpha {
             &mut st.a,
         );
         self.mass.solve_in_place(&mut st.a);
+        refuse_overflow(&st.a, &st.hub)?;
         st.a_alpha.clone_from(&st.a);
+        Ok(())
     }
 
     /// Changes the hub motion of `st` to `hub` at the same instant: the acceleration jumps
     /// with the inputs, m Δq̈ = Δf - Δc q̇ - Δk q, and the generalized-α variable with it. Only
     /// the hub terms change (K, m and the Rayleigh damping cancel), so this touches a fraction
-    /// of the matrices.
-    pub fn change_hub(&mut self, sys: &System, st: &mut State, hub: &HubMotion) {
+    /// of the matrices. A jump that overflows is refused and `st` left as it was.
+    pub fn change_hub(&mut self, sys: &System, st: &mut State, hub: &HubMotion) -> Result<()> {
         let difference = |op: Combination| {
             let (new, old) = (sys.coefficients(hub, op), sys.coefficients(&st.hub, op));
             std::array::from_fn(|i| old[i] - new[i]) // -(new - old)
@@ -321,12 +337,14 @@ impl GeneralizedAlpha {
         }
         sys.mul_add_sums_into(&[dc, dk], [&st.v, &st.d], &mut self.change);
         self.mass.solve_in_place(&mut self.change);
+        refuse_overflow(&self.change, hub)?;
         for ((a, a_alpha), c) in st.a.iter_mut().zip(&mut st.a_alpha).zip(&self.change) {
             *a += c;
             *a_alpha += c;
         }
         st.hub = *hub;
         self.memo.held_sweeps = 0;
+        Ok(())
     }
 
     /// The derivative of the consistent acceleration of `st` along the change `direction` of
@@ -576,7 +594,7 @@ mod tests {
             st.d[i] = 1e-3 * ((i * 7) % 11) as f64 - 5e-3;
             st.v[i] = 1e-2 * ((i * 5) % 13) as f64 - 6e-2;
         }
-        solver.consistent_acceleration(sys, &mut st);
+        solver.consistent_acceleration(sys, &mut st).unwrap();
         st
     }
 
@@ -603,7 +621,9 @@ mod tests {
         let e = 0.5;
         let jumped = |solver: &mut GeneralizedAlpha, s: f64| {
             let mut moved = st.clone();
-            solver.change_hub(&sys, &mut moved, &hub.advanced(&direction, s));
+            solver
+                .change_hub(&sys, &mut moved, &hub.advanced(&direction, s))
+                .unwrap();
             moved.a
         };
         let (plus, minus) = (jumped(&mut solver, e), jumped(&mut solver, -e));
@@ -638,9 +658,9 @@ mod tests {
             accel: [0.0, 0.3, -0.4],
         };
         let mut jumped = moving_state(&sys, &mut solver, before);
-        solver.change_hub(&sys, &mut jumped, &after);
+        solver.change_hub(&sys, &mut jumped, &after).unwrap();
         let mut full = jumped.clone();
-        solver.consistent_acceleration(&sys, &mut full);
+        solver.consistent_acceleration(&sys, &mut full).unwrap();
         let scale = norm_inf(&full.a);
         let worst = jumped
             .a
@@ -717,7 +737,7 @@ mod tests {
             accel: [0.0, 0.0, 0.1],
             ..ramp(40)
         };
-        solver.change_hub(&sys, &mut st, &held);
+        solver.change_hub(&sys, &mut st, &held).unwrap();
         assert_eq!(solver.memo().held_sweeps, 0, "counted from the jump");
         for _ in 0..100 {
             solver.step(&sys, &mut st, 0.01, &held).unwrap();
@@ -761,7 +781,7 @@ mod tests {
         let mut worst: f64 = 0.0;
         for k in 0..105 {
             let t = k as f64 * h;
-            solver.change_hub(&sys, &mut st, &spin_up(t));
+            solver.change_hub(&sys, &mut st, &spin_up(t)).unwrap();
             let next = st
                 .hub
                 .advanced(&HubMotion::paper_spin_up_rates(t, 5.0, 20.0), h);
