@@ -623,13 +623,13 @@ impl World {
                     } else if !own {
                         self.refused(slot, "fmi3SetFMUState of a handle not the instance's", s);
                     } else {
-                        // A state the instance handed out is its own. It may hold what cannot be
-                        // restored: finite but huge inputs (omega_2 = 6e175) are accepted and give
-                        // a plate of non-finite values, which fmi3GetFMUState saves with fmi3OK and
-                        // fmi3SetFMUState refuses ("unusable FMU state: state holds non-finite
-                        // values"; reported, src/ not changed here). Any other refusal is a bug.
+                        // A state the instance handed out is its own: it always restores. (This
+                        // target found the case where it did not: finite but huge inputs,
+                        // omega_2 = 6e175, gave a plate of non-finite accelerations that
+                        // fmi3GetFMUState saved and fmi3SetFMUState refused; the overflow is now
+                        // refused when the input is applied.)
                         assert!(
-                            s <= 1 || last_error().contains("unusable FMU state"),
+                            s <= 1,
                             "fmi3SetFMUState of the instance's own state: {s}: {}",
                             last_error()
                         );
