@@ -699,10 +699,8 @@ impl Instance {
 
     // ---- derivatives --------------------------------------------------------------------------
 
-    /// The Jacobian ∂unknowns/∂knowns (row-major, unknowns × knowns) at the current state:
-    /// one column per known from the core's exact directional derivative (the FMI 2 one,
-    /// `fmi2::Instance::get_directional_derivative`) with a unit seed.
-    fn jacobian(&mut self, unknowns: &[u32], knowns: &[u32]) -> CallResult<Vec<f64>> {
+    /// The unknowns must be outputs and the knowns inputs (FMI 3's `time` is neither).
+    fn check_derivative_variables(&self, unknowns: &[u32], knowns: &[u32]) -> CallResult<()> {
         for &vr in unknowns {
             if !matches!(lookup(vr)?, Var::Row(_, v) if v.causality == Causality::Output) {
                 return fail(format!("unknown {vr} is not an output"));
@@ -713,6 +711,14 @@ impl Instance {
                 return fail(format!("known {vr} is not an input"));
             }
         }
+        Ok(())
+    }
+
+    /// The Jacobian ∂unknowns/∂knowns (row-major, unknowns × knowns) at the current state:
+    /// one column per known from the core's exact directional derivative (the FMI 2 one,
+    /// `fmi2::Instance::get_directional_derivative`) with a unit seed.
+    fn jacobian(&mut self, unknowns: &[u32], knowns: &[u32]) -> CallResult<Vec<f64>> {
+        self.check_derivative_variables(unknowns, knowns)?;
         let mut jacobian = vec![0.0; unknowns.len() * knowns.len()];
         let mut column = vec![0.0; unknowns.len()];
         for (c, &known) in knowns.iter().enumerate() {
@@ -725,7 +731,8 @@ impl Instance {
         Ok(jacobian)
     }
 
-    /// fmi3GetDirectionalDerivative: sensitivity = J seed.
+    /// fmi3GetDirectionalDerivative: sensitivity = J seed, one directional derivative of the
+    /// core along the seed (no Jacobian needed).
     pub fn get_directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -747,13 +754,10 @@ impl Instance {
                 unknowns.len()
             ));
         }
-        let j = self.jacobian(unknowns, knowns)?;
-        for (i, s) in sensitivity.iter_mut().enumerate() {
-            *s = (0..knowns.len())
-                .map(|k| j[i * knowns.len() + k] * seed[k])
-                .sum();
-        }
-        Ok(Status::Ok)
+        self.check_derivative_variables(unknowns, knowns)?;
+        self.inner
+            .get_directional_derivative(unknowns, knowns, seed, sensitivity)
+            .and_then(Self::status)
     }
 
     /// fmi3GetAdjointDerivative: sensitivity = Jᵀ seed.
