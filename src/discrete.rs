@@ -198,31 +198,38 @@ impl Discrete {
 /// component, so at most three of its nine entries are non-zero.
 #[derive(Clone, Debug)]
 pub struct Moments {
-    /// (coordinate, component i, [Z_i, X_i, Y_i] there).
-    entries: Vec<(usize, usize, [f64; 3])>,
+    /// For each displacement component i: (coordinate, [Z_i, X_i, Y_i] there).
+    by_component: [Vec<(usize, [f64; 3])>; 3],
 }
 
 impl Moments {
     pub fn new(disc: &Discrete) -> Self {
-        let mut entries = Vec::new();
-        for j in 0..disc.n() {
-            for i in 0..3 {
-                let values = [disc.z[i][j], disc.x[i][j], disc.y[i][j]];
-                if values != [0.0; 3] {
-                    entries.push((j, i, values));
-                }
-            }
-        }
-        Moments { entries }
+        let by_component = std::array::from_fn(|i| {
+            (0..disc.n())
+                .map(|j| (j, [disc.z[i][j], disc.x[i][j], disc.y[i][j]]))
+                .filter(|(_, values)| *values != [0.0; 3])
+                .collect()
+        });
+        Moments { by_component }
     }
 
     /// For each field q: [Z_i · q, X_i · q, Y_i · q] as [[Z·q]_i, [X·q]_i, [Y·q]_i].
     pub fn of<const K: usize>(&self, fields: [&[f64]; K]) -> [[[f64; 3]; 3]; K] {
         let mut out = [[[0.0; 3]; 3]; K];
-        for &(j, i, values) in &self.entries {
-            for (field, moments) in fields.iter().zip(&mut out) {
-                for (moment, value) in moments.iter_mut().zip(values) {
-                    moment[i] += value * field[j];
+        for (i, entries) in self.by_component.iter().enumerate() {
+            // Sums in registers per component, stored once.
+            let mut acc = [[0.0; 3]; K];
+            for &(j, values) in entries {
+                for (sums, field) in acc.iter_mut().zip(&fields) {
+                    let q = field[j];
+                    for (sum, value) in sums.iter_mut().zip(values) {
+                        *sum += value * q;
+                    }
+                }
+            }
+            for (moments, sums) in out.iter_mut().zip(acc) {
+                for (moment, sum) in moments.iter_mut().zip(sums) {
+                    moment[i] = sum;
                 }
             }
         }

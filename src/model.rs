@@ -310,12 +310,9 @@ impl Plate {
         let length = self.params.length;
         let st = &self.state;
         let tips = self.sys.disc.tip_rows.each_ref().map(|r| dot(r, &st.d));
-        let finite =
-            st.d.iter()
-                .chain(&st.v)
-                .chain(&st.a)
-                .chain(&st.a_alpha)
-                .all(|v| v.is_finite());
+        // x · 0 is 0 for a finite x and NaN otherwise: one sum without a branch per entry.
+        let zeros = |x: &[f64]| x.iter().map(|v| v * 0.0).sum::<f64>();
+        let finite = (zeros(&st.d) + zeros(&st.v) + zeros(&st.a) + zeros(&st.a_alpha)) == 0.0;
         let max_tip = tips.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if !finite || max_tip > DIVERGED_DEFLECTION * length {
             let reason = if finite {

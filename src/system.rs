@@ -21,6 +21,73 @@ pub struct Term {
     col: Vec<u32>,
     val: Vec<f64>,
     pos: Vec<u32>,
+    /// The same entries as a dense block, when they nearly fill one (the projected matrices
+    /// of the reduced-order variant): products then run over contiguous rows with no index
+    /// per entry, where the short sparse rows cost more in loop overhead than in arithmetic.
+    block: Option<Block>,
+}
+
+/// A dense block of a matrix: `val` (row-major, `rows.len()` × `cols.len()`) at the rows
+/// `rows` and the columns `cols`.
+#[derive(Clone, Debug)]
+struct Block {
+    rows: Vec<u32>,
+    cols: Vec<u32>,
+    val: Vec<f64>,
+}
+
+/// Largest block column count (the gathered input lives on the stack).
+const BLOCK_MAX_COLS: usize = 64;
+/// A term is stored as a block when its entries fill at least this fraction of it.
+const BLOCK_MIN_FILL: f64 = 0.5;
+
+impl Block {
+    /// The block of the entries (row, col, value), if they fill enough of it.
+    fn of(rows: &[u32], entries: &[(u32, u32, f64)]) -> Option<Block> {
+        let mut cols: Vec<u32> = entries.iter().map(|e| e.1).collect();
+        cols.sort_unstable();
+        cols.dedup();
+        let size = rows.len() * cols.len();
+        if cols.len() > BLOCK_MAX_COLS || (entries.len() as f64) < BLOCK_MIN_FILL * size as f64 {
+            return None;
+        }
+        let mut val = vec![0.0; size];
+        for &(r, c, v) in entries {
+            let i = rows.binary_search(&r).expect("a row of the term");
+            let j = cols.binary_search(&c).expect("a column of the term");
+            val[i * cols.len() + j] = v;
+        }
+        Some(Block {
+            rows: rows.to_vec(),
+            cols,
+            val,
+        })
+    }
+
+    #[inline(always)]
+    fn row_dots(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
+        let n = self.cols.len();
+        let mut x = [0.0; BLOCK_MAX_COLS];
+        for (xj, &c) in x.iter_mut().zip(&self.cols) {
+            *xj = g(c as usize);
+        }
+        let x = &x[..n];
+        for (row, &r) in self.val.chunks_exact(n).zip(&self.rows) {
+            let mut acc = [0.0; 2];
+            let (v2, x2) = (row.chunks_exact(2), x.chunks_exact(2));
+            let tail = v2
+                .remainder()
+                .iter()
+                .zip(x2.remainder())
+                .map(|(v, x)| v * x)
+                .sum::<f64>();
+            for (v, x) in v2.zip(x2) {
+                acc[0] += v[0] * x[0];
+                acc[1] += v[1] * x[1];
+            }
+            f(r as usize, acc[0] + acc[1] + tail);
+        }
+    }
 }
 
 impl Term {
@@ -40,6 +107,7 @@ impl Term {
             col: Vec::with_capacity(entries.len()),
             val: Vec::with_capacity(entries.len()),
             pos: Vec::with_capacity(entries.len()),
+            block: None,
         };
         for (k, &(r, c, p)) in entries.iter().enumerate() {
             if t.rows.last() != Some(&r) {
@@ -51,6 +119,11 @@ impl Term {
             t.pos.push(p);
         }
         t.start.push(entries.len() as u32);
+        let by_row: Vec<(u32, u32, f64)> = entries
+            .iter()
+            .map(|&(r, c, p)| (r, c, values[p as usize]))
+            .collect();
+        t.block = Block::of(&t.rows, &by_row);
         t
     }
 
@@ -65,6 +138,9 @@ impl Term {
     /// partial sums per row, so the additions do not wait on each other.
     #[inline(always)]
     fn row_dots(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
+        if let Some(block) = &self.block {
+            return block.row_dots(g, f);
+        }
         let (mut col, mut val) = (&self.col[..], &self.val[..]);
         for (w, &r) in self.start.windows(2).zip(&self.rows) {
             let len = (w[1] - w[0]) as usize;
@@ -99,10 +175,25 @@ impl Term {
         self.row_dots(|c| x[c], |r, ax| y[r] += s * ax);
     }
 
-    /// y += A (Σₖ sₖ xₖ): K products in one pass over the entries.
-    fn mul_add_sum_into<const K: usize>(&self, s: [f64; K], x: [&[f64]; K], y: &mut [f64]) {
-        let g = |c: usize| (0..K).map(|k| s[k] * x[k][c]).sum::<f64>();
-        self.row_dots(g, |r, ax| y[r] += ax);
+    /// y += A (Σₖ sₖ xₖ): the combination z = Σₖ sₖ xₖ first (K n products, into `z`), then
+    /// one product with A, so each entry costs one multiply-add however many operators share
+    /// the term (combining per entry would cost K).
+    fn mul_add_sum_into<const K: usize>(
+        &self,
+        s: [f64; K],
+        x: [&[f64]; K],
+        y: &mut [f64],
+        z: &mut [f64],
+    ) {
+        let combined = |c: usize| (0..K).map(|k| s[k] * x[k][c]).sum::<f64>();
+        if let Some(block) = &self.block {
+            // The block gathers its columns once: combine there.
+            return block.row_dots(combined, |r, ax| y[r] += ax);
+        }
+        for (c, zc) in z.iter_mut().enumerate() {
+            *zc = combined(c);
+        }
+        self.row_dots(|c| z[c], |r, ax| y[r] += ax);
     }
 }
 
@@ -139,6 +230,9 @@ impl Combination {
         }
     }
 }
+
+/// Relative size below which an entry of the summed mass matrix is round-off.
+const MASS_ROUND_OFF: f64 = 1e-13;
 
 /// Number of constant terms: K, the nine M_ij (m = M_11 + M_22 + M_33) and the six Kd.
 pub const TERMS: usize = 16;
@@ -265,11 +359,20 @@ impl System {
 
     /// The mass matrix on the pattern of its own non-zeros (no couplings between s, r and the
     /// bending DOFs, so its factors are much sparser than those of the shared pattern).
+    /// Entries below [`MASS_ROUND_OFF`] of the largest are the round-off of blocks that cancel
+    /// (the reduced basis is M-orthonormal: Σ M_ii is the identity, each M_ii is not) and are
+    /// dropped, so that a diagonal mass is seen to be one.
     pub fn mass_matrix(&self) -> (Pattern, Vec<f64>) {
         let shared = self.pattern();
         let mut all = vec![0.0; shared.nnz()];
         for i in 0..3 {
             self.blocks[i][i].add_scaled_into(1.0, &mut all);
+        }
+        let largest = all.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        for v in &mut all {
+            if v.abs() < MASS_ROUND_OFF * largest {
+                *v = 0.0;
+            }
         }
         let mut pattern = Pattern {
             n: shared.n,
@@ -331,19 +434,23 @@ impl System {
         hub: &HubMotion,
         ops: [(Combination, &[f64]); K],
         y: &mut [f64],
+        z: &mut Vec<f64>,
     ) {
         let c = ops.map(|(op, _)| self.coefficients(hub, op));
-        self.mul_add_sums_into(&c, ops.map(|(_, x)| x), y);
+        self.mul_add_sums_into(&c, ops.map(|(_, x)| x), y, z);
     }
 
-    /// y += Σₖ (Σᵢ cₖᵢ Termᵢ) xₖ for up to three coefficient sets, one pass over each term.
+    /// y += Σₖ (Σᵢ cₖᵢ Termᵢ) xₖ for up to three coefficient sets, one pass over each term;
+    /// `z` is scratch (resized to n).
     pub fn mul_add_sums_into<const K: usize>(
         &self,
         c: &[Coefficients; K],
         x: [&[f64]; K],
         y: &mut [f64],
+        z: &mut Vec<f64>,
     ) {
         const { assert!(K <= 3, "at most three operators per pass") };
+        z.resize(self.n(), 0.0);
         for i in 0..TERMS {
             let term = self.term(i);
             let mut used = (0..K).filter(|&k| c[k][i] != 0.0);
@@ -351,10 +458,10 @@ impl System {
                 (None, ..) => {}
                 (Some(a), None, _) => term.mul_add_into(c[a][i], x[a], y),
                 (Some(a), Some(b), None) => {
-                    term.mul_add_sum_into([c[a][i], c[b][i]], [x[a], x[b]], y)
+                    term.mul_add_sum_into([c[a][i], c[b][i]], [x[a], x[b]], y, z)
                 }
                 (Some(a), Some(b), Some(d)) => {
-                    term.mul_add_sum_into([c[a][i], c[b][i], c[d][i]], [x[a], x[b], x[d]], y)
+                    term.mul_add_sum_into([c[a][i], c[b][i], c[d][i]], [x[a], x[b], x[d]], y, z)
                 }
             }
         }
@@ -417,7 +524,14 @@ mod tests {
         let mut total = vec![0.0; sys.pattern().nnz()];
         sys.assemble_into(&HubMotion::default(), Combination::MASS, &mut total);
         let (own, shared) = (pattern.to_dense(&values), sys.pattern().to_dense(&total));
-        assert!(own == shared, "the mass on its own pattern differs");
+        // Equal but for the assembly's round-off (entries of 1e-17 of the largest), dropped.
+        let largest = shared.amax();
+        for (a, b) in own.iter().zip(shared.iter()) {
+            assert!(
+                a == b || (*a == 0.0 && b.abs() < MASS_ROUND_OFF * largest),
+                "the mass on its own pattern differs: {a} vs {b}"
+            );
+        }
         assert!(pattern.nnz() < sys.pattern().nnz() / 2);
     }
 
@@ -427,6 +541,28 @@ mod tests {
     fn fused_products_equal_separate_ones() {
         for rayleigh in [(0.0, 0.0), (0.3, 2e-3)] {
             fused_products_equal_separate_ones_with(damped_system(rayleigh));
+        }
+        // The reduced variant's projected matrices: most of its terms are dense blocks.
+        let reduced = reduced_system();
+        assert!(reduced.kd.iter().all(|t| t.block.is_some()));
+        fused_products_equal_separate_ones_with(reduced);
+    }
+
+    fn reduced_system() -> System {
+        let p = Params::default();
+        let (disc, _) = crate::reduced::project(&crate::fem::assemble(&p), 6).unwrap();
+        System::new(disc, true, (0.0, 0.0))
+    }
+
+    /// The reduced basis is M-orthonormal, so its mass is the identity once the round-off of
+    /// the cancelling blocks M_ii is dropped.
+    #[test]
+    fn the_reduced_mass_is_the_identity() {
+        let (pattern, values) = reduced_system().mass_matrix();
+        assert_eq!(pattern.nnz(), pattern.n, "not diagonal");
+        for (j, v) in values.iter().enumerate() {
+            assert_eq!(pattern.row_idx[pattern.col_ptr[j]], j);
+            assert!((v - 1.0).abs() < 1e-12, "m_{j}{j} = {v}");
         }
     }
 
@@ -449,6 +585,7 @@ mod tests {
             &hub,
             [(ops[0], &x[0]), (ops[1], &x[1]), (ops[2], &x[2])],
             &mut fused,
+            &mut Vec::new(),
         );
         let mut separate = vec![0.0; n];
         for k in 0..3 {

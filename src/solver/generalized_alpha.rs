@@ -40,7 +40,7 @@
 //! refactorization are part of the saved state, so a restored run takes the same path and
 //! replays bit for bit.
 
-use super::linear::{EffectiveLu, SparseLlt};
+use super::linear::{EffectiveLu, MassFactor};
 use crate::discrete::dot;
 use crate::error::{Error, Result};
 use crate::hub::HubMotion;
@@ -190,7 +190,7 @@ const REFACTOR_COST_IN_SWEEPS: u32 = 20;
 pub struct GeneralizedAlpha {
     scheme: Scheme,
     effective: EffectiveLu,
-    mass: SparseLlt,
+    mass: MassFactor,
     memo: FactorMemo,
     values: Vec<f64>,
     rhs: Vec<f64>,
@@ -201,6 +201,8 @@ pub struct GeneralizedAlpha {
     change: Vec<f64>,
     correction: Vec<f64>,
     product: Vec<f64>,
+    /// Scratch of the fused products (the combination of their vectors).
+    combined: Vec<f64>,
     pub stats: Stats,
 }
 
@@ -227,7 +229,7 @@ impl GeneralizedAlpha {
     pub fn new(sys: &System, scheme: Scheme) -> Result<Self> {
         let n = sys.n();
         let (mass_pattern, mass_values) = sys.mass_matrix();
-        let mass = SparseLlt::new(&mass_pattern, &mass_values)?;
+        let mass = MassFactor::new(&mass_pattern, &mass_values)?;
         Ok(GeneralizedAlpha {
             scheme,
             effective: EffectiveLu::for_pattern(sys.pattern())?,
@@ -241,6 +243,7 @@ impl GeneralizedAlpha {
             change: vec![0.0; n],
             correction: vec![0.0; n],
             product: vec![0.0; n],
+            combined: vec![0.0; n],
             stats: Stats::default(),
         })
     }
@@ -310,6 +313,7 @@ impl GeneralizedAlpha {
                 (minus(Combination::STIFFNESS), &st.d),
             ],
             &mut st.a,
+            &mut self.combined,
         );
         self.mass.solve_in_place(&mut st.a);
         refuse_overflow(&st.a, &st.hub)?;
@@ -335,7 +339,12 @@ impl GeneralizedAlpha {
         for (c, p) in self.change.iter_mut().zip(&self.product) {
             *c -= p;
         }
-        sys.mul_add_sums_into(&[dc, dk], [&st.v, &st.d], &mut self.change);
+        sys.mul_add_sums_into(
+            &[dc, dk],
+            [&st.v, &st.d],
+            &mut self.change,
+            &mut self.combined,
+        );
         self.mass.solve_in_place(&mut self.change);
         refuse_overflow(&self.change, hub)?;
         for ((a, a_alpha), c) in st.a.iter_mut().zip(&mut st.a_alpha).zip(&self.change) {
@@ -364,6 +373,7 @@ impl GeneralizedAlpha {
             &[minus(Combination::DAMPING), minus(Combination::STIFFNESS)],
             [&st.v, &st.d],
             out,
+            &mut self.combined,
         );
         self.mass.solve_in_place(out);
     }
@@ -399,6 +409,7 @@ impl GeneralizedAlpha {
                 (minus(Combination::STIFFNESS), &self.d_pred),
             ],
             &mut self.rhs,
+            &mut self.combined,
         );
         let held = st.hub == *hub_next;
         let mut change = std::mem::take(&mut self.change);

@@ -189,16 +189,26 @@ impl SparseLlt {
 }
 
 /// Dense LU with partial pivoting of a matrix given on a [`Pattern`], for systems small enough
-/// that the factors' fill does not matter. nalgebra's elimination steps (`gauss_step`, the
-/// pivot search and row swaps of its `LU::new`) and triangular solves, applied in place to a
-/// matrix allocated once: no allocation per refactorization. faer's dense LU has several
-/// thousand instructions of set-up per solve, more than the whole solve of a 15 × 15 system.
+/// that the factors' fill does not matter, kept as the inverse it gives. nalgebra's elimination
+/// steps (`gauss_step`, the pivot search and row swaps of its `LU::new`) applied in place to a
+/// matrix allocated once, then the n solves with the unit vectors: a refactorization costs
+/// n³ multiply-adds instead of n³/3, and a solve is one product with contiguous rows instead of
+/// two chains of triangular sweeps (measured on the 15-DOF reduced plate: 1.8k instructions a
+/// solve by sweeps, a quarter of it by the product; refactorizations are a few per thousand
+/// solves). faer's dense LU has several thousand instructions of set-up per solve, more than
+/// the whole solve of a 15 × 15 system. The residual of a solve by the inverse is within a
+/// small multiple of the LU's (cond(A)·ε either way); the refinement sweeps that use it
+/// measure their own contraction.
 #[derive(Clone, Debug)]
 pub struct DenseLu {
     pattern: Pattern,
     factors: DMatrix<f64>,
     /// The row swaps (i, pivot row) of the elimination, in order.
     swaps: Vec<(usize, usize)>,
+    /// A⁻¹ by rows.
+    inverse: Vec<f64>,
+    /// The right-hand side while its solution is formed.
+    rhs: Vec<f64>,
     factored: bool,
 }
 
@@ -209,6 +219,8 @@ impl DenseLu {
             pattern: pattern.clone(),
             factors: DMatrix::zeros(n, n),
             swaps: Vec::with_capacity(n),
+            inverse: vec![0.0; n * n],
+            rhs: vec![0.0; n],
             factored: false,
         }
     }
@@ -239,21 +251,53 @@ impl DenseLu {
                 nalgebra::linalg::gauss_step(a, diag, i);
             }
         }
+        let n = p.n;
+        let mut column = vec![0.0; n];
+        for j in 0..n {
+            column.fill(0.0);
+            column[j] = 1.0;
+            self.solve_by_factors(&mut column);
+            for (i, &c) in column.iter().enumerate() {
+                self.inverse[i * n + j] = c;
+            }
+        }
         self.factored = true;
         Ok(())
+    }
+
+    /// x ← A⁻¹ x by the factors: the row swaps, L y = x (unit diagonal), U z = y, as column
+    /// sweeps over the column-major factors.
+    fn solve_by_factors(&self, x: &mut [f64]) {
+        for &(i, pivot) in &self.swaps {
+            x.swap(i, pivot);
+        }
+        let n = x.len();
+        let a = self.factors.as_slice();
+        for j in 0..n {
+            let (head, tail) = x.split_at_mut(j + 1);
+            let xj = head[j];
+            for (xi, l) in tail.iter_mut().zip(&a[j * n + j + 1..(j + 1) * n]) {
+                *xi -= l * xj;
+            }
+        }
+        for j in (0..n).rev() {
+            let (head, tail) = x.split_at_mut(j);
+            let xj = tail[0] / a[j * n + j];
+            tail[0] = xj;
+            for (xi, u) in head.iter_mut().zip(&a[j * n..j * n + j]) {
+                *xi -= u * xj;
+            }
+        }
     }
 
     /// x ← A⁻¹ x.
     pub fn solve_in_place(&mut self, x: &mut [f64]) {
         assert!(self.factored, "solve before factorization");
-        for &(i, pivot) in &self.swaps {
-            x.swap(i, pivot);
-        }
+        self.rhs.copy_from_slice(x);
         let n = x.len();
-        let mut b = nalgebra::DVectorViewMut::from_slice(x, n);
-        self.factors
-            .solve_lower_triangular_with_diag_mut(&mut b, 1.0);
-        self.factors.solve_upper_triangular_mut(&mut b);
+        for (xi, row) in x.iter_mut().zip(self.inverse.chunks_exact(n)) {
+            *xi = dot4(row, &self.rhs);
+        }
     }
 }
 
@@ -294,6 +338,75 @@ impl EffectiveLu {
             EffectiveLu::Sparse(lu) => lu.solve_in_place(x),
         }
     }
+}
+
+/// The factor of the constant mass matrix, by its structure: diagonal (the reduced-order
+/// variant's basis is M-orthonormal, so its mass is the identity up to dropped round-off),
+/// dense below [`DENSE_MAX`] unknowns, else sparse Cholesky on its own pattern.
+#[derive(Clone, Debug)]
+pub enum MassFactor {
+    /// 1 / m_ii.
+    Diagonal(Vec<f64>),
+    Dense(DenseLu),
+    Sparse(SparseLlt),
+}
+
+impl MassFactor {
+    pub fn new(pattern: &Pattern, values: &[f64]) -> Result<Self> {
+        let n = pattern.n;
+        let diagonal = (0..n).all(|j| {
+            pattern.col_ptr[j + 1] - pattern.col_ptr[j] == 1
+                && pattern.row_idx[pattern.col_ptr[j]] == j
+        });
+        if diagonal {
+            if values.iter().any(|&m| !(m > 0.0 && m.is_finite())) {
+                return Err(Error::Singular(
+                    "mass matrix: a diagonal entry is not positive".into(),
+                ));
+            }
+            return Ok(MassFactor::Diagonal(
+                values.iter().map(|m| 1.0 / m).collect(),
+            ));
+        }
+        Ok(if n <= DENSE_MAX {
+            let mut lu = DenseLu::new(pattern);
+            lu.refactor(values)?;
+            MassFactor::Dense(lu)
+        } else {
+            MassFactor::Sparse(SparseLlt::new(pattern, values)?)
+        })
+    }
+
+    /// x ← M⁻¹ x.
+    pub fn solve_in_place(&mut self, x: &mut [f64]) {
+        match self {
+            MassFactor::Diagonal(inverse) => {
+                for (xi, w) in x.iter_mut().zip(inverse.iter()) {
+                    *xi *= w;
+                }
+            }
+            MassFactor::Dense(lu) => lu.solve_in_place(x),
+            MassFactor::Sparse(llt) => llt.solve_in_place(x),
+        }
+    }
+}
+
+/// a · b with four partial sums, so the additions do not wait on each other.
+fn dot4(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = a4
+        .remainder()
+        .iter()
+        .zip(b4.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in a4.zip(b4) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// A matrix with a non-finite entry is not factored (the solution would be garbage).
@@ -353,6 +466,38 @@ mod tests {
             for (a, e) in x.iter().zip(&x_true) {
                 assert!((a - e).abs() < 1e-13, "{lu:?}: {a} vs {e}");
             }
+        }
+    }
+
+    #[test]
+    fn the_mass_factor_follows_the_structure_and_solves() {
+        let x_true = [1.0, -2.0, 3.0, 0.5];
+        let (p, vals, b) = tridiagonal(4, [0.0, 2.0, 0.0], &x_true);
+        let diagonal = Pattern {
+            n: 4,
+            col_ptr: (0..=4).collect(),
+            row_idx: (0..4).collect(),
+        };
+        let diagonal_values: Vec<f64> = (0..4)
+            .map(|j| {
+                vals[(p.col_ptr[j]..p.col_ptr[j + 1])
+                    .find(|&q| p.row_idx[q] == j)
+                    .unwrap()]
+            })
+            .collect();
+        let mut mass = MassFactor::new(&diagonal, &diagonal_values).unwrap();
+        assert!(matches!(mass, MassFactor::Diagonal(_)));
+        let mut x = b.clone();
+        mass.solve_in_place(&mut x);
+        assert_eq!(x, x_true);
+        assert!(MassFactor::new(&diagonal, &[1.0, 0.0, 1.0, 1.0]).is_err());
+        let (p, vals, b) = tridiagonal(4, [-1.0, 3.0, -1.0], &x_true);
+        let mut mass = MassFactor::new(&p, &vals).unwrap();
+        assert!(matches!(mass, MassFactor::Dense(_)));
+        let mut x = b;
+        mass.solve_in_place(&mut x);
+        for (a, e) in x.iter().zip(&x_true) {
+            assert!((a - e).abs() < 1e-13, "{a} vs {e}");
         }
     }
 
