@@ -348,7 +348,7 @@ pub enum MassFactor {
     /// 1 / m_ii.
     Diagonal(Vec<f64>),
     Dense(DenseLu),
-    Sparse(SparseLlt),
+    Sparse(Box<SparseLlt>),
 }
 
 impl MassFactor {
@@ -373,7 +373,7 @@ impl MassFactor {
             lu.refactor(values)?;
             MassFactor::Dense(lu)
         } else {
-            MassFactor::Sparse(SparseLlt::new(pattern, values)?)
+            MassFactor::Sparse(Box::new(SparseLlt::new(pattern, values)?))
         })
     }
 
