@@ -16,8 +16,11 @@ use flexplate::fmi2::ffi::*;
 use flexplate::variables::{Causality, VARIABLES};
 use std::time::Instant;
 
+/// The HIL rig's step; the full model is also timed at the paper's 10 ms.
 const STEP: f64 = 0.001;
-const STEPS: usize = 10_000;
+const PAPER_STEP: f64 = 0.01;
+/// The spin-up's length [s].
+const DURATION: f64 = 10.0;
 
 /// (reals, integers) of a plate on an `nx × ny` mesh, reduced to `n_modes` if given.
 fn setup(nx: i32, ny: i32, n_modes: Option<i32>) -> Vec<(&'static str, i32)> {
@@ -29,12 +32,12 @@ fn setup(nx: i32, ny: i32, n_modes: Option<i32>) -> Vec<(&'static str, i32)> {
     ints
 }
 
-/// A new initialized instance with internal step = 1 ms; the seconds fmi2ExitInitializationMode
-/// took.
-fn initialized(ints: &[(&str, i32)]) -> (Fmu, f64) {
+/// A new initialized instance with internal step = `step`; the seconds
+/// fmi2ExitInitializationMode took.
+fn initialized(ints: &[(&str, i32)], step: f64) -> (Fmu, f64) {
     let f = Fmu::new(false);
     assert_eq!(f.setup(0.0, None), OK);
-    assert_eq!(f.set_real("max_internal_step", STEP), OK);
+    assert_eq!(f.set_real("max_internal_step", step), OK);
     for &(n, v) in ints {
         assert_eq!(f.set_integer(n, v), OK, "{n}");
     }
@@ -45,9 +48,9 @@ fn initialized(ints: &[(&str, i32)]) -> (Fmu, f64) {
     (f, t.elapsed().as_secs_f64())
 }
 
-/// The 10 s spin-up at 1 ms through the C API from a fresh state (fmi2SetFMUstate of the
-/// initial state); seconds and the peak tip deflection.
-fn spin_up(f: &Fmu, start: fmi2FMUstate) -> (f64, f64) {
+/// The 10 s spin-up at steps of `step` through the C API from a fresh state (fmi2SetFMUstate
+/// of the initial state); seconds and the peak tip deflection.
+fn spin_up(f: &Fmu, start: fmi2FMUstate, step: f64) -> (f64, f64) {
     assert_eq!(f.set_state(start), OK);
     let inputs = [vr("omega_2"), vr("domega_2")];
     let outputs: Vec<u32> = (0..VARIABLES.len() as u32)
@@ -57,14 +60,14 @@ fn spin_up(f: &Fmu, start: fmi2FMUstate) -> (f64, f64) {
     let tip = outputs.iter().position(|&v| v == vr("tip_u3")).unwrap();
     let mut peak: f64 = 0.0;
     let t0 = Instant::now();
-    for k in 0..STEPS {
-        let t = k as f64 * STEP;
+    for k in 0..(DURATION / step).round() as usize {
+        let t = k as f64 * step;
         let hub = HubMotion::paper_spin_up(t, 5.0, 20.0);
         let u = [hub.omega[1], hub.domega[1]];
         // SAFETY: arrays of the lengths passed, alive for the calls.
         unsafe {
             assert_eq!(fmi2SetReal(f.c, inputs.as_ptr(), 2, u.as_ptr()), OK);
-            assert!(fmi2DoStep(f.c, t, STEP, 1) <= WARNING); // the 5 % deflection warning
+            assert!(fmi2DoStep(f.c, t, step, 1) <= WARNING); // the 5 % deflection warning
             let n = outputs.len();
             assert_eq!(
                 fmi2GetReal(f.c, outputs.as_ptr(), n, values.as_mut_ptr()),
@@ -83,9 +86,13 @@ fn main() {
     let default_modes = VARIABLES[flexplate::variables::index_of("n_modes").unwrap()].start as i32;
     if std::env::args().any(|a| a == "--profile") {
         // One reduced run only, for callgrind.
-        let (f, _) = initialized(&setup(8, 4, Some(default_modes)));
+        let (f, _) = initialized(&setup(8, 4, Some(default_modes)), STEP);
         let start = f.get_state();
-        spin_up(&f, start);
+        spin_up(&f, start, STEP);
+        return;
+    }
+    if std::env::args().any(|a| a == "--paper-step") {
+        paper_step();
         return;
     }
     println!(
@@ -100,7 +107,7 @@ fn main() {
         let instances: Vec<_> = variants
             .iter()
             .map(|&(name, modes)| {
-                let (f, setup_time) = initialized(&setup(nx, ny, modes));
+                let (f, setup_time) = initialized(&setup(nx, ny, modes), STEP);
                 let start = f.get_state();
                 (name, f, start, setup_time)
             })
@@ -108,7 +115,7 @@ fn main() {
         let mut best = vec![(f64::INFINITY, 0.0); instances.len()];
         for _ in 0..5 {
             for (b, (_, f, start, _)) in best.iter_mut().zip(&instances) {
-                let (t, peak) = spin_up(f, *start);
+                let (t, peak) = spin_up(f, *start, STEP);
                 if t < b.0 {
                     *b = (t, peak);
                 }
@@ -124,8 +131,8 @@ fn main() {
                     format!("fe_modes({default_modes})")
                 },
                 1e3 * t,
-                1e6 * t / STEPS as f64,
-                STEPS as f64 * STEP / t,
+                1e6 * t * STEP / DURATION,
+                DURATION / t,
                 100.0 * peak,
                 1e3 * setup_time
             );
@@ -141,7 +148,7 @@ fn main() {
     for (nx, ny) in [(8, 4), (16, 8), (32, 16)] {
         let time = |modes| {
             (0..3)
-                .map(|_| initialized(&setup(nx, ny, modes)).1)
+                .map(|_| initialized(&setup(nx, ny, modes), STEP).1)
                 .fold(f64::INFINITY, f64::min)
         };
         let (full, reduced) = (time(None), time(Some(default_modes)));
@@ -157,5 +164,28 @@ fn main() {
             1e3 * reduced
         );
         previous = Some((dofs, reduced));
+    }
+    paper_step();
+}
+
+/// The full finite-element model at the paper's 10 ms steps (1000 steps, internal step 10 ms),
+/// best of 5: the floor of issue 13's part 2, compared across commits by running this bench on
+/// each.
+fn paper_step() {
+    println!("\nfull FE at 10 ms steps (1000 × fmi2SetReal + fmi2DoStep + fmi2GetReal), best of 5");
+    for (nx, ny) in [(8, 4), (16, 8)] {
+        let (f, _) = initialized(&setup(nx, ny, None), PAPER_STEP);
+        let start = f.get_state();
+        let (t, peak) = (0..5)
+            .map(|_| spin_up(&f, start, PAPER_STEP))
+            .fold((f64::INFINITY, 0.0), |b, r| if r.0 < b.0 { r } else { b });
+        println!(
+            "{:>6} fe {:>9.2} ms {:>9.2} µs per step {:>7.0}× real time, peak tip {:.5} cm",
+            format!("{nx}x{ny}"),
+            1e3 * t,
+            1e6 * t * PAPER_STEP / DURATION,
+            DURATION / t,
+            100.0 * peak
+        );
     }
 }

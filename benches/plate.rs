@@ -10,7 +10,7 @@
 //! criterion groups (no bench matches that filter) and prints the summary only.
 
 use criterion::{BenchmarkId, Criterion, criterion_group};
-use flexplate::solver::linear::{DenseLu, EffectiveLu, SparseLu};
+use flexplate::solver::linear::{BandedLu, DenseLu, EffectiveLu, SparseLu};
 use flexplate::solver::{Scheme, generalized_alpha::Stats};
 use flexplate::{HubMotion, Params, Plate, Snapshot, fem};
 use std::hint::black_box;
@@ -100,8 +100,15 @@ enum Timing {
     Differences,
 }
 
+#[derive(Clone, Copy)]
+enum Kernel {
+    Sparse,
+    Dense,
+    Banded,
+}
+
 /// The floor of a step: one product with the effective matrix and one pair of triangular
-/// solves with its factors (faer's supernodal sparse LU, or the dense LU), at the hub motion
+/// solves with its factors (faer's supernodal sparse LU, the dense or the banded LU), at the hub motion
 /// of mid spin-up.
 struct Floor {
     plate: Plate,
@@ -113,10 +120,10 @@ struct Floor {
 
 impl Floor {
     fn new(nx: i32, ny: i32) -> Self {
-        Self::with_kernel(nx, ny, false)
+        Self::with_kernel(nx, ny, Kernel::Sparse)
     }
 
-    fn with_kernel(nx: i32, ny: i32, dense: bool) -> Self {
+    fn with_kernel(nx: i32, ny: i32, kernel: Kernel) -> Self {
         let plate = Plate::try_new(&params(nx, ny)).unwrap();
         let sys = plate.system();
         let mut values = vec![0.0; sys.pattern().nnz()];
@@ -125,10 +132,10 @@ impl Floor {
             Scheme::new(plate.params().spectral_radius).effective_op(0.01),
             &mut values,
         );
-        let mut lu = if dense {
-            EffectiveLu::Dense(DenseLu::new(sys.pattern()))
-        } else {
-            EffectiveLu::Sparse(Box::new(SparseLu::new(sys.pattern()).unwrap()))
+        let mut lu = match kernel {
+            Kernel::Dense => EffectiveLu::Dense(DenseLu::new(sys.pattern())),
+            Kernel::Banded => EffectiveLu::Banded(BandedLu::new(sys.pattern())),
+            Kernel::Sparse => EffectiveLu::Sparse(Box::new(SparseLu::new(sys.pattern()).unwrap())),
         };
         lu.refactor(&values).unwrap();
         let n = sys.n();
@@ -381,49 +388,48 @@ fn summary() {
     }
 }
 
-/// The dense and the sparse LU of the effective matrix on the small meshes, same minutes: the
-/// floor (product + solve) and a refactorization, and their ratios (dense / sparse). The
-/// crossover sets `linear::DENSE_MAX`.
+/// The dense, banded and sparse LU of the effective matrix by mesh, same minutes: the floor
+/// (product + solve) and a refactorization, as ratios to the sparse kernel's. The crossovers
+/// set `linear::DENSE_MAX` and `linear::BANDED_MAX`.
 fn kernels() {
-    println!("\nLU kernels (best of 5 interleaved rounds): dense / sparse");
+    println!("\nLU kernels (best of 5 interleaved rounds): time, and ratio to sparse");
     println!(
-        "{:>6} {:>5} {:>12} {:>12} {:>7} {:>14} {:>14} {:>7}",
-        "mesh",
-        "DOFs",
-        "floor sparse",
-        "floor dense",
-        "ratio",
-        "refac sparse",
-        "refac dense",
-        "ratio"
+        "{:>6} {:>5} {:>11} {:>17} {:>17} {:>12} {:>17} {:>17}",
+        "mesh", "DOFs", "floor sparse", "dense", "banded", "refac sparse", "dense", "banded"
     );
-    for (nx, ny) in [(2, 2), (4, 2), (8, 4), (16, 8)] {
-        let mut sparse = Floor::with_kernel(nx, ny, false);
-        let mut dense = Floor::with_kernel(nx, ny, true);
-        let n = sparse.plate.system().n();
+    for (nx, ny) in [(2, 2), (4, 2), (8, 4), (16, 8), (32, 16)] {
+        let mut floors =
+            [Kernel::Sparse, Kernel::Dense, Kernel::Banded].map(|k| Floor::with_kernel(nx, ny, k));
+        let n = floors[0].plate.system().n();
         let calls = (40_000 / n).max(10);
         let refactors = (4_000_000 / (n * n)).clamp(3, 2000);
-        let mut best = [f64::INFINITY; 4];
+        let mut best = [f64::INFINITY; 6];
         for _ in 0..5 {
-            let times = [
-                seconds_per_call(calls, || sparse.run()),
-                seconds_per_call(calls, || dense.run()),
-                seconds_per_call(refactors, || sparse.lu.refactor(&sparse.values).unwrap()),
-                seconds_per_call(refactors, || dense.lu.refactor(&dense.values).unwrap()),
-            ];
-            for (b, t) in best.iter_mut().zip(times) {
-                *b = b.min(t);
+            for (k, f) in floors.iter_mut().enumerate() {
+                if k == 1 && n > 1000 {
+                    continue; // dense refactorizations of 2720 DOFs take seconds
+                }
+                best[k] = best[k].min(seconds_per_call(calls, || f.run()));
+                let t = seconds_per_call(refactors, || f.lu.refactor(&f.values).unwrap());
+                best[3 + k] = best[3 + k].min(t);
             }
         }
+        let cell = |t: f64, base: f64| {
+            if t.is_finite() {
+                format!("{:>8.2} µs {:>5.2}×", 1e6 * t, t / base)
+            } else {
+                format!("{:>17}", "-")
+            }
+        };
         println!(
-            "{:>6} {n:>5} {:>9.2} µs {:>9.2} µs {:>6.2}× {:>11.2} µs {:>11.2} µs {:>6.2}×",
+            "{:>6} {n:>5} {:>8.2} µs {} {} {:>9.2} µs {} {}",
             format!("{nx}x{ny}"),
             1e6 * best[0],
-            1e6 * best[1],
-            best[1] / best[0],
-            1e6 * best[2],
+            cell(best[1], best[0]),
+            cell(best[2], best[0]),
             1e6 * best[3],
-            best[3] / best[2]
+            cell(best[4], best[3]),
+            cell(best[5], best[3]),
         );
     }
 }
@@ -431,6 +437,10 @@ fn kernels() {
 criterion_group!(plate, benches);
 
 fn main() {
+    if std::env::args().any(|a| a == "--kernels") {
+        kernels();
+        return;
+    }
     plate();
     Criterion::default().configure_from_args().final_summary();
     summary();

@@ -4,7 +4,7 @@
 //! positive definite mass matrix gets a sparse Cholesky factorization instead ([`SparseLlt`]).
 //! Small systems (the reduced-order variant, the coarsest meshes) are factored dense
 //! ([`DenseLu`]): below [`DENSE_MAX`] unknowns a dense solve costs less than the sparse
-//! solver's bookkeeping ([`EffectiveLu`] picks).
+//! solver's bookkeeping; up to [`BANDED_MAX`] banded ([`BandedLu`]); [`EffectiveLu`] picks.
 
 use crate::discrete::Pattern;
 use crate::error::{Error, Result};
@@ -301,17 +301,159 @@ impl DenseLu {
     }
 }
 
+/// Banded LU with partial pivoting (the elimination of LAPACK's dgbtrf, by rows): the plate's
+/// DOFs are numbered across the width first, so every coupling of the effective matrix lies
+/// within `kl` = `ku` of the diagonal (34 on 8×4, 54 on 16×8: about 5 (n_y + 2)). Row i is
+/// stored from column i - kl to i + ku + kl, the extra kl for the fill of the row exchanges;
+/// the multipliers of column k go to a contiguous row of their own, so the forward solve reads
+/// them in order. A solve is n (2 kl + ku) multiply-adds over contiguous slices, with none of
+/// a sparse solver's per-supernode set-up.
+#[derive(Clone, Debug)]
+pub struct BandedLu {
+    pattern: Pattern,
+    kl: usize,
+    ku: usize,
+    /// Row width, 2 kl + ku + 1; entry (i, j) at `rows[i * width + j + kl - i]`.
+    width: usize,
+    rows: Vec<f64>,
+    /// Column k's multipliers l_ik, i = k+1..=k+kl, at `multipliers[k * kl + i - k - 1]`.
+    multipliers: Vec<f64>,
+    pivots: Vec<usize>,
+    factored: bool,
+}
+
+impl BandedLu {
+    pub fn new(pattern: &Pattern) -> Self {
+        let (kl, ku) = bandwidths(pattern);
+        let n = pattern.n;
+        let width = 2 * kl + ku + 1;
+        BandedLu {
+            pattern: pattern.clone(),
+            kl,
+            ku,
+            width,
+            rows: vec![0.0; n * width],
+            multipliers: vec![0.0; n * kl],
+            pivots: vec![0; n],
+            factored: false,
+        }
+    }
+
+    /// (lower, upper) bandwidths of the pattern.
+    pub fn bandwidths(&self) -> (usize, usize) {
+        (self.kl, self.ku)
+    }
+
+    /// The stored row i from column `from` (≥ i - kl) to i + ku + kl.
+    fn row_from(&self, i: usize, from: usize) -> std::ops::Range<usize> {
+        let start = i * self.width;
+        start + from + self.kl - i..start + self.width
+    }
+
+    pub fn refactor(&mut self, values: &[f64]) -> Result<()> {
+        self.factored = false;
+        refuse_non_finite(values)?;
+        let (n, kl, w) = (self.pattern.n, self.kl, self.width);
+        self.rows.fill(0.0);
+        let p = &self.pattern;
+        for j in 0..n {
+            for q in p.col_ptr[j]..p.col_ptr[j + 1] {
+                let i = p.row_idx[q];
+                self.rows[i * w + j + kl - i] = values[q];
+            }
+        }
+        for k in 0..n {
+            let last = (k + kl).min(n - 1);
+            let at = |i: usize| i * w + k + kl - i; // (i, k)
+            let pivot = (k..=last)
+                .max_by(|&a, &b| self.rows[at(a)].abs().total_cmp(&self.rows[at(b)].abs()))
+                .expect("a non-empty range");
+            let diag = self.rows[at(pivot)];
+            if diag == 0.0 {
+                return Err(Error::Singular("banded LU: zero pivot".into()));
+            }
+            self.pivots[k] = pivot;
+            // Columns k..=k+ku+kl of rows k and pivot, both stored there.
+            let len = (w - kl).min(n - k);
+            if pivot != k {
+                let (a, b) = (self.row_from(k, k).start, self.row_from(pivot, k).start);
+                let (head, tail) = self.rows.split_at_mut(b);
+                head[a..a + len].swap_with_slice(&mut tail[..len]);
+            }
+            let pivot_row = self.row_from(k, k).start;
+            for i in k + 1..=last {
+                let row = self.row_from(i, k).start;
+                let l = self.rows[row] / diag;
+                self.multipliers[k * kl + i - k - 1] = l;
+                if l != 0.0 {
+                    let (head, tail) = self.rows.split_at_mut(row);
+                    let source = &head[pivot_row + 1..pivot_row + len];
+                    for (x, u) in tail[1..len].iter_mut().zip(source) {
+                        *x -= l * u;
+                    }
+                }
+            }
+        }
+        self.factored = true;
+        Ok(())
+    }
+
+    /// x ← A⁻¹ x.
+    pub fn solve_in_place(&mut self, x: &mut [f64]) {
+        assert!(self.factored, "solve before factorization");
+        let (n, kl, w) = (self.pattern.n, self.kl, self.width);
+        for k in 0..n {
+            x.swap(k, self.pivots[k]);
+            let xk = x[k];
+            let last = (k + kl).min(n - 1);
+            let l = &self.multipliers[k * kl..k * kl + last - k];
+            for (xi, l) in x[k + 1..=last].iter_mut().zip(l) {
+                *xi -= l * xk;
+            }
+        }
+        for i in (0..n).rev() {
+            let len = (w - kl).min(n - i);
+            let row = self.row_from(i, i).start;
+            let u = &self.rows[row..row + len];
+            let sum = dot4(&u[1..], &x[i + 1..i + len]);
+            x[i] = (x[i] - sum) / u[0];
+        }
+    }
+}
+
+/// (lower, upper) bandwidths: the largest i - j and j - i of an entry (i, j).
+fn bandwidths(pattern: &Pattern) -> (usize, usize) {
+    let (mut kl, mut ku) = (0, 0);
+    for j in 0..pattern.n {
+        for &i in &pattern.row_idx[pattern.col_ptr[j]..pattern.col_ptr[j + 1]] {
+            kl = kl.max(i.saturating_sub(j));
+            ku = ku.max(j.saturating_sub(i));
+        }
+    }
+    (kl, ku)
+}
+
 /// Systems up to this size are factored dense. Measured (`cargo bench --bench plate --
 /// summary`, the LU kernels table: dense / sparse in the same minutes): the floor 0.73× and
 /// 0.70×, a refactorization 0.61× and 0.95× at 30 and 60 DOFs (2×2, 4×2 meshes); at 200 DOFs
 /// (8×4) the dense floor is 1.10× and its refactorization 4.0× the sparse one's, at 720 2.9×
 /// and 28×. The reduced-order variant (15-30 DOFs) is always dense.
 pub const DENSE_MAX: usize = 64;
+/// Systems up to this size (16×8 is 720 DOFs) are factored banded. Measured (`cargo bench
+/// --bench plate -- --kernels`, ratios to the sparse LU in the same minutes): the floor 0.95×
+/// and 1.04×, a refactorization 0.58× and 0.68× on 8×4 and 16×8; on 32×16 (2720) the floor
+/// 0.99× and the refactorization 0.96×, no gain for the n (2 kl + ku) fill. The whole spin-up
+/// at 10 ms steps through the C API (`cargo bench --bench hil`): 1.10× faster on 8×4, 1.02× on
+/// 16×8. faer's supernodal solve is vectorized (AVX2 at run time), so the band's contiguous
+/// rows win only by what they save in set-up.
+pub const BANDED_MAX: usize = 1000;
 
-/// The effective matrix's LU: dense for small systems, sparse (symbolic analysis once) else.
+/// The effective matrix's LU: dense for small systems, banded for medium ones, sparse (symbolic
+/// analysis once) else.
 #[derive(Clone, Debug)]
 pub enum EffectiveLu {
     Dense(DenseLu),
+    Banded(BandedLu),
     Sparse(Box<SparseLu>),
 }
 
@@ -320,6 +462,8 @@ impl EffectiveLu {
     pub fn for_pattern(pattern: &Pattern) -> Result<Self> {
         Ok(if pattern.n <= DENSE_MAX {
             EffectiveLu::Dense(DenseLu::new(pattern))
+        } else if pattern.n <= BANDED_MAX {
+            EffectiveLu::Banded(BandedLu::new(pattern))
         } else {
             EffectiveLu::Sparse(Box::new(SparseLu::new(pattern)?))
         })
@@ -328,6 +472,7 @@ impl EffectiveLu {
     pub fn refactor(&mut self, values: &[f64]) -> Result<()> {
         match self {
             EffectiveLu::Dense(lu) => lu.refactor(values),
+            EffectiveLu::Banded(lu) => lu.refactor(values),
             EffectiveLu::Sparse(lu) => lu.refactor(values),
         }
     }
@@ -335,6 +480,7 @@ impl EffectiveLu {
     pub fn solve_in_place(&mut self, x: &mut [f64]) {
         match self {
             EffectiveLu::Dense(lu) => lu.solve_in_place(x),
+            EffectiveLu::Banded(lu) => lu.solve_in_place(x),
             EffectiveLu::Sparse(lu) => lu.solve_in_place(x),
         }
     }
@@ -459,7 +605,8 @@ mod tests {
         let (p, vals, b) = tridiagonal(6, [-2.0, 4.0, 1.0], &x_true);
         let mut sparse = EffectiveLu::Sparse(Box::new(SparseLu::new(&p).unwrap()));
         let mut dense = EffectiveLu::Dense(DenseLu::new(&p));
-        for lu in [&mut sparse, &mut dense] {
+        let mut banded = EffectiveLu::Banded(BandedLu::new(&p));
+        for lu in [&mut sparse, &mut dense, &mut banded] {
             let mut x = b.clone();
             lu.refactor(&vals).unwrap();
             lu.solve_in_place(&mut x);
@@ -502,18 +649,22 @@ mod tests {
     }
 
     #[test]
-    fn dense_lu_pivots_and_refuses_a_singular_matrix() {
-        // A zero leading diagonal needs a row exchange.
-        let x_true = [1.0, -2.0, 3.0, 0.5];
-        let (p, mut vals, mut b) = tridiagonal(4, [1.0, 0.0, 2.0], &x_true);
-        let mut lu = DenseLu::new(&p);
-        lu.refactor(&vals).unwrap();
-        lu.solve_in_place(&mut b);
-        for (a, e) in b.iter().zip(&x_true) {
-            assert!((a - e).abs() < 1e-13, "{a} vs {e}");
+    fn dense_and_banded_lu_pivot_and_refuse_a_singular_matrix() {
+        // A zero diagonal needs row exchanges (and the band their fill).
+        let x_true = [1.0, -2.0, 3.0, 0.5, -1.5, 2.0, 0.25, -0.75]; // even n: not singular
+        let (p, mut vals, b) = tridiagonal(8, [1.0, 0.0, 2.0], &x_true);
+        let mut banded = EffectiveLu::Banded(BandedLu::new(&p));
+        let mut dense = EffectiveLu::Dense(DenseLu::new(&p));
+        for lu in [&mut dense, &mut banded] {
+            let mut x = b.clone();
+            lu.refactor(&vals).unwrap();
+            lu.solve_in_place(&mut x);
+            for (a, e) in x.iter().zip(&x_true) {
+                assert!((a - e).abs() < 1e-13, "{lu:?}: {a} vs {e}");
+            }
         }
         vals.iter_mut().for_each(|v| *v = 0.0);
-        assert!(lu.refactor(&vals).is_err());
+        assert!(dense.refactor(&vals).is_err() && banded.refactor(&vals).is_err());
     }
 
     #[test]
