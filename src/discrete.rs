@@ -116,6 +116,24 @@ pub struct ClampProjections {
     pub y: [[f64; 6]; 3],
 }
 
+/// A row vector by its non-zeros (index, value).
+pub type SparseRow = Vec<(u32, f64)>;
+
+/// row · q.
+pub fn sparse_dot(row: &[(u32, f64)], q: &[f64]) -> f64 {
+    row.iter().map(|&(k, v)| v * q[k as usize]).sum()
+}
+
+/// The dense row of `values` by its non-zeros.
+pub fn sparse_row(values: &[f64]) -> SparseRow {
+    values
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| **v != 0.0)
+        .map(|(k, &v)| (k as u32, v))
+        .collect()
+}
+
 /// The discretized plate.
 #[derive(Clone, Debug)]
 pub struct Discrete {
@@ -134,6 +152,11 @@ pub struct Discrete {
     pub tip_rows: [Vec<f64>; 3],
     /// s and r (the in-plane displacements along b1, b2, to first order) at the tip midpoint.
     pub tip_in_plane_rows: [Vec<f64>; 2],
+    /// u3 at every node (i, j) of the mesh of `n_elements_length × n_elements_width`, in the
+    /// order of [`crate::fem::mesh::Mesh::node`]: row · q, each row by its non-zeros (one
+    /// entry for the finite elements, none on the clamped root; every coordinate for the
+    /// modal discretizations).
+    pub node_rows: Vec<SparseRow>,
     pub rigid: RigidBody,
     /// Present for the finite elements (which have clamped DOFs).
     pub clamp: Option<ClampProjections>,
@@ -159,6 +182,7 @@ impl Discrete {
             y: std::array::from_fn(|_| vz()),
             tip_rows: std::array::from_fn(|_| vz()),
             tip_in_plane_rows: std::array::from_fn(|_| vz()),
+            node_rows: Vec::new(),
             rigid,
             clamp: None,
         }

@@ -14,7 +14,10 @@ use crate::mount::Mount;
 use crate::params::{Discretization, Params};
 use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State};
 use crate::system::System;
-use crate::{discrete::dot, fem, modes, reduced};
+use crate::{
+    discrete::{dot, sparse_dot},
+    fem, modes, reduced,
+};
 use serde::{Deserialize, Serialize};
 
 /// What the plate reports after each step.
@@ -339,26 +342,38 @@ impl Plate {
         std::mem::take(&mut self.warnings)
     }
 
-    /// The deflection u3 at every mesh node, as (x, y, u3) in the plate frame, nodes along the
-    /// length first (the clamped root included, u3 = 0 there): the deformed plate to draw.
-    /// `None` unless the discretization is the finite elements (the others' coordinates are
-    /// not nodal values).
-    pub fn nodal_deflection(&self) -> Option<Vec<[f64; 3]>> {
-        if self.params.discretization != Discretization::FiniteElements {
-            return None;
-        }
-        const U3: usize = 2; // the node's DOFs are (s, r, u3, θx, θy)
+    /// The deflection u3 at every node of the `n_elements_length × n_elements_width` mesh, as
+    /// (x, y, u3) in the plate frame, nodes across the width first (the clamped root included,
+    /// u3 = 0 there): the deformed plate to draw. For the modal discretizations (assumed modes,
+    /// fe_modes) the nodes are points where their shapes are evaluated.
+    pub fn nodal_deflection(&self) -> Vec<[f64; 3]> {
         let mesh = fem::mesh::Mesh::new(&self.params);
-        let d = &self.state.d;
-        Some(
-            (0..=mesh.nx)
-                .flat_map(|i| (0..=mesh.ny).map(move |j| (i, j)))
-                .map(|(i, j)| {
-                    let u3 = mesh.free_dof(i, j, U3).map_or(0.0, |k| d[k]);
-                    [mesh.x[i], mesh.y[j], u3]
-                })
-                .collect(),
-        )
+        let rows = &self.sys.disc.node_rows;
+        (0..=mesh.nx)
+            .flat_map(|i| (0..=mesh.ny).map(move |j| (i, j)))
+            .map(|(i, j)| {
+                let u3 = sparse_dot(&rows[mesh.node(i, j)], &self.state.d);
+                [mesh.x[i], mesh.y[j], u3]
+            })
+            .collect()
+    }
+
+    /// u3 at the four corners of every element, element (i, j) (i along the length from the
+    /// root, j across the width from y = -W/2) at [(i n_y + j) 4 + c], corners counter-clockwise
+    /// from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1). A node shared by
+    /// elements appears once per element: each element is a quadrilateral to draw as it is.
+    /// The `deflection_u3` array output of FMI 3.0, whose dimensions are the structural
+    /// parameters n_elements_length and n_elements_width (and 4).
+    pub fn corner_deflections_into(&self, out: &mut Vec<f64>) {
+        let mesh = fem::mesh::Mesh::new(&self.params);
+        let rows = &self.sys.disc.node_rows;
+        let u3 = |(i, j)| sparse_dot(&rows[mesh.node(i, j)], &self.state.d);
+        out.clear();
+        for ex in 0..mesh.nx {
+            for ey in 0..mesh.ny {
+                out.extend(mesh.element_nodes(ex, ey).map(u3));
+            }
+        }
     }
 
     pub fn outputs(&self) -> Outputs {
@@ -518,34 +533,58 @@ mod tests {
         plate.state().clone()
     }
 
+    /// Every discretization: the nodes at the tip hold the tip outputs (the same rows), the
+    /// root nodes are clamped, and the element corners are the nodes in the documented order.
     #[test]
     fn nodal_deflections_hold_the_tip_outputs_and_a_clamped_root() {
-        let p = Params::default();
-        let mut plate = Plate::try_new(&p).unwrap();
-        slow_spin_up_from_start(&mut plate);
-        let nodes = plate.nodal_deflection().unwrap();
-        let (nx, ny) = (p.n_elements_length as usize, p.n_elements_width as usize);
-        assert_eq!(nodes.len(), (nx + 1) * (ny + 1));
-        let at = |x: f64, y: f64| {
-            nodes
-                .iter()
-                .find(|n| (n[0] - x).abs() < 1e-12 && (n[1] - y).abs() < 1e-12)
-                .unwrap()[2]
+        let fe = Params::default();
+        let reduced = Params {
+            discretization: Discretization::FeModes,
+            ..fe.clone()
         };
-        let (tip, half) = (p.hub_radius + p.length, 0.5 * p.width);
-        let o = plate.outputs();
-        assert!(o.tip_u3.abs() > 0.0);
-        assert_eq!(at(tip, 0.0), o.tip_u3);
-        assert_eq!(at(tip, half), o.tip_u3_corner_pos);
-        assert_eq!(at(tip, -half), o.tip_u3_corner_neg);
-        assert!(
-            nodes
-                .iter()
-                .filter(|n| n[0] == p.hub_radius)
-                .all(|n| n[2] == 0.0)
-        );
-        let am = Plate::try_new(&Params::assumed_modes(4, 3)).unwrap();
-        assert!(am.nodal_deflection().is_none());
+        for p in [fe, reduced, Params::assumed_modes(4, 3)] {
+            let mut plate = Plate::try_new(&p).unwrap();
+            slow_spin_up_from_start(&mut plate);
+            let nodes = plate.nodal_deflection();
+            let (nx, ny) = (p.n_elements_length as usize, p.n_elements_width as usize);
+            assert_eq!(nodes.len(), (nx + 1) * (ny + 1));
+            let at = |x: f64, y: f64| {
+                nodes
+                    .iter()
+                    .find(|n| (n[0] - x).abs() < 1e-12 && (n[1] - y).abs() < 1e-12)
+                    .unwrap()[2]
+            };
+            let (tip, half) = (p.hub_radius + p.length, 0.5 * p.width);
+            let o = plate.outputs();
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
+            assert!(o.tip_u3.abs() > 0.0, "{:?}", p.discretization);
+            assert!(close(at(tip, 0.0), o.tip_u3));
+            assert!(close(at(tip, half), o.tip_u3_corner_pos));
+            assert!(close(at(tip, -half), o.tip_u3_corner_neg));
+            assert!(
+                nodes
+                    .iter()
+                    .filter(|n| n[0] == p.hub_radius)
+                    .all(|n| n[2].abs() <= 1e-12 * o.tip_u3.abs()),
+                "{:?}: the root moved",
+                p.discretization
+            );
+            let mut corners = Vec::new();
+            plate.corner_deflections_into(&mut corners);
+            assert_eq!(corners.len(), 4 * nx * ny);
+            let node = |i: usize, j: usize| nodes[i * (ny + 1) + j][2];
+            for (e, quad) in corners.chunks_exact(4).enumerate() {
+                let (i, j) = (e / ny, e % ny);
+                let expected = [
+                    node(i, j),
+                    node(i + 1, j),
+                    node(i + 1, j + 1),
+                    node(i, j + 1),
+                ];
+                assert_eq!(quad, expected, "element ({i}, {j})");
+            }
+            assert_eq!(corners[4 * (nx * ny - 1) + 2], at(tip, half));
+        }
     }
 
     #[test]

@@ -458,6 +458,16 @@ pub fn discretize(p: &Params, basis: &AssumedModes) -> Discrete {
     basis.eval(p.tip_x(), 0.0, &mut s);
     disc.tip_in_plane_rows[0].copy_from_slice(&s.n1);
     disc.tip_in_plane_rows[1].copy_from_slice(&s.n2);
+    let mesh = crate::fem::mesh::Mesh::new(p);
+    disc.node_rows = mesh
+        .x
+        .iter()
+        .flat_map(|&x| mesh.y.iter().map(move |&y| (x, y)))
+        .map(|(x, y)| {
+            basis.eval(x, y, &mut s);
+            crate::discrete::sparse_row(&s.n3)
+        })
+        .collect();
     disc.clamp = None;
     disc
 }

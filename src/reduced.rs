@@ -19,7 +19,7 @@
 //! The projected matrices are dense (r ≤ a few dozen); they are stored on a full pattern so
 //! that `System` combines them as it combines the sparse ones.
 
-use crate::discrete::{Discrete, Pattern, dot};
+use crate::discrete::{Discrete, Pattern, dot, sparse_dot, sparse_row};
 use crate::error::{Error, Result};
 use crate::solver::linear::SparseLu;
 use faer::{Mat, Side};
@@ -251,6 +251,14 @@ fn project_on(d: &Discrete, basis: &[Vec<f64>]) -> Discrete {
     reduced.y = std::array::from_fn(|i| vector(&d.y[i]));
     reduced.tip_rows = std::array::from_fn(|i| vector(&d.tip_rows[i]));
     reduced.tip_in_plane_rows = std::array::from_fn(|i| vector(&d.tip_in_plane_rows[i]));
+    reduced.node_rows = d
+        .node_rows
+        .iter()
+        .map(|row| {
+            let projected: Vec<f64> = basis.iter().map(|b| sparse_dot(row, b)).collect();
+            sparse_row(&projected)
+        })
+        .collect();
     // No clamped DOFs in modal coordinates: the root loads come from the inertial integral.
     reduced.clamp = None;
     reduced

@@ -80,10 +80,6 @@ fn main() -> ExitCode {
             o.root.moment_elastic()[1]
         );
     };
-    if deformed.is_some() && plate.nodal_deflection().is_none() {
-        eprintln!("spinup: --deformed needs the finite elements (--discretization 1)");
-        return ExitCode::from(1);
-    }
     // (time, tip_u3, nodes) at the largest tip_u3 so far.
     let mut peak: Option<(f64, f64, Vec<[f64; 3]>)> = None;
     println!("time,tip_u3,root_moment_2,root_moment_elastic_2");
@@ -103,7 +99,7 @@ fn main() -> ExitCode {
         row(t_end, &plate);
         let tip = plate.outputs().tip_u3;
         if deformed.is_some() && peak.as_ref().is_none_or(|p| tip > p.1) {
-            peak = Some((t_end, tip, plate.nodal_deflection().expect("checked above")));
+            peak = Some((t_end, tip, plate.nodal_deflection()));
         }
     }
     if let (Some(file), Some((t, tip, nodes))) = (deformed, peak)

@@ -62,6 +62,13 @@ pub fn assemble(p: &Params) -> Discrete {
     for (row, k) in sys.tip_in_plane_rows.iter_mut().zip([0, 1]) {
         row[mesh.free_dof(nx, ny / 2, k).expect("tip is free")] = 1.0;
     }
+    sys.node_rows = (0..=nx)
+        .flat_map(|i| (0..=ny).map(move |j| (i, j)))
+        .map(|(i, j)| {
+            let dof = mesh.free_dof(i, j, 2); // u3; none on the clamped root
+            dof.map(|k| (k as u32, 1.0)).into_iter().collect()
+        })
+        .collect();
     sys.clamp = Some(clamp);
     sys
 }
