@@ -175,6 +175,17 @@ pub struct HubTerms {
 }
 
 impl HubTerms {
+    /// self − other: the change of the terms (the operators are linear in them, so their
+    /// change is the operators of the change).
+    pub fn minus(&self, other: &HubTerms) -> HubTerms {
+        let sub3 = |a: [f64; 3], b: [f64; 3]| std::array::from_fn(|i| a[i] - b[i]);
+        HubTerms {
+            w: std::array::from_fn(|i| sub3(self.w[i], other.w[i])),
+            q: std::array::from_fn(|i| sub3(self.q[i], other.q[i])),
+            alpha: sub3(self.alpha, other.alpha),
+        }
+    }
+
     /// Coefficients of the six dynamic-stiffness matrices [Kd1, Kd1X, Kd1Y, Kd2, Kd2X, Kd2Y]:
     /// [-α1, -Q11, -Q12, -α2, -Q21, -Q22].
     pub fn kd_coefficients(&self) -> [f64; 6] {

@@ -317,6 +317,12 @@ impl System {
         self.coefficients_of(&hub.terms_tangent(direction), op, false)
     }
 
+    /// The coefficients of the hub parts of `op` for the change `change` of the hub terms (no
+    /// constant K, m and Rayleigh parts): the change of [`System::coefficients`].
+    pub fn coefficient_change(&self, change: &HubTerms, op: Combination) -> Coefficients {
+        self.coefficients_of(change, op, false)
+    }
+
     /// The coefficients for the hub terms `t`; `constant`: with the parts that do not depend
     /// on the hub motion (K, m, Rayleigh damping).
     fn coefficients_of(&self, t: &HubTerms, op: Combination, constant: bool) -> Coefficients {
@@ -436,7 +442,8 @@ impl System {
         y: &mut [f64],
         z: &mut Vec<f64>,
     ) {
-        let c = ops.map(|(op, _)| self.coefficients(hub, op));
+        let terms = hub.terms();
+        let c = ops.map(|(op, _)| self.coefficients_of(&terms, op, true));
         self.mul_add_sums_into(&c, ops.map(|(_, x)| x), y, z);
     }
 

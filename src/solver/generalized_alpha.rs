@@ -326,19 +326,15 @@ impl GeneralizedAlpha {
     /// the hub terms change (K, m and the Rayleigh damping cancel), so this touches a fraction
     /// of the matrices. A jump that overflows is refused and `st` left as it was.
     pub fn change_hub(&mut self, sys: &System, st: &mut State, hub: &HubMotion) -> Result<()> {
-        let difference = |op: Combination| {
-            let (new, old) = (sys.coefficients(hub, op), sys.coefficients(&st.hub, op));
-            std::array::from_fn(|i| old[i] - new[i]) // -(new - old)
-        };
+        // f, c and k are linear in the hub terms: Δf, Δc and Δk are the operators of the
+        // terms' change, each formed once.
+        let (new, old) = (hub.terms(), st.hub.terms());
+        let back = old.minus(&new);
         let (dc, dk) = (
-            difference(Combination::DAMPING),
-            difference(Combination::STIFFNESS),
+            sys.coefficient_change(&back, Combination::DAMPING), // -Δc
+            sys.coefficient_change(&back, Combination::STIFFNESS), // -Δk
         );
-        sys.load_into(hub, &mut self.change);
-        sys.load_into(&st.hub, &mut self.product);
-        for (c, p) in self.change.iter_mut().zip(&self.product) {
-            *c -= p;
-        }
+        sys.load_of_into(&new.minus(&old), &mut self.change);
         sys.mul_add_sums_into(
             &[dc, dk],
             [&st.v, &st.d],
