@@ -50,7 +50,7 @@ use serde::{Deserialize, Serialize};
 /// Integrator state: time, displacements, velocities and accelerations of the generalized
 /// coordinates, the generalized-α acceleration variable, and the hub motion at `t` with which
 /// `a` is consistent.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
 pub struct State {
     pub t: f64,
     pub d: Vec<f64>,
@@ -61,6 +61,30 @@ pub struct State {
     /// `a` at ρ∞ = 1 and at the start of a run.
     pub a_alpha: Vec<f64>,
     pub hub: HubMotion,
+}
+
+/// By hand for `clone_from`, which copies into the vectors already there: the step's backup
+/// of the state is then no allocation (the derived `clone_from` allocates four vectors).
+impl Clone for State {
+    fn clone(&self) -> Self {
+        State {
+            t: self.t,
+            d: self.d.clone(),
+            v: self.v.clone(),
+            a: self.a.clone(),
+            a_alpha: self.a_alpha.clone(),
+            hub: self.hub,
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.t = source.t;
+        self.d.clone_from(&source.d);
+        self.v.clone_from(&source.v);
+        self.a.clone_from(&source.a);
+        self.a_alpha.clone_from(&source.a_alpha);
+        self.hub = source.hub;
+    }
 }
 
 impl State {
