@@ -23,8 +23,11 @@
 //! - [`linear_model`]: A, B, C, D about a steady hub motion and the parts (LPV form) they are
 //!   built from (`linearize` binary)
 //! - [`reference`]: published values (SPEC §4) the checks compare with
-//! - [`fmi2`]: the FMI 2.0 Co-Simulation instance; [`fmi3`]: FMI 3.0 Co-Simulation over it;
-//!   `fmi2::ffi` and `fmi3::ffi` hold the only unsafe code
+//! - [`slave`]: the version-neutral co-simulation slave over `Plate` (phases, values by value
+//!   reference, FMU states and their blob, the logging sink), no FMI or C type
+//! - [`fmi2`], [`fmi3`]: the FMI 2.0 and FMI 3.0 Co-Simulation layers over it (state machine,
+//!   types, statuses, wording); `fmi2::ffi`, `fmi3::ffi` and the C-ABI helpers they share
+//!   (`abi`) hold the only unsafe code
 //! - [`cli`]: command-line options of the binaries (`campbell`, `spinup`)
 
 #![deny(unsafe_code)]
@@ -32,6 +35,8 @@
 // iterator chains there would hide the formula, so the index loops stay.
 #![allow(clippy::needless_range_loop)]
 
+#[allow(unsafe_code)]
+mod abi;
 pub mod basis;
 pub mod cli;
 pub mod discrete;
@@ -49,6 +54,7 @@ pub mod mount;
 pub mod params;
 pub mod reduced;
 pub mod reference;
+pub mod slave;
 pub mod solver;
 pub mod system;
 pub mod variables;

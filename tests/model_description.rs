@@ -1,6 +1,7 @@
 //! The committed modelDescription.xml agrees with the variable table and the runtime.
 
-use flexplate::fmi2::{Category, GUID, LOG_ALL, MODEL_IDENTIFIER};
+use flexplate::fmi2::{GUID, MODEL_IDENTIFIER};
+use flexplate::slave::log::{Category, LOG_ALL};
 use flexplate::variables::{Causality, VARIABLES, VarType};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};

@@ -3,10 +3,8 @@
 #![allow(dead_code)]
 
 use flexplate::Params;
-use flexplate::fmi2::Phase;
 use flexplate::fmi2::ffi::*;
 use flexplate::variables::{Causality, VARIABLES, VarType};
-use serde::Deserialize;
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
 
@@ -203,30 +201,19 @@ pub fn small_params() -> Params {
     }
 }
 
-/// The parameters a serialized FMU state carries, if it decodes. The payload is postcard of
-/// `FmuState`, whose first fields are the phase and the parameters: postcard writes fields in
-/// order, so these two read its front. (Should that order change, states would only be
-/// routed to the wrong instance, which is slower, not wrong.)
+/// The parameters a serialized FMU state carries, if it decodes.
 pub fn params_of(blob: &[u8]) -> Option<Params> {
-    #[derive(Deserialize)]
-    struct Front {
-        _phase: Phase,
-        params: Params,
-    }
-    let state = flexplate::fmi2::blob::decode(blob).ok()?;
-    let payload = postcard::to_allocvec(&state).ok()?;
-    postcard::take_from_bytes::<Front>(&payload)
-        .ok()
-        .map(|(f, _)| f.params)
+    let state = flexplate::slave::state::blob::decode(blob).ok()?;
+    Some(state.params().clone())
 }
 
 /// A well-framed blob (magic, version, GUID, length, checksum) around `payload`, so that the
 /// fuzzer reaches the payload decoder and the state checks.
 pub fn frame(payload: &[u8]) -> Vec<u8> {
-    flexplate::fmi2::blob::frame(payload)
+    flexplate::slave::state::blob::frame(payload)
 }
 
 /// Header length of a framed blob (before the payload).
 pub fn header_len() -> usize {
-    8 + 4 + 4 + flexplate::fmi2::GUID.len() + 8
+    flexplate::slave::state::blob::HEADER_LEN
 }

@@ -1,10 +1,13 @@
-//! The C ABI of FMI 2.0: every `fmi2*` symbol, and the crate's only unsafe code.
+//! The C ABI of FMI 2.0: every `fmi2*` symbol (with `fmi3/ffi.rs` and `abi.rs` the crate's
+//! only unsafe code).
 //!
 //! Each exported function is one forward through [`guard`]: a NULL component returns
 //! fmi2Error; otherwise [`Instance::call`] checks the phase, catches panics and turns a
-//! [`Fault`] into a logged status. Pointers become slices by [`input`] and [`output`],
-//! which accept (NULL, 0) and refuse NULL (or misaligned) pointers when n > 0. FMU states
-//! are opaque tokens owned by the instance, never dereferenced.
+//! [`Fault`](crate::slave::Fault) into a logged status. The body calls the slave directly
+//! (`i.slave`) where FMI 2 adds nothing, the instance where it does (types, status
+//! inquiries, refusals). Pointers become slices by [`input`] and [`output`], which accept
+//! (NULL, 0) and refuse NULL (or misaligned) pointers when n > 0. FMU states are opaque
+//! tokens owned by the instance, never dereferenced.
 //!
 //! The safety contract with the importer is the standard's: a non-NULL fmi2Component came
 //! from fmi2Instantiate and is not yet freed, one instance is used by one thread at a time,
@@ -12,8 +15,13 @@
 
 #![allow(non_camel_case_types, non_snake_case, clippy::missing_safety_doc)]
 
-use super::{Call, Category, Fault, Instance, LogSink, Logger, Status, panic_message};
-use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use super::{Call, Instance, Status};
+use crate::abi::{
+    self, c_string, escape_hashes, handle, input, out_ref, output, string, strings, token,
+};
+use crate::slave::CallResult;
+use crate::slave::log::{Category, LogSink, Logger, Severity};
+use std::ffi::{c_char, c_int, c_uint, c_void};
 
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
@@ -65,91 +73,18 @@ pub struct fmi2EventInfo {
 const ERROR: fmi2Status = Status::Error as fmi2Status;
 
 /// The one guard of every function that takes an instance.
-unsafe fn guard(
+unsafe fn guard<S: Into<Status>>(
     c: fmi2Component,
     call: Call,
-    body: impl FnOnce(&mut Instance) -> Result<Status, Fault>,
+    body: impl FnOnce(&mut Instance) -> CallResult<S>,
 ) -> fmi2Status {
-    if c.is_null() {
-        return ERROR;
-    }
     // SAFETY: a non-NULL component is the Box<Instance> of fmi2Instantiate, not yet freed, and
     // used by one thread at a time (FMI 2.0 §2.1.5), so this is the only reference.
-    let instance = unsafe { &mut *c.cast::<Instance>() };
-    instance.call(call, body) as fmi2Status
-}
-
-/// `n` elements at `p`; (NULL, 0) is the empty slice.
-unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fault> {
-    if n == 0 {
-        return Ok(&[]);
+    unsafe {
+        abi::with_instance(c, ERROR, |i: &mut Instance| {
+            i.call(call, body) as fmi2Status
+        })
     }
-    if p.is_null() || !p.is_aligned() {
-        return Err(Fault::Error(format!(
-            "{what} is NULL or misaligned, n = {n}"
-        )));
-    }
-    // SAFETY: non-NULL and aligned, and the importer passes n readable elements.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// `n` writable elements at `p`; (NULL, 0) is the empty slice.
-unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fault> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() || !p.is_aligned() {
-        return Err(Fault::Error(format!(
-            "{what} is NULL or misaligned, n = {n}"
-        )));
-    }
-    // SAFETY: non-NULL and aligned, and the importer passes n writable elements that do not
-    // alias the other arguments.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// One writable value at `p`.
-unsafe fn out_ref<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Fault> {
-    // SAFETY: as for `output`, with n = 1.
-    unsafe { output(p, 1, what) }.map(|s| &mut s[0])
-}
-
-/// A C string argument; NULL is `None`, invalid UTF-8 is replaced.
-unsafe fn string<'a>(p: fmi2String) -> Option<std::borrow::Cow<'a, str>> {
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-NULL strings passed by the importer are NUL-terminated.
-    Some(unsafe { CStr::from_ptr(p) }.to_string_lossy())
-}
-
-/// `n` C strings (the categories of fmi2SetDebugLogging).
-unsafe fn strings(p: *const fmi2String, n: usize) -> Result<Vec<String>, Fault> {
-    // SAFETY: as for `input`; each element as for `string`.
-    let ptrs = unsafe { input(p, n, "categories[]") }?;
-    ptrs.iter()
-        .map(|&s| unsafe { string(s) }.map(|s| s.into_owned()))
-        .collect::<Option<Vec<_>>>()
-        .ok_or_else(|| Fault::Error("categories[] holds a NULL string".into()))
-}
-
-fn token(state: fmi2FMUstate) -> usize {
-    state.addr()
-}
-
-fn handle(token: usize) -> fmi2FMUstate {
-    std::ptr::without_provenance_mut(token)
-}
-
-/// A C string of `s`, NUL bytes replaced by spaces.
-fn c_string(s: &str) -> CString {
-    CString::new(s.replace('\0', " ")).unwrap_or_default()
-}
-
-/// A message as FMI 2.0 §2.1.5 wants it: '#' starts a value-reference escape (#r12#), so a
-/// literal '#' is written '##'.
-fn escape_hashes(message: &str) -> String {
-    message.replace('#', "##")
 }
 
 /// Wraps the importer's logger: format "%s" with the message as its argument, so a '%' in
@@ -157,7 +92,7 @@ fn escape_hashes(message: &str) -> String {
 fn sink(name: &str, functions: &fmi2CallbackFunctions) -> LogSink {
     let (logger, env) = (functions.logger, functions.componentEnvironment);
     let name = c_string(name);
-    Box::new(move |status, category, message| {
+    Box::new(move |severity, category, message| {
         if let Some(logger) = logger {
             let (category, message) = (c_string(category), c_string(&escape_hashes(message)));
             // SAFETY: the importer's logger accepts (env, instanceName, status, category,
@@ -166,7 +101,7 @@ fn sink(name: &str, functions: &fmi2CallbackFunctions) -> LogSink {
                 logger(
                     env,
                     name.as_ptr(),
-                    status as fmi2Status,
+                    Status::from(severity) as fmi2Status,
                     category.as_ptr(),
                     c"%s".as_ptr(),
                     message.as_ptr(),
@@ -214,7 +149,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 loggingOn != 0,
             );
             let Some(name) = name else {
-                logger.log(Status::Error, "fmi2Instantiate: instanceName is NULL");
+                logger.log(Severity::Error, "fmi2Instantiate: instanceName is NULL");
                 return None;
             };
             let guid = guid.unwrap_or_default();
@@ -235,38 +170,28 @@ pub unsafe fn instantiate_guarded(
     functions: *const fmi2CallbackFunctions,
     make: impl FnOnce() -> Option<Instance>,
 ) -> fmi2Component {
-    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(make)) {
-        Ok(Some(instance)) => Box::into_raw(Box::new(instance)).cast(),
-        Ok(None) => std::ptr::null_mut(),
-        Err(panic) => {
-            let message = format!(
-                "fmi2Instantiate: internal error: {}",
-                panic_message(&*panic)
-            );
-            let _ = std::panic::catch_unwind(|| {
-                // SAFETY: as promised by the caller.
-                let (name, functions) = unsafe { (string(instanceName), functions.as_ref()) };
-                if let Some(functions) = functions {
-                    sink(name.as_deref().unwrap_or("(NULL)"), functions)(
-                        Status::Fatal,
-                        Category::StatusFatal.name(),
-                        &message,
-                    );
-                }
-            });
-            std::ptr::null_mut()
-        }
-    }
+    abi::boxed(make).unwrap_or_else(|panic| {
+        let message = format!("fmi2Instantiate: internal error: {panic}");
+        let _ = std::panic::catch_unwind(|| {
+            // SAFETY: as promised by the caller.
+            let (name, functions) = unsafe { (string(instanceName), functions.as_ref()) };
+            if let Some(functions) = functions {
+                sink(name.as_deref().unwrap_or("(NULL)"), functions)(
+                    Severity::Fatal,
+                    Category::StatusFatal.name(),
+                    &message,
+                );
+            }
+        });
+        std::ptr::null_mut()
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
-        return;
-    }
-    // SAFETY: c is the Box<Instance> of fmi2Instantiate, freed exactly once (FMI 2.0 §2.1.5).
-    let instance = unsafe { Box::from_raw(c.cast::<Instance>()) };
-    let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(move || drop(instance)));
+    // SAFETY: c is NULL or the Box<Instance> of fmi2Instantiate, freed exactly once (FMI 2.0
+    // §2.1.5).
+    unsafe { abi::free::<Instance>(c) }
 }
 
 // ---- common functions ----------------------------------------------------------------------
@@ -283,7 +208,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         guard(c, Call::SetDebugLogging, |i| {
             let names = strings(categories, nCategories)?;
             let names: Vec<&str> = names.iter().map(String::as_str).collect();
-            i.set_debug_logging(loggingOn != 0, &names)
+            i.slave.set_debug_logging(loggingOn != 0, &names)
         })
     }
 }
@@ -302,7 +227,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     // SAFETY: see `guard`.
     unsafe {
         guard(c, Call::SetupExperiment, |i| {
-            i.setup_experiment(tolerance, startTime, stop)
+            i.slave.setup_experiment(tolerance, startTime, stop)
         })
     }
 }
@@ -311,11 +236,9 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: see `guard`.
     unsafe {
-        guard(
-            c,
-            Call::EnterInitializationMode,
-            Instance::enter_initialization_mode,
-        )
+        guard(c, Call::EnterInitializationMode, |i| {
+            i.slave.enter_initialization_mode()
+        })
     }
 }
 
@@ -323,24 +246,22 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     // SAFETY: see `guard`.
     unsafe {
-        guard(
-            c,
-            Call::ExitInitializationMode,
-            Instance::exit_initialization_mode,
-        )
+        guard(c, Call::ExitInitializationMode, |i| {
+            i.slave.exit_initialization_mode()
+        })
     }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     // SAFETY: see `guard`.
-    unsafe { guard(c, Call::Terminate, Instance::terminate) }
+    unsafe { guard(c, Call::Terminate, |i| i.slave.terminate()) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     // SAFETY: see `guard`.
-    unsafe { guard(c, Call::Reset, Instance::reset) }
+    unsafe { guard(c, Call::Reset, |i| i.slave.reset()) }
 }
 
 #[unsafe(no_mangle)]
@@ -473,7 +394,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
     unsafe {
         guard(c, Call::GetFMUstate, |i| {
             let s = out_ref(FMUstate, "FMUstate")?;
-            *s = handle(i.get_fmu_state(token(*s))?);
+            *s = handle(i.slave.get_state(token(*s))?);
             Ok(Status::Ok)
         })
     }
@@ -482,7 +403,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     // SAFETY: see `guard`; the state is a token, not dereferenced.
-    unsafe { guard(c, Call::SetFMUstate, |i| i.set_fmu_state(token(FMUstate))) }
+    unsafe { guard(c, Call::SetFMUstate, |i| i.slave.set_state(token(FMUstate))) }
 }
 
 #[unsafe(no_mangle)]
@@ -498,7 +419,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
                 return Ok(Status::Ok);
             }
             let s = out_ref(FMUstate, "FMUstate")?;
-            i.free_fmu_state(token(*s))?;
+            i.slave.free_state(token(*s))?;
             *s = std::ptr::null_mut();
             Ok(Status::Ok)
         })
@@ -514,7 +435,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     // SAFETY: see `guard` and `out_ref`.
     unsafe {
         guard(c, Call::SerializedFMUstateSize, |i| {
-            *out_ref(size, "size")? = i.serialized_fmu_state_size(token(FMUstate))?;
+            *out_ref(size, "size")? = i.slave.serialized_state_size(token(FMUstate))?;
             Ok(Status::Ok)
         })
     }
@@ -530,7 +451,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     // SAFETY: see `guard` and `output`.
     unsafe {
         guard(c, Call::SerializeFMUstate, |i| {
-            i.serialize_fmu_state(
+            i.slave.serialize_state(
                 token(FMUstate),
                 output(serializedState.cast::<u8>(), size, "serializedState[]")?,
             )
@@ -549,7 +470,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     unsafe {
         guard(c, Call::DeSerializeFMUstate, |i| {
             let s = out_ref(FMUstate, "FMUstate")?;
-            *s = handle(i.deserialize_fmu_state(
+            *s = handle(i.slave.deserialize_state(
                 input(serializedState.cast::<u8>(), size, "serializedState[]")?,
                 token(*s),
             )?);
@@ -571,7 +492,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     // SAFETY: see `guard`, `input` and `output`.
     unsafe {
         guard(c, Call::GetDirectionalDerivative, |i| {
-            i.get_directional_derivative(
+            i.slave.directional_derivative(
                 input(vUnknown_ref, nUnknown, "vUnknown_ref[]")?,
                 input(vKnown_ref, nKnown, "vKnown_ref[]")?,
                 input(dvKnown, nKnown, "dvKnown[]")?,
@@ -631,7 +552,8 @@ pub unsafe extern "C" fn fmi2DoStep(
     // SAFETY: see `guard`.
     unsafe {
         guard(c, Call::DoStep, |i| {
-            i.do_step(currentCommunicationPoint, communicationStepSize)
+            i.slave
+                .do_step(currentCommunicationPoint, communicationStepSize)
         })
     }
 }

@@ -2,10 +2,11 @@
 //! ones in the same library.
 //!
 //! Each exported function is one forward through [`guard`]: a NULL instance returns fmi3Error;
-//! otherwise [`Instance::call`] checks the state, catches panics and turns a [`Fault`] into a
-//! logged status. Pointers become slices by [`input`] and [`output`], which accept (NULL, 0)
-//! and refuse NULL (or misaligned) pointers when n > 0. FMU states are opaque tokens owned by
-//! the instance, never dereferenced. `fmi3Boolean` is C's `bool`; it is read as a byte (any
+//! otherwise [`Instance::call`] checks the state, catches panics and turns a
+//! [`Fault`](crate::slave::Fault) into a logged status. The body calls the slave directly
+//! (`i.slave`) where FMI 3 adds nothing, the instance where it does. Pointers become slices by
+//! [`input`] and [`output`], which accept (NULL, 0) and refuse NULL (or misaligned) pointers
+//! when n > 0. FMU states are opaque tokens owned by the instance, never dereferenced. `fmi3Boolean` is C's `bool`; it is read as a byte (any
 //! non-zero byte is true), so a malformed bool from the importer is never undefined behaviour.
 //!
 //! The safety contract with the importer is the standard's: a non-NULL fmi3Instance came from
@@ -14,9 +15,13 @@
 
 #![allow(non_camel_case_types, non_snake_case, clippy::missing_safety_doc)]
 
-use super::{Call, Instance, Refusal, Requests, Status, Type, fmi3_wording};
-use crate::fmi2::{Category, Fault, LogSink, Logger, Status as Status2, panic_message};
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use super::{Call, Instance, Refusal, Requests, Status, Type};
+use crate::abi::{
+    self, c_string, escape_hashes, handle, input, out_ref, output, string, strings, token,
+};
+use crate::slave::CallResult;
+use crate::slave::log::{Category, LogSink, Logger, Severity};
+use std::ffi::{c_char, c_int, c_void};
 
 pub type fmi3Instance = *mut c_void;
 pub type fmi3InstanceEnvironment = *mut c_void;
@@ -65,53 +70,18 @@ pub type fmi3UnlockPreemptionCallback = Option<unsafe extern "C" fn()>;
 const ERROR: fmi3Status = Status::Error as fmi3Status;
 
 /// The one guard of every function that takes an instance.
-unsafe fn guard(
+unsafe fn guard<S: Into<Status>>(
     instance: fmi3Instance,
     call: Call,
-    body: impl FnOnce(&mut Instance) -> Result<Status, Fault>,
+    body: impl FnOnce(&mut Instance) -> CallResult<S>,
 ) -> fmi3Status {
-    if instance.is_null() {
-        return ERROR;
-    }
     // SAFETY: a non-NULL instance is the Box<Instance> of fmi3InstantiateCoSimulation, not yet
     // freed, and used by one thread at a time (FMI 3.0 §2.1.4), so this is the only reference.
-    let instance = unsafe { &mut *instance.cast::<Instance>() };
-    instance.call(call, body) as fmi3Status
-}
-
-/// `n` elements at `p`; (NULL, 0) is the empty slice.
-unsafe fn input<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fault> {
-    if n == 0 {
-        return Ok(&[]);
+    unsafe {
+        abi::with_instance(instance, ERROR, |i: &mut Instance| {
+            i.call(call, body) as fmi3Status
+        })
     }
-    if p.is_null() || !p.is_aligned() {
-        return Err(Fault::Error(format!(
-            "{what} is NULL or misaligned, n = {n}"
-        )));
-    }
-    // SAFETY: non-NULL and aligned, and the importer passes n readable elements.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// `n` writable elements at `p`; (NULL, 0) is the empty slice.
-unsafe fn output<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fault> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() || !p.is_aligned() {
-        return Err(Fault::Error(format!(
-            "{what} is NULL or misaligned, n = {n}"
-        )));
-    }
-    // SAFETY: non-NULL and aligned, and the importer passes n writable elements that do not
-    // alias the other arguments.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// One writable value at `p`.
-unsafe fn out_ref<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, Fault> {
-    // SAFETY: as for `output`, with n = 1.
-    unsafe { output(p, 1, what) }.map(|s| &mut s[0])
 }
 
 /// Writes `value` to `p` unless it is NULL (the optional results of fmi3DoStep).
@@ -122,51 +92,19 @@ unsafe fn put<T>(p: *mut T, value: T) {
     }
 }
 
-/// A C string argument; NULL is `None`, invalid UTF-8 is replaced.
-unsafe fn string<'a>(p: fmi3String) -> Option<std::borrow::Cow<'a, str>> {
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-NULL strings passed by the importer are NUL-terminated.
-    Some(unsafe { CStr::from_ptr(p) }.to_string_lossy())
-}
-
-/// `n` C strings (the categories of fmi3SetDebugLogging).
-unsafe fn strings(p: *const fmi3String, n: usize) -> Result<Vec<String>, Fault> {
-    // SAFETY: as for `input`; each element as for `string`.
-    let ptrs = unsafe { input(p, n, "categories[]") }?;
-    ptrs.iter()
-        .map(|&s| unsafe { string(s) }.map(|s| s.into_owned()))
-        .collect::<Option<Vec<_>>>()
-        .ok_or_else(|| Fault::Error("categories[] holds a NULL string".into()))
-}
-
-fn token(state: fmi3FMUState) -> usize {
-    state.addr()
-}
-
-fn handle(token: usize) -> fmi3FMUState {
-    std::ptr::without_provenance_mut(token)
-}
-
-/// A C string of `s`, NUL bytes replaced by spaces.
-fn c_string(s: &str) -> CString {
-    CString::new(s.replace('\0', " ")).unwrap_or_default()
-}
-
-/// Wraps the importer's logMessage: FMI 3 wording, and '#' written '##' ('#' starts a
-/// value-reference escape, FMI 3.0 §2.3.1). No format string: the message is passed as is.
+/// Wraps the importer's logMessage: '#' written '##' ('#' starts a value-reference escape,
+/// FMI 3.0 §2.3.1). No format string: the message is passed as is.
 fn sink(logger: fmi3LogMessageCallback, env: fmi3InstanceEnvironment) -> LogSink {
-    Box::new(move |status, category, message| {
+    Box::new(move |severity, category, message| {
         if let Some(logger) = logger {
             let category = c_string(category);
-            let message = c_string(&fmi3_wording(message).replace('#', "##"));
+            let message = c_string(&escape_hashes(message));
             // SAFETY: the importer's logMessage takes (instanceEnvironment, status, category,
             // message) with NUL-terminated strings valid for the duration of the call.
             unsafe {
                 logger(
                     env,
-                    status as fmi3Status,
+                    Status::from(severity) as fmi3Status,
                     category.as_ptr(),
                     message.as_ptr(),
                 )
@@ -178,7 +116,7 @@ fn sink(logger: fmi3LogMessageCallback, env: fmi3InstanceEnvironment) -> LogSink
 /// Logs an error through `logger` outside any instance (a refused instantiation).
 fn log_refusal(logger: fmi3LogMessageCallback, env: fmi3InstanceEnvironment, message: &str) {
     let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        sink(logger, env)(Status2::Error, Category::StatusError.name(), message)
+        sink(logger, env)(Severity::Error, Category::StatusError.name(), message)
     }));
 }
 
@@ -228,18 +166,11 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         )
         .ok()
     };
-    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(make)) {
-        Ok(Some(instance)) => Box::into_raw(Box::new(instance)).cast(),
-        Ok(None) => std::ptr::null_mut(),
-        Err(panic) => {
-            let message = format!(
-                "fmi3InstantiateCoSimulation: internal error: {}",
-                panic_message(&*panic)
-            );
-            log_refusal(logMessage, instanceEnvironment, &message);
-            std::ptr::null_mut()
-        }
-    }
+    abi::boxed(make).unwrap_or_else(|panic| {
+        let message = format!("fmi3InstantiateCoSimulation: internal error: {panic}");
+        log_refusal(logMessage, instanceEnvironment, &message);
+        std::ptr::null_mut()
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -285,12 +216,9 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
-    if instance.is_null() {
-        return;
-    }
-    // SAFETY: instance is the Box<Instance> of fmi3InstantiateCoSimulation, freed exactly once.
-    let instance = unsafe { Box::from_raw(instance.cast::<Instance>()) };
-    let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(move || drop(instance)));
+    // SAFETY: instance is NULL or the Box<Instance> of fmi3InstantiateCoSimulation, freed
+    // exactly once.
+    unsafe { abi::free::<Instance>(instance) }
 }
 
 // ---- common functions ----------------------------------------------------------------------
@@ -739,7 +667,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(
     unsafe {
         guard(instance, Call::GetFMUState, |i| {
             let s = out_ref(FMUState, "FMUState")?;
-            *s = handle(i.get_fmu_state(token(*s))?);
+            *s = handle(i.slave.get_state(token(*s))?);
             Ok(Status::Ok)
         })
     }
@@ -771,7 +699,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(
                 return Ok(Status::Ok);
             }
             let s = out_ref(FMUState, "FMUState")?;
-            i.free_fmu_state(token(*s))?;
+            i.slave.free_state(token(*s))?;
             *s = std::ptr::null_mut();
             Ok(Status::Ok)
         })
@@ -787,7 +715,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     // SAFETY: see `guard` and `out_ref`.
     unsafe {
         guard(instance, Call::SerializedFMUStateSize, |i| {
-            *out_ref(size, "size")? = i.serialized_fmu_state_size(token(FMUState))?;
+            *out_ref(size, "size")? = i.slave.serialized_state_size(token(FMUState))?;
             Ok(Status::Ok)
         })
     }
@@ -803,7 +731,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     // SAFETY: see `guard` and `output`.
     unsafe {
         guard(instance, Call::SerializeFMUState, |i| {
-            i.serialize_fmu_state(
+            i.slave.serialize_state(
                 token(FMUState),
                 output(serializedState, size, "serializedState[]")?,
             )
@@ -822,7 +750,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     unsafe {
         guard(instance, Call::DeserializeFMUState, |i| {
             let s = out_ref(FMUState, "FMUState")?;
-            *s = handle(i.deserialize_fmu_state(
+            *s = handle(i.slave.deserialize_state(
                 input(serializedState, size, "serializedState[]")?,
                 token(*s),
             )?);
@@ -919,7 +847,9 @@ pub unsafe extern "C" fn fmi3DoStep(
     // SAFETY: see `guard`.
     let status = unsafe {
         guard(instance, Call::DoStep, |i| {
-            let status = i.do_step(currentCommunicationPoint, communicationStepSize);
+            let status = i
+                .slave
+                .do_step(currentCommunicationPoint, communicationStepSize);
             reached = Some(i.time());
             status
         })

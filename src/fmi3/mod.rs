@@ -1,46 +1,42 @@
-//! The FMI 3.0 Co-Simulation instance: FMI 3's rules over the FMI 2 instance's substance.
-//!
-//! [`crate::fmi2::Instance`] holds everything version-neutral (the plate, parameters, inputs,
-//! FMU states and their blob, the logger and its categories); this module owns what FMI 3 does
-//! differently, and [`ffi`] only turns C arguments into slices and forwards.
+//! FMI 3.0 Co-Simulation over the version-neutral [`crate::slave::Slave`]: FMI 3's state
+//! machine, types and wording; [`ffi`] only turns C arguments into slices and forwards.
 //!
 //! - State machine (FMI 3.0 §2.3 and §4.2, Co-Simulation without Event Mode: `hasEventMode =
 //!   false`, `eventModeUsed` must be false): [`Phase`] and [`Call::mask`]. Instantiated →
-//!   fmi3EnterInitializationMode (which takes FMI 2's fmi2SetupExperiment arguments) →
-//!   InitializationMode → fmi3ExitInitializationMode → StepMode → fmi3Terminate → Terminated.
-//!   Every fmi3Error, an illegal call included, enters Terminated (FMI 3.0 §2.3.1, super state
-//!   FMU State Settable): getters (for debugging), the FMU-state functions, fmi3Reset and
-//!   fmi3FreeInstance remain. fmi3Discard of fmi3DoStep keeps the state of the start of the step
-//!   and stays in StepMode, so the importer can retry with a smaller step (FMI 3 has no
-//!   StepFailed). A caught panic is fmi3Fatal; then only fmi3FreeInstance is accepted.
+//!   fmi3EnterInitializationMode (which takes the experiment: tolerance, start and stop time)
+//!   → InitializationMode → fmi3ExitInitializationMode → StepMode → fmi3Terminate →
+//!   Terminated. Every fmi3Error, an illegal call included, enters Terminated (FMI 3.0 §2.3.1,
+//!   super state FMU State Settable): getters (for debugging), the FMU-state functions,
+//!   fmi3Reset and fmi3FreeInstance remain; the slave keeps its phase, so an FMU state saved
+//!   then is the one before the error. fmi3Discard of fmi3DoStep keeps the state of the start
+//!   of the step and stays in StepMode, so the importer can retry with a smaller step (FMI 3
+//!   has no StepFailed). A caught panic is fmi3Fatal; then only fmi3FreeInstance is accepted.
 //! - Types: Float64 (the table's Real), Int32 (Integer), Boolean, and Enumeration through
 //!   fmi3Get/SetInt64 (FMI 3.0 §2.2.6.2); every other type has no variable, so any value
 //!   reference is refused with a message and (NULL, 0) is fine. `time` (the independent
 //!   variable, value reference [`capabilities::TIME_VALUE_REFERENCE`]) reads as the instance's
 //!   time and cannot be set. All variables are scalars: nValues must equal nValueReferences.
-//! - Messages go through the FMI 2 instance's logger: warnings, errors and fatal errors always
-//!   (as the Reference FMUs do: an error nobody sees helps nobody), events and discards as
-//!   loggingOn and fmi3SetDebugLogging say. The messages the FMI 2 core words itself (a
-//!   validity warning of fmi2DoStep, "set it before fmi2ExitInitializationMode") reach the
-//!   importer in FMI 3 names ([`fmi3_wording`]); that goes once the core moves to `slave/`.
+//! - Messages go through the slave's logger: warnings, errors and fatal errors always (as the
+//!   Reference FMUs do: an error nobody sees helps nobody), events and discards as loggingOn
+//!   and fmi3SetDebugLogging say. The slave words its own messages with FMI 3's names
+//!   ([`Names`]).
 //! - Not provided, refused with fmi3Error and a message: Model Exchange, Scheduled Execution,
 //!   Event Mode (and what only it allows: fmi3EnterStepMode, fmi3UpdateDiscreteStates,
-//!   fmi3EvaluateDiscreteStates, clocks), Configuration Mode (no structural parameter),
-//!   output derivatives (`maxOutputDerivativeOrder = 0`), and for now directional and adjoint
-//!   derivatives (see [`capabilities`]).
+//!   fmi3EvaluateDiscreteStates, clocks), Configuration Mode (no structural parameter) and
+//!   output derivatives (`maxOutputDerivativeOrder = 0`); see [`capabilities`].
 
 #[allow(unsafe_code)]
 pub mod ffi;
 
 pub mod capabilities;
 
-use crate::fmi2::{self, Fault, Logger, Phase as Phase2, Status as Status2, panic_message};
+use crate::slave::log::{Logger, Severity};
+use crate::slave::{self, CallResult, Fault, FaultKind, Names, Outcome, Slave};
 use crate::variables::{Causality, VARIABLES, VarType, Variable};
 use capabilities::{
     FEEDTHROUGH_PREFIX, PARAMETER_ONLY_AT_INIT_PREFIX, PROVIDES_ADJOINT_DERIVATIVES,
     PROVIDES_DIRECTIONAL_DERIVATIVES, STATE_ONLY_OUTPUTS, TIME_VALUE_REFERENCE,
 };
-use std::panic::{AssertUnwindSafe, catch_unwind};
 
 /// The instantiationToken of this build, rendered by build.rs into the FMI 3 description.
 pub const INSTANTIATION_TOKEN: &str = env!("FLEXPLATE_FMI3_TOKEN");
@@ -56,31 +52,39 @@ pub enum Status {
     Fatal = 4,
 }
 
-impl From<Status2> for Status {
-    fn from(s: Status2) -> Self {
-        match s {
-            Status2::Ok => Status::Ok,
-            Status2::Warning => Status::Warning,
-            Status2::Discard => Status::Discard,
-            // The core never returns fmi2Pending; were it to, the step did not complete.
-            Status2::Error | Status2::Pending => Status::Error,
-            Status2::Fatal => Status::Fatal,
+impl From<Outcome> for Status {
+    fn from(o: Outcome) -> Self {
+        match o {
+            Outcome::Ok => Status::Ok,
+            Outcome::Warning => Status::Warning,
         }
     }
 }
 
-impl Status {
-    /// The FMI 2 status the shared logger takes (same numbers for the five FMI 3 statuses).
-    fn to_fmi2(self) -> Status2 {
-        match self {
-            Status::Ok => Status2::Ok,
-            Status::Warning => Status2::Warning,
-            Status::Discard => Status2::Discard,
-            Status::Error => Status2::Error,
-            Status::Fatal => Status2::Fatal,
+impl From<Severity> for Status {
+    fn from(s: Severity) -> Self {
+        match s {
+            Severity::Info => Status::Ok,
+            Severity::Warning => Status::Warning,
+            Severity::Discard => Status::Discard,
+            Severity::Error => Status::Error,
+            Severity::Fatal => Status::Fatal,
         }
     }
 }
+
+/// How the slave's messages name FMI 3's functions.
+static NAMES: Names = Names {
+    instantiate: "fmi3InstantiateCoSimulation",
+    setup_experiment: "fmi3EnterInitializationMode",
+    exit_initialization_mode: "fmi3ExitInitializationMode",
+    do_step: "fmi3DoStep",
+    get_fmu_state: "fmi3GetFMUState",
+    serialized_fmu_state_size: "fmi3SerializedFMUStateSize",
+    reset: "fmi3Reset",
+    last_successful_time: "lastSuccessfulTime",
+    fmu_state: "FMUState",
+};
 
 /// fmi3DependencyKind.
 pub const FMI3_DEPENDENT: i32 = 5;
@@ -100,13 +104,13 @@ impl Phase {
         1 << self as u32
     }
 
-    /// The FMI 3 state of the FMI 2 instance's phase (after fmi3SetFMUState).
-    fn of(p: Phase2) -> Phase {
+    /// The FMI 3 state of the slave's phase (after fmi3SetFMUState).
+    fn of(p: slave::Phase) -> Phase {
         match p {
-            Phase2::Instantiated => Phase::Instantiated,
-            Phase2::InitializationMode => Phase::InitializationMode,
-            Phase2::StepComplete | Phase2::StepFailed => Phase::StepMode,
-            Phase2::Terminated | Phase2::Error | Phase2::StartAndEnd => Phase::Terminated,
+            slave::Phase::Instantiated => Phase::Instantiated,
+            slave::Phase::Initialization => Phase::InitializationMode,
+            slave::Phase::Stepping | slave::Phase::StepFailed => Phase::StepMode,
+            slave::Phase::Terminated => Phase::Terminated,
         }
     }
 }
@@ -185,31 +189,8 @@ impl Call {
     }
 }
 
-type CallResult<T = Status> = Result<T, Fault>;
-
 fn fail<T>(msg: impl Into<String>) -> CallResult<T> {
-    Err(Fault::Error(msg.into()))
-}
-
-/// The FMI 2 core's own wording in FMI 3 terms: its function names, fmi2 statuses and the
-/// FMUstate spelling. Applied to every message on its way to the importer.
-pub fn fmi3_wording(message: &str) -> String {
-    const RENAMES: &[(&str, &str)] = &[
-        ("fmi2Instantiate:", "fmi3InstantiateCoSimulation:"),
-        ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
-        ("fmi2LastSuccessfulTime", "lastSuccessfulTime"),
-        ("fmi2SetReal", "fmi3SetFloat64"),
-        ("fmi2GetReal", "fmi3GetFloat64"),
-        ("DeSerializeFMUstate", "DeserializeFMUState"),
-        ("FMUstate", "FMUState"),
-        ("fmi2", "fmi3"),
-    ];
-    if !message.contains("fmi2") && !message.contains("FMUstate") {
-        return message.to_string();
-    }
-    RENAMES
-        .iter()
-        .fold(message.to_string(), |m, (from, to)| m.replace(from, to))
+    Err(Fault::error(msg))
 }
 
 /// The FMI 3 type a variable is accessed with.
@@ -304,9 +285,9 @@ fn check_counts(n_vrs: usize, n_values: usize) -> CallResult<()> {
     Ok(())
 }
 
-/// One FMI 3 Co-Simulation instance.
+/// One FMI 3 Co-Simulation instance: the slave and FMI 3's state machine over it.
 pub struct Instance {
-    inner: fmi2::Instance,
+    slave: Slave,
     phase: Phase,
     /// Set after a caught panic: only fmi3FreeInstance is accepted.
     poisoned: bool,
@@ -332,7 +313,7 @@ impl Instance {
     ) -> Result<Instance, String> {
         let refuse = |msg: String| {
             let msg = format!("fmi3InstantiateCoSimulation: {msg}");
-            logger.log(Status2::Error, &msg);
+            logger.log(Severity::Error, &msg);
             Err(msg)
         };
         let Some(name) = name.filter(|n| !n.trim().is_empty()) else {
@@ -358,14 +339,8 @@ impl Instance {
                 requests.n_required_intermediate_variables
             ));
         }
-        let inner = fmi2::Instance::new(
-            name,
-            fmi2::FMI2_CO_SIMULATION,
-            fmi2::GUID,
-            resource_path,
-            logger,
-        )?;
-        inner.logger.event(|| {
+        let slave = Slave::new(&NAMES, name, resource_path, logger);
+        slave.event(|| {
             format!(
                 "fmi3InstantiateCoSimulation: FMI 3.0 Co-Simulation, instantiationToken \
                  {INSTANTIATION_TOKEN}, earlyReturnAllowed = {} (fmi3DoStep never returns early)",
@@ -373,7 +348,7 @@ impl Instance {
             )
         });
         Ok(Instance {
-            inner,
+            slave,
             phase: Phase::Instantiated,
             poisoned: false,
         })
@@ -384,16 +359,27 @@ impl Instance {
     }
 
     pub fn time(&self) -> f64 {
-        self.inner.time()
+        self.slave.time()
     }
 
     fn log(&self, status: Status, message: &str) {
-        self.inner.logger.log(status.to_fmi2(), message);
+        let severity = match status {
+            Status::Ok => Severity::Info,
+            Status::Warning => Severity::Warning,
+            Status::Discard => Severity::Discard,
+            Status::Error => Severity::Error,
+            Status::Fatal => Severity::Fatal,
+        };
+        self.slave.log(severity, message);
     }
 
     /// The one guard: poisoned check, state check, `catch_unwind`, fault → status + log. An
     /// fmi3Error, an illegal call included, enters Terminated.
-    pub fn call(&mut self, call: Call, body: impl FnOnce(&mut Instance) -> CallResult) -> Status {
+    pub fn call<S: Into<Status>>(
+        &mut self,
+        call: Call,
+        body: impl FnOnce(&mut Instance) -> CallResult<S>,
+    ) -> Status {
         if self.poisoned {
             self.log(
                 Status::Error,
@@ -413,35 +399,33 @@ impl Instance {
             );
             return self.fail_with(&msg);
         }
-        match catch_unwind(AssertUnwindSafe(|| body(self))) {
-            Ok(Ok(status)) => status,
-            Ok(Err(Fault::Discard(msg))) => {
-                self.log(Status::Discard, &format!("{}: {msg}", call.name()));
-                Status::Discard
-            }
-            Ok(Err(Fault::Error(msg))) => self.fail_with(&format!("{}: {msg}", call.name())),
-            Err(panic) => {
-                self.poisoned = true;
-                self.log(
-                    Status::Fatal,
-                    &format!(
-                        "{}: internal error: {}",
-                        call.name(),
-                        panic_message(&*panic)
-                    ),
-                );
-                Status::Fatal
+        match slave::guarded(self, body) {
+            Ok(status) => status.into(),
+            Err(fault) => {
+                let msg = format!("{}: {}", call.name(), fault.message);
+                match fault.kind {
+                    FaultKind::Discard => {
+                        self.log(Status::Discard, &msg);
+                        Status::Discard
+                    }
+                    FaultKind::Error => self.fail_with(&msg),
+                    FaultKind::Fatal => {
+                        self.poisoned = true;
+                        self.log(Status::Fatal, &msg);
+                        Status::Fatal
+                    }
+                }
             }
         }
     }
 
-    /// Logs `msg` as an error and enters Terminated. The FMI 2 instance keeps its phase, so an
-    /// FMU state saved now is the one before the error (as FMI 2's error state saves it).
+    /// Logs `msg` as an error and enters Terminated. The slave keeps its phase (it is not
+    /// frozen), so an FMU state saved now is the one before the error.
     fn fail_with(&mut self, msg: &str) -> Status {
         self.log(Status::Error, msg);
         if self.phase != Phase::Terminated {
             self.phase = Phase::Terminated;
-            self.log_event(|| {
+            self.slave.event(|| {
                 "the instance is in Terminated after an fmi3Error (fmi3SetFMUState or fmi3Reset \
                  leave it)"
                     .into()
@@ -450,20 +434,10 @@ impl Instance {
         Status::Error
     }
 
-    fn log_event(&self, message: impl FnOnce() -> String) {
-        self.inner.logger.event(message);
-    }
-
-    fn status(s: Status2) -> CallResult {
-        Ok(s.into())
-    }
-
     // ---- common functions ---------------------------------------------------------------
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> CallResult {
-        self.inner
-            .set_debug_logging(on, categories)
-            .and_then(Self::status)
+        self.slave.set_debug_logging(on, categories)
     }
 
     pub fn enter_initialization_mode(
@@ -472,41 +446,49 @@ impl Instance {
         start_time: f64,
         stop_time: Option<f64>,
     ) -> CallResult {
-        self.inner
+        self.slave
             .setup_experiment(tolerance, start_time, stop_time)?;
-        self.inner.enter_initialization_mode()?;
+        self.slave.enter_initialization_mode()?;
         self.phase = Phase::InitializationMode;
-        Ok(Status::Ok)
+        Ok(Outcome::Ok)
     }
 
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        let status = self.inner.exit_initialization_mode()?;
+        let outcome = self.slave.exit_initialization_mode()?;
         // eventModeUsed = false: straight into Step Mode.
         self.phase = Phase::StepMode;
-        Self::status(status)
+        Ok(outcome)
     }
 
     pub fn terminate(&mut self) -> CallResult {
-        self.inner.terminate()?;
+        self.slave.terminate()?;
         self.phase = Phase::Terminated;
-        Ok(Status::Ok)
+        Ok(Outcome::Ok)
     }
 
     pub fn reset(&mut self) -> CallResult {
-        self.inner.reset()?;
+        self.slave.reset()?;
         self.phase = Phase::Instantiated;
-        Ok(Status::Ok)
+        Ok(Outcome::Ok)
     }
 
     // ---- get and set ----------------------------------------------------------------------
+
+    /// [`typed`] has checked FMI 3's type rule for the whole call before the slave reads or
+    /// writes anything.
+    fn checked(_: &Variable) -> CallResult<()> {
+        Ok(())
+    }
 
     pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
         let vars = typed(vrs, Type::Float64)?;
         if vars.iter().all(|v| matches!(v, Var::Row(..))) {
-            return self.inner.get_real(vrs, values).and_then(Self::status);
+            return self
+                .slave
+                .get_values(vrs, Self::checked, |k, v| values[k] = v);
         }
-        // One core call for every row (the outputs are computed once), time filled in.
+        // One slave call for every row (the outputs are computed once), time filled in.
         let rows: Vec<u32> = vars
             .iter()
             .filter_map(|v| match v {
@@ -515,15 +497,17 @@ impl Instance {
             })
             .collect();
         let mut row_values = vec![0.0; rows.len()];
-        let status = self.inner.get_real(&rows, &mut row_values)?;
+        let outcome = self
+            .slave
+            .get_values(&rows, Self::checked, |k, v| row_values[k] = v)?;
         let mut from_rows = row_values.into_iter();
         for (value, var) in values.iter_mut().zip(&vars) {
             *value = match var {
-                Var::Time => self.inner.time(),
+                Var::Time => self.slave.time(),
                 Var::Row(..) => from_rows.next().expect("one value per row"),
             };
         }
-        Self::status(status)
+        Ok(outcome)
     }
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
@@ -532,31 +516,29 @@ impl Instance {
         if vars.iter().any(|v| matches!(v, Var::Time)) {
             return fail("time is the independent variable and cannot be set (FMI 3.0 §2.4.7.4)");
         }
-        self.inner.set_real(vrs, values).and_then(Self::status)
+        self.slave.set_values(vrs, values, Self::checked)
     }
 
     pub fn get_int32(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
         typed(vrs, Type::Int32)?;
-        self.inner.get_integer(vrs, values).and_then(Self::status)
+        self.slave
+            .get_values(vrs, Self::checked, |k, v| values[k] = v as i32)
     }
 
     pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
         typed(vrs, Type::Int32)?;
-        self.inner.set_integer(vrs, values).and_then(Self::status)
+        let values: Vec<f64> = values.iter().map(|&v| v as f64).collect();
+        self.slave.set_values(vrs, &values, Self::checked)
     }
 
     /// Enumerations (FMI 3 accesses them with fmi3GetInt64).
     pub fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
         typed(vrs, Type::Int64)?;
-        let mut narrow = vec![0i32; vrs.len()];
-        let status = self.inner.get_integer(vrs, &mut narrow)?;
-        for (v, n) in values.iter_mut().zip(narrow) {
-            *v = n as i64;
-        }
-        Self::status(status)
+        self.slave
+            .get_values(vrs, Self::checked, |k, v| values[k] = v as i32 as i64)
     }
 
     pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> CallResult {
@@ -565,7 +547,7 @@ impl Instance {
         let mut narrow = Vec::with_capacity(values.len());
         for (&v, var) in values.iter().zip(&vars) {
             match i32::try_from(v) {
-                Ok(n) => narrow.push(n),
+                Ok(n) => narrow.push(n as f64),
                 Err(_) => {
                     return fail(format!(
                         "{} = {v}: not an item of its enumeration",
@@ -574,32 +556,28 @@ impl Instance {
                 }
             }
         }
-        self.inner.set_integer(vrs, &narrow).and_then(Self::status)
+        self.slave.set_values(vrs, &narrow, Self::checked)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
         typed(vrs, Type::Boolean)?;
-        let mut ints = vec![0i32; vrs.len()];
-        let status = self.inner.get_boolean(vrs, &mut ints)?;
-        for (v, i) in values.iter_mut().zip(ints) {
-            *v = i != 0;
-        }
-        Self::status(status)
+        self.slave
+            .get_values(vrs, Self::checked, |k, v| values[k] = v != 0.0)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
         typed(vrs, Type::Boolean)?;
-        let ints: Vec<i32> = values.iter().map(|&b| b as i32).collect();
-        self.inner.set_boolean(vrs, &ints).and_then(Self::status)
+        let values: Vec<f64> = values.iter().map(|&b| b as i32 as f64).collect();
+        self.slave.set_values(vrs, &values, Self::checked)
     }
 
     /// A type without variables (Float32, the other integers, String, Binary, Clock): only the
     /// empty call succeeds; any value reference is refused, naming its type.
     pub fn no_variables_of(&mut self, vrs: &[u32], ty: Type) -> CallResult {
         typed(vrs, ty)?;
-        Ok(Status::Ok)
+        Ok(Outcome::Ok)
     }
 
     // ---- variable dependencies ------------------------------------------------------------
@@ -662,39 +640,17 @@ impl Instance {
         independents.copy_from_slice(&deps);
         element_of_independents.fill(0);
         kinds.fill(FMI3_DEPENDENT);
-        Ok(Status::Ok)
+        Ok(Outcome::Ok)
     }
 
     // ---- FMU state ---------------------------------------------------------------------------
 
-    pub fn get_fmu_state(&mut self, reuse: usize) -> CallResult<usize> {
-        self.inner.get_fmu_state(reuse)
-    }
-
     /// Takes the state's parameters and its state machine state (a state saved while stepping,
     /// set into a just instantiated or terminated instance, continues stepping).
     pub fn set_fmu_state(&mut self, handle: usize) -> CallResult {
-        let status = self.inner.set_fmu_state(handle)?;
-        self.phase = Phase::of(self.inner.phase());
-        Self::status(status)
-    }
-
-    pub fn free_fmu_state(&mut self, handle: usize) -> CallResult {
-        self.inner.free_fmu_state(handle).and_then(Self::status)
-    }
-
-    pub fn serialized_fmu_state_size(&mut self, handle: usize) -> CallResult<usize> {
-        self.inner.serialized_fmu_state_size(handle)
-    }
-
-    pub fn serialize_fmu_state(&mut self, handle: usize, buffer: &mut [u8]) -> CallResult {
-        self.inner
-            .serialize_fmu_state(handle, buffer)
-            .and_then(Self::status)
-    }
-
-    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], reuse: usize) -> CallResult<usize> {
-        self.inner.deserialize_fmu_state(bytes, reuse)
+        let outcome = self.slave.set_state(handle)?;
+        self.phase = Phase::of(self.slave.phase());
+        Ok(outcome)
     }
 
     // ---- derivatives --------------------------------------------------------------------------
@@ -715,15 +671,14 @@ impl Instance {
     }
 
     /// The Jacobian ∂unknowns/∂knowns (row-major, unknowns × knowns) at the current state:
-    /// one column per known from the core's exact directional derivative (the FMI 2 one,
-    /// `fmi2::Instance::get_directional_derivative`) with a unit seed.
+    /// one column per known from the slave's exact directional derivative with a unit seed.
     fn jacobian(&mut self, unknowns: &[u32], knowns: &[u32]) -> CallResult<Vec<f64>> {
         self.check_derivative_variables(unknowns, knowns)?;
         let mut jacobian = vec![0.0; unknowns.len() * knowns.len()];
         let mut column = vec![0.0; unknowns.len()];
         for (c, &known) in knowns.iter().enumerate() {
-            self.inner
-                .get_directional_derivative(unknowns, &[known], &[1.0], &mut column)?;
+            self.slave
+                .directional_derivative(unknowns, &[known], &[1.0], &mut column)?;
             for (r, &value) in column.iter().enumerate() {
                 jacobian[r * knowns.len() + c] = value;
             }
@@ -732,7 +687,7 @@ impl Instance {
     }
 
     /// fmi3GetDirectionalDerivative: sensitivity = J seed, one directional derivative of the
-    /// core along the seed (no Jacobian needed).
+    /// slave along the seed (no Jacobian needed).
     pub fn get_directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -755,9 +710,8 @@ impl Instance {
             ));
         }
         self.check_derivative_variables(unknowns, knowns)?;
-        self.inner
-            .get_directional_derivative(unknowns, knowns, seed, sensitivity)
-            .and_then(Self::status)
+        self.slave
+            .directional_derivative(unknowns, knowns, seed, sensitivity)
     }
 
     /// fmi3GetAdjointDerivative: sensitivity = Jᵀ seed.
@@ -788,19 +742,11 @@ impl Instance {
                 .map(|i| j[i * knowns.len() + k] * seed[i])
                 .sum();
         }
-        Ok(Status::Ok)
+        Ok(Outcome::Ok)
     }
 
     pub fn get_output_derivatives(&mut self) -> CallResult {
         fail("output derivatives are not provided (maxOutputDerivativeOrder=\"0\")")
-    }
-
-    // ---- stepping -----------------------------------------------------------------------------
-
-    /// fmi3DoStep. Never early, never an event, never a request to terminate; the time reached
-    /// is [`Instance::time`] (the start of the step if it failed).
-    pub fn do_step(&mut self, current: f64, h: f64) -> CallResult {
-        self.inner.do_step(current, h).and_then(Self::status)
     }
 
     /// The reason a function this FMU does not provide is refused.
@@ -848,7 +794,7 @@ mod tests {
         let logger = Logger::new(
             Box::new(move |s, c, m| {
                 sink.borrow_mut()
-                    .push(format!("{s:?} {c} {}", fmi3_wording(m)))
+                    .push(format!("{:?} {c} {m}", Status::from(s)))
             }),
             false,
         );
@@ -864,16 +810,55 @@ mod tests {
     }
 
     #[test]
-    fn wording_is_fmi3() {
+    fn the_slave_speaks_fmi3() {
+        let (mut inst, log) = instance();
         assert_eq!(
-            fmi3_wording(
-                "fmi2DoStep: x. The state at t = 0 s is kept (fmi2GetFMUstate retrieves it); \
-                 (fmi2LastSuccessfulTime = 0 s)"
-            ),
-            "fmi3DoStep: x. The state at t = 0 s is kept (fmi3GetFMUState retrieves it); \
-             (lastSuccessfulTime = 0 s)"
+            inst.call(Call::SetDebugLogging, |i| i.set_debug_logging(true, &[])),
+            Status::Ok
         );
-        assert_eq!(fmi3_wording("no names here"), "no names here");
+        assert_eq!(
+            inst.call(Call::EnterInitializationMode, |i| i
+                .enter_initialization_mode(None, 0.0, None)),
+            Status::Ok
+        );
+        assert_eq!(
+            inst.call(
+                Call::ExitInitializationMode,
+                Instance::exit_initialization_mode
+            ),
+            Status::Ok
+        );
+        // More than 10^9 internal steps: discarded, still in Step Mode.
+        let status = inst.call(Call::DoStep, |i| i.slave.do_step(0.0, 1e12));
+        assert_eq!((status, inst.phase()), (Status::Discard, Phase::StepMode));
+        let length = crate::variables::index_of("length").unwrap() as u32;
+        let status = inst.call(Call::Set("Float64"), |i| i.set_float64(&[length], &[2.0]));
+        assert_eq!(status, Status::Error);
+        assert_eq!(
+            inst.call(Call::SetFMUState, |i| i.set_fmu_state(0xdead)),
+            Status::Error
+        );
+        let log = log.borrow();
+        let has = |text: &str| log.iter().any(|m| m.contains(text));
+        assert!(
+            has("Discard logStatusDiscard fmi3DoStep: invalid step"),
+            "{log:?}"
+        );
+        assert!(has("(fmi3GetFMUState retrieves it)") && has("(lastSuccessfulTime = 0 s)"));
+        assert!(has(
+            "set it before fmi3ExitInitializationMode (or fmi3Reset first)"
+        ));
+        assert!(has(
+            "fmi3SetFMUState: FMUState 0xdead does not belong to this instance"
+        ));
+        assert!(has(
+            "Ok logEvents fmi3ExitInitializationMode: plate ready at t = 0 s"
+        ));
+        assert!(
+            !log.iter()
+                .any(|m| m.contains("fmi2") || m.contains("FMUstate")),
+            "{log:?}"
+        );
     }
 
     #[test]
@@ -891,7 +876,7 @@ mod tests {
     #[test]
     fn an_error_terminates_and_reset_leaves_it() {
         let (mut inst, log) = instance();
-        let status = inst.call(Call::DoStep, |i| i.do_step(0.0, 0.1));
+        let status = inst.call(Call::DoStep, |i| i.slave.do_step(0.0, 0.1));
         assert_eq!(status, Status::Error);
         assert_eq!(inst.phase(), Phase::Terminated);
         assert!(
@@ -910,7 +895,7 @@ mod tests {
         let n = crate::variables::index_of("n_elements_length").unwrap() as u32;
         let err = inst.get_int32(&[disc], &mut [0]).unwrap_err();
         assert!(
-            matches!(&err, Fault::Error(m) if m.contains("Enumeration") && m.contains("fmi3GetInt64")),
+            err.message.contains("Enumeration") && err.message.contains("fmi3GetInt64"),
             "{err:?}"
         );
         let mut v = [0i64];
