@@ -167,15 +167,77 @@ fn num(v: f64) -> String {
     }
 }
 
-/// 1-based ModelVariables indices (space-separated) of the rows matching `pred`.
-fn indices(pred: impl Fn(&Variable) -> bool) -> String {
+/// The rows matching `pred`, space-separated, numbered from `base`: FMI 2's 1-based
+/// ModelVariables indices (base 1), FMI 3's value references (base 0).
+fn rows(base: usize, pred: impl Fn(&Variable) -> bool) -> String {
     VARIABLES
         .iter()
         .enumerate()
         .filter(|(_, v)| pred(v))
-        .map(|(i, _)| (i + 1).to_string())
+        .map(|(i, _)| (i + base).to_string())
         .collect::<Vec<_>>()
         .join(" ")
+}
+
+/// 1-based ModelVariables indices (space-separated) of the rows matching `pred`.
+fn indices(pred: impl Fn(&Variable) -> bool) -> String {
+    rows(1, pred)
+}
+
+/// The outputs with their row (value reference).
+fn outputs() -> Vec<(usize, &'static Variable)> {
+    VARIABLES
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .collect()
+}
+
+/// (causality, variability, initial) of a row, the same in both descriptions: inputs are
+/// continuous without `initial` (it defaults to "exact" with a start value), parameters are
+/// set before the end of initialization only ("fixed", none is tunable), outputs are
+/// calculated.
+fn kind_of(v: &Variable) -> (&'static str, &'static str, Option<&'static str>) {
+    match v.causality {
+        Causality::Input => ("input", "continuous", None),
+        Causality::Parameter => ("parameter", "fixed", Some("exact")),
+        Causality::Output => ("output", "continuous", Some("calculated")),
+    }
+}
+
+/// Only Real variables can be continuous: every non-Real row must be a parameter.
+fn check_type(v: &Variable) {
+    if v.ty != VarType::Real && v.causality != Causality::Parameter {
+        panic!(
+            "build.rs: non-Real {} \"{}\" is not supported",
+            kind_of(v).0,
+            v.name
+        );
+    }
+}
+
+/// `min`/`max` of Real and Integer rows (Boolean and Enumeration have none).
+fn push_bounds(v: &Variable, attrs: &mut Attrs) {
+    if matches!(v.ty, VarType::Real | VarType::Integer) {
+        if let Some(min) = v.min {
+            attrs.push(("min", num(min)));
+        }
+        if let Some(max) = v.max {
+            attrs.push(("max", num(max)));
+        }
+    }
+}
+
+/// The `start` attribute of a row that has one (inputs and parameters), in its type's form.
+fn push_start(v: &Variable, attrs: &mut Attrs) {
+    if v.causality != Causality::Output {
+        let start = match v.ty {
+            VarType::Boolean => (v.start != 0.0).to_string(),
+            VarType::Integer | VarType::Enumeration(..) => format!("{}", v.start as i64),
+            VarType::Real => num(v.start),
+        };
+        attrs.push(("start", start));
+    }
 }
 
 /// Whether an output feeds through from the inputs; every output must be classified.
@@ -216,20 +278,28 @@ fn nested(
     e.write_inner_content(inner).map(|_| ())
 }
 
-fn render(guid: &str, version: &str) -> String {
+/// A whole document: the XML declaration, what `body` writes, a final newline.
+fn document(body: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>) -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_description(&mut w, guid, version).expect("writing to a Vec cannot fail");
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .and_then(|()| body(&mut w))
+        .expect("writing to a Vec cannot fail");
     let mut xml = String::from_utf8(w.into_inner()).expect("UTF-8");
     xml.push('\n');
     xml
 }
 
-fn write_description(w: &mut Writer<Vec<u8>>, guid: &str, version: &str) -> io::Result<()> {
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let root: Attrs = vec![
-        ("fmiVersion", "2.0".into()),
+/// The attributes of `<fmiModelDescription>`; `identity` is FMI 2's guid or FMI 3's
+/// instantiationToken.
+fn root_attributes(
+    fmi_version: &str,
+    identity: (&'static str, &str),
+    version: &str,
+) -> Attrs<'static> {
+    vec![
+        ("fmiVersion", fmi_version.into()),
         ("modelName", "FlexPlate".into()),
-        ("guid", guid.into()),
+        (identity.0, identity.1.into()),
         (
             "description",
             "Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with \
@@ -241,35 +311,107 @@ fn write_description(w: &mut Writer<Vec<u8>>, guid: &str, version: &str) -> io::
         ("license", "MIT".into()),
         ("generationTool", "flexplate build.rs (quick-xml)".into()),
         ("variableNamingConvention", "flat".into()),
-    ];
-    nested(w, "fmiModelDescription", &root, |w| {
-        cosimulation(w)?;
-        unit_definitions(w)?;
-        type_definitions(w)?;
-        nested(w, "LogCategories", &vec![], |w| {
-            for (name, description) in LOG_CATEGORIES {
-                empty(
-                    w,
-                    "Category",
-                    &vec![
-                        ("name", name.to_string()),
-                        ("description", description.to_string()),
-                    ],
-                )?;
-            }
-            Ok(())
-        })?;
+    ]
+}
+
+/// `<LogCategories>`, each description through `describe` (FMI 3 renames the statuses).
+fn log_categories(w: &mut Writer<Vec<u8>>, describe: impl Fn(&str) -> String) -> io::Result<()> {
+    nested(w, "LogCategories", &vec![], |w| {
+        for (name, description) in LOG_CATEGORIES {
+            empty(
+                w,
+                "Category",
+                &vec![
+                    ("name", name.to_string()),
+                    ("description", describe(description)),
+                ],
+            )?;
+        }
+        Ok(())
+    })
+}
+
+fn default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    empty(
+        w,
+        "DefaultExperiment",
+        &vec![
+            ("startTime", "0".into()),
+            ("stopTime", "10".into()),
+            ("stepSize", "0.01".into()),
+        ],
+    )
+}
+
+/// `<UnitDefinitions>`: the units of `first`, then every other unit of the table in row
+/// order.
+fn unit_definitions(w: &mut Writer<Vec<u8>>, first: &[&'static str]) -> io::Result<()> {
+    let mut units: Vec<&str> = first.to_vec();
+    for v in VARIABLES {
+        if !v.unit.is_empty() && !units.contains(&v.unit) {
+            units.push(v.unit);
+        }
+    }
+    nested(w, "UnitDefinitions", &vec![], |w| {
+        for unit in units {
+            let exps = base_unit(unit);
+            nested(w, "Unit", &vec![("name", unit.to_string())], |w| {
+                let attrs: Attrs = BASE_UNIT_NAMES
+                    .iter()
+                    .zip(exps)
+                    .filter(|(_, e)| *e != 0)
+                    .map(|(n, e)| (*n, e.to_string()))
+                    .collect();
+                empty(w, "BaseUnit", &attrs)
+            })?;
+        }
+        Ok(())
+    })
+}
+
+/// The enumeration types of the table, each once: (name, items).
+type Enumeration = (&'static str, &'static [(&'static str, &'static str)]);
+
+fn enumerations() -> Vec<Enumeration> {
+    let mut enums: Vec<Enumeration> = Vec::new();
+    for v in VARIABLES {
+        if let VarType::Enumeration(name, items) = v.ty
+            && !enums.iter().any(|(n, _)| *n == name)
+        {
+            enums.push((name, items));
+        }
+    }
+    enums
+}
+
+/// The `<Item>`s of an enumeration, numbered from 1.
+fn enumeration_items(w: &mut Writer<Vec<u8>>, items: &[(&str, &str)]) -> io::Result<()> {
+    for (i, (item, description)) in items.iter().enumerate() {
         empty(
             w,
-            "DefaultExperiment",
+            "Item",
             &vec![
-                ("startTime", "0".into()),
-                ("stopTime", "10".into()),
-                ("stepSize", "0.01".into()),
+                ("name", item.to_string()),
+                ("value", (i + 1).to_string()),
+                ("description", description.to_string()),
             ],
         )?;
-        model_variables(w)?;
-        model_structure(w)
+    }
+    Ok(())
+}
+
+fn render(guid: &str, version: &str) -> String {
+    document(|w| {
+        let root = root_attributes("2.0", ("guid", guid), version);
+        nested(w, "fmiModelDescription", &root, |w| {
+            cosimulation(w)?;
+            unit_definitions(w, &[])?;
+            type_definitions(w)?;
+            log_categories(w, str::to_string)?;
+            default_experiment(w)?;
+            model_variables(w)?;
+            model_structure(w)
+        })
     })
 }
 
@@ -294,56 +436,11 @@ fn cosimulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     empty(w, "CoSimulation", &attrs)
 }
 
-fn unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let mut units: Vec<&str> = Vec::new();
-    for v in VARIABLES {
-        if !v.unit.is_empty() && !units.contains(&v.unit) {
-            units.push(v.unit);
-        }
-    }
-    nested(w, "UnitDefinitions", &vec![], |w| {
-        for unit in units {
-            let exps = base_unit(unit);
-            nested(w, "Unit", &vec![("name", unit.to_string())], |w| {
-                let attrs: Attrs = BASE_UNIT_NAMES
-                    .iter()
-                    .zip(exps)
-                    .filter(|(_, e)| *e != 0)
-                    .map(|(n, e)| (*n, e.to_string()))
-                    .collect();
-                empty(w, "BaseUnit", &attrs)
-            })?;
-        }
-        Ok(())
-    })
-}
-
 fn type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let mut enums: Vec<(&str, &[(&str, &str)])> = Vec::new();
-    for v in VARIABLES {
-        if let VarType::Enumeration(name, items) = v.ty
-            && !enums.iter().any(|(n, _)| *n == name)
-        {
-            enums.push((name, items));
-        }
-    }
     nested(w, "TypeDefinitions", &vec![], |w| {
-        for (name, items) in enums {
+        for (name, items) in enumerations() {
             nested(w, "SimpleType", &vec![("name", name.to_string())], |w| {
-                nested(w, "Enumeration", &vec![], |w| {
-                    for (i, (item, description)) in items.iter().enumerate() {
-                        empty(
-                            w,
-                            "Item",
-                            &vec![
-                                ("name", item.to_string()),
-                                ("value", (i + 1).to_string()),
-                                ("description", description.to_string()),
-                            ],
-                        )?;
-                    }
-                    Ok(())
-                })
+                nested(w, "Enumeration", &vec![], |w| enumeration_items(w, items))
             })?;
         }
         Ok(())
@@ -353,20 +450,8 @@ fn type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     nested(w, "ModelVariables", &vec![], |w| {
         for (vr, v) in VARIABLES.iter().enumerate() {
-            let (causality, variability, initial) = match v.causality {
-                Causality::Input => ("input", "continuous", None),
-                Causality::Parameter => ("parameter", "fixed", Some("exact")),
-                Causality::Output => ("output", "continuous", Some("calculated")),
-            };
-            let variability = match v.ty {
-                VarType::Real => variability,
-                // Only Real variables can be continuous.
-                _ if v.causality == Causality::Parameter => variability,
-                _ => panic!(
-                    "build.rs: non-Real {causality} \"{}\" is not supported",
-                    v.name
-                ),
-            };
+            check_type(v);
+            let (causality, variability, initial) = kind_of(v);
             let mut attrs: Attrs = vec![
                 ("name", v.name.to_string()),
                 ("valueReference", vr.to_string()),
@@ -377,7 +462,6 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             if let Some(initial) = initial {
                 attrs.push(("initial", initial.to_string()));
             }
-            let has_start = v.causality != Causality::Output;
             let mut ty_attrs: Attrs = Vec::new();
             let ty = match v.ty {
                 VarType::Real => {
@@ -393,22 +477,8 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                     "Enumeration"
                 }
             };
-            if !matches!(v.ty, VarType::Boolean | VarType::Enumeration(..)) {
-                if let Some(min) = v.min {
-                    ty_attrs.push(("min", num(min)));
-                }
-                if let Some(max) = v.max {
-                    ty_attrs.push(("max", num(max)));
-                }
-            }
-            if has_start {
-                let start = match v.ty {
-                    VarType::Boolean => (v.start != 0.0).to_string(),
-                    VarType::Integer | VarType::Enumeration(..) => format!("{}", v.start as i64),
-                    VarType::Real => num(v.start),
-                };
-                ty_attrs.push(("start", start));
-            }
+            push_bounds(v, &mut ty_attrs);
+            push_start(v, &mut ty_attrs);
             nested(w, "ScalarVariable", &attrs, |w| empty(w, ty, &ty_attrs))?;
         }
         Ok(())
@@ -422,11 +492,7 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     // on the discretization.
     let knowns_at_init =
         indices(|v| matches!(v.causality, Causality::Input | Causality::Parameter));
-    let outputs: Vec<(usize, &Variable)> = VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .collect();
+    let outputs = outputs();
     // Outputs list the inputs a feedthrough output depends on; InitialUnknowns the knowns at
     // initialization. Deflections and strain energy depend on neither (they start at zero).
     let unknowns = |w: &mut Writer<Vec<u8>>, element: &str, knowns: &str| {

@@ -10,76 +10,32 @@ use super::capabilities::{
     TIME_VALUE_REFERENCE,
 };
 use super::table::{Causality, VARIABLES, VarType, Variable};
-use super::{Attrs, BASE_UNIT_NAMES, LOG_CATEGORIES, base_unit, empty, feeds_through, nested, num};
+use super::{
+    Attrs, check_type, default_experiment, document, empty, enumeration_items, enumerations,
+    feeds_through, kind_of, log_categories, nested, outputs, push_bounds, push_start,
+    root_attributes, rows, unit_definitions,
+};
 use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, Event};
 use std::io;
 
 /// Value references (space-separated) of the rows matching `pred`.
 fn value_references(pred: impl Fn(&Variable) -> bool) -> String {
-    VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| pred(v))
-        .map(|(vr, _)| vr.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
+    rows(0, pred)
 }
 
 pub fn render(token: &str, version: &str) -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_description(&mut w, token, version).expect("writing to a Vec cannot fail");
-    let mut xml = String::from_utf8(w.into_inner()).expect("UTF-8");
-    xml.push('\n');
-    xml
-}
-
-fn write_description(w: &mut Writer<Vec<u8>>, token: &str, version: &str) -> io::Result<()> {
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let root: Attrs = vec![
-        ("fmiVersion", "3.0".into()),
-        ("modelName", "FlexPlate".into()),
-        ("instantiationToken", token.into()),
-        (
-            "description",
-            "Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with \
-             dynamic stiffening (Jiang & Li first-order coupling model)"
-                .into(),
-        ),
-        ("author", "FlexPlate developers".into()),
-        ("version", version.into()),
-        ("license", "MIT".into()),
-        ("generationTool", "flexplate build.rs (quick-xml)".into()),
-        ("variableNamingConvention", "flat".into()),
-    ];
-    nested(w, "fmiModelDescription", &root, |w| {
-        cosimulation(w)?;
-        unit_definitions(w)?;
-        type_definitions(w)?;
-        nested(w, "LogCategories", &vec![], |w| {
-            for (name, description) in LOG_CATEGORIES {
-                empty(
-                    w,
-                    "Category",
-                    &vec![
-                        ("name", name.to_string()),
-                        ("description", description.replace("fmi2", "fmi3")),
-                    ],
-                )?;
-            }
-            Ok(())
-        })?;
-        empty(
-            w,
-            "DefaultExperiment",
-            &vec![
-                ("startTime", "0".into()),
-                ("stopTime", "10".into()),
-                ("stepSize", "0.01".into()),
-            ],
-        )?;
-        model_variables(w)?;
-        model_structure(w)
+    document(|w| {
+        let root = root_attributes("3.0", ("instantiationToken", token), version);
+        nested(w, "fmiModelDescription", &root, |w| {
+            cosimulation(w)?;
+            // "s" first: the unit of the independent variable.
+            unit_definitions(w, &["s"])?;
+            type_definitions(w)?;
+            log_categories(w, |description| description.replace("fmi2", "fmi3"))?;
+            default_experiment(w)?;
+            model_variables(w)?;
+            model_structure(w)
+        })
     })
 }
 
@@ -107,60 +63,14 @@ fn cosimulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     empty(w, "CoSimulation", &attrs)
 }
 
-fn unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    // "s" first: the unit of the independent variable.
-    let mut units: Vec<&str> = vec!["s"];
-    for v in VARIABLES {
-        if !v.unit.is_empty() && !units.contains(&v.unit) {
-            units.push(v.unit);
-        }
-    }
-    nested(w, "UnitDefinitions", &vec![], |w| {
-        for unit in units {
-            let exps = base_unit(unit);
-            nested(w, "Unit", &vec![("name", unit.to_string())], |w| {
-                let attrs: Attrs = BASE_UNIT_NAMES
-                    .iter()
-                    .zip(exps)
-                    .filter(|(_, e)| *e != 0)
-                    .map(|(n, e)| (*n, e.to_string()))
-                    .collect();
-                empty(w, "BaseUnit", &attrs)
-            })?;
-        }
-        Ok(())
-    })
-}
-
 fn type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let mut enums: Vec<(&str, &[(&str, &str)])> = Vec::new();
-    for v in VARIABLES {
-        if let VarType::Enumeration(name, items) = v.ty
-            && !enums.iter().any(|(n, _)| *n == name)
-        {
-            enums.push((name, items));
-        }
-    }
     nested(w, "TypeDefinitions", &vec![], |w| {
-        for (name, items) in enums {
+        for (name, items) in enumerations() {
             nested(
                 w,
                 "EnumerationType",
                 &vec![("name", name.to_string())],
-                |w| {
-                    for (i, (item, description)) in items.iter().enumerate() {
-                        empty(
-                            w,
-                            "Item",
-                            &vec![
-                                ("name", item.to_string()),
-                                ("value", (i + 1).to_string()),
-                                ("description", description.to_string()),
-                            ],
-                        )?;
-                    }
-                    Ok(())
-                },
+                |w| enumeration_items(w, items),
             )?;
         }
         Ok(())
@@ -182,19 +92,8 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             ],
         )?;
         for (vr, v) in VARIABLES.iter().enumerate() {
-            let (causality, variability, initial) = match v.causality {
-                // Inputs: initial defaults to "exact" with a start value.
-                Causality::Input => ("input", "continuous", None),
-                // Set before fmi3ExitInitializationMode only: "fixed" (none is tunable).
-                Causality::Parameter => ("parameter", "fixed", Some("exact")),
-                Causality::Output => ("output", "continuous", Some("calculated")),
-            };
-            if v.ty != VarType::Real && v.causality != Causality::Parameter {
-                panic!(
-                    "build.rs: non-Real {causality} \"{}\" is not supported",
-                    v.name
-                );
-            }
+            check_type(v);
+            let (causality, variability, initial) = kind_of(v);
             let element = match v.ty {
                 VarType::Real => "Float64",
                 VarType::Integer => "Int32",
@@ -216,22 +115,8 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 VarType::Enumeration(name, _) => attrs.push(("declaredType", name.to_string())),
                 _ => {}
             }
-            if matches!(v.ty, VarType::Real | VarType::Integer) {
-                if let Some(min) = v.min {
-                    attrs.push(("min", num(min)));
-                }
-                if let Some(max) = v.max {
-                    attrs.push(("max", num(max)));
-                }
-            }
-            if v.causality != Causality::Output {
-                let start = match v.ty {
-                    VarType::Boolean => (v.start != 0.0).to_string(),
-                    VarType::Integer | VarType::Enumeration(..) => format!("{}", v.start as i64),
-                    VarType::Real => num(v.start),
-                };
-                attrs.push(("start", start));
-            }
+            push_bounds(v, &mut attrs);
+            push_start(v, &mut attrs);
             empty(w, element, &attrs)?;
         }
         Ok(())
@@ -244,11 +129,7 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     // At initialization the knowns are the inputs and the parameters (initial="exact").
     let knowns_at_init =
         value_references(|v| matches!(v.causality, Causality::Input | Causality::Parameter));
-    let outputs: Vec<(usize, &Variable)> = VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .collect();
+    let outputs = outputs();
     nested(w, "ModelStructure", &vec![], |w| {
         // In Step Mode the feedthrough outputs depend on the inputs, the rest on the state.
         for (vr, v) in &outputs {

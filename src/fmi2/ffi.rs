@@ -101,7 +101,7 @@ fn sink(name: &str, functions: &fmi2CallbackFunctions) -> LogSink {
                 logger(
                     env,
                     name.as_ptr(),
-                    Status::from(severity) as fmi2Status,
+                    severity as fmi2Status,
                     category.as_ptr(),
                     c"%s".as_ptr(),
                     message.as_ptr(),

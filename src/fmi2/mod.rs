@@ -16,14 +16,14 @@
 //! - Logging: a returned fmi2Warning or fmi2Error has always called the logger (FMI 2.0
 //!   §2.1.3); events and fmi2Discard messages follow loggingOn and fmi2SetDebugLogging
 //!   ([`crate::slave::log`]).
-//! - A panic inside a call is caught ([`Instance::call`]): fmi2Fatal, and the instance refuses
-//!   everything but fmi2FreeInstance afterwards.
+//! - A panic inside a call is caught ([`Instance::call`], [`slave::guard`]): fmi2Fatal, and
+//!   the instance refuses everything but fmi2FreeInstance afterwards.
 
 #[allow(unsafe_code)]
 pub mod ffi;
 
 use crate::slave::log::{Logger, Severity};
-use crate::slave::{self, CallResult, Fault, FaultKind, Names, Outcome, Slave};
+use crate::slave::{self, CallResult, Failure, Fault, Names, Outcome, Slave};
 use crate::variables::{VarType, Variable};
 
 /// The GUID of this build, rendered by build.rs into modelDescription.xml.
@@ -52,18 +52,6 @@ impl From<Outcome> for Status {
     }
 }
 
-impl From<Severity> for Status {
-    fn from(s: Severity) -> Self {
-        match s {
-            Severity::Info => Status::Ok,
-            Severity::Warning => Status::Warning,
-            Severity::Discard => Status::Discard,
-            Severity::Error => Status::Error,
-            Severity::Fatal => Status::Fatal,
-        }
-    }
-}
-
 /// fmi2Type of fmi2Instantiate.
 pub const FMI2_MODEL_EXCHANGE: i32 = 0;
 pub const FMI2_CO_SIMULATION: i32 = 1;
@@ -80,6 +68,7 @@ static NAMES: Names = Names {
     setup_experiment: "fmi2SetupExperiment",
     exit_initialization_mode: "fmi2ExitInitializationMode",
     do_step: "fmi2DoStep",
+    free_instance: "fmi2FreeInstance",
     get_fmu_state: "fmi2GetFMUstate",
     serialized_fmu_state_size: "fmi2SerializedFMUstateSize",
     reset: "fmi2Reset",
@@ -233,8 +222,6 @@ fn check_access(v: &Variable, want: Access) -> CallResult<()> {
 /// One FMI 2 instance: the slave and what FMI 2 adds to it.
 pub struct Instance {
     slave: Slave,
-    /// Set after a caught panic: only fmi2FreeInstance is accepted.
-    poisoned: bool,
 }
 
 impl Instance {
@@ -265,7 +252,6 @@ impl Instance {
         }
         Ok(Instance {
             slave: Slave::new(&NAMES, name, resource_location, logger),
-            poisoned: false,
         })
     }
 
@@ -291,61 +277,44 @@ impl Instance {
         self.slave.time()
     }
 
-    /// The one guard: poisoned check, state check, `catch_unwind`, fault → status + log. An
-    /// fmi2Error, an illegal call included, leaves the instance in the error state.
+    /// The one guard ([`slave::guard`]: unusable after a panic, `catch_unwind`, fault →
+    /// log) with FMI 2's rules: the phase must allow the call, and an fmi2Error, an illegal
+    /// call included, leaves the instance in the error state (the slave frozen).
     pub fn call<S: Into<Status>>(
         &mut self,
         call: Call,
         body: impl FnOnce(&mut Instance) -> CallResult<S>,
     ) -> Status {
-        if self.poisoned {
-            self.slave.log(
-                Severity::Error,
-                &format!(
-                    "{}: the instance is unusable after a fatal error; only fmi2FreeInstance is allowed",
-                    call.name()
-                ),
-            );
-            return Status::Error;
-        }
         let phase = self.phase();
-        if !call.allowed(phase) {
-            let msg = format!(
-                "{}: illegal call sequence (the instance is in {phase:?}{})",
-                call.name(),
+        let illegal = (!call.allowed(phase)).then(|| {
+            format!(
+                "illegal call sequence (the instance is in {phase:?}{})",
                 if phase == Phase::Error {
                     "; fmi2SetFMUstate or fmi2Reset leave it"
                 } else {
                     ""
                 }
-            );
-            return self.fail_with(&msg);
-        }
-        match slave::guarded(self, body) {
+            )
+        });
+        let result = slave::guard(
+            self,
+            |i| &mut i.slave,
+            || call.name(),
+            |i| match illegal {
+                Some(msg) => Err(Fault::error(msg)),
+                None => body(i),
+            },
+        );
+        match result {
             Ok(status) => status.into(),
-            Err(fault) => {
-                let msg = format!("{}: {}", call.name(), fault.message);
-                match fault.kind {
-                    FaultKind::Discard => {
-                        self.slave.log(Severity::Discard, &msg);
-                        Status::Discard
-                    }
-                    FaultKind::Error => self.fail_with(&msg),
-                    FaultKind::Fatal => {
-                        self.poisoned = true;
-                        self.slave.log(Severity::Fatal, &msg);
-                        Status::Fatal
-                    }
-                }
+            Err(Failure::Discard) => Status::Discard,
+            Err(Failure::Error) => {
+                self.slave.freeze();
+                Status::Error
             }
+            Err(Failure::Fatal) => Status::Fatal,
+            Err(Failure::Unusable) => Status::Error,
         }
-    }
-
-    /// Logs `msg` as an error and enters the error state.
-    fn fail_with(&mut self, msg: &str) -> Status {
-        self.slave.log(Severity::Error, msg);
-        self.slave.freeze();
-        Status::Error
     }
 
     // ---- get and set, with FMI 2's types ----------------------------------------------------
@@ -485,10 +454,7 @@ mod tests {
         let log = Rc::new(RefCell::new(Vec::new()));
         let sink = log.clone();
         let logger = Logger::new(
-            Box::new(move |s, c, m| {
-                sink.borrow_mut()
-                    .push(format!("{:?} {c} {m}", Status::from(s)))
-            }),
+            Box::new(move |s, c, m| sink.borrow_mut().push(format!("{s:?} {c} {m}"))),
             false,
         );
         let inst = Instance::new("t", FMI2_CO_SIMULATION, GUID, None, logger).unwrap();

@@ -104,7 +104,7 @@ fn sink(logger: fmi3LogMessageCallback, env: fmi3InstanceEnvironment) -> LogSink
             unsafe {
                 logger(
                     env,
-                    Status::from(severity) as fmi3Status,
+                    severity as fmi3Status,
                     category.as_ptr(),
                     message.as_ptr(),
                 )

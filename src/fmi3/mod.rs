@@ -31,7 +31,7 @@ pub mod ffi;
 pub mod capabilities;
 
 use crate::slave::log::{Logger, Severity};
-use crate::slave::{self, CallResult, Fault, FaultKind, Names, Outcome, Slave};
+use crate::slave::{self, CallResult, Failure, Fault, Names, Outcome, Slave};
 use crate::variables::{Causality, VARIABLES, VarType, Variable};
 use capabilities::{
     FEEDTHROUGH_PREFIX, PARAMETER_ONLY_AT_INIT_PREFIX, PROVIDES_ADJOINT_DERIVATIVES,
@@ -61,24 +61,13 @@ impl From<Outcome> for Status {
     }
 }
 
-impl From<Severity> for Status {
-    fn from(s: Severity) -> Self {
-        match s {
-            Severity::Info => Status::Ok,
-            Severity::Warning => Status::Warning,
-            Severity::Discard => Status::Discard,
-            Severity::Error => Status::Error,
-            Severity::Fatal => Status::Fatal,
-        }
-    }
-}
-
 /// How the slave's messages name FMI 3's functions.
 static NAMES: Names = Names {
     instantiate: "fmi3InstantiateCoSimulation",
     setup_experiment: "fmi3EnterInitializationMode",
     exit_initialization_mode: "fmi3ExitInitializationMode",
     do_step: "fmi3DoStep",
+    free_instance: "fmi3FreeInstance",
     get_fmu_state: "fmi3GetFMUState",
     serialized_fmu_state_size: "fmi3SerializedFMUStateSize",
     reset: "fmi3Reset",
@@ -289,8 +278,6 @@ fn check_counts(n_vrs: usize, n_values: usize) -> CallResult<()> {
 pub struct Instance {
     slave: Slave,
     phase: Phase,
-    /// Set after a caught panic: only fmi3FreeInstance is accepted.
-    poisoned: bool,
 }
 
 /// What fmi3InstantiateCoSimulation was asked for, beyond name, token and resources.
@@ -350,7 +337,6 @@ impl Instance {
         Ok(Instance {
             slave,
             phase: Phase::Instantiated,
-            poisoned: false,
         })
     }
 
@@ -362,76 +348,47 @@ impl Instance {
         self.slave.time()
     }
 
-    fn log(&self, status: Status, message: &str) {
-        let severity = match status {
-            Status::Ok => Severity::Info,
-            Status::Warning => Severity::Warning,
-            Status::Discard => Severity::Discard,
-            Status::Error => Severity::Error,
-            Status::Fatal => Severity::Fatal,
-        };
-        self.slave.log(severity, message);
-    }
-
-    /// The one guard: poisoned check, state check, `catch_unwind`, fault → status + log. An
-    /// fmi3Error, an illegal call included, enters Terminated.
+    /// The one guard ([`slave::guard`]: unusable after a panic, `catch_unwind`, fault →
+    /// log) with FMI 3's rules: the state must allow the call, and an fmi3Error, an illegal
+    /// call included, enters Terminated. The slave keeps its phase (it is not frozen), so an
+    /// FMU state saved then is the one before the error.
     pub fn call<S: Into<Status>>(
         &mut self,
         call: Call,
         body: impl FnOnce(&mut Instance) -> CallResult<S>,
     ) -> Status {
-        if self.poisoned {
-            self.log(
-                Status::Error,
-                &format!(
-                    "{}: the instance is unusable after a fatal error; only fmi3FreeInstance is \
-                     allowed",
-                    call.name()
-                ),
-            );
-            return Status::Error;
-        }
-        if !call.allowed(self.phase) {
-            let msg = format!(
-                "{}: illegal call sequence (the instance is in {:?})",
-                call.name(),
+        let illegal = (!call.allowed(self.phase)).then(|| {
+            format!(
+                "illegal call sequence (the instance is in {:?})",
                 self.phase
-            );
-            return self.fail_with(&msg);
-        }
-        match slave::guarded(self, body) {
+            )
+        });
+        let result = slave::guard(
+            self,
+            |i| &mut i.slave,
+            || call.name(),
+            |i| match illegal {
+                Some(msg) => Err(Fault::error(msg)),
+                None => body(i),
+            },
+        );
+        match result {
             Ok(status) => status.into(),
-            Err(fault) => {
-                let msg = format!("{}: {}", call.name(), fault.message);
-                match fault.kind {
-                    FaultKind::Discard => {
-                        self.log(Status::Discard, &msg);
-                        Status::Discard
-                    }
-                    FaultKind::Error => self.fail_with(&msg),
-                    FaultKind::Fatal => {
-                        self.poisoned = true;
-                        self.log(Status::Fatal, &msg);
-                        Status::Fatal
-                    }
+            Err(Failure::Discard) => Status::Discard,
+            Err(Failure::Error) => {
+                if self.phase != Phase::Terminated {
+                    self.phase = Phase::Terminated;
+                    self.slave.event(|| {
+                        "the instance is in Terminated after an fmi3Error (fmi3SetFMUState or \
+                         fmi3Reset leave it)"
+                            .into()
+                    });
                 }
+                Status::Error
             }
+            Err(Failure::Fatal) => Status::Fatal,
+            Err(Failure::Unusable) => Status::Error,
         }
-    }
-
-    /// Logs `msg` as an error and enters Terminated. The slave keeps its phase (it is not
-    /// frozen), so an FMU state saved now is the one before the error.
-    fn fail_with(&mut self, msg: &str) -> Status {
-        self.log(Status::Error, msg);
-        if self.phase != Phase::Terminated {
-            self.phase = Phase::Terminated;
-            self.slave.event(|| {
-                "the instance is in Terminated after an fmi3Error (fmi3SetFMUState or fmi3Reset \
-                 leave it)"
-                    .into()
-            });
-        }
-        Status::Error
     }
 
     // ---- common functions ---------------------------------------------------------------
@@ -792,10 +749,7 @@ mod tests {
         let log = Rc::new(RefCell::new(Vec::new()));
         let sink = log.clone();
         let logger = Logger::new(
-            Box::new(move |s, c, m| {
-                sink.borrow_mut()
-                    .push(format!("{:?} {c} {m}", Status::from(s)))
-            }),
+            Box::new(move |s, c, m| sink.borrow_mut().push(format!("{s:?} {c} {m}"))),
             false,
         );
         let inst = Instance::new(
@@ -852,13 +806,35 @@ mod tests {
             "fmi3SetFMUState: FMUState 0xdead does not belong to this instance"
         ));
         assert!(has(
-            "Ok logEvents fmi3ExitInitializationMode: plate ready at t = 0 s"
+            "Info logEvents fmi3ExitInitializationMode: plate ready at t = 0 s"
         ));
         assert!(
             !log.iter()
                 .any(|m| m.contains("fmi2") || m.contains("FMUstate")),
             "{log:?}"
         );
+    }
+
+    #[test]
+    fn a_panic_is_fatal_and_poisons_the_instance() {
+        let (mut inst, log) = instance();
+        let status = inst.call(Call::DoStep, |_| -> CallResult { panic!("boom 100%") });
+        assert_eq!(
+            status,
+            Status::Error,
+            "illegal in Instantiated: refused before the body"
+        );
+        assert_eq!(inst.call(Call::Reset, Instance::reset), Status::Ok);
+        let status = inst.call(Call::Reset, |_| -> CallResult { panic!("boom 100%") });
+        assert_eq!(status, Status::Fatal);
+        assert_eq!(inst.call(Call::Reset, Instance::reset), Status::Error);
+        let log = log.borrow();
+        let n = log.len();
+        assert!(log[n - 2].contains("Fatal logStatusFatal fmi3Reset: internal error: boom 100%"));
+        assert!(log[n - 1].contains(
+            "fmi3Reset: the instance is unusable after a fatal error; only fmi3FreeInstance is \
+             allowed"
+        ));
     }
 
     #[test]

@@ -135,7 +135,7 @@ pub fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Runs `body` on `target` behind `catch_unwind`: a panic becomes a fatal [`Fault`]
-/// ("internal error: <panic message>"). The one panic boundary of both ABI layers' guards.
+/// ("internal error: <panic message>").
 pub fn guarded<I, T>(target: &mut I, body: impl FnOnce(&mut I) -> CallResult<T>) -> CallResult<T> {
     match catch_unwind(AssertUnwindSafe(|| body(target))) {
         Ok(result) => result,
@@ -144,6 +144,62 @@ pub fn guarded<I, T>(target: &mut I, body: impl FnOnce(&mut I) -> CallResult<T>)
             panic_message(&*panic)
         ))),
     }
+}
+
+/// How a call through [`guard`] failed; its message has been logged.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Failure {
+    /// Discarded (logged as a discard).
+    Discard,
+    /// Refused or failed (logged as an error): the ABI layer enters its error state.
+    Error,
+    /// A panic (logged as fatal): the slave is unusable from now on.
+    Fatal,
+    /// The slave was already unusable after a fatal error (logged as an error); nothing
+    /// changes.
+    Unusable,
+}
+
+/// The one guard of both ABI layers, the rules they share: a slave made unusable by a panic
+/// refuses every call; `body` runs behind `catch_unwind` ([`guarded`]); a fault is logged as
+/// "`function`: message" with its severity, and a fatal one makes the slave unusable. What an
+/// error does to the state machine is the layer's (the [`Failure`] tells it). `slave` finds
+/// the slave in the layer's instance; `function` names the call (only evaluated to log).
+pub fn guard<I, T>(
+    instance: &mut I,
+    slave: fn(&mut I) -> &mut Slave,
+    function: impl Fn() -> String,
+    body: impl FnOnce(&mut I) -> CallResult<T>,
+) -> Result<T, Failure> {
+    if slave(instance).poisoned {
+        let s = slave(instance);
+        s.log(
+            Severity::Error,
+            &format!(
+                "{}: the instance is unusable after a fatal error; only {} is allowed",
+                function(),
+                s.names.free_instance
+            ),
+        );
+        return Err(Failure::Unusable);
+    }
+    let fault = match guarded(instance, body) {
+        Ok(value) => return Ok(value),
+        Err(fault) => fault,
+    };
+    let s = slave(instance);
+    s.log(
+        fault.severity(),
+        &format!("{}: {}", function(), fault.message),
+    );
+    Err(match fault.kind {
+        FaultKind::Discard => Failure::Discard,
+        FaultKind::Error => Failure::Error,
+        FaultKind::Fatal => {
+            s.poisoned = true;
+            Failure::Fatal
+        }
+    })
 }
 
 /// The names of the standard's functions and terms that the slave's messages use.
@@ -155,6 +211,7 @@ pub struct Names {
     pub setup_experiment: &'static str,
     pub exit_initialization_mode: &'static str,
     pub do_step: &'static str,
+    pub free_instance: &'static str,
     pub get_fmu_state: &'static str,
     pub serialized_fmu_state_size: &'static str,
     pub reset: &'static str,
@@ -183,6 +240,8 @@ pub struct Slave {
     phase: Phase,
     /// After an error: values read as they are, nothing is recomputed (see the module docs).
     frozen: bool,
+    /// After a caught panic: every call is refused ([`guard`]).
+    poisoned: bool,
     params: Params,
     inputs: [f64; 9],
     rates: [f64; 9],
@@ -218,6 +277,7 @@ impl Slave {
             logger,
             phase: Phase::Instantiated,
             frozen: false,
+            poisoned: false,
             params: Params::default(),
             inputs: START_INPUTS,
             rates: [0.0; 9],
@@ -786,6 +846,7 @@ pub(crate) mod tests {
         setup_experiment: "fmiXSetupExperiment",
         exit_initialization_mode: "fmiXExitInitializationMode",
         do_step: "fmiXDoStep",
+        free_instance: "fmiXFreeInstance",
         get_fmu_state: "fmiXGetFMUstate",
         serialized_fmu_state_size: "fmiXSerializedFMUstateSize",
         reset: "fmiXReset",
