@@ -31,7 +31,7 @@ const COMMITTED_FMI3: &str = "modelDescription/fmi3/modelDescription.xml";
 const CAPABILITIES: &str = "src/fmi3/capabilities.rs";
 const UPDATE_ENV: &str = "FLEXPLATE_UPDATE_MODEL_DESCRIPTION";
 
-/// Log categories; the runtime (`src/fmi2/mod.rs`) uses these names.
+/// Log categories; the runtime (`src/slave/log.rs`) uses these names.
 const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logEvents", "state changes and other events (verbose)"),
     (

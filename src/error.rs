@@ -1,4 +1,5 @@
-//! The crate's one error type. It is mapped to an fmi2Status only in `fmi2/`.
+//! The crate's one error type. `slave/` turns it into a `Fault`, and only `fmi2/` and `fmi3/`
+//! map that to their statuses.
 
 use std::fmt;
 

@@ -1,11 +1,11 @@
 //! The C ABI of FMI 2.0: every `fmi2*` symbol (with `fmi3/ffi.rs` and `abi.rs` the crate's
 //! only unsafe code).
 //!
-//! Each exported function is one forward through [`guard`]: a NULL component returns
+//! Each exported function is one forward through `guard`: a NULL component returns
 //! fmi2Error; otherwise [`Instance::call`] checks the phase, catches panics and turns a
 //! [`Fault`](crate::slave::Fault) into a logged status. The body calls the slave directly
 //! (`i.slave`) where FMI 2 adds nothing, the instance where it does (types, status
-//! inquiries, refusals). Pointers become slices by [`input`] and [`output`], which accept
+//! inquiries, refusals). Pointers become slices by `abi::input` and `abi::output`, which accept
 //! (NULL, 0) and refuse NULL (or misaligned) pointers when n > 0. FMU states are opaque
 //! tokens owned by the instance, never dereferenced.
 //!

@@ -1,13 +1,14 @@
 //! The C ABI of FMI 3.0: every `fmi3*` symbol of `fmi3Functions.h` (v3.0.2), beside the fmi2
 //! ones in the same library.
 //!
-//! Each exported function is one forward through [`guard`]: a NULL instance returns fmi3Error;
+//! Each exported function is one forward through `guard`: a NULL instance returns fmi3Error;
 //! otherwise [`Instance::call`] checks the state, catches panics and turns a
 //! [`Fault`](crate::slave::Fault) into a logged status. The body calls the slave directly
 //! (`i.slave`) where FMI 3 adds nothing, the instance where it does. Pointers become slices by
-//! [`input`] and [`output`], which accept (NULL, 0) and refuse NULL (or misaligned) pointers
-//! when n > 0. FMU states are opaque tokens owned by the instance, never dereferenced. `fmi3Boolean` is C's `bool`; it is read as a byte (any
-//! non-zero byte is true), so a malformed bool from the importer is never undefined behaviour.
+//! `abi::input` and `abi::output`, which accept (NULL, 0) and refuse NULL (or misaligned)
+//! pointers when n > 0. FMU states are opaque tokens owned by the instance, never
+//! dereferenced. `fmi3Boolean` is C's `bool`; it is read as a byte (any non-zero byte is
+//! true), so a malformed bool from the importer is never undefined behaviour.
 //!
 //! The safety contract with the importer is the standard's: a non-NULL fmi3Instance came from
 //! fmi3InstantiateCoSimulation and is not yet freed, one instance is used by one thread at a

@@ -135,7 +135,7 @@ pub fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Runs `body` on `target` behind `catch_unwind`: a panic becomes a fatal [`Fault`]
-/// ("internal error: <panic message>").
+/// (`internal error: <panic message>`).
 pub fn guarded<I, T>(target: &mut I, body: impl FnOnce(&mut I) -> CallResult<T>) -> CallResult<T> {
     match catch_unwind(AssertUnwindSafe(|| body(target))) {
         Ok(result) => result,
