@@ -1,5 +1,6 @@
 //! The plate as a co-simulation slave, without any FMI type: `Plate::try_new(params)`, set the
-//! hub motion, `do_step(h)`, read `outputs()`. The co-simulation core of `slave/` (under the FMI 2 and FMI 3 layers) drives it.
+//! hub motion, `do_step(h)`, read `outputs()`. The co-simulation core of `slave/` (under the
+//! FMI 2 and FMI 3 layers) drives it.
 //!
 //! The plate keeps the input as it is given, in hub components at O (what `hub()` returns and
 //! the FMU reads back), and its rates; the solver's state holds the motion in the plate frame,
