@@ -506,6 +506,62 @@ pub const VARIABLES: &[Variable] = &[
     ),
 ];
 
+/// The size of one dimension of an array variable (FMI 3.0 `<Dimension>`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dimension {
+    /// The value of a parameter of the table (by name), which FMI 3.0 then declares a
+    /// structural parameter (UInt64, set in Configuration Mode).
+    Parameter(&'static str),
+    Fixed(u64),
+}
+
+/// An array output: FMI 3.0 only (FMI 2.0 has no arrays). Its value reference follows the
+/// table's rows: `VARIABLES.len() + index in ARRAYS`.
+#[derive(Clone, Copy, Debug)]
+pub struct ArrayVariable {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub dimensions: &'static [Dimension],
+    pub description: &'static str,
+}
+
+pub const ARRAYS: &[ArrayVariable] = &[ArrayVariable {
+    name: "deflection_u3",
+    unit: "m",
+    dimensions: &[
+        Dimension::Parameter("n_elements_length"),
+        Dimension::Parameter("n_elements_width"),
+        Dimension::Fixed(4),
+    ],
+    description: "u3 at the four corners of every element [i][j][c]: element i along the length \
+                  from the root, j across the width from y = -W/2, corners counter-clockwise \
+                  from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)",
+}];
+
+/// Value reference of the array `ARRAYS[index]`.
+pub const fn array_value_reference(index: usize) -> u32 {
+    (VARIABLES.len() + index) as u32
+}
+
+/// Whether the parameter `name` sizes an array (FMI 3.0: a structural parameter).
+pub const fn is_structural(name: &str) -> bool {
+    let mut a = 0;
+    while a < ARRAYS.len() {
+        let dims = ARRAYS[a].dimensions;
+        let mut d = 0;
+        while d < dims.len() {
+            if let Dimension::Parameter(p) = dims[d]
+                && const_str_eq(p, name)
+            {
+                return true;
+            }
+            d += 1;
+        }
+        a += 1;
+    }
+    false
+}
+
 /// Row index of a variable by name (its value reference); `None` when there is no such variable.
 pub const fn index_of(name: &str) -> Option<usize> {
     let mut i = 0;

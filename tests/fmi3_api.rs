@@ -264,8 +264,8 @@ fn null_instance_null_arrays_and_illegal_calls() {
     );
     assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
     // Refused functions say why.
-    assert_eq!(unsafe { fmi3EnterConfigurationMode(f.c) }, ERROR);
-    assert!(f.last_message().contains("no structural parameters"));
+    assert_eq!(unsafe { fmi3EnterEventMode(f.c) }, ERROR);
+    assert!(f.last_message().contains("no Event Mode"));
     assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
     let mut n = 0usize;
     assert_eq!(
@@ -355,7 +355,8 @@ fn variable_dependencies_match_the_model_structure() {
     let n_outputs = VARIABLES
         .iter()
         .filter(|v| v.causality == flexplate::variables::Causality::Output)
-        .count();
+        .count()
+        + flexplate::variables::ARRAYS.len();
     assert_eq!((outputs.len(), initial.len()), (n_outputs, n_outputs));
     let f = Fmu3::new();
     let query = |vr: u32| -> Vec<u32> {
@@ -393,5 +394,128 @@ fn variable_dependencies_match_the_model_structure() {
     assert_eq!(
         unsafe { fmi3GetNumberOfVariableDependencies(f.c, vr("omega_1"), &mut n) },
         ERROR
+    );
+}
+
+/// deflection_u3 (u3 at the four corners of every element) through the C API: its size follows
+/// the structural parameters set in Configuration Mode; its values are the tip outputs at the
+/// tip corners, zero on the clamped root, and a node shared by elements is the same value in
+/// each; the structural parameters are UInt64 and can be set only where FMI 3.0 allows.
+#[test]
+fn deflection_u3_follows_the_mesh_configured() {
+    let f = Fmu3::new();
+    let (nx, ny) = (6usize, 2usize);
+    let mesh = [vr("n_elements_length"), vr("n_elements_width")];
+    // Int32 is the wrong type now; in Instantiated outside Configuration Mode, a non-structural
+    // parameter is fine, and in Configuration Mode only the structural ones.
+    assert_eq!(
+        unsafe { fmi3SetInt32(f.c, mesh.as_ptr(), 1, [4].as_ptr(), 1) },
+        ERROR
+    );
+    assert!(f.last_message().contains("UInt64"), "{}", f.last_message());
+    assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
+    assert_eq!(unsafe { fmi3EnterConfigurationMode(f.c) }, OK);
+    assert_eq!(f.set_float64("length", 0.5), ERROR);
+    assert!(f.last_message().contains("not a structural parameter"));
+    assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
+    assert_eq!(unsafe { fmi3EnterConfigurationMode(f.c) }, OK);
+    let sizes = [nx as u64, ny as u64];
+    assert_eq!(
+        unsafe { fmi3SetUInt64(f.c, mesh.as_ptr(), 2, sizes.as_ptr(), 2) },
+        OK
+    );
+    let mut back = [0u64; 2];
+    assert_eq!(
+        unsafe { fmi3GetUInt64(f.c, mesh.as_ptr(), 2, back.as_mut_ptr(), 2) },
+        OK
+    );
+    assert_eq!(back, sizes);
+    // Out of the table's range: refused with the range.
+    assert_eq!(
+        unsafe { fmi3SetUInt64(f.c, mesh.as_ptr(), 1, [1u64 << 40].as_ptr(), 1) },
+        ERROR
+    );
+    assert!(
+        f.last_message().contains("must be in [1, 200]"),
+        "{}",
+        f.last_message()
+    );
+    assert_eq!(unsafe { fmi3Reset(f.c) }, OK);
+    assert_eq!(unsafe { fmi3EnterConfigurationMode(f.c) }, OK);
+    assert_eq!(
+        unsafe { fmi3SetUInt64(f.c, mesh.as_ptr(), 2, sizes.as_ptr(), 2) },
+        OK
+    );
+    assert_eq!(unsafe { fmi3ExitConfigurationMode(f.c) }, OK);
+    assert_eq!(f.init(&[]), OK);
+    // Not once initialization has begun.
+    assert_eq!(
+        unsafe { fmi3SetUInt64(f.c, mesh.as_ptr(), 1, [4u64].as_ptr(), 1) },
+        ERROR
+    );
+    assert!(f.last_message().contains("is a structural parameter"));
+    // A fresh instance: the same mesh set in Instantiated (as fmpy sets start values).
+    let f = Fmu3::new();
+    assert_eq!(
+        unsafe { fmi3SetUInt64(f.c, mesh.as_ptr(), 2, sizes.as_ptr(), 2) },
+        OK
+    );
+    assert_eq!(f.init(&[]), OK);
+    assert_eq!(f.set_float64("omega_2", 2.0), OK);
+    for k in 0..50 {
+        assert!(f.step(k as f64 * 0.01, 0.01).0 <= WARNING);
+    }
+    let array = flexplate::variables::array_value_reference(0);
+    let n = 4 * nx * ny;
+    // The array between two scalars, one call.
+    let vrs = [vr("tip_u3_corner_pos"), array, vr("tip_u3_corner_neg")];
+    let mut values = vec![f64::NAN; n + 2];
+    assert_eq!(
+        unsafe { fmi3GetFloat64(f.c, vrs.as_ptr(), 3, values.as_mut_ptr(), n + 2) },
+        OK,
+        "{:?}",
+        f.messages()
+    );
+    let (pos, neg) = (values[0], values[n + 1]);
+    let u3 = &values[1..n + 1];
+    assert!(pos.abs() > 0.0 && neg.abs() > 0.0);
+    let corner = |i: usize, j: usize, c: usize| u3[4 * (i * ny + j) + c];
+    // The last element's corners (x_nx, y_ny) and the first row's (x_nx, y_0).
+    assert_eq!(corner(nx - 1, ny - 1, 2), pos);
+    assert_eq!(corner(nx - 1, 0, 1), neg);
+    for j in 0..ny {
+        assert_eq!(
+            (corner(0, j, 0), corner(0, j, 3)),
+            (0.0, 0.0),
+            "clamped root"
+        );
+    }
+    for i in 0..nx - 1 {
+        for j in 0..ny - 1 {
+            // Node (i+1, j+1) is corner 2 of element (i, j), 3 of (i+1, j), 0 of (i+1, j+1)
+            // and 1 of (i, j+1).
+            let shared = corner(i, j, 2);
+            assert_eq!(corner(i + 1, j, 3), shared);
+            assert_eq!(corner(i + 1, j + 1, 0), shared);
+            assert_eq!(corner(i, j + 1, 1), shared);
+        }
+    }
+    // Its dependencies: none (a function of the state alone).
+    let mut count = 99usize;
+    assert_eq!(
+        unsafe { fmi3GetNumberOfVariableDependencies(f.c, array, &mut count) },
+        OK
+    );
+    assert_eq!(count, 0);
+    // nValues must count the array's values; the message gives its size.
+    let mut short = vec![f64::NAN; n - 1];
+    assert_eq!(
+        unsafe { fmi3GetFloat64(f.c, &array, 1, short.as_mut_ptr(), n - 1) },
+        ERROR
+    );
+    assert!(
+        f.last_message().contains(&format!("deflection_u3 has {n}")),
+        "{}",
+        f.last_message()
     );
 }

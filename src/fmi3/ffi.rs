@@ -279,6 +279,30 @@ pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
 }
 
 #[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: see `guard`.
+    unsafe {
+        guard(
+            instance,
+            Call::EnterConfigurationMode,
+            Instance::enter_configuration_mode,
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: fmi3Instance) -> fmi3Status {
+    // SAFETY: see `guard`.
+    unsafe {
+        guard(
+            instance,
+            Call::ExitConfigurationMode,
+            Instance::exit_configuration_mode,
+        )
+    }
+}
+
+#[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
     // SAFETY: see `guard`.
     unsafe { guard(instance, Call::Reset, Instance::reset) }
@@ -355,6 +379,44 @@ pub unsafe extern "C" fn fmi3SetInt32(
     unsafe {
         guard(instance, Call::Set("Int32"), |i| {
             i.set_int32(
+                input(valueReferences, nValueReferences, "valueReferences[]")?,
+                input(values, nValues, "values[]")?,
+            )
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetUInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *mut fmi3UInt64,
+    nValues: usize,
+) -> fmi3Status {
+    // SAFETY: see `guard`, `input` and `output`.
+    unsafe {
+        guard(instance, Call::Get("UInt64"), |i| {
+            i.get_uint64(
+                input(valueReferences, nValueReferences, "valueReferences[]")?,
+                output(values, nValues, "values[]")?,
+            )
+        })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetUInt64(
+    instance: fmi3Instance,
+    valueReferences: *const fmi3ValueReference,
+    nValueReferences: usize,
+    values: *const fmi3UInt64,
+    nValues: usize,
+) -> fmi3Status {
+    // SAFETY: see `guard` and `input`.
+    unsafe {
+        guard(instance, Call::Set("UInt64"), |i| {
+            i.set_uint64(
                 input(valueReferences, nValueReferences, "valueReferences[]")?,
                 input(values, nValues, "values[]")?,
             )
@@ -515,13 +577,6 @@ no_variables!(
     fmi3UInt32,
     "UInt32",
     Type::UInt32
-);
-no_variables!(
-    fmi3GetUInt64,
-    fmi3SetUInt64,
-    fmi3UInt64,
-    "UInt64",
-    Type::UInt64
 );
 no_variables!(
     fmi3GetString,
@@ -891,8 +946,6 @@ refused!(fmi3UpdateDiscreteStates(
     nextEventTimeDefined: *mut fmi3Boolean,
     nextEventTime: *mut fmi3Float64
 ) => "UpdateDiscreteStates", Refusal::EventMode);
-refused!(fmi3EnterConfigurationMode() => "EnterConfigurationMode", Refusal::Configuration);
-refused!(fmi3ExitConfigurationMode() => "ExitConfigurationMode", Refusal::Configuration);
 refused!(fmi3GetIntervalDecimal(
     valueReferences: *const fmi3ValueReference,
     nValueReferences: usize,

@@ -5,25 +5,33 @@
 //!   false`, `eventModeUsed` must be false): [`Phase`] and [`Call::mask`]. Instantiated →
 //!   fmi3EnterInitializationMode (which takes the experiment: tolerance, start and stop time)
 //!   → InitializationMode → fmi3ExitInitializationMode → StepMode → fmi3Terminate →
-//!   Terminated. Every fmi3Error, an illegal call included, enters Terminated (FMI 3.0 §2.3.1,
+//!   Terminated; Instantiated ⇄ ConfigurationMode by fmi3Enter/ExitConfigurationMode. Every fmi3Error, an illegal call included, enters Terminated (FMI 3.0 §2.3.1,
 //!   super state FMU State Settable): getters (for debugging), the FMU-state functions,
 //!   fmi3Reset and fmi3FreeInstance remain; the slave keeps its phase, so an FMU state saved
 //!   then is the one before the error. fmi3Discard of fmi3DoStep keeps the state of the start
 //!   of the step and stays in StepMode, so the importer can retry with a smaller step (FMI 3
 //!   has no StepFailed). A caught panic is fmi3Fatal; then only fmi3FreeInstance is accepted.
-//! - Types: Float64 (the table's Real), Int32 (Integer), Boolean, and Enumeration through
-//!   fmi3Get/SetInt64 (FMI 3.0 §2.2.6.2); every other type has no variable, so any value
-//!   reference is refused with a message and (NULL, 0) is fine. `time` (the independent
-//!   variable, value reference [`capabilities::TIME_VALUE_REFERENCE`]) reads as the instance's
-//!   time and cannot be set. All variables are scalars: nValues must equal nValueReferences.
+//! - Types: Float64 (the table's Real), Int32 (Integer), Boolean, Enumeration through
+//!   fmi3Get/SetInt64 (FMI 3.0 §2.2.6.2), and UInt64 for the structural parameters
+//!   (n_elements_length, n_elements_width: they size the array output); every other type has
+//!   no variable, so any value reference is refused with a message and (NULL, 0) is fine.
+//!   `time` (the independent variable, value reference [`capabilities::TIME_VALUE_REFERENCE`])
+//!   reads as the instance's time and cannot be set.
+//! - Arrays (`variables::ARRAYS`, value references after the table's rows): `deflection_u3`
+//!   [n_elements_length][n_elements_width][4], u3 at the corners of every element
+//!   (`Plate::corner_deflections_into`), row-major. nValues must be the sum of one per scalar
+//!   and the product of the dimensions per array. Configuration Mode (from Instantiated)
+//!   takes the structural parameters; so does Instantiated, for importers that set all start
+//!   values there ([`Instance::settable`]).
 //! - Messages go through the slave's logger: warnings, errors and fatal errors always (as the
 //!   Reference FMUs do: an error nobody sees helps nobody), events and discards as loggingOn
 //!   and fmi3SetDebugLogging say. The slave words its own messages with FMI 3's names
 //!   ([`Names`]).
 //! - Not provided, refused with fmi3Error and a message: Model Exchange, Scheduled Execution,
 //!   Event Mode (and what only it allows: fmi3EnterStepMode, fmi3UpdateDiscreteStates,
-//!   fmi3EvaluateDiscreteStates, clocks), Configuration Mode (no structural parameter) and
-//!   output derivatives (`maxOutputDerivativeOrder = 0`); see [`capabilities`].
+//!   fmi3EvaluateDiscreteStates, clocks), Reconfiguration Mode (no tunable structural
+//!   parameter) and output derivatives (`maxOutputDerivativeOrder = 0`); see
+//!   [`capabilities`].
 
 #[allow(unsafe_code)]
 pub mod ffi;
@@ -31,8 +39,9 @@ pub mod ffi;
 pub mod capabilities;
 
 use crate::slave::log::{Logger, Severity};
+use crate::slave::values::array_of;
 use crate::slave::{self, CallResult, Failure, Fault, Names, Outcome, Slave};
-use crate::variables::{Causality, VARIABLES, VarType, Variable};
+use crate::variables::{ArrayVariable, Causality, VARIABLES, VarType, Variable, is_structural};
 use capabilities::{
     FEEDTHROUGH_PREFIX, PARAMETER_ONLY_AT_INIT_PREFIX, PROVIDES_ADJOINT_DERIVATIVES,
     PROVIDES_DIRECTIONAL_DERIVATIVES, STATE_ONLY_OUTPUTS, TIME_VALUE_REFERENCE,
@@ -78,11 +87,13 @@ static NAMES: Names = Names {
 /// fmi3DependencyKind.
 pub const FMI3_DEPENDENT: i32 = 5;
 
-/// The states of the Co-Simulation state machine this FMU can be in (no Event, Configuration,
+/// The states of the Co-Simulation state machine this FMU can be in (no Event, Reconfiguration,
 /// Intermediate Update or Clock Activation Mode).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Phase {
     Instantiated,
+    /// Entered from Instantiated to set the structural parameters (left to Instantiated).
+    ConfigurationMode,
     InitializationMode,
     StepMode,
     Terminated,
@@ -105,15 +116,18 @@ impl Phase {
 }
 
 const INSTANTIATED: u32 = Phase::Instantiated.bit();
+const CONFIGURATION: u32 = Phase::ConfigurationMode.bit();
 const INIT: u32 = Phase::InitializationMode.bit();
 const STEP: u32 = Phase::StepMode.bit();
 const TERMINATED: u32 = Phase::Terminated.bit();
-const ANY: u32 = INSTANTIATED | INIT | STEP | TERMINATED;
+const ANY: u32 = INSTANTIATED | CONFIGURATION | INIT | STEP | TERMINATED;
 
 /// Every fmi3 function that takes an instance.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Call {
     SetDebugLogging,
+    EnterConfigurationMode,
+    ExitConfigurationMode,
     EnterInitializationMode,
     ExitInitializationMode,
     Terminate,
@@ -145,11 +159,15 @@ impl Call {
         use Call::*;
         match self {
             SetDebugLogging | Reset => ANY,
+            // The structural parameters are fixed (none is tunable): from Instantiated only.
+            EnterConfigurationMode => INSTANTIATED,
+            ExitConfigurationMode => CONFIGURATION,
             EnterInitializationMode => INSTANTIATED,
             ExitInitializationMode => INIT,
             Terminate => STEP,
             Get(_) => ANY,
-            Set(_) => INSTANTIATED | INIT | STEP,
+            // In Configuration Mode only the structural parameters ([`Instance::settable`]).
+            Set(_) => INSTANTIATED | CONFIGURATION | INIT | STEP,
             GetNumberOfVariableDependencies | GetVariableDependencies => ANY,
             GetFMUState
             | SetFMUState
@@ -202,22 +220,27 @@ pub enum Type {
     Clock,
 }
 
-/// A value reference: the independent variable or a row of the table.
+/// A value reference: the independent variable, a row of the table or an array output.
 #[derive(Clone, Copy, Debug)]
 enum Var {
     Time,
     Row(u32, &'static Variable),
+    /// Index in `variables::ARRAYS`.
+    Array(usize, &'static ArrayVariable),
 }
 
 fn lookup(vr: u32) -> CallResult<Var> {
     if vr == TIME_VALUE_REFERENCE {
         return Ok(Var::Time);
     }
-    match VARIABLES.get(vr as usize) {
-        Some(v) => Ok(Var::Row(vr, v)),
+    if let Some(v) = VARIABLES.get(vr as usize) {
+        return Ok(Var::Row(vr, v));
+    }
+    match array_of(vr) {
+        Some((index, a)) => Ok(Var::Array(index, a)),
         None => fail(format!(
-            "unknown value reference {vr} (this FMU has 0..{} and {TIME_VALUE_REFERENCE} for time)",
-            VARIABLES.len() - 1
+            "unknown value reference {vr} (this FMU has 0..{}, and {TIME_VALUE_REFERENCE} for time)",
+            VARIABLES.len() + crate::variables::ARRAYS.len() - 1
         )),
     }
 }
@@ -225,7 +248,9 @@ fn lookup(vr: u32) -> CallResult<Var> {
 /// The type name of a variable in the FMI 3 description and the type it is accessed with.
 fn type_of(var: Var) -> (&'static str, Type) {
     match var {
-        Var::Time => ("Float64", Type::Float64),
+        Var::Time | Var::Array(..) => ("Float64", Type::Float64),
+        // A structural parameter sizes an array: FMI 3.0 makes it UInt64.
+        Var::Row(_, v) if is_structural(v.name) => ("UInt64", Type::UInt64),
         Var::Row(_, v) => match v.ty {
             VarType::Real => ("Float64", Type::Float64),
             VarType::Integer => ("Int32", Type::Int32),
@@ -239,6 +264,7 @@ fn name_of(var: Var) -> &'static str {
     match var {
         Var::Time => "time",
         Var::Row(_, v) => v.name,
+        Var::Array(_, a) => a.name,
     }
 }
 
@@ -263,7 +289,8 @@ fn typed(vrs: &[u32], want: Type) -> CallResult<Vec<Var>> {
         .collect()
 }
 
-/// For scalars nValues must equal nValueReferences (FMI 3.0 §2.2.6.2).
+/// For scalars nValues must equal nValueReferences (FMI 3.0 §2.2.6.2); see
+/// [`Instance::check_values`] for arrays.
 fn check_counts(n_vrs: usize, n_values: usize) -> CallResult<()> {
     if n_vrs != n_values {
         return fail(format!(
@@ -429,6 +456,20 @@ impl Instance {
         Ok(Outcome::Ok)
     }
 
+    /// fmi3EnterConfigurationMode: the structural parameters (the mesh, which sizes
+    /// deflection_u3) can be set until fmi3ExitConfigurationMode.
+    pub fn enter_configuration_mode(&mut self) -> CallResult {
+        self.phase = Phase::ConfigurationMode;
+        Ok(Outcome::Ok)
+    }
+
+    /// fmi3ExitConfigurationMode: back to Instantiated; the plate and the arrays take the new
+    /// sizes when the plate is built (initialization).
+    pub fn exit_configuration_mode(&mut self) -> CallResult {
+        self.phase = Phase::Instantiated;
+        Ok(Outcome::Ok)
+    }
+
     // ---- get and set ----------------------------------------------------------------------
 
     /// [`typed`] has checked FMI 3's type rule for the whole call before the slave reads or
@@ -437,20 +478,53 @@ impl Instance {
         Ok(())
     }
 
+    /// The values the variables need: one per scalar, the product of its dimensions per array
+    /// (at the current structural parameters).
+    fn check_values(&self, vars: &[Var], n_values: usize) -> CallResult<()> {
+        if !vars.iter().any(|v| matches!(v, Var::Array(..))) {
+            return check_counts(vars.len(), n_values);
+        }
+        let needed: usize = vars
+            .iter()
+            .map(|v| match v {
+                Var::Array(index, _) => self.slave.array_len(*index),
+                _ => 1,
+            })
+            .sum();
+        if needed != n_values {
+            let arrays: Vec<String> = vars
+                .iter()
+                .filter_map(|v| match v {
+                    Var::Array(index, a) => {
+                        Some(format!("{} has {}", a.name, self.slave.array_len(*index)))
+                    }
+                    _ => None,
+                })
+                .collect();
+            return fail(format!(
+                "nValues = {n_values}, but the value references need {needed} values ({}; \
+                 scalars one each)",
+                arrays.join(", ")
+            ));
+        }
+        Ok(())
+    }
+
     pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
-        check_counts(vrs.len(), values.len())?;
         let vars = typed(vrs, Type::Float64)?;
+        self.check_values(&vars, values.len())?;
         if vars.iter().all(|v| matches!(v, Var::Row(..))) {
             return self
                 .slave
                 .get_values(vrs, Self::checked, |k, v| values[k] = v);
         }
-        // One slave call for every row (the outputs are computed once), time filled in.
+        // One slave call for every row (the outputs are computed once), then time and the
+        // arrays filled in, in the order of the value references.
         let rows: Vec<u32> = vars
             .iter()
             .filter_map(|v| match v {
                 Var::Row(vr, _) => Some(*vr),
-                Var::Time => None,
+                _ => None,
             })
             .collect();
         let mut row_values = vec![0.0; rows.len()];
@@ -458,21 +532,60 @@ impl Instance {
             .slave
             .get_values(&rows, Self::checked, |k, v| row_values[k] = v)?;
         let mut from_rows = row_values.into_iter();
-        for (value, var) in values.iter_mut().zip(&vars) {
-            *value = match var {
-                Var::Time => self.slave.time(),
-                Var::Row(..) => from_rows.next().expect("one value per row"),
-            };
+        let mut array = Vec::new();
+        let mut at = 0;
+        for var in &vars {
+            match var {
+                Var::Time => values[at] = self.slave.time(),
+                Var::Row(..) => values[at] = from_rows.next().expect("one value per row"),
+                Var::Array(index, _) => {
+                    self.slave.get_array(*index, &mut array)?;
+                    values[at..at + array.len()].copy_from_slice(&array);
+                    at += array.len();
+                    continue;
+                }
+            }
+            at += 1;
         }
         Ok(outcome)
     }
 
+    /// What may be set now: in Configuration Mode only the structural parameters; those only
+    /// there and in Instantiated (FMI 3.0 §2.3.4: they size arrays, so not once initialization
+    /// has begun). Instantiated also takes them because importers set every start value
+    /// right after instantiation (fmpy 0.3's simulate_fmu does, and never enters
+    /// Configuration Mode); the arrays are resized when the plate is built.
+    fn settable(&self, vars: &[Var]) -> CallResult<()> {
+        for var in vars {
+            let structural = matches!(var, Var::Row(_, v) if is_structural(v.name));
+            if let Var::Array(_, a) = var {
+                return fail(format!("{} is an output and cannot be set", a.name));
+            }
+            if self.phase == Phase::ConfigurationMode && !structural {
+                return fail(format!(
+                    "{} is not a structural parameter: in Configuration Mode only the structural \
+                     parameters can be set (fmi3ExitConfigurationMode first)",
+                    name_of(*var)
+                ));
+            }
+            if structural && !matches!(self.phase, Phase::Instantiated | Phase::ConfigurationMode) {
+                return fail(format!(
+                    "{} is a structural parameter: set it in Configuration Mode or Instantiated, \
+                     before fmi3EnterInitializationMode (or fmi3Reset first)",
+                    name_of(*var)
+                ));
+            }
+        }
+        Ok(())
+    }
+
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        check_counts(vrs.len(), values.len())?;
         let vars = typed(vrs, Type::Float64)?;
         if vars.iter().any(|v| matches!(v, Var::Time)) {
             return fail("time is the independent variable and cannot be set (FMI 3.0 §2.4.7.4)");
         }
+        self.settable(&vars)?;
+        check_counts(vrs.len(), values.len())?;
         self.slave.set_values(vrs, values, Self::checked)
     }
 
@@ -485,9 +598,40 @@ impl Instance {
 
     pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        typed(vrs, Type::Int32)?;
+        self.settable(&typed(vrs, Type::Int32)?)?;
         let values: Vec<f64> = values.iter().map(|&v| v as f64).collect();
         self.slave.set_values(vrs, &values, Self::checked)
+    }
+
+    /// The structural parameters (FMI 3.0 declares them UInt64).
+    pub fn get_uint64(&mut self, vrs: &[u32], values: &mut [u64]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        typed(vrs, Type::UInt64)?;
+        self.slave
+            .get_values(vrs, Self::checked, |k, v| values[k] = v as u64)
+    }
+
+    /// A value beyond the table's bounds is refused here (it would not fit the parameter's
+    /// integer); within them the plate's validation at fmi3ExitInitializationMode applies.
+    pub fn set_uint64(&mut self, vrs: &[u32], values: &[u64]) -> CallResult {
+        check_counts(vrs.len(), values.len())?;
+        let vars = typed(vrs, Type::UInt64)?;
+        self.settable(&vars)?;
+        let mut wide = Vec::with_capacity(values.len());
+        for (&v, var) in values.iter().zip(&vars) {
+            let Var::Row(_, row) = var else {
+                unreachable!("UInt64 variables are rows")
+            };
+            let (min, max) = (row.min.unwrap_or(0.0), row.max.unwrap_or(f64::MAX));
+            if (v as f64) < min || (v as f64) > max {
+                return fail(format!(
+                    "invalid parameter {} = {v}: must be in [{min}, {max}]",
+                    row.name
+                ));
+            }
+            wide.push(v as f64);
+        }
+        self.slave.set_values(vrs, &wide, Self::checked)
     }
 
     /// Enumerations (FMI 3 accesses them with fmi3GetInt64).
@@ -501,6 +645,7 @@ impl Instance {
     pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
         let vars = typed(vrs, Type::Int64)?;
+        self.settable(&vars)?;
         let mut narrow = Vec::with_capacity(values.len());
         for (&v, var) in values.iter().zip(&vars) {
             match i32::try_from(v) {
@@ -525,7 +670,7 @@ impl Instance {
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        typed(vrs, Type::Boolean)?;
+        self.settable(&typed(vrs, Type::Boolean)?)?;
         let values: Vec<f64> = values.iter().map(|&b| b as i32 as f64).collect();
         self.slave.set_values(vrs, &values, Self::checked)
     }
@@ -542,9 +687,11 @@ impl Instance {
     /// The dependencies of an output as the description declares them: `<InitialUnknown>`'s
     /// before fmi3ExitInitializationMode, `<Output>`'s after.
     fn dependencies(&self, vr: u32) -> CallResult<Vec<u32>> {
-        let var = lookup(vr)?;
-        let Var::Row(_, v) = var else {
-            return fail("time is the independent variable; it has no dependencies");
+        let v = match lookup(vr)? {
+            Var::Row(_, v) => v,
+            // A function of the state alone (dependencies=""), zero at rest.
+            Var::Array(..) => return Ok(Vec::new()),
+            Var::Time => return fail("time is the independent variable; it has no dependencies"),
         };
         if v.causality != Causality::Output {
             return fail(format!(
@@ -615,8 +762,17 @@ impl Instance {
     /// The unknowns must be outputs and the knowns inputs (FMI 3's `time` is neither).
     fn check_derivative_variables(&self, unknowns: &[u32], knowns: &[u32]) -> CallResult<()> {
         for &vr in unknowns {
-            if !matches!(lookup(vr)?, Var::Row(_, v) if v.causality == Causality::Output) {
-                return fail(format!("unknown {vr} is not an output"));
+            match lookup(vr)? {
+                Var::Row(_, v) if v.causality == Causality::Output => {}
+                Var::Array(_, a) => {
+                    return fail(format!(
+                        "unknown {vr} is the array {}, a function of the state alone \
+                         (dependencies=\"\"): its derivatives with respect to the inputs are zero; \
+                         directional derivatives are provided for the scalar outputs",
+                        a.name
+                    ));
+                }
+                _ => return fail(format!("unknown {vr} is not an output")),
             }
         }
         for &vr in knowns {
@@ -717,11 +873,6 @@ impl Instance {
                  eventModeUsed = false): after fmi3ExitInitializationMode it is in Step Mode"
             }
             Refusal::Clocks => "FlexPlate has no clocks",
-            Refusal::Configuration => {
-                "FlexPlate has no structural parameters, so there is no Configuration Mode \
-                 (n_elements_length and n_elements_width are fixed parameters: set them in \
-                 Instantiated or Initialization Mode)"
-            }
             Refusal::ScheduledExecution => {
                 "FlexPlate is not a Scheduled Execution FMU; it has no model partitions"
             }
@@ -735,7 +886,6 @@ pub enum Refusal {
     ModelExchange,
     EventMode,
     Clocks,
-    Configuration,
     ScheduledExecution,
 }
 
@@ -878,8 +1028,13 @@ mod tests {
         inst.get_int64(&[disc], &mut v).unwrap();
         assert_eq!(v[0], 1);
         assert!(inst.set_int64(&[disc], &[1 << 40]).is_err());
-        let mut v = [0i32];
-        inst.get_int32(&[n], &mut v).unwrap();
+        let err = inst.get_int32(&[n], &mut [0]).unwrap_err();
+        assert!(
+            err.message.contains("is UInt64") && err.message.contains("fmi3GetUInt64"),
+            "{err:?}"
+        );
+        let mut v = [0u64];
+        inst.get_uint64(&[n], &mut v).unwrap();
         assert_eq!(v[0], 8);
         assert!(inst.no_variables_of(&[], Type::Float32).is_ok());
         assert!(inst.no_variables_of(&[n], Type::Float32).is_err());

@@ -39,7 +39,7 @@ use crate::error::Error;
 use crate::hub::HubMotion;
 use crate::model::{Outputs, Plate, Snapshot};
 use crate::params::Params;
-use crate::variables::Variable;
+use crate::variables::{ARRAYS, Variable};
 use log::{Logger, Severity};
 use state::{FmuState, SavedPhase, States, blob};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -572,6 +572,37 @@ impl Slave {
 
     /// The outputs now. When frozen they are the plate's as it is (nothing is recomputed for
     /// inputs set before the error).
+    /// The number of values of the array output `ARRAYS[index]` with the current parameters.
+    pub fn array_len(&self, index: usize) -> usize {
+        values::array_dimensions(&self.params, &ARRAYS[index])
+            .iter()
+            .product()
+    }
+
+    /// The values of the array output `ARRAYS[index]` (row-major, as FMI 3.0 serializes
+    /// arrays) into `out`.
+    pub fn get_array(&mut self, index: usize, out: &mut Vec<f64>) -> CallResult {
+        match ARRAYS[index].name {
+            "deflection_u3" => self.plate_to_read("outputs")?.corner_deflections_into(out),
+            other => unreachable!("array output {other} is not wired in slave::get_array"),
+        }
+        if out.len() != self.array_len(index) {
+            return fail(format!(
+                "{} has {} values, but its dimensions give {}",
+                ARRAYS[index].name,
+                out.len(),
+                self.array_len(index)
+            ));
+        }
+        if let Some(bad) = out.iter().find(|v| !v.is_finite()) {
+            return fail(format!(
+                "output {} has a value {bad} that is not finite",
+                ARRAYS[index].name
+            ));
+        }
+        Ok(Outcome::Ok)
+    }
+
     fn current_outputs(&mut self) -> CallResult<Outputs> {
         Ok(self.plate_to_read("outputs")?.outputs())
     }

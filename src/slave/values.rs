@@ -10,7 +10,10 @@ use super::Fault;
 use crate::error::Error;
 use crate::model::Outputs;
 use crate::params::{Discretization, Params};
-use crate::variables::{Causality, VARIABLES, Variable, index_of};
+use crate::variables::{
+    ARRAYS, ArrayVariable, Causality, Dimension, VARIABLES, Variable, array_value_reference,
+    index_of,
+};
 
 /// What a value reference addresses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -207,6 +210,30 @@ pub fn lookup(vr: u32) -> Result<(&'static Variable, Slot), Fault> {
     }
 }
 
+/// The array output of a value reference (FMI 3.0 only: the value references after the
+/// table's rows), with its index in [`ARRAYS`].
+pub fn array_of(vr: u32) -> Option<(usize, &'static ArrayVariable)> {
+    let index = vr.checked_sub(array_value_reference(0))? as usize;
+    ARRAYS.get(index).map(|a| (index, a))
+}
+
+/// The dimensions of `array` with the parameters `p` (its structural parameters' values).
+pub fn array_dimensions(p: &Params, array: &ArrayVariable) -> Vec<usize> {
+    array
+        .dimensions
+        .iter()
+        .map(|d| match *d {
+            Dimension::Fixed(n) => n as usize,
+            Dimension::Parameter(name) => {
+                let Some(Slot::Parameter(which)) = index_of(name).map(|r| SLOTS[r]) else {
+                    unreachable!("a Dimension names a parameter of the table (tested)")
+                };
+                parameter(p, which) as usize
+            }
+        })
+        .collect()
+}
+
 /// A parameter's value as f64 (Boolean 0/1, Enumeration 1-based).
 pub fn parameter(p: &Params, which: Param) -> f64 {
     match which {
@@ -329,5 +356,29 @@ mod tests {
         }
         assert!(lookup(VARIABLES.len() as u32).is_err());
         assert!(lookup(u32::MAX).is_err());
+    }
+
+    /// Every Dimension names a parameter (so `array_dimensions` never fails), and the corner
+    /// array has 4 values per element.
+    #[test]
+    fn arrays_are_sized_by_parameters() {
+        for a in ARRAYS {
+            for d in a.dimensions {
+                if let Dimension::Parameter(name) = d {
+                    let row = index_of(name).expect("a row of the table");
+                    assert!(matches!(SLOTS[row], Slot::Parameter(_)), "{name}");
+                }
+            }
+        }
+        let p = Params {
+            n_elements_length: 6,
+            n_elements_width: 2,
+            ..Default::default()
+        };
+        let (index, a) = array_of(array_value_reference(0)).unwrap();
+        assert_eq!((index, a.name), (0, "deflection_u3"));
+        assert_eq!(array_dimensions(&p, a), [6, 2, 4]);
+        assert!(array_of(array_value_reference(ARRAYS.len())).is_none());
+        assert!(array_of(0).is_none());
     }
 }

@@ -104,7 +104,17 @@ def run3(s, vr, t0, n, h=H, omega=20.0):
     return np.array(rows)
 
 
+STRUCTURAL = ("n_elements_length", "n_elements_width")  # UInt64: they size deflection_u3
+
+
 def initialize3(s, **params):
+    """Structural parameters in Configuration Mode (as FMI 3.0 asks), the rest in
+    Initialization Mode."""
+    mesh = {k: params.pop(k) for k in STRUCTURAL if k in params}
+    if mesh:
+        s.enterConfigurationMode()
+        s.setUInt64([s.vr[k] for k in mesh], list(mesh.values()))
+        s.exitConfigurationMode()
     s.enterInitializationMode(startTime=0.0)
     for k, v in params.items():
         vr = s.vr[k]
@@ -126,13 +136,18 @@ def test_same_table_same_names_and_value_references(md3):
     md2 = read_model_description(FMU)
     v2 = {v.name: (v.valueReference, v.causality, v.variability) for v in md2.modelVariables}
     v3 = {v.name: (v.valueReference, v.causality, v.variability) for v in md3.modelVariables
-          if v.name != "time"}
+          if v.name not in ("time", "deflection_u3")}
+    # The mesh sizes deflection_u3: FMI 3's structural parameters, FMI 2's parameters.
+    for k in STRUCTURAL:
+        assert v3[k][1] == "structuralParameter"
+        v3[k] = (v3[k][0], "parameter", v3[k][2])
     assert v2 == v3
     time = [v for v in md3.modelVariables if v.causality == "independent"]
     assert [v.name for v in time] == ["time"]
     types = {v.name: v.type for v in md3.modelVariables}
     assert types["discretization"] == "Enumeration"
-    assert types["n_elements_length"] == "Int32"
+    assert types["n_elements_length"] == "UInt64"
+    assert types["n_modes"] == "Int32"
     assert types["dynamic_stiffening"] == "Boolean"
     assert types["tip_u3"] == "Float64"
     # The capabilities as written (fmpy keeps FMI 2 spellings for some of them).
@@ -234,7 +249,7 @@ def test_state_round_trip_and_serialization_replay_bit_for_bit(slave3, vr3):
     t.vr = vr3
     restored = t.deserializeFMUState(blob)
     t.setFMUState(restored)
-    assert t.getInt32([vr3["n_elements_length"]]) == [6]
+    assert t.getUInt64([vr3["n_elements_length"]]) == [6]
     assert t.getFloat64([vr3["time"]]) == [0.5]
     np.testing.assert_array_equal(run3(t, vr3, 0.5, 50), first)
     # A corrupt blob is refused with a message.
@@ -344,3 +359,33 @@ def test_bad_input_is_refused_with_a_message(slave3, vr3, md3, unzip3):
         slave3_event.instantiate(logMessage=log2.callback, eventModeUsed=True)
     assert "Event Mode" in log2.errors()[-1]
     assert fmi3LogMessageCallback  # the callback type fmpy wraps our recorder in
+
+
+def test_deflection_u3_is_the_deformed_plate_on_the_configured_mesh(slave3, vr3, md3):
+    """The array output through fmpy: sized by the structural parameters set in Configuration
+    Mode, its corners at the tip are the tip outputs, the root is clamped, and simulate_fmu
+    records it with the shape of the default mesh."""
+    (array,) = [v for v in md3.modelVariables if v.name == "deflection_u3"]
+    assert array.shape == (8, 4, 4)
+    s = slave3()
+    s.vr = vr3
+    nx, ny = 6, 2
+    initialize3(s, n_elements_length=nx, n_elements_width=ny)
+    run3(s, vr3, 0.0, 50)
+    values = s.getFloat64([vr3["tip_u3_corner_pos"], array.valueReference,
+                           vr3["tip_u3_corner_neg"]], nValues=4 * nx * ny + 2)
+    u3 = np.array(values[1:-1]).reshape(nx, ny, 4)
+    assert values[0] != 0.0
+    assert u3[nx - 1, ny - 1, 2] == values[0] and u3[nx - 1, 0, 1] == values[-1]
+    assert np.all(u3[0, :, 0] == 0.0) and np.all(u3[0, :, 3] == 0.0)
+    # The node grid from the corners: each element's first corner, plus the far edges.
+    grid = np.zeros((nx + 1, ny + 1))
+    grid[:nx, :ny] = u3[:, :, 0]
+    grid[nx, :ny] = u3[nx - 1, :, 1]
+    grid[:, ny] = np.append(u3[:, ny - 1, 3], u3[nx - 1, ny - 1, 2])
+    np.testing.assert_array_equal(grid[1:, 1:], u3[:, :, 2])
+    result = simulate_fmu(FMU3, stop_time=0.2, output_interval=0.1,
+                          output=["tip_u3_corner_pos", "deflection_u3"])
+    assert result["deflection_u3"].shape == (3, 8, 4, 4)
+    np.testing.assert_array_equal(result["deflection_u3"][:, 7, 3, 2],
+                                  result["tip_u3_corner_pos"])
