@@ -1,6 +1,7 @@
 /* FMI 3.0 lifecycle driver for valgrind, the counterpart of leakcheck.c: loads the release
  * libflexplate.so with dlopen, as an importer does, and runs fmi3InstantiateCoSimulation /
- * initialize / step / get-set (Float64, Int32, Int64 enumeration, Boolean, time) / get,
+ * configure (the UInt64 structural parameters) / initialize / step / get-set (Float64 and the
+ * deflection_u3 array, Int32, Int64 enumeration, Boolean, time) / get,
  * overwrite, set, free, serialize, deserialize FMU states / directional and adjoint
  * derivatives / variable dependencies / reset / free cycles, error paths included: wrong
  * token, eventModeUsed, Model Exchange and Scheduled Execution, wrong call order and refused
@@ -57,6 +58,10 @@ F(St, fmi3GetFloat64, I, const VR *, size_t, double *, size_t)
 F(St, fmi3SetFloat64, I, const VR *, size_t, const double *, size_t)
 F(St, fmi3GetInt32, I, const VR *, size_t, int32_t *, size_t)
 F(St, fmi3SetInt32, I, const VR *, size_t, const int32_t *, size_t)
+F(St, fmi3GetUInt64, I, const VR *, size_t, uint64_t *, size_t)
+F(St, fmi3SetUInt64, I, const VR *, size_t, const uint64_t *, size_t)
+F(St, fmi3EnterConfigurationMode, I)
+F(St, fmi3ExitConfigurationMode, I)
 F(St, fmi3GetInt64, I, const VR *, size_t, int64_t *, size_t)
 F(St, fmi3SetInt64, I, const VR *, size_t, const int64_t *, size_t)
 F(St, fmi3GetBoolean, I, const VR *, size_t, bool *, size_t)
@@ -82,7 +87,6 @@ F(St, fmi3DoStep, I, double, double, bool, bool *, bool *, bool *, double *)
 F(St, fmi3EnterEventMode, I)
 F(St, fmi3UpdateDiscreteStates, I, bool *, bool *, bool *, bool *, bool *, double *)
 F(St, fmi3GetIntervalDecimal, I, const VR *, size_t, double *, int *)
-F(St, fmi3EnterConfigurationMode, I)
 
 static char *xml;
 static char token[128];
@@ -107,10 +111,13 @@ static I instantiate(const char *tok, bool event_mode) {
                                        false, NULL, 0, &env_marker, log_message, NULL);
 }
 
-static void mesh(I c, int32_t nl, int32_t nw) {
+/* The structural parameters, in Configuration Mode. */
+static void mesh(I c, uint64_t nl, uint64_t nw) {
     VR v[2] = {vr("n_elements_length"), vr("n_elements_width")};
-    int32_t n[2] = {nl, nw};
-    EXPECT(fmi3SetInt32(c, v, 2, n, 2), 0);
+    uint64_t n[2] = {nl, nw};
+    EXPECT(fmi3EnterConfigurationMode(c), 0);
+    EXPECT(fmi3SetUInt64(c, v, 2, n, 2), 0);
+    EXPECT(fmi3ExitConfigurationMode(c), 0);
 }
 
 static void set(I c, const char *name, double x, St want) {
@@ -161,7 +168,7 @@ static void cycle(int k) {
     VR nl = vr("n_elements_length"), w2 = vr("omega_2"), disc = vr("discretization");
     VR ds = vr("dynamic_stiffening"), tip = vr("tip_u3"), timevr = vr("time");
     double x = 1.0;
-    EXPECT(fmi3SetFloat64(c, &nl, 1, &x, 1), 3); /* Int32 as Float64 */
+    EXPECT(fmi3SetFloat64(c, &nl, 1, &x, 1), 3); /* UInt64 as Float64 */
     EXPECT(fmi3Reset(c), 0);
     double two[2] = {1, 2};
     EXPECT(fmi3SetFloat64(c, &w2, 1, two, 2), 3); /* nValues != nValueReferences */
@@ -182,7 +189,7 @@ static void cycle(int k) {
     EXPECT(fmi3Reset(c), 0);
     EXPECT(fmi3EnterEventMode(c), 3);
     EXPECT(fmi3Reset(c), 0);
-    EXPECT(fmi3EnterConfigurationMode(c), 3);
+    EXPECT(fmi3ExitConfigurationMode(c), 3); /* not in Configuration Mode */
     EXPECT(fmi3Reset(c), 0);
     double iv = 0;
     int q = 0;
@@ -232,9 +239,14 @@ static void cycle(int k) {
     double ov[3] = {NAN, NAN, NAN};
     EXPECT(fmi3GetFloat64(c, outs, 3, ov, 3), 0);
     CHECK(isfinite(ov[0]) && fabs(ov[1] - t) < 1e-9 && ov[2] == 2.0 + k);
-    int32_t n32 = 0;
-    EXPECT(fmi3GetInt32(c, &nl, 1, &n32, 1), 0);
-    CHECK(n32 == 4);
+    uint64_t n64 = 0;
+    EXPECT(fmi3GetUInt64(c, &nl, 1, &n64, 1), 0);
+    CHECK(n64 == 4);
+    /* the array output: 4 x 2 elements, 4 corners each */
+    VR u3 = vr("deflection_u3");
+    double corners[32];
+    EXPECT(fmi3GetFloat64(c, &u3, 1, corners, 32), 0);
+    CHECK(corners[0] == 0.0 && isfinite(corners[31]));
     int64_t d64 = 0;
     EXPECT(fmi3GetInt64(c, &disc, 1, &d64, 1), 0);
     CHECK(d64 == 1);
@@ -374,13 +386,13 @@ int main(int argc, char **argv) {
     L(fmi3InstantiateScheduledExecution) L(fmi3FreeInstance) L(fmi3SetDebugLogging)
     L(fmi3EnterInitializationMode) L(fmi3ExitInitializationMode) L(fmi3Terminate) L(fmi3Reset)
     L(fmi3GetFloat64) L(fmi3SetFloat64) L(fmi3GetInt32) L(fmi3SetInt32) L(fmi3GetInt64)
+    L(fmi3GetUInt64) L(fmi3SetUInt64) L(fmi3EnterConfigurationMode) L(fmi3ExitConfigurationMode)
     L(fmi3SetInt64) L(fmi3GetBoolean) L(fmi3SetBoolean) L(fmi3GetFloat32) L(fmi3GetString)
     L(fmi3GetBinary) L(fmi3GetClock) L(fmi3GetNumberOfVariableDependencies)
     L(fmi3GetVariableDependencies) L(fmi3GetFMUState) L(fmi3SetFMUState) L(fmi3FreeFMUState)
     L(fmi3SerializedFMUStateSize) L(fmi3SerializeFMUState) L(fmi3DeserializeFMUState)
     L(fmi3GetDirectionalDerivative) L(fmi3GetAdjointDerivative) L(fmi3GetOutputDerivatives)
     L(fmi3DoStep) L(fmi3EnterEventMode) L(fmi3UpdateDiscreteStates) L(fmi3GetIntervalDecimal)
-    L(fmi3EnterConfigurationMode)
     for (int k = 0; k < cycles; k++) cycle(k);
     dlclose(lib);
     free(xml);
