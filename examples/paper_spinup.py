@@ -16,8 +16,10 @@ signals, held over each 0.01 s communication step):
   assumed_modes  beam-function assumed modes (discretization=2) with dynamic stiffening
 
 Outputs in --out (default results/): spinup_<Omega>_<variant>.csv per run,
-fig3_4_tip_present_vs_traditional.png, fig5_6_fe_vs_assumed_modes.png, root_moment.png and
-summary.txt (also printed). The FE vs assumed-modes difference is max_t|u_AM - u_FE| / max_t|u_FE|,
+fig3_4_tip_present_vs_traditional.png, fig5_6_fe_vs_assumed_modes.png, root_moment.png,
+deformed_plate.png with deformed_<Omega>_<variant>.csv (the plate at its largest tip deflection,
+read from the FMI 3.0 FMU's array output deflection_u3 on a 16x8 mesh) and summary.txt (also
+printed). The FE vs assumed-modes difference is max_t|u_AM - u_FE| / max_t|u_FE|,
 printed beside the paper's 10 % (Omega = 10) and 24.57 % (Omega = 20).
 
 Note on the root moment: fmpy sets the inputs at the start of each step, so root_moment_2
@@ -142,29 +144,72 @@ def plate_j22(fmu, start_values=None):
     return rho * w * ((r + length) ** 3 - r ** 3) / 3.0
 
 
-def deformed_plates(out, omega, period, mesh=(16, 8)):
+def deformed_plates(out, omega, period, fmu3, mesh=(16, 8), stop_time=10.0, h=0.01):
     """The nodal deflections at each model's largest tip deflection of the spin-up to `omega`
-    (present and traditional), from the Rust core (`spinup --deformed`: FMI 2.0 has no array
-    outputs); {variant: (t, tip, x, y, u3 grids)}, or {} if the binary cannot run."""
-    import subprocess
+    (present and traditional), from the FMI 3.0 FMU's array output deflection_u3 (u3 at the
+    four corners of every element, [n_elements_length][n_elements_width][4]) through fmpy's
+    FMU3Slave: the mesh is set in Configuration Mode, the hub motion held over each step as
+    simulate_fmu holds it. Writes deformed_<omega>_<variant>.csv (nodes x, y, u3) and returns
+    {variant: (t, tip, x, y, u3 grids)}, or {} without the FMI 3.0 FMU."""
+    if not os.path.isfile(fmu3):
+        print(f"paper_spinup: no deformed plate: {fmu3} not found")
+        return {}
+    import shutil
+    from fmpy import extract, read_model_description
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi3 import FMU3Slave
+    md = read_model_description(fmu3)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    nx, ny = mesh
+    unzipdir = extract(fmu3)
     plates = {}
-    for variant, stiffening in (("present", "true"), ("traditional", "false")):
-        path = os.path.join(out, f"deformed_{omega:g}_{variant}.csv")
-        cmd = ["cargo", "run", "--quiet", "--release", "--bin", "spinup", "--",
-               "--omega", f"{omega:g}", "--period", f"{period:g}", "--mesh", *map(str, mesh),
-               "--dynamic-stiffening", stiffening, "--deformed", path]
-        done = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                              text=True)
-        if done.returncode not in (0, 2) or not os.path.isfile(path):  # 2: diverged, file kept
-            print(f"paper_spinup: no deformed plate ({' '.join(cmd)}): {done.stderr.strip()}")
-            return {}
-        with open(path) as f:
-            words = f.readline().split()  # "# largest tip_u3 V m at t = T s"
-        tip, t = float(words[3]), float(words[8])
-        d = np.genfromtxt(path, delimiter=",", names=True, skip_header=1)
-        nx, ny = mesh[0] + 1, mesh[1] + 1  # nodes along the length first, then across
-        grid = [d[k].reshape(nx, ny) for k in ("x", "y", "u3")]
-        plates[variant] = (t, tip, *grid)
+    try:
+        for variant, stiffening in (("present", True), ("traditional", False)):
+            s = FMU3Slave(guid=md.guid, unzipDirectory=unzipdir,
+                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName=variant)
+            s.instantiate()
+            s.enterConfigurationMode()
+            s.setUInt64([vr["n_elements_length"], vr["n_elements_width"]], [nx, ny])
+            s.exitConfigurationMode()
+            s.enterInitializationMode(startTime=0.0)
+            s.setBoolean([vr["dynamic_stiffening"]], [stiffening])
+            s.exitInitializationMode()
+            r, length, width = s.getFloat64([vr[k] for k in ("hub_radius", "length", "width")])
+            peak = (-math.inf, 0.0, None)
+            try:
+                for k in range(int(round(stop_time / h))):
+                    w, dw = hub_motion(k * h, omega, period)
+                    s.setFloat64([vr["omega_2"], vr["domega_2"]], [float(w), float(dw)])
+                    s.doStep(k * h, h)
+                    (tip,) = s.getFloat64([vr["tip_u3"]])
+                    if tip > peak[0]:
+                        u3 = s.getFloat64([vr["deflection_u3"]], nValues=4 * nx * ny)
+                        peak = (tip, (k + 1) * h, u3)
+            except FMICallException:
+                pass  # diverged: the peak so far is kept
+            finally:
+                s.freeInstance()
+            tip, t, corners = peak
+            if corners is None:
+                continue
+            # Node (i, j) is the first corner of element (i, j); the far edges close the grid.
+            c = np.array(corners).reshape(nx, ny, 4)
+            u3 = np.zeros((nx + 1, ny + 1))
+            u3[:nx, :ny] = c[:, :, 0]
+            u3[nx, :ny] = c[nx - 1, :, 1]
+            u3[:nx, ny] = c[:, ny - 1, 3]
+            u3[nx, ny] = c[nx - 1, ny - 1, 2]
+            x, y = np.meshgrid(r + length * np.arange(nx + 1) / nx,
+                               0.5 * width * (2.0 * np.arange(ny + 1) - ny) / ny, indexing="ij")
+            path = os.path.join(out, f"deformed_{omega:g}_{variant}.csv")
+            with open(path, "w") as f:
+                f.write(f"# largest tip_u3 {tip:.17e} m at t = {t:.10f} s\n")
+                f.write("x,y,u3\n")
+                for row in zip(x.ravel(), y.ravel(), u3.ravel()):
+                    f.write(",".join(f"{v:.17e}" for v in row) + "\n")
+            plates[variant] = (t, tip, x, y, u3)
+    finally:
+        shutil.rmtree(unzipdir, ignore_errors=True)
     return plates
 
 
@@ -284,6 +329,9 @@ def main(argv=None):
     ap.add_argument("--variant", choices=["present", "traditional", "assumed_modes", "all"],
                     default="all")
     ap.add_argument("--fmu", default=DEFAULT_FMU, help="path of FlexPlate.fmu")
+    ap.add_argument("--fmu3", default=None,
+                    help="path of FlexPlate-fmi3.fmu, for the deformed plate (default: beside "
+                         "--fmu)")
     ap.add_argument("--out", default=os.path.join(ROOT, "results"), help="output folder")
     ap.add_argument("--quick", action="store_true",
                     help="short run for smoke tests (stop time 3.5 s unless given)")
@@ -338,7 +386,8 @@ def main(argv=None):
     lines.append(f"rigid-plate reference: J22 = rho W L^3 / 3 = {j22:.6g} kg m^2")
     files = make_plots(args.out, runs, omegas, stop_time)
     # The traditional model stays bounded at Omega = 10 (below its 12.57 rad/s limit).
-    plates = deformed_plates(args.out, min(omegas), args.period)
+    fmu3 = args.fmu3 or os.path.join(os.path.dirname(args.fmu), "FlexPlate-fmi3.fmu")
+    plates = deformed_plates(args.out, min(omegas), args.period, fmu3)
     if plates:
         files.append(deformed_plate_figure(args.out, min(omegas), plates))
         lines.append("deformed plate (16x8 mesh) at the largest tip deflection, Omega = "

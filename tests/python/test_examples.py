@@ -41,7 +41,7 @@ def test_paper_spinup_quick(fmu_path, tmp_path):
     for png in ("fig3_4_tip_present_vs_traditional.png", "fig5_6_fe_vs_assumed_modes.png",
                 "root_moment.png", "deformed_plate.png"):
         assert (tmp_path / png).stat().st_size > 10_000
-    # The deformed plate (Rust core, 16x8 mesh) at its largest tip deflection: its tip node is
+    # The deformed plate (FMI 3.0 FMU, deflection_u3 on a 16x8 mesh) at its largest tip deflection: its tip node is
     # the FMU's peak tip_u3 (8x4 mesh) to the mesh's convergence (SPEC §4: within 0.2 %).
     nodes = np.genfromtxt(tmp_path / "deformed_10_present.csv", delimiter=",", names=True,
                           skip_header=1)
