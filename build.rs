@@ -344,12 +344,17 @@ fn default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 }
 
 /// `<UnitDefinitions>`: the units of `first`, then every other unit of the table in row
-/// order.
-fn unit_definitions(w: &mut Writer<Vec<u8>>, first: &[&'static str]) -> io::Result<()> {
+/// order, then those of `last` not yet defined (FMI 3's array variables).
+fn unit_definitions(
+    w: &mut Writer<Vec<u8>>,
+    first: &[&'static str],
+    last: &[&'static str],
+) -> io::Result<()> {
     let mut units: Vec<&str> = first.to_vec();
-    for v in VARIABLES {
-        if !v.unit.is_empty() && !units.contains(&v.unit) {
-            units.push(v.unit);
+    let table = VARIABLES.iter().map(|v| v.unit);
+    for unit in table.chain(last.iter().copied()) {
+        if !unit.is_empty() && !units.contains(&unit) {
+            units.push(unit);
         }
     }
     nested(w, "UnitDefinitions", &vec![], |w| {
@@ -405,7 +410,7 @@ fn render(guid: &str, version: &str) -> String {
         let root = root_attributes("2.0", ("guid", guid), version);
         nested(w, "fmiModelDescription", &root, |w| {
             cosimulation(w)?;
-            unit_definitions(w, &[])?;
+            unit_definitions(w, &[], &[])?;
             type_definitions(w)?;
             log_categories(w, str::to_string)?;
             default_experiment(w)?;

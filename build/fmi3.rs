@@ -4,12 +4,20 @@
 //! `<EnumerationType>`, the independent variable `time` (FMI 3 requires exactly one),
 //! `<ModelStructure>` entries addressed by value reference, and the `<CoSimulation>` attributes
 //! of FMI 3 (only those implemented; the capabilities come from `src/fmi3/capabilities.rs`).
+//!
+//! Beyond FMI 2: the array variables of the table (`ARRAYS`, value references after the rows),
+//! each with one `<Dimension>` per dimension, and the parameters that size them declared
+//! structural parameters (FMI 3.0 §2.4.7.2 "Array variables and structural parameters": one
+//! referenced by a `<Dimension>` is a `<UInt64>` with start > 0).
 
 use super::capabilities::{
     PARAMETER_ONLY_AT_INIT_PREFIX, PROVIDES_ADJOINT_DERIVATIVES, PROVIDES_DIRECTIONAL_DERIVATIVES,
     TIME_VALUE_REFERENCE,
 };
-use super::table::{Causality, VARIABLES, VarType, Variable};
+use super::table::{
+    ARRAYS, ArrayVariable, Causality, Dimension, VARIABLES, VarType, Variable,
+    array_value_reference, index_of, is_structural,
+};
 use super::{
     Attrs, check_type, default_experiment, document, empty, enumeration_items, enumerations,
     feeds_through, kind_of, log_categories, nested, outputs, push_bounds, push_start,
@@ -29,7 +37,8 @@ pub fn render(token: &str, version: &str) -> String {
         nested(w, "fmiModelDescription", &root, |w| {
             cosimulation(w)?;
             // "s" first: the unit of the independent variable.
-            unit_definitions(w, &["s"])?;
+            let array_units: Vec<&'static str> = ARRAYS.iter().map(|a| a.unit).collect();
+            unit_definitions(w, &["s"], &array_units)?;
             type_definitions(w)?;
             log_categories(w, |description| description.replace("fmi2", "fmi3"))?;
             default_experiment(w)?;
@@ -93,13 +102,20 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         )?;
         for (vr, v) in VARIABLES.iter().enumerate() {
             check_type(v);
-            let (causality, variability, initial) = kind_of(v);
-            let element = match v.ty {
+            let (mut causality, variability, initial) = kind_of(v);
+            let mut element = match v.ty {
                 VarType::Real => "Float64",
                 VarType::Integer => "Int32",
                 VarType::Boolean => "Boolean",
                 VarType::Enumeration(..) => "Enumeration",
             };
+            if is_structural(v.name) {
+                check_structural(v);
+                // FMI 3.0 table of `initial`: fixed structural parameters allow only "exact"
+                // (the default, written like the other parameters'); it also makes them knowns
+                // of Initialization Mode.
+                (causality, element) = ("structuralParameter", "UInt64");
+            }
             let mut attrs: Attrs = vec![
                 ("name", v.name.to_string()),
                 ("valueReference", vr.to_string()),
@@ -119,17 +135,97 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             push_start(v, &mut attrs);
             empty(w, element, &attrs)?;
         }
+        for (i, a) in ARRAYS.iter().enumerate() {
+            array_variable(w, array_value_reference(i), a)?;
+        }
+        Ok(())
+    })
+}
+
+/// A parameter that sizes an array must fit a `<UInt64>` structural parameter: an Integer
+/// parameter with start > 0 (FMI 3.0 requires every initial dimension size positive) and
+/// min >= 0.
+fn check_structural(v: &Variable) {
+    let ok = v.ty == VarType::Integer
+        && v.causality == Causality::Parameter
+        && v.start > 0.0
+        && v.min.is_none_or(|m| m >= 0.0);
+    if !ok {
+        panic!(
+            "build.rs: \"{}\" sizes an array, so it must be an Integer parameter with start > 0 \
+             and min >= 0 (a UInt64 structural parameter in FMI 3)",
+            v.name
+        );
+    }
+}
+
+/// An array output: a `<Float64>` with one `<Dimension>` per dimension, in order, either bound
+/// to a structural parameter (by its value reference) or of fixed size.
+fn array_variable(w: &mut Writer<Vec<u8>>, vr: u32, a: &ArrayVariable) -> io::Result<()> {
+    let mut attrs: Attrs = vec![
+        ("name", a.name.to_string()),
+        ("valueReference", vr.to_string()),
+        ("description", a.description.to_string()),
+        ("causality", "output".into()),
+        ("variability", "continuous".into()),
+        ("initial", "calculated".into()),
+    ];
+    if !a.unit.is_empty() {
+        attrs.push(("unit", a.unit.to_string()));
+    }
+    nested(w, "Float64", &attrs, |w| {
+        for d in a.dimensions {
+            let attr = match *d {
+                Dimension::Parameter(name) => {
+                    let Some(row) = index_of(name) else {
+                        panic!(
+                            "build.rs: dimension \"{name}\" of array \"{}\" is not in the table",
+                            a.name
+                        )
+                    };
+                    ("valueReference", row.to_string())
+                }
+                Dimension::Fixed(0) => panic!(
+                    "build.rs: array \"{}\" has a dimension of size 0 (FMI 3.0 requires every \
+                     initial dimension size positive)",
+                    a.name
+                ),
+                Dimension::Fixed(n) => ("start", n.to_string()),
+            };
+            empty(w, "Dimension", &vec![attr])?;
+        }
         Ok(())
     })
 }
 
 fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     let inputs = value_references(|v| v.causality == Causality::Input);
+    // At initialization the knowns are the inputs and the variables with initial="exact"
+    // (FMI 3.0 §2.4.8 Model Structure): every parameter of the table, the structural parameters
+    // (n_elements_length/width, causality="structuralParameter", initial="exact") included, so
+    // these lists keep them. (At communication points the knowns would be the parameters with
+    // causality="parameter" only, but no Output lists a parameter.)
     let parameters = value_references(|v| v.causality == Causality::Parameter);
-    // At initialization the knowns are the inputs and the parameters (initial="exact").
     let knowns_at_init =
         value_references(|v| matches!(v.causality, Causality::Input | Causality::Parameter));
     let outputs = outputs();
+    // The array outputs follow the rows' value references. They are functions of the
+    // displacement state alone (no feedthrough), and the plate starts at rest, so they depend
+    // on no known in either list.
+    let arrays: Vec<u32> = (0..ARRAYS.len()).map(array_value_reference).collect();
+    let array_unknowns = |w: &mut Writer<Vec<u8>>, element: &str| -> io::Result<()> {
+        for vr in &arrays {
+            empty(
+                w,
+                element,
+                &vec![
+                    ("valueReference", vr.to_string()),
+                    ("dependencies", String::new()),
+                ],
+            )?;
+        }
+        Ok(())
+    };
     nested(w, "ModelStructure", &vec![], |w| {
         // In Step Mode the feedthrough outputs depend on the inputs, the rest on the state.
         for (vr, v) in &outputs {
@@ -147,6 +243,7 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 ],
             )?;
         }
+        array_unknowns(w, "Output")?;
         // At initialization the plate is at rest: deflections and strain energy are zero
         // whatever the knowns, the tip position is the geometry and the mount, and the root
         // loads depend on everything.
@@ -167,6 +264,6 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 ],
             )?;
         }
-        Ok(())
+        array_unknowns(w, "InitialUnknown")
     })
 }

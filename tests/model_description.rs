@@ -1,8 +1,13 @@
-//! The committed modelDescription.xml agrees with the variable table and the runtime.
+//! The committed model descriptions (FMI 2.0 `modelDescription/modelDescription.xml`, FMI 3.0
+//! `modelDescription/fmi3/modelDescription.xml`) agree with the variable table and the runtime.
 
 use flexplate::fmi2::{GUID, MODEL_IDENTIFIER};
+use flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
 use flexplate::slave::log::{Category, LOG_ALL};
-use flexplate::variables::{Causality, VARIABLES, VarType};
+use flexplate::variables::{
+    ARRAYS, Causality, Dimension, VARIABLES, VarType, array_value_reference, index_of,
+    is_structural,
+};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
 use std::collections::BTreeSet;
@@ -53,11 +58,19 @@ fn element(e: &BytesStart) -> Element {
     }
 }
 
+/// The FMI 2.0 description.
 fn parse() -> Element {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/modelDescription.xml"
-    );
+    parse_file("modelDescription/modelDescription.xml")
+}
+
+/// The FMI 3.0 description.
+fn parse3() -> Element {
+    parse_file("modelDescription/fmi3/modelDescription.xml")
+}
+
+/// The root element of the committed file at `path` (relative to the crate).
+fn parse_file(path: &str) -> Element {
+    let path = format!("{}/{path}", env!("CARGO_MANIFEST_DIR"));
     let xml = std::fs::read_to_string(path).unwrap();
     let mut reader = Reader::from_str(&xml);
     let mut stack = vec![Element::default()];
@@ -334,4 +347,259 @@ fn documentation_states_the_parameter_defaults_of_the_table() {
             v.name, v.start
         );
     }
+}
+
+// ---- FMI 3.0 -------------------------------------------------------------------------------
+
+/// The `<ModelVariables>` child with value reference `vr`.
+fn variable3(md: &Element, vr: u32) -> &Element {
+    let vr = vr.to_string();
+    let found: Vec<&Element> = md
+        .child("ModelVariables")
+        .children
+        .iter()
+        .filter(|v| v.attr("valueReference") == Some(vr.as_str()))
+        .collect();
+    assert_eq!(found.len(), 1, "value reference {vr}");
+    found[0]
+}
+
+fn value_references(text: &str) -> Vec<u32> {
+    text.split_whitespace()
+        .map(|s| s.parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn fmi3_rows_keep_the_table_names_and_value_references() {
+    let md = parse3();
+    assert_eq!(md.attr("fmiVersion"), Some("3.0"));
+    for (row, v) in VARIABLES.iter().enumerate() {
+        let var = variable3(&md, row as u32);
+        assert_eq!(var.attr("name"), Some(v.name));
+        let expected = match v.ty {
+            _ if is_structural(v.name) => "UInt64",
+            VarType::Real => "Float64",
+            VarType::Integer => "Int32",
+            VarType::Boolean => "Boolean",
+            VarType::Enumeration(..) => "Enumeration",
+        };
+        assert_eq!(var.name, expected, "{}", v.name);
+    }
+}
+
+#[test]
+fn fmi3_structural_parameters_are_uint64_with_the_table_bounds() {
+    let md = parse3();
+    let structural: Vec<&str> = VARIABLES
+        .iter()
+        .map(|v| v.name)
+        .filter(|n| is_structural(n))
+        .collect();
+    assert_eq!(structural, ["n_elements_length", "n_elements_width"]);
+    for name in structural {
+        let row = index_of(name).unwrap();
+        let v = &VARIABLES[row];
+        let var = variable3(&md, row as u32);
+        assert_eq!(var.name, "UInt64", "{name}");
+        assert_eq!(var.attr("name"), Some(name));
+        assert_eq!(var.attr("causality"), Some("structuralParameter"), "{name}");
+        assert_eq!(var.attr("variability"), Some("fixed"), "{name}");
+        // FMI 3.0: "exact" is the only initial of a fixed structural parameter.
+        assert_eq!(var.attr("initial"), Some("exact"), "{name}");
+        assert!(
+            var.children.is_empty(),
+            "{name}: a structural parameter has no <Dimension>"
+        );
+        let int = |key: &str| -> Option<u64> {
+            var.attr(key)
+                .map(|s| s.parse::<u64>().unwrap_or_else(|_| panic!("{name} {key}")))
+        };
+        let start = int("start").unwrap_or_else(|| panic!("{name} has no start"));
+        assert!(
+            start > 0,
+            "{name}: a dimension's structural parameter starts > 0"
+        );
+        assert_eq!(start as f64, v.start, "{name}");
+        assert_eq!(int("min").map(|m| m as f64), v.min, "{name}");
+        assert_eq!(int("max").map(|m| m as f64), v.max, "{name}");
+    }
+}
+
+#[test]
+fn fmi3_declares_the_array_outputs_with_their_dimensions() {
+    let md = parse3();
+    let units: BTreeSet<&str> = md
+        .child("UnitDefinitions")
+        .all("Unit")
+        .iter()
+        .map(|u| u.attr("name").unwrap())
+        .collect();
+    assert_eq!(ARRAYS.len(), 1);
+    assert_eq!(ARRAYS[0].name, "deflection_u3");
+    assert_eq!(array_value_reference(0) as usize, VARIABLES.len());
+    for (i, a) in ARRAYS.iter().enumerate() {
+        let var = variable3(&md, array_value_reference(i));
+        assert_eq!(var.name, "Float64");
+        assert_eq!(var.attr("name"), Some(a.name));
+        assert_eq!(var.attr("description"), Some(a.description));
+        assert_eq!(var.attr("causality"), Some("output"));
+        assert_eq!(var.attr("variability"), Some("continuous"));
+        assert_eq!(var.attr("initial"), Some("calculated"));
+        assert_eq!(var.attr("start"), None);
+        assert_eq!(var.attr("unit"), Some(a.unit));
+        assert!(units.contains(a.unit), "unit {} is defined", a.unit);
+        let dims = var.all("Dimension");
+        assert_eq!(dims.len(), var.children.len(), "only <Dimension> children");
+        assert_eq!(dims.len(), a.dimensions.len());
+        for (d, expected) in dims.iter().zip(a.dimensions) {
+            match *expected {
+                Dimension::Parameter(p) => {
+                    let vr = index_of(p).unwrap() as u32;
+                    assert_eq!(d.attrs.len(), 1);
+                    assert_eq!(d.attr("valueReference"), Some(vr.to_string().as_str()));
+                    let sized_by = variable3(&md, vr);
+                    assert_eq!(sized_by.name, "UInt64", "{p}");
+                    assert_eq!(sized_by.attr("causality"), Some("structuralParameter"));
+                }
+                Dimension::Fixed(n) => {
+                    assert_eq!(d.attrs.len(), 1);
+                    assert_eq!(d.attr("start"), Some(n.to_string().as_str()));
+                }
+            }
+        }
+    }
+    // deflection_u3 spelled out: [n_elements_length][n_elements_width][4], unit m.
+    let u3 = variable3(&md, array_value_reference(0));
+    assert_eq!(u3.attr("unit"), Some("m"));
+    let dims: Vec<(Option<&str>, Option<&str>)> = u3
+        .all("Dimension")
+        .iter()
+        .map(|d| (d.attr("valueReference"), d.attr("start")))
+        .collect();
+    let (length, width) = (
+        index_of("n_elements_length").unwrap().to_string(),
+        index_of("n_elements_width").unwrap().to_string(),
+    );
+    assert_eq!(
+        dims,
+        [
+            (Some(length.as_str()), None),
+            (Some(width.as_str()), None),
+            (None, Some("4"))
+        ]
+    );
+}
+
+#[test]
+fn fmi3_value_references_are_unique() {
+    let md = parse3();
+    let vrs: Vec<u32> = md
+        .child("ModelVariables")
+        .children
+        .iter()
+        .map(|v| v.attr("valueReference").unwrap().parse().unwrap())
+        .collect();
+    let unique: BTreeSet<u32> = vrs.iter().copied().collect();
+    assert_eq!(
+        unique.len(),
+        vrs.len(),
+        "a value reference is used twice: {vrs:?}"
+    );
+    assert_eq!(vrs.len(), VARIABLES.len() + ARRAYS.len() + 1);
+    assert_eq!(TIME_VALUE_REFERENCE, 1_000_000);
+    let time = variable3(&md, TIME_VALUE_REFERENCE);
+    assert_eq!(time.attr("name"), Some("time"));
+    assert_eq!(time.attr("causality"), Some("independent"));
+}
+
+#[test]
+fn fmi3_model_structure_lists_the_array_and_only_knowns() {
+    let md = parse3();
+    let vars = &md.child("ModelVariables").children;
+    let vr_of = |v: &Element| -> u32 { v.attr("valueReference").unwrap().parse().unwrap() };
+    let with = |pred: &dyn Fn(&Element) -> bool| -> BTreeSet<u32> {
+        vars.iter().filter(|v| pred(v)).map(vr_of).collect()
+    };
+    let outputs = with(&|v| v.attr("causality") == Some("output"));
+    let inputs = with(&|v| v.attr("causality") == Some("input"));
+    // Knowns at communication points (FMI 3.0 Model Structure): inputs, parameters
+    // (causality="parameter"), the independent variable (this FMU exposes no states).
+    let knowns_at_steps = with(&|v| {
+        matches!(
+            v.attr("causality"),
+            Some("input" | "parameter" | "independent")
+        )
+    });
+    // Knowns in Initialization Mode: inputs, variables with initial="exact" (the parameters,
+    // structural ones included), the independent variable.
+    let knowns_at_init = with(&|v| {
+        matches!(v.attr("causality"), Some("input" | "independent"))
+            || v.attr("initial") == Some("exact")
+    });
+    for name in ["n_elements_length", "n_elements_width"] {
+        let vr = index_of(name).unwrap() as u32;
+        assert!(
+            knowns_at_init.contains(&vr),
+            "{name} is known at initialization"
+        );
+    }
+    let u3 = array_value_reference(0);
+    assert!(outputs.contains(&u3));
+
+    let ms = md.child("ModelStructure");
+    for (element, knowns) in [
+        ("Output", &knowns_at_steps),
+        ("InitialUnknown", &knowns_at_init),
+    ] {
+        let listed = ms.all(element);
+        let vrs: Vec<u32> = listed.iter().map(|u| vr_of(u)).collect();
+        // Every output (all have initial="calculated"), once, in value-reference order.
+        let expected: Vec<u32> = outputs.iter().copied().collect();
+        assert_eq!(vrs, expected, "<{element}>s");
+        for u in &listed {
+            let vr = vr_of(u);
+            let deps = value_references(u.attr("dependencies").expect("explicit dependencies"));
+            for d in &deps {
+                assert!(
+                    knowns.contains(d),
+                    "<{element} {vr}> depends on {d}, not a known"
+                );
+            }
+            if vr == u3 {
+                assert!(
+                    deps.is_empty(),
+                    "deflection_u3 is a function of the state alone"
+                );
+            } else if element == "Output" {
+                assert!(deps.is_empty() || deps.iter().copied().collect::<BTreeSet<_>>() == inputs);
+            }
+        }
+    }
+}
+
+#[test]
+fn fmi2_has_no_array_and_no_structural_parameter() {
+    let md = parse();
+    let vars = md.child("ModelVariables").all("ScalarVariable");
+    for a in ARRAYS {
+        assert!(
+            vars.iter().all(|v| v.attr("name") != Some(a.name)),
+            "FMI 2.0 has no arrays: {}",
+            a.name
+        );
+    }
+    for name in ["n_elements_length", "n_elements_width"] {
+        let v = vars.iter().find(|v| v.attr("name") == Some(name)).unwrap();
+        assert_eq!(v.attr("causality"), Some("parameter"));
+        assert_eq!(v.children[0].name, "Integer");
+    }
+    let xml = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    ))
+    .unwrap();
+    assert!(!xml.contains("deflection_u3"));
+    assert!(!xml.contains("structuralParameter"));
+    assert!(!xml.contains("Dimension"));
 }

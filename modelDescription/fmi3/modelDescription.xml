@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{672abde4-528b-387e-22db-172e6e8b78e9}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{3e8db234-cd04-21c4-2cca-dfdd82bda7de}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -82,8 +82,8 @@
     <Float64 name="mount_yaw" valueReference="19" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
     <Float64 name="mount_pitch" valueReference="20" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
     <Float64 name="mount_roll" valueReference="21" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <Int32 name="n_elements_length" valueReference="22" description="finite elements along the length" causality="parameter" variability="fixed" initial="exact" min="1" max="200" start="8"/>
-    <Int32 name="n_elements_width" valueReference="23" description="finite elements across the width (even: a node line on the centreline)" causality="parameter" variability="fixed" initial="exact" min="2" max="100" start="4"/>
+    <UInt64 name="n_elements_length" valueReference="22" description="finite elements along the length" causality="structuralParameter" variability="fixed" initial="exact" min="1" max="200" start="8"/>
+    <UInt64 name="n_elements_width" valueReference="23" description="finite elements across the width (even: a node line on the centreline)" causality="structuralParameter" variability="fixed" initial="exact" min="2" max="100" start="4"/>
     <Boolean name="dynamic_stiffening" valueReference="24" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact" start="true"/>
     <Enumeration name="discretization" valueReference="25" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact" declaredType="Discretization" start="1"/>
     <Int32 name="n_modes_length" valueReference="26" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact" min="1" max="6" start="4"/>
@@ -112,6 +112,11 @@
     <Float64 name="root_moment_elastic_2" valueReference="49" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="root_moment_elastic_3" valueReference="50" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="strain_energy" valueReference="51" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="deflection_u3" valueReference="52" description="u3 at the four corners of every element [i][j][c]: element i along the length from the root, j across the width from y = -W/2, corners counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension valueReference="22"/>
+      <Dimension valueReference="23"/>
+      <Dimension start="4"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="33" dependencies=""/>
@@ -133,6 +138,7 @@
     <Output valueReference="49" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="50" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="51" dependencies=""/>
+    <Output valueReference="52" dependencies=""/>
     <InitialUnknown valueReference="33" dependencies=""/>
     <InitialUnknown valueReference="34" dependencies=""/>
     <InitialUnknown valueReference="35" dependencies=""/>
@@ -152,5 +158,6 @@
     <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
     <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
     <InitialUnknown valueReference="51" dependencies=""/>
+    <InitialUnknown valueReference="52" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>
