@@ -11,6 +11,7 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 TARGET = os.environ.get("CARGO_TARGET_DIR") or os.path.join(ROOT, "target")
 FMU = os.path.join(TARGET, "fmu", "FlexPlate.fmu")
+FMU3 = os.path.join(TARGET, "fmu", "FlexPlate-fmi3.fmu")
 
 # The paper plate (SPEC Table 1), for closed forms that do not go through the FMU.
 PAPER = dict(length=1.0, width=0.5, thickness=0.0025, youngs_modulus=7.0e10,
@@ -29,6 +30,14 @@ def fmu_path():
         pytest.fail(f"{FMU} is missing: build it first with packaging/build_fmu.sh "
                     "(scripts/test.sh does)", pytrace=False)
     return FMU
+
+
+@pytest.fixture(scope="session")
+def fmu3_path():
+    if not os.path.isfile(FMU3):
+        pytest.fail(f"{FMU3} is missing: build it first with packaging/build_fmu.sh",
+                    pytrace=False)
+    return FMU3
 
 
 @pytest.fixture(scope="session")

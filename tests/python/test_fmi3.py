@@ -14,20 +14,11 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
 from fmpy.validation import validate_fmu
 
-from conftest import FMU, TARGET, inputs, paper_spin_up
+from conftest import FMU, FMU3, inputs, paper_spin_up
 
-FMU3 = os.path.join(TARGET, "fmu", "FlexPlate-fmi3.fmu")
 STOP, H = 10.0, 0.01
 OUTPUTS = ["tip_u3", "tip_u3_corner_pos", "tip_position_1", "tip_position_3", "root_force_1",
            "root_force_3", "root_moment_2", "root_moment_elastic_2", "strain_energy"]
-
-
-@pytest.fixture(scope="module")
-def fmu3_path():
-    if not os.path.isfile(FMU3):
-        pytest.fail(f"{FMU3} is missing: build it first with packaging/build_fmu.sh",
-                    pytrace=False)
-    return FMU3
 
 
 @pytest.fixture(scope="module")

@@ -11,19 +11,10 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from conftest import ROOT, TARGET
+from conftest import FMU3, ROOT
 
-FMU3 = os.path.join(TARGET, "fmu", "FlexPlate-fmi3.fmu")
 XML_DIR = os.path.join(ROOT, "modelDescription", "fmi3")
 XML = os.path.join(XML_DIR, "modelDescription.xml")
-
-
-@pytest.fixture(scope="module")
-def fmu3_path():
-    if not os.path.isfile(FMU3):
-        pytest.fail(f"{FMU3} is missing: build it first with packaging/build_fmu.sh",
-                    pytrace=False)
-    return FMU3
 
 
 # Both sources: the committed XML (no build needed) and the packaged FMU.
