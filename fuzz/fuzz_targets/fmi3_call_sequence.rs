@@ -1,23 +1,49 @@
 //! Arbitrary sequences of fmi3 calls on up to two instances, the FMI 3.0 Co-Simulation
 //! counterpart of call_sequence: fmi3InstantiateCoSimulation (right or wrong token, NULL or
 //! blank name, eventModeUsed, required intermediate variables, logging on or off), enter/exit
-//! initialization mode, get/set Float64 (time included), Int32, Int64 (the enumeration) and
-//! Boolean with random value references and counts, the types without variables, fmi3DoStep
-//! with random communication points and step sizes (0, negative, NaN, huge), get/set/free/
-//! serialize/deserialize FMU state (mutated and truncated blobs, handles of the other instance,
-//! freed handles), directional and adjoint derivatives with random knowns and unknowns,
-//! variable dependencies, reset, terminate, free, the refused functions (Event Mode, clocks,
-//! Model Exchange, Configuration Mode, output derivatives) and NULL arguments.
+//! Configuration Mode and initialization mode, get/set Float64 (time included), Int32, Int64
+//! (the enumeration), Boolean and UInt64 (the structural parameters n_elements_length and
+//! n_elements_width, with values in and out of their range) with random value references and
+//! counts, fmi3GetFloat64 of the array output deflection_u3 with the right and wrong nValues,
+//! the types without variables, fmi3DoStep with random communication points and step sizes
+//! (0, negative, NaN, huge), get/set/free/serialize/deserialize FMU state (mutated and
+//! truncated blobs, handles of the other instance, freed handles), directional and adjoint
+//! derivatives with random knowns and unknowns (the array among them), variable dependencies
+//! (the array's too), reset, terminate, free, the refused functions (Event Mode, clocks, Model
+//! Exchange, output derivatives) and NULL arguments. Every instance gets the small mesh
+//! (harness::SMALL_MESH) after fmi3InstantiateCoSimulation and fmi3Reset, by fmi3SetUInt64
+//! in Configuration Mode or in Instantiated.
 //!
 //! After every call: the status is an fmi3Status other than fmi3Fatal (a panic, even a caught
 //! one, aborts: libfuzzer-sys's panic hook), and the instance is in the state a model of the
-//! FMI 3.0 state machine (written here from the standard, not taken from src/) predicts — a
-//! call in a state that does not allow it, a refused function, a handle that is not the
-//! instance's, a value reference of the wrong type or a count mismatch return fmi3Error and
-//! enter Terminated; every fmi3Error enters Terminated. A successful fmi3GetFloat64 returns
-//! finite values, fmi3GetBoolean writes 0 or 1, fmi3DoStep raises no event, early return or
-//! termination request, reports a finite lastSuccessfulTime and keeps the start time on
-//! fmi3Discard; an unmutated serialized state deserializes into either instance.
+//! FMI 3.0 state machine (written here from the standard and the model description, not taken
+//! from src/) predicts:
+//! - a call in a state that does not allow it, a refused function or a handle that is not the
+//!   instance's returns fmi3Error; every fmi3Error enters Terminated;
+//! - fmi3EnterConfigurationMode is allowed in Instantiated only and enters Configuration Mode,
+//!   fmi3ExitConfigurationMode in Configuration Mode only and returns to Instantiated (both
+//!   must succeed there). In Configuration Mode fmi3Set{T} takes only structural parameters;
+//!   structural parameters are set in Instantiated or Configuration Mode only;
+//! - types (FMI 3.0 §2.2.6.2): a value reference of another type than the function's is
+//!   fmi3Error. Float64: the Real rows, time and the array; Int32: Integer; Int64: the
+//!   enumeration; Boolean; UInt64: the structural parameters (so Int32 access of them is an
+//!   error). time and the array cannot be set;
+//! - nValues must be one per scalar plus 4 · n_elements_length · n_elements_width for the
+//!   array (row-major [length][width][corner]), else fmi3Error. The model keeps the mesh it set
+//!   (fmi3SetUInt64, fmi3Reset, FMU states carry it; a failed set or a mutated blob makes it
+//!   unknown, and then the array's count is not judged);
+//! - fmi3SetUInt64 of structural parameters with values in the description's [min, max] succeeds
+//!   where allowed, out of it is fmi3Error; fmi3GetUInt64 of them succeeds and reads the values
+//!   set;
+//! - in Step Mode fmi3GetFloat64 of Float64 variables with the right nValues succeeds with finite
+//!   values (unless the instance was given wild inputs or parameters: finite ones may overflow,
+//!   and the FMU refuses to hand out inf), time reading as the instance's time; any successful
+//!   fmi3GetFloat64 returns finite values;
+//! - fmi3GetNumberOfVariableDependencies of the array (a function of the state alone) gives 0;
+//!   directional and adjoint derivatives with it as an unknown are fmi3Error;
+//! - fmi3GetBoolean writes 0 or 1, fmi3DoStep raises no event, early return or termination
+//!   request, reports a finite lastSuccessfulTime and keeps the start time on fmi3Discard; an
+//!   unmutated serialized state deserializes into either instance.
 //!
 //! The instance's actual state is read through the `fmi3Instance` (a `Box<fmi3::Instance>`,
 //! see src/fmi3/ffi.rs) and compared with the model after every operation.
@@ -30,12 +56,12 @@ mod ops;
 
 use flexplate::fmi3::ffi::*;
 use flexplate::fmi3::{INSTANTIATION_TOKEN, Phase};
-use flexplate::variables::{Causality, VARIABLES};
+use flexplate::variables::{Causality, VARIABLES, VarType, is_structural};
 use libfuzzer_sys::fuzz_target;
 use std::ffi::{CStr, CString, c_void};
 use std::ptr::{null, null_mut};
 
-use ops::{Op, Refs, TIME};
+use ops::{ARRAY, N_LENGTH, N_WIDTH, Op, Refs, TIME};
 
 /// The FMI 3.0 Co-Simulation state machine without Event Mode, as the standard has it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -44,11 +70,15 @@ enum Kind {
     Anywhere,
     Enter,
     Exit,
+    EnterConfiguration,
+    ExitConfiguration,
     Terminate,
     Reset,
-    /// fmi3Set{T}: not in Terminated.
+    /// fmi3Set{T}: not in Terminated (in Configuration Mode only for structural parameters:
+    /// `set_refusal`).
     Set,
-    /// Directional and adjoint derivatives: not in Instantiated.
+    /// Directional and adjoint derivatives: not before initialization (Instantiated,
+    /// Configuration Mode).
     Derivative,
     DoStep,
     /// Not provided: fmi3Error in every state.
@@ -58,11 +88,12 @@ enum Kind {
 fn allowed(kind: Kind, p: Phase) -> bool {
     match kind {
         Kind::Anywhere | Kind::Reset => true,
-        Kind::Enter => p == Phase::Instantiated,
+        Kind::Enter | Kind::EnterConfiguration => p == Phase::Instantiated,
         Kind::Exit => p == Phase::InitializationMode,
+        Kind::ExitConfiguration => p == Phase::ConfigurationMode,
         Kind::Terminate | Kind::DoStep => p == Phase::StepMode,
         Kind::Set => p != Phase::Terminated,
-        Kind::Derivative => p != Phase::Instantiated,
+        Kind::Derivative => !matches!(p, Phase::Instantiated | Phase::ConfigurationMode),
         Kind::Refused => false,
     }
 }
@@ -114,7 +145,15 @@ struct Handle {
     h: fmi3FMUState,
     owner: u64,
     live: bool,
+    /// The instance's values the state carries (see `Inst`).
+    mesh: Mesh,
+    wild: bool,
 }
+
+/// n_elements_length and n_elements_width as the model knows them (None: unknown).
+type Mesh = [Option<u64>; 2];
+
+const SMALL_MESH: [u64; 2] = [harness::SMALL_MESH[0] as u64, harness::SMALL_MESH[1] as u64];
 
 #[derive(Clone, Copy)]
 struct Inst {
@@ -123,6 +162,11 @@ struct Inst {
     id: u64,
     /// What the model expects.
     phase: Phase,
+    /// The structural parameters' values.
+    mesh: Mesh,
+    /// A Float64 value was set that may make the outputs overflow (`wild`): then a read in
+    /// Step Mode may be refused.
+    wild: bool,
 }
 
 struct World {
@@ -133,6 +177,116 @@ struct World {
 
 fn name_of(vr: u32) -> Option<&'static str> {
     VARIABLES.get(vr as usize).map(|v| v.name)
+}
+
+/// The types of fmi3Get/Set{T} that have variables.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Ty {
+    Float64,
+    Int32,
+    Int64,
+    Boolean,
+    UInt64,
+}
+
+/// The type a value reference is accessed with (None: no such variable), from the model
+/// description: Float64 for time, the Real rows and the array output; UInt64 for the
+/// structural parameters (they size the array); Int64 for enumerations (FMI 3.0 §2.2.6.2).
+fn ty(vr: u32) -> Option<Ty> {
+    if vr == TIME || vr == ARRAY {
+        return Some(Ty::Float64);
+    }
+    let v = VARIABLES.get(vr as usize)?;
+    Some(match v.ty {
+        _ if is_structural(v.name) => Ty::UInt64,
+        VarType::Real => Ty::Float64,
+        VarType::Integer => Ty::Int32,
+        VarType::Boolean => Ty::Boolean,
+        VarType::Enumeration(..) => Ty::Int64,
+    })
+}
+
+fn structural(vr: u32) -> bool {
+    name_of(vr).is_some_and(is_structural)
+}
+
+/// Which of the mesh's entries a structural parameter is.
+fn mesh_index(vr: u32) -> Option<usize> {
+    match vr {
+        N_LENGTH => Some(0),
+        N_WIDTH => Some(1),
+        _ => None,
+    }
+}
+
+/// The values the array output has with `mesh`: [n_elements_length][n_elements_width][4].
+fn array_size(mesh: Mesh) -> Option<usize> {
+    Some(mesh[0]? as usize * mesh[1]? as usize * 4)
+}
+
+/// Why the standard makes an fmi3Set{T} of `vrs` with nValues `n` in `phase` an fmi3Error
+/// (None: it may go through; a state that forbids every fmi3Set{T} is `Kind::Set`'s).
+fn set_refusal(t: Ty, vrs: &[u32], n: usize, phase: Phase) -> Option<&'static str> {
+    if n != vrs.len() {
+        Some("count mismatch (nothing settable is an array)")
+    } else if vrs.iter().any(|&r| ty(r) != Some(t)) {
+        Some("a value reference of another type")
+    } else if vrs.contains(&TIME) {
+        Some("time, the independent variable")
+    } else if vrs.contains(&ARRAY) {
+        Some("the array output")
+    } else if phase == Phase::ConfigurationMode && vrs.iter().any(|&r| !structural(r)) {
+        Some("not a structural parameter, in Configuration Mode")
+    } else if vrs.iter().any(|&r| structural(r))
+        && !matches!(phase, Phase::Instantiated | Phase::ConfigurationMode)
+    {
+        Some("a structural parameter, after Instantiated")
+    } else {
+        None
+    }
+}
+
+/// What the standard says of an fmi3Get{T} of `vrs` with nValues `n`.
+#[derive(Debug, PartialEq, Eq)]
+enum Verdict {
+    Refused(&'static str),
+    /// The arguments are right.
+    Fine,
+    /// The array's count is not known (the mesh is not).
+    Unknown,
+}
+
+fn get_verdict(t: Ty, vrs: &[u32], n: usize, mesh: Mesh) -> Verdict {
+    if vrs.iter().any(|&r| ty(r) != Some(t)) {
+        return Verdict::Refused("a value reference of another type");
+    }
+    let needed: Option<usize> = vrs
+        .iter()
+        .map(|&r| if r == ARRAY { array_size(mesh) } else { Some(1) })
+        .sum();
+    match needed {
+        Some(k) if k == n => Verdict::Fine,
+        Some(_) => Verdict::Refused("count mismatch"),
+        None => Verdict::Unknown,
+    }
+}
+
+/// Whether the description bounds admit `v` for `vr`.
+fn in_range(vr: u32, v: u64) -> bool {
+    let row = &VARIABLES[vr as usize];
+    row.min.is_none_or(|m| v as f64 >= m) && row.max.is_none_or(|m| v as f64 <= m)
+}
+
+/// A Float64 value far off the variable's start (or not finite): the outputs may then
+/// overflow double precision, which the FMU refuses to hand out.
+fn wild(vr: u32, v: f64) -> bool {
+    let Some(row) = VARIABLES.get(vr as usize) else {
+        return false;
+    };
+    let scale = row.start.abs();
+    !v.is_finite()
+        || v.abs() > 1e6 * scale.max(1.0)
+        || (row.causality == Causality::Parameter && v.abs() < 1e-6 * scale)
 }
 
 /// Keeps a fuzz input fast, as call_sequence does: no mesh finer than 6 elements, internal
@@ -154,6 +308,21 @@ fn tame_real(vr: u32, v: f64) -> f64 {
             v % 7.0
         }
         _ => v,
+    }
+}
+
+/// The structural parameters (sizes: at most 6 within the range, as `tame_int`): the top two
+/// bits of the input pick in range or below it (`v` % 7), just past the maximum, or `v` as it
+/// is (huge, refused).
+fn tame_uint(vr: u32, v: u64) -> u64 {
+    if !structural(vr) {
+        return v;
+    }
+    let max = VARIABLES[vr as usize].max.map_or(u64::MAX - 4, |m| m as u64);
+    match v >> 62 {
+        3 => v,
+        2 => max + 1 + (v & 3),
+        _ => v % 7,
     }
 }
 
@@ -219,11 +388,39 @@ impl World {
         match kind {
             Kind::Enter => inst.phase = Phase::InitializationMode,
             Kind::Exit => inst.phase = Phase::StepMode,
+            Kind::EnterConfiguration => inst.phase = Phase::ConfigurationMode,
+            Kind::ExitConfiguration => inst.phase = Phase::Instantiated,
             Kind::Terminate => inst.phase = Phase::Terminated,
             Kind::Reset => inst.phase = Phase::Instantiated,
             _ => {}
         }
         true
+    }
+
+    /// An fmi3Set{T} other than fmi3SetUInt64: the standard's refusals (`set_refusal`), else
+    /// the state machine's; true if it went through.
+    fn set(&mut self, slot: bool, t: Ty, name: &str, vrs: &[u32], n: usize, s: fmi3Status) -> bool {
+        let Some(phase) = self.slots[slot as usize].map(|i| i.phase) else {
+            return self.check(slot, Kind::Set, name, s);
+        };
+        match set_refusal(t, vrs, n, phase) {
+            Some(why) => {
+                self.refused(slot, &format!("{name} {vrs:?} (nValues {n}) in {phase:?}: {why}"), s);
+                false
+            }
+            None => self.check(slot, Kind::Set, name, s),
+        }
+    }
+
+    /// An fmi3Get{T} of scalars: the type and count rules (`get_verdict`), else the state
+    /// machine's; true if it succeeded (fmi3OK or fmi3Warning).
+    fn get(&mut self, slot: bool, t: Ty, name: &str, vrs: &[u32], n: usize, s: fmi3Status) -> bool {
+        let mesh = self.slots[slot as usize].map_or([None; 2], |i| i.mesh);
+        if let Verdict::Refused(why) = get_verdict(t, vrs, n, mesh) {
+            self.refused(slot, &format!("{name} {vrs:?} (nValues {n}): {why}"), s);
+            return false;
+        }
+        self.check(slot, Kind::Anywhere, name, s) && s <= 1
     }
 
     /// Requires fmi3Error (a refused argument) and applies it.
@@ -249,12 +446,23 @@ impl World {
         }
     }
 
-    fn issue(&mut self, slot: bool, h: fmi3FMUState) {
+    /// The live handle `h` (live handles are unique).
+    fn record(&mut self, h: fmi3FMUState) -> Option<&mut Handle> {
+        self.handles.iter_mut().find(|k| k.live && k.h == h)
+    }
+
+    fn inst(&mut self, slot: bool) -> &mut Inst {
+        self.slots[slot as usize].as_mut().expect("an instance")
+    }
+
+    fn issue(&mut self, slot: bool, h: fmi3FMUState, mesh: Mesh, wild: bool) {
         assert!(!h.is_null(), "a successful call handed out a NULL FMU state");
         assert!(
             self.handles.iter().all(|k| !(k.live && k.h == h)),
             "FMU state handle {h:?} handed out twice"
         );
+        // A freed handle's address may come back: the stale entry is no longer a stale handle.
+        self.handles.retain(|k| k.h != h);
         let owner = self.id(slot).expect("an instance");
         if self.handles.len() >= 32 {
             // Forget the oldest stale handle (a live one stays, to be freed with its instance).
@@ -262,13 +470,36 @@ impl World {
                 self.handles.remove(k);
             }
         }
-        self.handles.push(Handle { h, owner, live: true });
+        self.handles.push(Handle {
+            h,
+            owner,
+            live: true,
+            mesh,
+            wild,
+        });
     }
 
-    fn small_mesh(&mut self, slot: bool) {
-        let vrs = [harness::vr("n_elements_length"), harness::vr("n_elements_width")];
-        let s = unsafe { fmi3SetInt32(self.c(slot), vrs.as_ptr(), 2, harness::SMALL_MESH.as_ptr(), 2) };
-        assert_eq!(s, OK, "small mesh");
+    /// The small mesh by fmi3SetUInt64 (the structural parameters' type), in Configuration
+    /// Mode or in Instantiated (as importers that set every start value there do).
+    fn small_mesh(&mut self, slot: bool, configure: bool) {
+        let c = self.c(slot);
+        let vrs = [N_LENGTH, N_WIDTH];
+        unsafe {
+            if configure {
+                let s = fmi3EnterConfigurationMode(c);
+                assert_eq!(s, OK, "fmi3EnterConfigurationMode in Instantiated: {}", last_error());
+            }
+            let s = fmi3SetUInt64(c, vrs.as_ptr(), 2, SMALL_MESH.as_ptr(), 2);
+            assert_eq!(s, OK, "small mesh: {}", last_error());
+            if configure {
+                let s = fmi3ExitConfigurationMode(c);
+                assert_eq!(s, OK, "fmi3ExitConfigurationMode: {}", last_error());
+            }
+        }
+        let inst = self.inst(slot);
+        assert_eq!(inst.phase, Phase::Instantiated);
+        inst.mesh = SMALL_MESH.map(Some);
+        inst.wild = false;
     }
 
     fn free(&mut self, slot: bool) {
@@ -294,6 +525,7 @@ impl World {
                     required_intermediate,
                     logging,
                     resources,
+                    configure,
                 } => {
                     self.free(slot);
                     let name_c = match name {
@@ -335,9 +567,11 @@ impl World {
                             c,
                             id: self.next_id,
                             phase: Phase::Instantiated,
+                            mesh: [None; 2],
+                            wild: false,
                         });
                         assert_eq!(actual(c), (Phase::Instantiated, 0.0));
-                        self.small_mesh(slot);
+                        self.small_mesh(slot, configure);
                     }
                 }
                 Op::InstantiateOther { scheduled } => {
@@ -376,12 +610,28 @@ impl World {
                     let s = fmi3Terminate(self.c(slot));
                     self.check(slot, Kind::Terminate, "fmi3Terminate", s);
                 }
-                Op::Reset { slot } => {
+                Op::Reset { slot, configure } => {
                     let s = fmi3Reset(self.c(slot));
                     if self.check(slot, Kind::Reset, "fmi3Reset", s) {
                         assert_eq!(actual(self.c(slot)).1, 0.0, "time after fmi3Reset");
-                        self.small_mesh(slot);
+                        self.small_mesh(slot, configure);
                     }
+                }
+                Op::EnterConfiguration { slot } => {
+                    let allowed = self.slots[slot as usize].is_some_and(|i| i.phase == Phase::Instantiated);
+                    let s = fmi3EnterConfigurationMode(self.c(slot));
+                    if allowed {
+                        assert_eq!(s, OK, "fmi3EnterConfigurationMode in Instantiated: {}", last_error());
+                    }
+                    self.check(slot, Kind::EnterConfiguration, "fmi3EnterConfigurationMode", s);
+                }
+                Op::ExitConfiguration { slot } => {
+                    let allowed = self.slots[slot as usize].is_some_and(|i| i.phase == Phase::ConfigurationMode);
+                    let s = fmi3ExitConfigurationMode(self.c(slot));
+                    if allowed {
+                        assert_eq!(s, OK, "fmi3ExitConfigurationMode in Configuration Mode: {}", last_error());
+                    }
+                    self.check(slot, Kind::ExitConfiguration, "fmi3ExitConfigurationMode", s);
                 }
                 Op::DebugLogging { slot, on, which } => {
                     let names = [c"logEvents", c"logStatusError", c"logAll", c"nonsense"];
@@ -399,26 +649,54 @@ impl World {
                     let vrs = refs.vrs();
                     let v: Vec<f64> = vrs.iter().zip(values).map(|(&r, v)| tame_real(r, v)).collect();
                     let n = count(vrs.len(), short);
-                    let s = fmi3SetFloat64(self.c(slot), vrs.as_ptr(), vrs.len(), v.as_ptr(), n);
-                    if n != vrs.len() || vrs.contains(&TIME) {
-                        self.refused(slot, "fmi3SetFloat64 (count mismatch or time)", s);
-                    } else {
-                        self.check(slot, Kind::Set, "fmi3SetFloat64", s);
+                    if let Some(inst) = self.slots[slot as usize].as_mut()
+                        && vrs.iter().zip(&v).any(|(&r, &x)| wild(r, x))
+                    {
+                        // Whether it goes through or not (a refused call may have set some).
+                        inst.wild = true;
                     }
+                    let s = fmi3SetFloat64(self.c(slot), vrs.as_ptr(), vrs.len(), v.as_ptr(), n);
+                    self.set(slot, Ty::Float64, "fmi3SetFloat64", &vrs, n, s);
                 }
-                Op::GetFloat64 { slot, refs, short } => {
+                Op::GetFloat64 { slot, refs, count } => {
                     let vrs = refs.vrs();
-                    let n = count(vrs.len(), short);
-                    let mut out = vec![f64::NAN; vrs.len()];
+                    let inst = self.slots[slot as usize];
+                    let size = inst.and_then(|i| array_size(i.mesh));
+                    // A guess when the mesh is not known (then the count is not judged).
+                    let each = |r: &u32| if *r == ARRAY { size.unwrap_or(16) } else { 1 };
+                    let right: usize = vrs.iter().map(each).sum();
+                    let n = match count % 4 {
+                        0 => right,
+                        1 => right.saturating_sub(1),
+                        2 => right + 1,
+                        _ => vrs.len(),
+                    };
+                    // Exactly nValues: a write past them is a heap overflow the sanitizer sees.
+                    let mut out = vec![f64::NAN; n];
                     let s = fmi3GetFloat64(self.c(slot), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n);
-                    if n != vrs.len() {
-                        self.refused(slot, "fmi3GetFloat64 (count mismatch)", s);
-                    } else if self.check(slot, Kind::Anywhere, "fmi3GetFloat64", s) && s == OK {
+                    let verdict = get_verdict(Ty::Float64, &vrs, n, inst.map_or([None; 2], |i| i.mesh));
+                    if let Verdict::Refused(why) = verdict {
+                        self.refused(slot, &format!("fmi3GetFloat64 {vrs:?}, nValues {n}: {why}"), s);
+                        return;
+                    }
+                    let must = inst.is_some_and(|i| i.phase == Phase::StepMode && !i.wild) && verdict == Verdict::Fine;
+                    if must {
+                        assert!(
+                            s <= 1,
+                            "fmi3GetFloat64 {vrs:?} (nValues {n}) in Step Mode: {s}: {}",
+                            last_error()
+                        );
+                    }
+                    if self.check(slot, Kind::Anywhere, "fmi3GetFloat64", s) && s <= 1 {
                         assert!(out.iter().all(|v| v.is_finite()), "non-finite output {vrs:?} = {out:?}");
-                        let t = actual(self.c(slot)).1;
-                        for (&r, &v) in vrs.iter().zip(&out) {
-                            if r == TIME {
-                                assert_eq!(v, t, "time");
+                        if verdict == Verdict::Fine {
+                            let t = actual(self.c(slot)).1;
+                            let mut at = 0;
+                            for r in &vrs {
+                                if *r == TIME {
+                                    assert_eq!(out[at], t, "time");
+                                }
+                                at += each(r);
                             }
                         }
                     }
@@ -437,22 +715,14 @@ impl World {
                         .collect();
                     let n = count(vrs.len(), short);
                     let s = fmi3SetInt32(self.c(slot), vrs.as_ptr(), vrs.len(), v.as_ptr(), n);
-                    if n != vrs.len() {
-                        self.refused(slot, "fmi3SetInt32 (count mismatch)", s);
-                    } else {
-                        self.check(slot, Kind::Set, "fmi3SetInt32", s);
-                    }
+                    self.set(slot, Ty::Int32, "fmi3SetInt32", &vrs, n, s);
                 }
                 Op::GetInt32 { slot, refs, short } => {
                     let vrs = refs.vrs();
                     let n = count(vrs.len(), short);
                     let mut out = vec![0; vrs.len()];
                     let s = fmi3GetInt32(self.c(slot), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n);
-                    if n != vrs.len() {
-                        self.refused(slot, "fmi3GetInt32 (count mismatch)", s);
-                    } else {
-                        self.check(slot, Kind::Anywhere, "fmi3GetInt32", s);
-                    }
+                    self.get(slot, Ty::Int32, "fmi3GetInt32", &vrs, n, s);
                 }
                 Op::SetInt64 {
                     slot,
@@ -464,21 +734,69 @@ impl World {
                     let v: Vec<i64> = vrs.iter().zip(values).map(|(&r, v)| tame_int(r, v)).collect();
                     let n = count(vrs.len(), short);
                     let s = fmi3SetInt64(self.c(slot), vrs.as_ptr(), vrs.len(), v.as_ptr(), n);
-                    if n != vrs.len() {
-                        self.refused(slot, "fmi3SetInt64 (count mismatch)", s);
-                    } else {
-                        self.check(slot, Kind::Set, "fmi3SetInt64", s);
-                    }
+                    self.set(slot, Ty::Int64, "fmi3SetInt64", &vrs, n, s);
                 }
                 Op::GetInt64 { slot, refs, short } => {
                     let vrs = refs.vrs();
                     let n = count(vrs.len(), short);
                     let mut out = vec![0; vrs.len()];
                     let s = fmi3GetInt64(self.c(slot), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n);
-                    if n != vrs.len() {
-                        self.refused(slot, "fmi3GetInt64 (count mismatch)", s);
+                    self.get(slot, Ty::Int64, "fmi3GetInt64", &vrs, n, s);
+                }
+                Op::SetUInt64 {
+                    slot,
+                    refs,
+                    values,
+                    short,
+                } => {
+                    let vrs = refs.vrs();
+                    let v: Vec<u64> = vrs.iter().zip(values).map(|(&r, v)| tame_uint(r, v)).collect();
+                    let n = count(vrs.len(), short);
+                    let phase = self.slots[slot as usize].map(|i| i.phase);
+                    let s = fmi3SetUInt64(self.c(slot), vrs.as_ptr(), vrs.len(), v.as_ptr(), n);
+                    let Some(phase) = phase else {
+                        self.check(slot, Kind::Set, "fmi3SetUInt64", s);
+                        return;
+                    };
+                    let refusal = set_refusal(Ty::UInt64, &vrs, n, phase).or_else(|| {
+                        (!vrs.iter().zip(&v).all(|(&r, &x)| in_range(r, x))).then_some("a value out of [min, max]")
+                    });
+                    let what = format!("fmi3SetUInt64 {vrs:?} = {v:?} (nValues {n}) in {phase:?}");
+                    let went = if let Some(why) = refusal {
+                        self.refused(slot, &format!("{what}: {why}"), s);
+                        false
                     } else {
-                        self.check(slot, Kind::Anywhere, "fmi3GetInt64", s);
+                        if phase != Phase::Terminated {
+                            assert_eq!(s, OK, "{what}: {}", last_error());
+                        }
+                        self.check(slot, Kind::Set, "fmi3SetUInt64", s)
+                    };
+                    let inst = self.inst(slot);
+                    for (i, (&r, &x)) in vrs.iter().zip(&v).enumerate() {
+                        if let Some(k) = mesh_index(r) {
+                            // A refused call's values are not known (FMI 3.0: for debugging),
+                            // nor are those of a parameter given two values in one call.
+                            let twice = vrs[..i].iter().zip(&v).any(|(&q, &y)| q == r && y != x);
+                            inst.mesh[k] = (went && !twice).then_some(x);
+                        }
+                    }
+                }
+                Op::GetUInt64 { slot, refs, short } => {
+                    let vrs = refs.vrs();
+                    let n = count(vrs.len(), short);
+                    let mut out = vec![u64::MAX; vrs.len()];
+                    let s = fmi3GetUInt64(self.c(slot), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n);
+                    if !self.c(slot).is_null() && get_verdict(Ty::UInt64, &vrs, n, [None; 2]) == Verdict::Fine {
+                        assert_eq!(s, OK, "fmi3GetUInt64 {vrs:?}: {}", last_error());
+                    }
+                    if self.get(slot, Ty::UInt64, "fmi3GetUInt64", &vrs, n, s) {
+                        let mesh = self.inst(slot).mesh;
+                        for (&r, &x) in vrs.iter().zip(&out) {
+                            let k = mesh_index(r).expect("a UInt64 variable is a structural parameter");
+                            if let Some(m) = mesh[k] {
+                                assert_eq!(x, m, "fmi3GetUInt64 of {:?}", name_of(r));
+                            }
+                        }
                     }
                 }
                 Op::SetBoolean {
@@ -491,20 +809,14 @@ impl World {
                     let n = count(vrs.len(), short);
                     // Any byte: a malformed C bool must not be undefined behaviour.
                     let s = fmi3SetBoolean(self.c(slot), vrs.as_ptr(), vrs.len(), values.as_ptr(), n);
-                    if n != vrs.len() {
-                        self.refused(slot, "fmi3SetBoolean (count mismatch)", s);
-                    } else {
-                        self.check(slot, Kind::Set, "fmi3SetBoolean", s);
-                    }
+                    self.set(slot, Ty::Boolean, "fmi3SetBoolean", &vrs, n, s);
                 }
                 Op::GetBoolean { slot, refs, short } => {
                     let vrs = refs.vrs();
                     let n = count(vrs.len(), short);
                     let mut out = vec![0xAAu8; vrs.len()];
                     let s = fmi3GetBoolean(self.c(slot), vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), n);
-                    if n != vrs.len() {
-                        self.refused(slot, "fmi3GetBoolean (count mismatch)", s);
-                    } else if self.check(slot, Kind::Anywhere, "fmi3GetBoolean", s) && s == OK {
+                    if self.get(slot, Ty::Boolean, "fmi3GetBoolean", &vrs, n, s) {
                         assert!(out.iter().all(|&b| b <= 1), "fmi3GetBoolean wrote {out:?}");
                     }
                 }
@@ -520,7 +832,7 @@ impl World {
                     let mut bin_out = [null::<u8>(); 4];
                     let sizes = [1usize; 4];
                     let mut sizes_out = [0usize; 4];
-                    let (name, s) = match (ty % 10, set) {
+                    let (name, s) = match (ty % 9, set) {
                         (0, false) => ("fmi3GetFloat32", fmi3GetFloat32(c, p, k, b.cast(), n)),
                         (0, true) => ("fmi3SetFloat32", fmi3SetFloat32(c, p, k, b.cast(), n)),
                         (1, false) => ("fmi3GetInt8", fmi3GetInt8(c, p, k, b.cast(), n)),
@@ -533,18 +845,16 @@ impl World {
                         (4, true) => ("fmi3SetUInt16", fmi3SetUInt16(c, p, k, b.cast(), n)),
                         (5, false) => ("fmi3GetUInt32", fmi3GetUInt32(c, p, k, b.cast(), n)),
                         (5, true) => ("fmi3SetUInt32", fmi3SetUInt32(c, p, k, b.cast(), n)),
-                        (6, false) => ("fmi3GetUInt64", fmi3GetUInt64(c, p, k, b.cast(), n)),
-                        (6, true) => ("fmi3SetUInt64", fmi3SetUInt64(c, p, k, b.cast(), n)),
-                        (7, false) => {
+                        (6, false) => {
                             let mut out = [null(); 4];
                             ("fmi3GetString", fmi3GetString(c, p, k, out.as_mut_ptr(), n))
                         }
-                        (7, true) => ("fmi3SetString", fmi3SetString(c, p, k, strs.as_ptr(), n)),
-                        (8, false) => (
+                        (6, true) => ("fmi3SetString", fmi3SetString(c, p, k, strs.as_ptr(), n)),
+                        (7, false) => (
                             "fmi3GetBinary",
                             fmi3GetBinary(c, p, k, sizes_out.as_mut_ptr(), bin_out.as_mut_ptr(), n),
                         ),
-                        (8, true) => (
+                        (7, true) => (
                             "fmi3SetBinary",
                             fmi3SetBinary(c, p, k, sizes.as_ptr(), bins.as_ptr(), n),
                         ),
@@ -608,10 +918,13 @@ impl World {
                     } else {
                         assert_eq!(s, OK, "fmi3GetFMUState");
                         self.check(slot, Kind::Anywhere, "fmi3GetFMUState", s);
+                        let Inst { mesh, wild, .. } = *self.inst(slot);
                         if given.is_null() {
-                            self.issue(slot, s_h);
+                            self.issue(slot, s_h, mesh, wild);
                         } else {
                             assert_eq!(s_h, given, "fmi3GetFMUState into a handle changed it");
+                            let k = self.record(given).expect("the instance's handle");
+                            (k.mesh, k.wild) = (mesh, wild);
                         }
                     }
                 }
@@ -634,9 +947,11 @@ impl World {
                             last_error()
                         );
                         self.check(slot, Kind::Anywhere, "fmi3SetFMUState", s);
-                        // The state machine state is the saved one.
-                        let inst = self.slots[slot as usize].as_mut().unwrap();
+                        // The state machine state is the saved one, and so are the values.
+                        let k = *self.record(h).expect("the instance's handle");
+                        let inst = self.inst(slot);
                         inst.phase = actual(inst.c).0;
+                        (inst.mesh, inst.wild) = (k.mesh, k.wild);
                     }
                 }
                 Op::FreeState { slot, state } => {
@@ -720,10 +1035,15 @@ impl World {
                     } else if !given.is_null() && !reuse_own {
                         self.refused(target, "fmi3DeserializeFMUState into a handle not the instance's", s);
                     } else if self.check(target, Kind::Anywhere, "fmi3DeserializeFMUState", s) {
+                        // The serialized state's values; a mutated blob's are not known.
+                        let from = *self.record(h).expect("the instance's handle");
+                        let (mesh, wild) = if mutated { ([None; 2], true) } else { (from.mesh, from.wild) };
                         if given.is_null() {
-                            self.issue(target, out);
+                            self.issue(target, out, mesh, wild);
                         } else {
                             assert_eq!(out, given, "fmi3DeserializeFMUState into a handle changed it");
+                            let k = self.record(given).expect("the instance's handle");
+                            (k.mesh, k.wild) = (mesh, wild);
                         }
                     } else {
                         assert!(mutated, "an unmutated serialized state was refused");
@@ -758,6 +1078,7 @@ impl World {
                         sens.as_mut_ptr(),
                         n_sens,
                     );
+                    // The array is not among the scalar outputs: as an unknown it is refused.
                     let bad_refs = !u.iter().all(|&r| is(r, Causality::Output))
                         || !k.iter().all(|&r| is(r, Causality::Input));
                     if !c.is_null() && (bad_refs || n_seed_passed != n_seed) {
@@ -774,10 +1095,14 @@ impl World {
                     let c = self.c(slot);
                     let mut n = usize::MAX;
                     let s = fmi3GetNumberOfVariableDependencies(c, vr, &mut n);
+                    if vr == ARRAY && !c.is_null() {
+                        // deflection_u3 depends on the state alone: dependencies="".
+                        assert_eq!((s, n), (OK, 0), "dependencies of the array: {}", last_error());
+                    }
                     if !self.check(slot, Kind::Anywhere, "fmi3GetNumberOfVariableDependencies", s) {
                         return;
                     }
-                    assert!(is(vr, Causality::Output), "dependencies of a non-output {vr}");
+                    assert!(is(vr, Causality::Output) || vr == ARRAY, "dependencies of a non-output {vr}");
                     assert!(n <= VARIABLES.len(), "{n} dependencies");
                     let (mut e, mut ind, mut ei, mut kinds) = (vec![9; n], vec![u32::MAX; n], vec![9; n], vec![0; n]);
                     let s = fmi3GetVariableDependencies(
@@ -800,7 +1125,7 @@ impl World {
                     let vr = 0u32;
                     let (mut b, mut f, mut u, mut q, mut z) = ([0u8; 6], [0.0f64; 4], [0u64; 4], [0i32; 4], 0usize);
                     let bp = b.as_mut_ptr();
-                    let (name, s) = match which % 26 {
+                    let (name, s) = match which % 24 {
                         0 => ("fmi3EnterEventMode", fmi3EnterEventMode(c)),
                         1 => ("fmi3EnterStepMode", fmi3EnterStepMode(c)),
                         2 => ("fmi3EvaluateDiscreteStates", fmi3EvaluateDiscreteStates(c)),
@@ -808,51 +1133,49 @@ impl World {
                             "fmi3UpdateDiscreteStates",
                             fmi3UpdateDiscreteStates(c, bp, bp.add(1), bp.add(2), bp.add(3), bp.add(4), f.as_mut_ptr()),
                         ),
-                        4 => ("fmi3EnterConfigurationMode", fmi3EnterConfigurationMode(c)),
-                        5 => ("fmi3ExitConfigurationMode", fmi3ExitConfigurationMode(c)),
-                        6 => (
+                        4 => (
                             "fmi3GetIntervalDecimal",
                             fmi3GetIntervalDecimal(c, &vr, 1, f.as_mut_ptr(), q.as_mut_ptr()),
                         ),
-                        7 => (
+                        5 => (
                             "fmi3GetIntervalFraction",
                             fmi3GetIntervalFraction(c, &vr, 1, u.as_mut_ptr(), u.as_mut_ptr().add(1), q.as_mut_ptr()),
                         ),
-                        8 => ("fmi3GetShiftDecimal", fmi3GetShiftDecimal(c, &vr, 1, f.as_mut_ptr())),
-                        9 => (
+                        6 => ("fmi3GetShiftDecimal", fmi3GetShiftDecimal(c, &vr, 1, f.as_mut_ptr())),
+                        7 => (
                             "fmi3GetShiftFraction",
                             fmi3GetShiftFraction(c, &vr, 1, u.as_mut_ptr(), u.as_mut_ptr().add(1)),
                         ),
-                        10 => ("fmi3SetIntervalDecimal", fmi3SetIntervalDecimal(c, &vr, 1, f.as_ptr())),
-                        11 => (
+                        8 => ("fmi3SetIntervalDecimal", fmi3SetIntervalDecimal(c, &vr, 1, f.as_ptr())),
+                        9 => (
                             "fmi3SetIntervalFraction",
                             fmi3SetIntervalFraction(c, &vr, 1, u.as_ptr(), u.as_ptr().add(1)),
                         ),
-                        12 => ("fmi3SetShiftDecimal", fmi3SetShiftDecimal(c, &vr, 1, f.as_ptr())),
-                        13 => (
+                        10 => ("fmi3SetShiftDecimal", fmi3SetShiftDecimal(c, &vr, 1, f.as_ptr())),
+                        11 => (
                             "fmi3SetShiftFraction",
                             fmi3SetShiftFraction(c, &vr, 1, u.as_ptr(), u.as_ptr().add(1)),
                         ),
-                        14 => ("fmi3ActivateModelPartition", fmi3ActivateModelPartition(c, 0, 0.0)),
-                        15 => ("fmi3EnterContinuousTimeMode", fmi3EnterContinuousTimeMode(c)),
-                        16 => (
+                        12 => ("fmi3ActivateModelPartition", fmi3ActivateModelPartition(c, 0, 0.0)),
+                        13 => ("fmi3EnterContinuousTimeMode", fmi3EnterContinuousTimeMode(c)),
+                        14 => (
                             "fmi3CompletedIntegratorStep",
                             fmi3CompletedIntegratorStep(c, 1, bp, bp.add(1)),
                         ),
-                        17 => ("fmi3SetTime", fmi3SetTime(c, 1.0)),
-                        18 => ("fmi3SetContinuousStates", fmi3SetContinuousStates(c, f.as_ptr(), 4)),
-                        19 => (
+                        15 => ("fmi3SetTime", fmi3SetTime(c, 1.0)),
+                        16 => ("fmi3SetContinuousStates", fmi3SetContinuousStates(c, f.as_ptr(), 4)),
+                        17 => (
                             "fmi3GetContinuousStateDerivatives",
                             fmi3GetContinuousStateDerivatives(c, f.as_mut_ptr(), 4),
                         ),
-                        20 => ("fmi3GetEventIndicators", fmi3GetEventIndicators(c, f.as_mut_ptr(), 4)),
-                        21 => ("fmi3GetContinuousStates", fmi3GetContinuousStates(c, f.as_mut_ptr(), 4)),
-                        22 => (
+                        18 => ("fmi3GetEventIndicators", fmi3GetEventIndicators(c, f.as_mut_ptr(), 4)),
+                        19 => ("fmi3GetContinuousStates", fmi3GetContinuousStates(c, f.as_mut_ptr(), 4)),
+                        20 => (
                             "fmi3GetNominalsOfContinuousStates",
                             fmi3GetNominalsOfContinuousStates(c, f.as_mut_ptr(), 4),
                         ),
-                        23 => ("fmi3GetNumberOfEventIndicators", fmi3GetNumberOfEventIndicators(c, &mut z)),
-                        24 => ("fmi3GetNumberOfContinuousStates", fmi3GetNumberOfContinuousStates(c, &mut z)),
+                        21 => ("fmi3GetNumberOfEventIndicators", fmi3GetNumberOfEventIndicators(c, &mut z)),
+                        22 => ("fmi3GetNumberOfContinuousStates", fmi3GetNumberOfContinuousStates(c, &mut z)),
                         _ => {
                             let order = [1i32];
                             (

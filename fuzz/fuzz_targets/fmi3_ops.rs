@@ -7,9 +7,14 @@
 #![allow(dead_code)]
 
 use arbitrary::Arbitrary;
-use flexplate::variables::VARIABLES;
+use flexplate::variables::{VARIABLES, array_value_reference, index_of};
 
 pub const TIME: u32 = flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
+/// The array output deflection_u3 (FMI 3.0 only), after the table's rows.
+pub const ARRAY: u32 = array_value_reference(0);
+/// The structural parameters (UInt64 in FMI 3.0), which size ARRAY.
+pub const N_LENGTH: u32 = index_of("n_elements_length").unwrap() as u32;
+pub const N_WIDTH: u32 = index_of("n_elements_width").unwrap() as u32;
 
 /// Up to four value references (`n` % 5 of them).
 #[derive(Arbitrary, Debug, Clone, Copy)]
@@ -27,7 +32,10 @@ impl Refs {
                 255 => u32::MAX,
                 254 | 253 => TIME,
                 252 => TIME + 1,
-                // Mostly valid references, some just past the table.
+                251 => ARRAY,
+                250 => N_LENGTH,
+                249 => N_WIDTH,
+                // Mostly valid references (the table's rows, then ARRAY), some just past them.
                 _ => b as u32 % (n + 3),
             })
             .collect()
@@ -47,6 +55,8 @@ pub enum Op {
         required_intermediate: bool,
         logging: bool,
         resources: bool,
+        /// The small mesh is set in Configuration Mode (else in Instantiated).
+        configure: bool,
     },
     /// fmi3InstantiateModelExchange / fmi3InstantiateScheduledExecution: always NULL.
     InstantiateOther {
@@ -69,6 +79,14 @@ pub enum Op {
     },
     Reset {
         slot: bool,
+        /// As Instantiate's: how the small mesh is set again.
+        configure: bool,
+    },
+    EnterConfiguration {
+        slot: bool,
+    },
+    ExitConfiguration {
+        slot: bool,
     },
     DebugLogging {
         slot: bool,
@@ -81,10 +99,12 @@ pub enum Op {
         values: [f64; 4],
         short: bool,
     },
+    /// nValues (`count` % 4): 0 the right one (one per scalar, the array's size for ARRAY),
+    /// 1 one short, 2 one more, 3 one per value reference (wrong when ARRAY is among them).
     GetFloat64 {
         slot: bool,
         refs: Refs,
-        short: bool,
+        count: u8,
     },
     SetInt32 {
         slot: bool,
@@ -108,6 +128,18 @@ pub enum Op {
         refs: Refs,
         short: bool,
     },
+    /// The structural parameters' type.
+    SetUInt64 {
+        slot: bool,
+        refs: Refs,
+        values: [u64; 4],
+        short: bool,
+    },
+    GetUInt64 {
+        slot: bool,
+        refs: Refs,
+        short: bool,
+    },
     SetBoolean {
         slot: bool,
         refs: Refs,
@@ -119,8 +151,8 @@ pub enum Op {
         refs: Refs,
         short: bool,
     },
-    /// fmi3Get/Set of a type without variables (Float32, Int8 … UInt64, String, Binary,
-    /// Clock): fmi3Error for any value reference, fmi3OK for none.
+    /// fmi3Get/Set of a type without variables (Float32, Int8, UInt8, Int16, UInt16, UInt32,
+    /// String, Binary, Clock): fmi3Error for any value reference, fmi3OK for none.
     NoVariables {
         slot: bool,
         ty: u8,

@@ -9,6 +9,9 @@
 //! byte (see fuzz_targets/deserialize_state.rs): `raw` the whole blob into the live instance,
 //! `payload` the payload alone, `fresh` into the reset instance with the small mesh,
 //! `default` into the reset instance with the default parameters.
+//!
+//! `make_seeds [target...]` writes the corpora of the targets named (deserialize_state,
+//! call_sequence, fmi3_call_sequence), all of them without an argument.
 
 #[path = "../fuzz_targets/harness.rs"]
 mod harness;
@@ -94,6 +97,19 @@ fn states() -> Vec<(&'static str, Vec<u8>)> {
 
 fn main() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus");
+    let wanted: Vec<String> = std::env::args().skip(1).collect();
+    let want = |t: &str| wanted.is_empty() || wanted.iter().any(|w| w == t);
+    if want("fmi3_call_sequence") {
+        fmi3_seeds(&dir.join("fmi3_call_sequence"));
+    }
+    if want("deserialize_state") || want("call_sequence") {
+        fmi2_seeds(&dir);
+    }
+    println!("seeds written to {}", dir.display());
+}
+
+/// The corpora of deserialize_state and call_sequence.
+fn fmi2_seeds(dir: &Path) {
     let ds = dir.join("deserialize_state");
     let cs = dir.join("call_sequence");
     for d in [&ds, &cs] {
@@ -140,8 +156,6 @@ fn main() {
         }
         std::fs::write(cs.join(format!("random_{i}")), &bytes).unwrap();
     }
-    fmi3_seeds(&dir.join("fmi3_call_sequence"));
-    println!("seeds written to {}", dir.display());
 }
 
 /// Writes the bytes of a fmi3_call_sequence input (see fuzz_targets/fmi3_ops.rs).
@@ -151,9 +165,10 @@ struct Enc(Vec<u8>);
 /// The variants of `fmi3_ops::Op`, in order.
 const OPS: &[&str] = &[
     "Instantiate", "InstantiateOther", "Free", "Enter", "Exit", "Terminate", "Reset",
-    "DebugLogging", "SetFloat64", "GetFloat64", "SetInt32", "GetInt32", "SetInt64", "GetInt64",
-    "SetBoolean", "GetBoolean", "NoVariables", "DoStep", "GetState", "SetState", "FreeState",
-    "Serialize", "Derivative", "Dependencies", "Refused", "NullArgs",
+    "EnterConfiguration", "ExitConfiguration", "DebugLogging", "SetFloat64", "GetFloat64",
+    "SetInt32", "GetInt32", "SetInt64", "GetInt64", "SetUInt64", "GetUInt64", "SetBoolean",
+    "GetBoolean", "NoVariables", "DoStep", "GetState", "SetState", "FreeState", "Serialize",
+    "Derivative", "Dependencies", "Refused", "NullArgs",
 ];
 
 impl Enc {
@@ -179,14 +194,23 @@ impl Enc {
         self.0.extend_from_slice(&v.to_le_bytes());
         self
     }
+    fn u64(&mut self, v: u64) -> &mut Self {
+        self.0.extend_from_slice(&v.to_le_bytes());
+        self
+    }
     fn none(&mut self) -> &mut Self {
         self.b(false)
     }
-    /// Up to four value references, by name ("time" for the independent variable).
+    /// Up to four value references, by name ("time" for the independent variable,
+    /// "deflection_u3" for the array output; see `fmi3_ops::Refs`).
     fn refs(&mut self, names: &[&str]) -> &mut Self {
         let mut raw = [0u8; 4];
         for (r, n) in raw.iter_mut().zip(names) {
-            *r = if *n == "time" { 254 } else { harness::vr(n) as u8 };
+            *r = match *n {
+                "time" => 254,
+                "deflection_u3" => 251,
+                _ => harness::vr(n) as u8,
+            };
         }
         self.u8(names.len() as u8);
         self.0.extend_from_slice(&raw);
@@ -196,9 +220,17 @@ impl Enc {
         self.op(name).b(slot)
     }
     /// A good instantiation: name, token, eventModeUsed, earlyReturnAllowed,
-    /// requiredIntermediate, logging, resources.
-    fn instantiate(&mut self, slot: bool, logging: bool) -> &mut Self {
-        self.slot("Instantiate", slot).u8(0).u8(0).b(false).b(false).b(false).b(logging).b(false)
+    /// requiredIntermediate, logging, resources, the small mesh in Configuration Mode.
+    fn instantiate(&mut self, slot: bool, logging: bool, configure: bool) -> &mut Self {
+        self.slot("Instantiate", slot).u8(0).u8(0).b(false).b(false).b(false).b(logging).b(false).b(configure)
+    }
+    fn reset(&mut self, slot: bool, configure: bool) -> &mut Self {
+        self.slot("Reset", slot).b(configure)
+    }
+    /// fmi3SetUInt64 of the mesh (n_elements_length, n_elements_width).
+    fn set_mesh(&mut self, slot: bool, length: u64, width: u64) -> &mut Self {
+        self.slot("SetUInt64", slot).refs(&["n_elements_length", "n_elements_width"]);
+        self.u64(length).u64(width).u64(0).u64(0).b(false)
     }
     /// Enter (no tolerance, start 0, no stop), set omega_2, exit.
     fn initialize(&mut self, slot: bool, omega: f64) -> &mut Self {
@@ -210,7 +242,7 @@ impl Enc {
         self.slot("DoStep", slot).b(true).f64(0.0).f64(h).b(true)
     }
     fn get_outputs(&mut self, slot: bool) -> &mut Self {
-        self.slot("GetFloat64", slot).refs(&["tip_u3", "root_force_1", "time", "omega_2"]).b(false)
+        self.slot("GetFloat64", slot).refs(&["tip_u3", "root_force_1", "time", "omega_2"]).u8(0)
     }
     fn serialize(&mut self, slot: bool, state: u8, flip: Option<(u16, u8)>, to_other: bool) -> &mut Self {
         self.slot("Serialize", slot).u8(state).b(false);
@@ -238,12 +270,13 @@ fn fmi3_seeds(dir: &Path) {
 
     // One instance through its life: steps, getters of every type, states, derivatives.
     let mut e = Enc::default();
-    e.instantiate(false, false).initialize(false, 3.0);
+    e.instantiate(false, false, false).initialize(false, 3.0);
     for _ in 0..3 {
         e.step(false, 0.01);
     }
     e.get_outputs(false);
-    e.slot("GetInt32", false).refs(&["n_elements_length", "n_elements_width"]).b(false);
+    e.slot("GetUInt64", false).refs(&["n_elements_length", "n_elements_width"]).b(false);
+    e.slot("GetFloat64", false).refs(&["deflection_u3", "time"]).u8(0);
     e.slot("GetInt64", false).refs(&["discretization"]).b(false);
     e.slot("GetBoolean", false).refs(&["dynamic_stiffening"]).b(false);
     e.slot("GetState", false).none();
@@ -257,14 +290,14 @@ fn fmi3_seeds(dir: &Path) {
     e.slot("FreeState", false).u8(0);
     e.slot("Terminate", false);
     e.get_outputs(false);
-    e.slot("Reset", false);
+    e.reset(false, true);
     e.initialize(false, 1.0).step(false, 0.02);
     e.slot("Free", false);
     seeds.push(("lifecycle", e));
 
     // Two instances: states across them (handles refused, blobs accepted, a corrupt blob).
     let mut e = Enc::default();
-    e.instantiate(false, true).instantiate(true, false);
+    e.instantiate(false, true, true).instantiate(true, false, false);
     e.initialize(false, 2.0).initialize(true, 5.0);
     e.step(false, 0.01).step(true, 0.01);
     e.slot("GetState", false).none();
@@ -283,12 +316,12 @@ fn fmi3_seeds(dir: &Path) {
     // Error paths: refused functions, types without variables, bad steps, NULL arguments;
     // each fmi3Error enters Terminated, left by fmi3Reset or fmi3SetFMUState.
     let mut e = Enc::default();
-    e.instantiate(false, true);
+    e.instantiate(false, true, false);
     e.slot("Refused", false).u8(0);
-    e.slot("Reset", false);
+    e.reset(false, false);
     e.slot("NoVariables", false).u8(0).b(false).refs(&["omega_2"]);
-    e.slot("Reset", false);
-    e.slot("NoVariables", false).u8(7).b(true).refs(&[]);
+    e.reset(false, false);
+    e.slot("NoVariables", false).u8(6).b(true).refs(&[]);
     e.initialize(false, 3.0).step(false, 0.01);
     e.slot("GetState", false).none();
     e.step(false, f64::NAN);
@@ -298,17 +331,51 @@ fn fmi3_seeds(dir: &Path) {
     e.step(false, 1e8);
     e.step(false, 0.0);
     e.slot("NullArgs", false);
-    e.slot("Reset", false);
+    e.reset(false, false);
     e.slot("Exit", false);
     seeds.push(("error_paths", e));
 
+    // Configuration Mode and the array: the mesh set there (and in Instantiated), the array
+    // read with the right count and a wrong one, then what each mode refuses: a Float64 in
+    // Configuration Mode, fmi3EnterInitializationMode from it, the mesh out of range, as
+    // Int32, and after initialization; the array's dependencies and derivatives.
+    let mut e = Enc::default();
+    e.instantiate(false, true, true);
+    e.slot("EnterConfiguration", false);
+    e.set_mesh(false, 3, 2);
+    e.slot("GetUInt64", false).refs(&["n_elements_length", "n_elements_width"]).b(false);
+    e.slot("ExitConfiguration", false);
+    e.initialize(false, 3.0).step(false, 0.01).step(false, 0.01);
+    e.slot("GetFloat64", false).refs(&["deflection_u3", "tip_u3", "time"]).u8(0);
+    e.slot("Dependencies", false).u8(251);
+    e.slot("Derivative", false).b(false).refs(&["deflection_u3"]).refs(&["omega_2"]);
+    e.f64(1.0).f64(0.0).f64(0.0).f64(0.0).b(false);
+    e.reset(false, false);
+    e.set_mesh(false, 2, 4).initialize(false, 2.0).step(false, 0.01);
+    e.slot("GetFloat64", false).refs(&["deflection_u3"]).u8(3);
+    e.reset(false, true);
+    e.slot("EnterConfiguration", false);
+    e.slot("SetFloat64", false).refs(&["omega_2"]).f64(1.0).f64(0.0).f64(0.0).f64(0.0).b(false);
+    e.reset(false, false);
+    e.slot("EnterConfiguration", false);
+    e.slot("Enter", false).none().f64(0.0).none();
+    e.reset(false, false);
+    e.set_mesh(false, u64::MAX, 2);
+    e.reset(false, false);
+    e.slot("GetInt32", false).refs(&["n_elements_length"]).b(false);
+    e.reset(false, false);
+    e.initialize(false, 1.0);
+    e.set_mesh(false, 2, 2);
+    e.slot("GetFloat64", false).refs(&["deflection_u3"]).u8(0);
+    seeds.push(("configuration", e));
+
     // Refused instantiations.
     let mut e = Enc::default();
-    e.slot("Instantiate", false).u8(0).u8(1).b(false).b(false).b(false).b(true).b(false);
-    e.slot("Instantiate", false).u8(0).u8(0).b(true).b(false).b(false).b(true).b(false);
-    e.slot("Instantiate", false).u8(2).u8(0).b(false).b(false).b(true).b(true).b(true);
+    e.slot("Instantiate", false).u8(0).u8(1).b(false).b(false).b(false).b(true).b(false).b(false);
+    e.slot("Instantiate", false).u8(0).u8(0).b(true).b(false).b(false).b(true).b(false).b(false);
+    e.slot("Instantiate", false).u8(2).u8(0).b(false).b(false).b(true).b(true).b(true).b(false);
     e.op("InstantiateOther").b(true);
-    e.instantiate(true, true).step(true, 0.01);
+    e.instantiate(true, true, false).step(true, 0.01);
     seeds.push(("instantiate", e));
 
     for (name, e) in seeds {
