@@ -380,3 +380,22 @@ def test_deflection_u3_is_the_deformed_plate_on_the_configured_mesh(slave3, vr3,
     assert result["deflection_u3"].shape == (3, 8, 4, 4)
     np.testing.assert_array_equal(result["deflection_u3"][:, 7, 3, 2],
                                   result["tip_u3_corner_pos"])
+
+
+def test_simulate_fmu_sets_the_mesh_in_instantiated_as_fmi2_does():
+    """fmpy's simulate_fmu sets every start value right after instantiation, without
+    Configuration Mode: the structural parameters are taken there, and the run equals the FMI 2
+    FMU's with the same mesh bit for bit. Recording deflection_u3 on that mesh is refused with
+    its size (fmpy sizes it from the description's start values)."""
+    mesh = {"n_elements_length": 6, "n_elements_width": 2}
+    sig = spin_up_input(stop=1.0)
+    outs = ["tip_u3", "root_moment_2"]
+    r2 = simulate_fmu(FMU, stop_time=1.0, output_interval=H, input=sig, output=outs,
+                      start_values=mesh)
+    r3 = simulate_fmu(FMU3, stop_time=1.0, output_interval=H, input=sig, output=outs,
+                      start_values=mesh)
+    assert np.abs(r3["tip_u3"]).max() > 0.0
+    for o in outs:
+        np.testing.assert_array_equal(r3[o], r2[o])
+    with pytest.raises(FMICallException):
+        simulate_fmu(FMU3, stop_time=0.02, output_interval=H, start_values=mesh)
