@@ -310,157 +310,83 @@ pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
 
 // ---- getting and setting variable values ---------------------------------------------------
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetFloat64(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut fmi3Float64,
-    nValues: usize,
-) -> fmi3Status {
-    // SAFETY: see `guard`, `input` and `output`.
-    unsafe {
-        guard(instance, Call::Get("Float64"), |i| {
-            i.get_float64(
-                input(valueReferences, nValueReferences, "valueReferences[]")?,
-                output(values, nValues, "values[]")?,
-            )
-        })
-    }
+/// fmi3Get{T} and fmi3Set{T} of a type whose values pass to the instance as they are: the
+/// arrays become slices and `Instance::$getter` / `$setter` take them.
+macro_rules! typed_values {
+    ($get:ident, $set:ident, $t:ty, $name:literal, $getter:ident, $setter:ident) => {
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $get(
+            instance: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *mut $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            // SAFETY: see `guard`, `input` and `output`.
+            unsafe {
+                guard(instance, Call::Get($name), |i| {
+                    i.$getter(
+                        input(valueReferences, nValueReferences, "valueReferences[]")?,
+                        output(values, nValues, "values[]")?,
+                    )
+                })
+            }
+        }
+
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $set(
+            instance: fmi3Instance,
+            valueReferences: *const fmi3ValueReference,
+            nValueReferences: usize,
+            values: *const $t,
+            nValues: usize,
+        ) -> fmi3Status {
+            // SAFETY: see `guard` and `input`.
+            unsafe {
+                guard(instance, Call::Set($name), |i| {
+                    i.$setter(
+                        input(valueReferences, nValueReferences, "valueReferences[]")?,
+                        input(values, nValues, "values[]")?,
+                    )
+                })
+            }
+        }
+    };
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetFloat64(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const fmi3Float64,
-    nValues: usize,
-) -> fmi3Status {
-    // SAFETY: see `guard` and `input`.
-    unsafe {
-        guard(instance, Call::Set("Float64"), |i| {
-            i.set_float64(
-                input(valueReferences, nValueReferences, "valueReferences[]")?,
-                input(values, nValues, "values[]")?,
-            )
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetInt32(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut fmi3Int32,
-    nValues: usize,
-) -> fmi3Status {
-    // SAFETY: see `guard`, `input` and `output`.
-    unsafe {
-        guard(instance, Call::Get("Int32"), |i| {
-            i.get_int32(
-                input(valueReferences, nValueReferences, "valueReferences[]")?,
-                output(values, nValues, "values[]")?,
-            )
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetInt32(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const fmi3Int32,
-    nValues: usize,
-) -> fmi3Status {
-    // SAFETY: see `guard` and `input`.
-    unsafe {
-        guard(instance, Call::Set("Int32"), |i| {
-            i.set_int32(
-                input(valueReferences, nValueReferences, "valueReferences[]")?,
-                input(values, nValues, "values[]")?,
-            )
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetUInt64(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut fmi3UInt64,
-    nValues: usize,
-) -> fmi3Status {
-    // SAFETY: see `guard`, `input` and `output`.
-    unsafe {
-        guard(instance, Call::Get("UInt64"), |i| {
-            i.get_uint64(
-                input(valueReferences, nValueReferences, "valueReferences[]")?,
-                output(values, nValues, "values[]")?,
-            )
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetUInt64(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const fmi3UInt64,
-    nValues: usize,
-) -> fmi3Status {
-    // SAFETY: see `guard` and `input`.
-    unsafe {
-        guard(instance, Call::Set("UInt64"), |i| {
-            i.set_uint64(
-                input(valueReferences, nValueReferences, "valueReferences[]")?,
-                input(values, nValues, "values[]")?,
-            )
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetInt64(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *mut fmi3Int64,
-    nValues: usize,
-) -> fmi3Status {
-    // SAFETY: see `guard`, `input` and `output`.
-    unsafe {
-        guard(instance, Call::Get("Int64"), |i| {
-            i.get_int64(
-                input(valueReferences, nValueReferences, "valueReferences[]")?,
-                output(values, nValues, "values[]")?,
-            )
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetInt64(
-    instance: fmi3Instance,
-    valueReferences: *const fmi3ValueReference,
-    nValueReferences: usize,
-    values: *const fmi3Int64,
-    nValues: usize,
-) -> fmi3Status {
-    // SAFETY: see `guard` and `input`.
-    unsafe {
-        guard(instance, Call::Set("Int64"), |i| {
-            i.set_int64(
-                input(valueReferences, nValueReferences, "valueReferences[]")?,
-                input(values, nValues, "values[]")?,
-            )
-        })
-    }
-}
+typed_values!(
+    fmi3GetFloat64,
+    fmi3SetFloat64,
+    fmi3Float64,
+    "Float64",
+    get_float64,
+    set_float64
+);
+typed_values!(
+    fmi3GetInt32,
+    fmi3SetInt32,
+    fmi3Int32,
+    "Int32",
+    get_int32,
+    set_int32
+);
+typed_values!(
+    fmi3GetUInt64,
+    fmi3SetUInt64,
+    fmi3UInt64,
+    "UInt64",
+    get_uint64,
+    set_uint64
+);
+// Enumerations (and nothing else) are Int64 here.
+typed_values!(
+    fmi3GetInt64,
+    fmi3SetInt64,
+    fmi3Int64,
+    "Int64",
+    get_int64,
+    set_int64
+);
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetBoolean(
