@@ -314,7 +314,7 @@ impl System {
         direction: &HubMotion,
         op: Combination,
     ) -> Coefficients {
-        self.coefficients_of(&hub.terms_tangent(direction), op, false)
+        self.coefficient_change(&hub.terms_tangent(direction), op)
     }
 
     /// The coefficients of the hub parts of `op` for the change `change` of the hub terms (no

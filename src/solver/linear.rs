@@ -344,10 +344,9 @@ impl BandedLu {
         (self.kl, self.ku)
     }
 
-    /// The stored row i from column `from` (≥ i - kl) to i + ku + kl.
-    fn row_from(&self, i: usize, from: usize) -> std::ops::Range<usize> {
-        let start = i * self.width;
-        start + from + self.kl - i..start + self.width
+    /// Where entry (i, j), i - kl ≤ j ≤ i + ku + kl, is stored; the row runs on contiguously.
+    fn position(&self, i: usize, j: usize) -> usize {
+        i * self.width + j + self.kl - i
     }
 
     pub fn refactor(&mut self, values: &[f64]) -> Result<()> {
@@ -359,12 +358,13 @@ impl BandedLu {
         for j in 0..n {
             for q in p.col_ptr[j]..p.col_ptr[j + 1] {
                 let i = p.row_idx[q];
-                self.rows[i * w + j + kl - i] = values[q];
+                let at = self.position(i, j);
+                self.rows[at] = values[q];
             }
         }
         for k in 0..n {
             let last = (k + kl).min(n - 1);
-            let at = |i: usize| i * w + k + kl - i; // (i, k)
+            let at = |i: usize| self.position(i, k);
             let pivot = (k..=last)
                 .max_by(|&a, &b| self.rows[at(a)].abs().total_cmp(&self.rows[at(b)].abs()))
                 .expect("a non-empty range");
@@ -376,13 +376,13 @@ impl BandedLu {
             // Columns k..=k+ku+kl of rows k and pivot, both stored there.
             let len = (w - kl).min(n - k);
             if pivot != k {
-                let (a, b) = (self.row_from(k, k).start, self.row_from(pivot, k).start);
+                let (a, b) = (self.position(k, k), self.position(pivot, k));
                 let (head, tail) = self.rows.split_at_mut(b);
                 head[a..a + len].swap_with_slice(&mut tail[..len]);
             }
-            let pivot_row = self.row_from(k, k).start;
+            let pivot_row = self.position(k, k);
             for i in k + 1..=last {
-                let row = self.row_from(i, k).start;
+                let row = self.position(i, k);
                 let l = self.rows[row] / diag;
                 self.multipliers[k * kl + i - k - 1] = l;
                 if l != 0.0 {
@@ -413,7 +413,7 @@ impl BandedLu {
         }
         for i in (0..n).rev() {
             let len = (w - kl).min(n - i);
-            let row = self.row_from(i, i).start;
+            let row = self.position(i, i);
             let u = &self.rows[row..row + len];
             let sum = dot4(&u[1..], &x[i + 1..i + len]);
             x[i] = (x[i] - sum) / u[0];
