@@ -74,17 +74,21 @@ def reference(maneuver, t, amount, duration):
             amount / duration * (1.0 - math.cos(a * t)))
 
 
-def plate_inertia(md):
+def plate_inertia(md, r_hub=0.0):
+    """Inertia about a2 through O of the rigid plate, clamped at distance r_hub + hub_radius
+    (r_hub: the mount position along a1, as examples/spacecraft.py mounts its wings)."""
     p = {v.name: float(v.start) for v in md.modelVariables
          if v.causality == "parameter" and v.type == "Real"}
-    r, length = p["hub_radius"], p["length"]
-    return p["areal_density"] * p["width"] * ((r + length) ** 3 - r ** 3) / 3.0
+    r0 = r_hub + p["hub_radius"]
+    r1 = r0 + p["length"]
+    return p["areal_density"] * p["width"] * (r1 ** 3 - r0 ** 3) / 3.0
 
 
 class PlateSlave:
     """The plate FMU behind the few calls the master needs."""
 
-    def __init__(self, fmu_path, unzipdir, md, dynamic_stiffening, name):
+    def __init__(self, unzipdir, md, dynamic_stiffening, name, reals=None):
+        """reals: further Real parameters {name: value} (a mount, for instance)."""
         from fmpy.fmi2 import FMU2Slave
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
@@ -92,6 +96,8 @@ class PlateSlave:
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
+        if reals:
+            self.fmu.setReal([self.vr[n] for n in reals], list(reals.values()))
         self.fmu.setBoolean([self.vr["dynamic_stiffening"]], [dynamic_stiffening])
         self.fmu.exitInitializationMode()
 
@@ -130,7 +136,7 @@ def simulate(model, args, md, unzipdir, j_plate):
     n = int(round(args.stop_time / h))
     amount = math.radians(args.angle) if args.maneuver == "slew" else args.omega
     slave = None if model == "rigid" else PlateSlave(
-        args.fmu, unzipdir, md, model == "present", f"plate_{model}")
+        unzipdir, md, model == "present", f"plate_{model}")
     theta, omega = 0.0, 0.0
     rows, failure, g_seen = [], None, []
     try:

@@ -36,6 +36,8 @@ import sys
 
 import numpy as np
 
+from attitude_control import PlateSlave, plate_inertia  # the same plate behind the same calls
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 DEFAULT_FMU = os.path.join(ROOT, "target", "fmu", "FlexPlate.fmu")
@@ -52,49 +54,12 @@ def reference(t, angle, duration):
             angle / duration * a * math.sin(a * t))
 
 
-def wing_inertia(md, r_hub):
-    """Inertia about a2 through O of one rigid wing clamped at distance r_hub (+ hub_radius)."""
-    p = {v.name: float(v.start) for v in md.modelVariables
-         if v.causality == "parameter" and v.type == "Real"}
-    r0 = r_hub + p["hub_radius"]
-    r1 = r0 + p["length"]
-    return p["areal_density"] * p["width"] * (r1 ** 3 - r0 ** 3) / 3.0
-
-
-class Wing:
-    """One wing: a FlexPlate instance mounted on the hub."""
-
-    def __init__(self, unzipdir, md, name, position, yaw, dynamic_stiffening):
-        from fmpy.fmi2 import FMU2Slave
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        names = ["mount_position_1", "mount_position_2", "mount_position_3", "mount_yaw"]
-        self.fmu.setReal([self.vr[n] for n in names], [*position, yaw])
-        self.fmu.setBoolean([self.vr["dynamic_stiffening"]], [dynamic_stiffening])
-        self.fmu.exitInitializationMode()
-
-    def moment(self, omega, domega):
-        self.fmu.setReal([self.vr["omega_2"], self.vr["domega_2"]], [omega, domega])
-        return self.fmu.getReal([self.vr["root_moment_2"]])[0]
-
-    def step(self, t, h, omega, domega):
-        self.fmu.setReal([self.vr["omega_2"], self.vr["domega_2"]], [omega, domega])
-        self.fmu.setRealInputDerivatives([self.vr["omega_2"]], [1], [domega])
-        self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-
-    def get(self, name):
-        return self.fmu.getReal([self.vr[name]])[0]
-
-    def close(self):
-        try:
-            self.fmu.terminate()
-        except Exception:
-            pass
-        self.fmu.freeInstance()
+def wing(unzipdir, md, name, position, yaw, dynamic_stiffening):
+    """One wing: a FlexPlate instance mounted on the hub at `position` (a1, a2, a3), turned by
+    `yaw` about a3."""
+    names = ["mount_position_1", "mount_position_2", "mount_position_3", "mount_yaw"]
+    return PlateSlave(unzipdir, md, dynamic_stiffening, name,
+                      reals=dict(zip(names, [*position, yaw])))
 
 
 def simulate(model, args, md, unzipdir, j_wings):
@@ -109,8 +74,8 @@ def simulate(model, args, md, unzipdir, j_wings):
     wings = []
     if model != "rigid":
         flexible = model == "present"
-        wings = [Wing(unzipdir, md, f"{model}_wing_pos", (args.r_hub, 0.0, 0.0), 0.0, flexible),
-                 Wing(unzipdir, md, f"{model}_wing_neg", (-args.r_hub, 0.0, 0.0), math.pi,
+        wings = [wing(unzipdir, md, f"{model}_wing_pos", (args.r_hub, 0.0, 0.0), 0.0, flexible),
+                 wing(unzipdir, md, f"{model}_wing_neg", (-args.r_hub, 0.0, 0.0), math.pi,
                       flexible)]
     theta, omega = 0.0, 0.0
     rows, failure, g_seen = [], None, []
@@ -171,7 +136,7 @@ def main(argv=None):
 
     from fmpy import extract, read_model_description
     md = read_model_description(args.fmu)
-    j_wings = 2.0 * wing_inertia(md, args.r_hub)
+    j_wings = 2.0 * plate_inertia(md, args.r_hub)
     if args.j_hub is None:
         args.j_hub = 3.0 * j_wings
     unzipdir = extract(args.fmu)
