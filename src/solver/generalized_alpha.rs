@@ -17,15 +17,28 @@
 //! the start of the step is m q̈ with q̈ the consistent acceleration, which the state keeps
 //! beside a (q̈ in `State::a`, a in `State::a_alpha`). Solving for Δ = a₊ - a:
 //!
-//!   S Δ = f₊ - c₊ v* - k₊ d* - m b,   S = μ m + γ h c + β h² k,
+//!   S Δ = f₊ - c₊ v* - k₊ d* - m b,   S = μ m + (γ + κ) h c + β h² k,
 //!   v* = v + h a,  d* = d + h v + h²/2 a,  b = (a - α_f q̈)/(1 - α_f),  μ = (1 - α_m)/(1 - α_f),
 //!
 //! and the consistent acceleration at t + h follows from the same equation with no solve:
-//! q̈₊ = b + μ Δ. So the root loads, which need q̈, stay consistent with the state at every
-//! communication point. At ρ∞ = 1 (α_m = α_f = 1/2) and a = q̈ this is the trapezoidal rule
+//! q̈₊ = b + μ Δ (plus the damping weight's term below). So the root loads, which need q̈,
+//! stay consistent with the state at every communication point. At ρ∞ = 1 (α_m = α_f = 1/2) and a = q̈ this is the trapezoidal rule
 //! S = m + h/2 c + h²/4 k, term for term. At an input jump both q̈ and a change by the jump
 //! m Δq̈ = Δf - Δc q̇ - Δk q, so a held input is integrated exactly as held over the step and
 //! ρ∞ = 1 stays today's trapezoidal rule.
+//!
+//! The damping force is weighted so that its impulse is that of the displacement change.
+//! A held input jump excites the in-plane modes far beyond the step's resolution (ωh ≈ 100),
+//! and their stretch Δs, through the Coriolis coupling 2ω × ṡ, kicks the bending modes by
+//! the impulse c Δs whatever the path. The trapezoidal rule's damping term sums exactly to
+//! that (h (v + v₊)/2 = d₊ − d); generalized-α's, h [(1 − α_f) v₊ + α_f v], differs from
+//! d₊ − d by h²(β − γ/2)Δ, and Δ is huge for those modes: at ρ∞ = 0.7 and 10 ms the bending
+//! amplitude after a spin-up jump came out 46× the converged one. So the balance takes the
+//! damping force on v_c = (1 − α_f) v₊ + α_f v + h(β − γ/2)Δ = (d₊ − d)/h + (1/2 − α_f)(v₊ − v),
+//! which is still second order (it is q̇ at t + (1 − α_f)h up to O(h²)) and whose impulse over
+//! any run is c(Δd + (1/2 − α_f) h Δv): exact for a transient that settles. In S this is the
+//! weight (γ + κ) h of c, κ = (β − γ/2)/(1 − α_f) (0 at ρ∞ = 1, 0.014 at 0.7), and the
+//! consistent acceleration gains κh m⁻¹ c₊Δ.
 //!
 //! S changes with the hub motion only through γh c and βh² k. So S is factored at a reference
 //! hub motion and reused: the step solves with the reference factors and refines,
@@ -138,11 +151,18 @@ impl Scheme {
         (1.0 - self.alpha_m) / (1.0 - self.alpha_f)
     }
 
-    /// S = μ m + γ h c + β h² k.
+    /// κ = (β − γ/2)/(1 − α_f): the extra weight of the damping force on the step's change Δ
+    /// that makes its impulse that of the displacement change (0 for the trapezoidal rule).
+    /// See [`GeneralizedAlpha`]'s module docs.
+    pub fn damping_shift(&self) -> f64 {
+        (self.beta - 0.5 * self.gamma) / (1.0 - self.alpha_f)
+    }
+
+    /// S = μ m + (γ + κ) h c + β h² k.
     pub fn effective_op(&self, h: f64) -> Combination {
         Combination {
             m: self.mass_weight(),
-            c: self.gamma * h,
+            c: (self.gamma + self.damping_shift()) * h,
             k: self.beta * h * h,
         }
     }
@@ -443,6 +463,21 @@ impl GeneralizedAlpha {
             st.v[i] = self.v_pred[i] + h_gamma * delta;
             st.a_alpha[i] += delta;
             st.a[i] = self.a_mass[i] + mu * delta;
+        }
+        // m q̈₊ = m(b + μΔ) + κh c₊ Δ: the damping force of the balance took κhΔ more than v₊.
+        let kappa_h = self.scheme.damping_shift() * h;
+        if kappa_h != 0.0 {
+            self.product.fill(0.0);
+            sys.mul_add_ops_into(
+                hub_next,
+                [(Combination::DAMPING.scaled(kappa_h), &self.change)],
+                &mut self.product,
+                &mut self.combined,
+            );
+            self.mass.solve_in_place(&mut self.product);
+            for (a, p) in st.a.iter_mut().zip(&self.product) {
+                *a += p;
+            }
         }
         st.t += h;
         st.hub = *hub_next;
