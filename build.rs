@@ -1,10 +1,15 @@
-//! Renders `modelDescription/modelDescription.xml` from the variable table (`src/variables.rs`)
-//! and fails the build when the committed copy differs from the rendered one. Set
-//! `FLEXPLATE_UPDATE_MODEL_DESCRIPTION=1` to rewrite it, then commit it.
+//! Renders the model descriptions of both models from their variable tables
+//! (`src/variables/flexplate.rs`, `src/variables/flexspacecraft.rs`, types in
+//! `src/variables/types.rs`): `modelDescription/modelDescription.xml` and
+//! `modelDescription/fmi3/modelDescription.xml` (FlexPlate),
+//! `modelDescription/flexspacecraft/modelDescription.xml` and its `fmi3/` sibling
+//! (FlexSpacecraft), and fails the build when a committed copy differs from the rendered one.
+//! Set `FLEXPLATE_UPDATE_MODEL_DESCRIPTION=1` to rewrite them, then commit them.
 //!
-//! The GUID is a 128-bit FNV-1a hash of the description rendered with an empty guid, so it
-//! changes exactly when the description does. It reaches the crate as `FLEXPLATE_GUID`.
-//! Value references are the row indices of the table; ModelStructure indices are row + 1.
+//! Each GUID is a 128-bit FNV-1a hash of its description rendered with an empty guid, so it
+//! changes exactly when the description does. They reach the crate as `FLEXPLATE_GUID`,
+//! `FLEXPLATE_FMI3_TOKEN`, `FLEXSPACECRAFT_GUID` and `FLEXSPACECRAFT_FMI3_TOKEN`.
+//! Value references are the row indices of a table; ModelStructure indices are row + 1.
 
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
@@ -13,9 +18,15 @@ use std::path::Path;
 
 #[allow(dead_code)]
 mod table {
-    include!("src/variables.rs");
+    include!("src/variables/types.rs");
+    pub mod flexplate {
+        include!("src/variables/flexplate.rs");
+    }
+    pub mod flexspacecraft {
+        include!("src/variables/flexspacecraft.rs");
+    }
 }
-use table::{Causality, VARIABLES, VarType, Variable};
+use table::{Causality, Dependence, ModelTable, VarType, Variable};
 
 #[allow(dead_code)]
 mod capabilities {
@@ -25,8 +36,24 @@ mod capabilities {
 #[path = "build/fmi3.rs"]
 mod fmi3;
 
-const COMMITTED: &str = "modelDescription/modelDescription.xml";
-const COMMITTED_FMI3: &str = "modelDescription/fmi3/modelDescription.xml";
+/// Each model: its table, its committed FMI 2 and FMI 3 descriptions and the environment
+/// variables that carry their GUID and instantiationToken into the crate.
+const MODELS: &[(&ModelTable, &str, &str, &str, &str)] = &[
+    (
+        &table::flexplate::MODEL,
+        "modelDescription/modelDescription.xml",
+        "modelDescription/fmi3/modelDescription.xml",
+        "FLEXPLATE_GUID",
+        "FLEXPLATE_FMI3_TOKEN",
+    ),
+    (
+        &table::flexspacecraft::MODEL,
+        "modelDescription/flexspacecraft/modelDescription.xml",
+        "modelDescription/flexspacecraft/fmi3/modelDescription.xml",
+        "FLEXSPACECRAFT_GUID",
+        "FLEXSPACECRAFT_FMI3_TOKEN",
+    ),
+];
 /// Shared with the runtime (`src/fmi3/mod.rs`): what the FMI 3 description declares.
 const CAPABILITIES: &str = "src/fmi3/capabilities.rs";
 const UPDATE_ENV: &str = "FLEXPLATE_UPDATE_MODEL_DESCRIPTION";
@@ -53,10 +80,6 @@ const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logAll", "all of the above"),
 ];
 
-// Which outputs feed through (STATE_ONLY_OUTPUTS, FEEDTHROUGH_PREFIX) is shared with the FMI 3
-// runtime's fmi3GetVariableDependencies.
-use capabilities::{FEEDTHROUGH_PREFIX, STATE_ONLY_OUTPUTS};
-
 /// SI base-unit exponents [kg, m, s, A, K, mol, cd, rad] of every unit the table may use.
 fn base_unit(unit: &str) -> [i32; 8] {
     match unit {
@@ -73,6 +96,11 @@ fn base_unit(unit: &str) -> [i32; 8] {
         "N" => [1, 1, -2, 0, 0, 0, 0, 0],
         "N.m" => [1, 2, -2, 0, 0, 0, 0, 0],
         "J" => [1, 2, -2, 0, 0, 0, 0, 0],
+        "kg" => [1, 0, 0, 0, 0, 0, 0, 0],
+        "kg.m2" => [1, 2, 0, 0, 0, 0, 0, 0],
+        "m/s" => [0, 1, -1, 0, 0, 0, 0, 0],
+        "N.s" => [1, 1, -1, 0, 0, 0, 0, 0],
+        "N.m.s" => [1, 2, -1, 0, 0, 0, 0, 0],
         other => panic!(
             "build.rs: unit \"{other}\" of the variable table has no definition; add it to base_unit()"
         ),
@@ -82,27 +110,30 @@ const BASE_UNIT_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
-    println!("cargo:rerun-if-changed=src/variables.rs");
+    println!("cargo:rerun-if-changed=src/variables");
     println!("cargo:rerun-if-changed={CAPABILITIES}");
     println!("cargo:rerun-if-changed=build/fmi3.rs");
-    println!("cargo:rerun-if-changed={COMMITTED}");
-    println!("cargo:rerun-if-changed={COMMITTED_FMI3}");
     println!("cargo:rerun-if-env-changed={UPDATE_ENV}");
 
     let version = std::env::var("CARGO_PKG_VERSION").unwrap_or_default();
-    let guid = guid_of(&render("", &version));
-    let xml = render(&guid, &version);
-    println!("cargo:rustc-env=FLEXPLATE_GUID={guid}");
-    // The FMI 3 instantiationToken plays the GUID's role, derived the same way from the FMI 3
-    // description rendered with an empty token.
-    let token = guid_of(&fmi3::render("", &version));
-    let xml3 = fmi3::render(&token, &version);
-    println!("cargo:rustc-env=FLEXPLATE_FMI3_TOKEN={token}");
-
-    let stale: Vec<String> = [(COMMITTED, &xml, &guid), (COMMITTED_FMI3, &xml3, &token)]
-        .into_iter()
-        .filter_map(|(file, xml, id)| check_or_update(file, xml, id))
-        .collect();
+    let mut stale: Vec<String> = Vec::new();
+    for &(t, committed, committed3, guid_env, token_env) in MODELS {
+        println!("cargo:rerun-if-changed={committed}");
+        println!("cargo:rerun-if-changed={committed3}");
+        let guid = guid_of(&render(t, "", &version));
+        let xml = render(t, &guid, &version);
+        println!("cargo:rustc-env={guid_env}={guid}");
+        // The FMI 3 instantiationToken plays the GUID's role, derived the same way from the
+        // FMI 3 description rendered with an empty token.
+        let token = guid_of(&fmi3::render(t, "", &version));
+        let xml3 = fmi3::render(t, &token, &version);
+        println!("cargo:rustc-env={token_env}={token}");
+        stale.extend(
+            [(committed, &xml, &guid), (committed3, &xml3, &token)]
+                .into_iter()
+                .filter_map(|(file, xml, id)| check_or_update(file, xml, id)),
+        );
+    }
     if stale.is_empty() {
         return;
     }
@@ -110,7 +141,7 @@ fn main() {
         eprintln!("error: {what}.");
     }
     eprintln!(
-        "The model descriptions are generated from the variable table and committed. Rewrite them with\n\
+        "The model descriptions are generated from the variable tables and committed. Rewrite them with\n\
          \n    {UPDATE_ENV}=1 cargo build\n\n\
          review the diff (`git diff modelDescription/`) and commit it."
     );
@@ -133,7 +164,7 @@ fn check_or_update(file: &str, xml: &str, id: &str) -> Option<String> {
         return None;
     }
     let what = if committed.is_some() {
-        "differs from the one rendered from src/variables.rs"
+        "differs from the one rendered from src/variables/"
     } else {
         "is missing"
     };
@@ -169,8 +200,8 @@ fn num(v: f64) -> String {
 
 /// The rows matching `pred`, space-separated, numbered from `base`: FMI 2's 1-based
 /// ModelVariables indices (base 1), FMI 3's value references (base 0).
-fn rows(base: usize, pred: impl Fn(&Variable) -> bool) -> String {
-    VARIABLES
+fn rows(t: &ModelTable, base: usize, pred: impl Fn(&Variable) -> bool) -> String {
+    t.variables
         .iter()
         .enumerate()
         .filter(|(_, v)| pred(v))
@@ -180,13 +211,13 @@ fn rows(base: usize, pred: impl Fn(&Variable) -> bool) -> String {
 }
 
 /// 1-based ModelVariables indices (space-separated) of the rows matching `pred`.
-fn indices(pred: impl Fn(&Variable) -> bool) -> String {
-    rows(1, pred)
+fn indices(t: &ModelTable, pred: impl Fn(&Variable) -> bool) -> String {
+    rows(t, 1, pred)
 }
 
 /// The outputs with their row (value reference).
-fn outputs() -> Vec<(usize, &'static Variable)> {
-    VARIABLES
+fn outputs(t: &ModelTable) -> Vec<(usize, &'static Variable)> {
+    t.variables
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
@@ -240,19 +271,19 @@ fn push_start(v: &Variable, attrs: &mut Attrs) {
     }
 }
 
-/// Whether an output feeds through from the inputs; every output must be classified.
-fn feeds_through(v: &Variable) -> bool {
-    if STATE_ONLY_OUTPUTS.contains(&v.name) {
-        false
-    } else if v.name.starts_with(FEEDTHROUGH_PREFIX) {
-        true
-    } else {
+/// How an output depends on the knowns; every output must be classified in its table.
+fn dependence(t: &ModelTable, v: &Variable) -> Dependence {
+    t.dependence_of(v.name).unwrap_or_else(|| {
         panic!(
-            "build.rs: output \"{}\" is not classified; add it to STATE_ONLY_OUTPUTS or give it \
-             the \"{FEEDTHROUGH_PREFIX}\" prefix",
-            v.name
+            "build.rs: output \"{}\" of {} is not classified; add it to its table's DEPENDENCE",
+            v.name, t.model_identifier
         )
-    }
+    })
+}
+
+/// Whether an output feeds through from the inputs.
+fn feeds_through(t: &ModelTable, v: &Variable) -> bool {
+    dependence(t, v) == Dependence::Feedthrough
 }
 
 type Attrs<'a> = Vec<(&'a str, String)>;
@@ -292,20 +323,16 @@ fn document(body: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>) -> String
 /// The attributes of `<fmiModelDescription>`; `identity` is FMI 2's guid or FMI 3's
 /// instantiationToken.
 fn root_attributes(
+    t: &ModelTable,
     fmi_version: &str,
     identity: (&'static str, &str),
     version: &str,
 ) -> Attrs<'static> {
     vec![
         ("fmiVersion", fmi_version.into()),
-        ("modelName", "FlexPlate".into()),
+        ("modelName", t.model_identifier.into()),
         (identity.0, identity.1.into()),
-        (
-            "description",
-            "Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with \
-             dynamic stiffening (Jiang & Li first-order coupling model)"
-                .into(),
-        ),
+        ("description", t.description.into()),
         ("author", "FlexPlate developers".into()),
         ("version", version.into()),
         ("license", "MIT".into()),
@@ -346,12 +373,13 @@ fn default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 /// `<UnitDefinitions>`: the units of `first`, then every other unit of the table in row
 /// order, then those of `last` not yet defined (FMI 3's array variables).
 fn unit_definitions(
+    t: &ModelTable,
     w: &mut Writer<Vec<u8>>,
     first: &[&'static str],
     last: &[&'static str],
 ) -> io::Result<()> {
     let mut units: Vec<&str> = first.to_vec();
-    let table = VARIABLES.iter().map(|v| v.unit);
+    let table = t.variables.iter().map(|v| v.unit);
     for unit in table.chain(last.iter().copied()) {
         if !unit.is_empty() && !units.contains(&unit) {
             units.push(unit);
@@ -377,9 +405,9 @@ fn unit_definitions(
 /// The enumeration types of the table, each once: (name, items).
 type Enumeration = (&'static str, &'static [(&'static str, &'static str)]);
 
-fn enumerations() -> Vec<Enumeration> {
+fn enumerations(t: &ModelTable) -> Vec<Enumeration> {
     let mut enums: Vec<Enumeration> = Vec::new();
-    for v in VARIABLES {
+    for v in t.variables {
         if let VarType::Enumeration(name, items) = v.ty
             && !enums.iter().any(|(n, _)| *n == name)
         {
@@ -405,45 +433,48 @@ fn enumeration_items(w: &mut Writer<Vec<u8>>, items: &[(&str, &str)]) -> io::Res
     Ok(())
 }
 
-fn render(guid: &str, version: &str) -> String {
+fn render(t: &ModelTable, guid: &str, version: &str) -> String {
     document(|w| {
-        let root = root_attributes("2.0", ("guid", guid), version);
+        let root = root_attributes(t, "2.0", ("guid", guid), version);
         nested(w, "fmiModelDescription", &root, |w| {
-            cosimulation(w)?;
-            unit_definitions(w, &[], &[])?;
-            type_definitions(w)?;
+            cosimulation(t, w)?;
+            unit_definitions(t, w, &[], &[])?;
+            type_definitions(t, w)?;
             log_categories(w, str::to_string)?;
             default_experiment(w)?;
-            model_variables(w)?;
-            model_structure(w)
+            model_variables(t, w)?;
+            model_structure(t, w)
         })
     })
 }
 
-fn cosimulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let t = || "true".to_string();
+fn cosimulation(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let tr = || "true".to_string();
     let f = || "false".to_string();
     let attrs: Attrs = vec![
-        ("modelIdentifier", "FlexPlate".into()),
+        ("modelIdentifier", t.model_identifier.into()),
         ("needsExecutionTool", f()),
-        ("canHandleVariableCommunicationStepSize", t()),
+        ("canHandleVariableCommunicationStepSize", tr()),
         // fmi2SetRealInputDerivatives, order 1: inputs are ramped linearly over a step.
-        ("canInterpolateInputs", t()),
+        ("canInterpolateInputs", tr()),
         ("maxOutputDerivativeOrder", "0".into()),
         ("canRunAsynchronuously", f()),
         ("canBeInstantiatedOnlyOncePerProcess", f()),
-        ("canNotUseMemoryManagementFunctions", t()),
-        ("canGetAndSetFMUstate", t()),
-        ("canSerializeFMUstate", t()),
-        // Exact partial derivatives of the outputs with respect to the inputs.
-        ("providesDirectionalDerivative", t()),
+        ("canNotUseMemoryManagementFunctions", tr()),
+        ("canGetAndSetFMUstate", tr()),
+        ("canSerializeFMUstate", tr()),
+        // FlexPlate: exact partial derivatives of the outputs with respect to the inputs.
+        (
+            "providesDirectionalDerivative",
+            t.provides_directional_derivatives.to_string(),
+        ),
     ];
     empty(w, "CoSimulation", &attrs)
 }
 
-fn type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn type_definitions(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     nested(w, "TypeDefinitions", &vec![], |w| {
-        for (name, items) in enumerations() {
+        for (name, items) in enumerations(t) {
             nested(w, "SimpleType", &vec![("name", name.to_string())], |w| {
                 nested(w, "Enumeration", &vec![], |w| enumeration_items(w, items))
             })?;
@@ -452,9 +483,9 @@ fn type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     })
 }
 
-fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn model_variables(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     nested(w, "ModelVariables", &vec![], |w| {
-        for (vr, v) in VARIABLES.iter().enumerate() {
+        for (vr, v) in t.variables.iter().enumerate() {
             check_type(v);
             let (causality, variability, initial) = kind_of(v);
             let mut attrs: Attrs = vec![
@@ -490,20 +521,21 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     })
 }
 
-fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let inputs = indices(|v| v.causality == Causality::Input);
+fn model_structure(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let inputs = indices(t, |v| v.causality == Causality::Input);
     // At initialization the knowns are the inputs and the parameters (initial="exact"): the
     // rigid-body part of the root loads depends on the geometry and density, the elastic part
     // on the discretization.
-    let knowns_at_init =
-        indices(|v| matches!(v.causality, Causality::Input | Causality::Parameter));
-    let outputs = outputs();
+    let knowns_at_init = indices(t, |v| {
+        matches!(v.causality, Causality::Input | Causality::Parameter)
+    });
+    let outputs = outputs(t);
     // Outputs list the inputs a feedthrough output depends on; InitialUnknowns the knowns at
     // initialization. Deflections and strain energy depend on neither (they start at zero).
     let unknowns = |w: &mut Writer<Vec<u8>>, element: &str, knowns: &str| {
         nested(w, element, &vec![], |w| {
             for (i, v) in &outputs {
-                let deps = if feeds_through(v) { knowns } else { "" };
+                let deps = if feeds_through(t, v) { knowns } else { "" };
                 empty(
                     w,
                     "Unknown",

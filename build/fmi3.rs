@@ -10,60 +10,52 @@
 //! structural parameters (FMI 3.0 §2.4.7.2 "Array variables and structural parameters": one
 //! referenced by a `<Dimension>` is a `<UInt64>` with start > 0).
 
-use super::capabilities::{
-    PARAMETER_ONLY_AT_INIT_PREFIX, PROVIDES_ADJOINT_DERIVATIVES, PROVIDES_DIRECTIONAL_DERIVATIVES,
-    TIME_VALUE_REFERENCE,
-};
+use super::capabilities::TIME_VALUE_REFERENCE;
 use super::table::{
-    ARRAYS, ArrayVariable, Causality, Dimension, VARIABLES, VarType, Variable,
-    array_value_reference, index_of, is_structural,
+    ArrayVariable, Causality, Dependence, Dimension, ModelTable, VarType, Variable,
 };
 use super::{
-    Attrs, check_type, default_experiment, document, empty, enumeration_items, enumerations,
-    feeds_through, kind_of, log_categories, nested, outputs, push_bounds, push_start,
+    Attrs, check_type, default_experiment, dependence, document, empty, enumeration_items,
+    enumerations, kind_of, log_categories, nested, outputs, push_bounds, push_start,
     root_attributes, rows, unit_definitions,
 };
 use quick_xml::Writer;
 use std::io;
 
 /// Value references (space-separated) of the rows matching `pred`.
-fn value_references(pred: impl Fn(&Variable) -> bool) -> String {
-    rows(0, pred)
+fn value_references(t: &ModelTable, pred: impl Fn(&Variable) -> bool) -> String {
+    rows(t, 0, pred)
 }
 
-pub fn render(token: &str, version: &str) -> String {
+pub fn render(t: &ModelTable, token: &str, version: &str) -> String {
     document(|w| {
-        let root = root_attributes("3.0", ("instantiationToken", token), version);
+        let root = root_attributes(t, "3.0", ("instantiationToken", token), version);
         nested(w, "fmiModelDescription", &root, |w| {
-            cosimulation(w)?;
+            cosimulation(t, w)?;
             // "s" first: the unit of the independent variable.
-            let array_units: Vec<&'static str> = ARRAYS.iter().map(|a| a.unit).collect();
-            unit_definitions(w, &["s"], &array_units)?;
-            type_definitions(w)?;
+            let array_units: Vec<&'static str> = t.arrays.iter().map(|a| a.unit).collect();
+            unit_definitions(t, w, &["s"], &array_units)?;
+            type_definitions(t, w)?;
             log_categories(w, |description| description.replace("fmi2", "fmi3"))?;
             default_experiment(w)?;
-            model_variables(w)?;
-            model_structure(w)
+            model_variables(t, w)?;
+            model_structure(t, w)
         })
     })
 }
 
-fn cosimulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn cosimulation(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     let b = |v: bool| v.to_string();
+    // The adjoint derivatives are built from the directional ones.
+    let derivatives = t.provides_directional_derivatives;
     let attrs: Attrs = vec![
-        ("modelIdentifier", "FlexPlate".into()),
+        ("modelIdentifier", t.model_identifier.into()),
         ("needsExecutionTool", b(false)),
         ("canBeInstantiatedOnlyOncePerProcess", b(false)),
         ("canGetAndSetFMUState", b(true)),
         ("canSerializeFMUState", b(true)),
-        (
-            "providesDirectionalDerivatives",
-            b(PROVIDES_DIRECTIONAL_DERIVATIVES),
-        ),
-        (
-            "providesAdjointDerivatives",
-            b(PROVIDES_ADJOINT_DERIVATIVES),
-        ),
+        ("providesDirectionalDerivatives", b(derivatives)),
+        ("providesAdjointDerivatives", b(derivatives)),
         ("canHandleVariableCommunicationStepSize", b(true)),
         ("maxOutputDerivativeOrder", "0".into()),
         // No Event Mode: fmi3DoStep never asks for event handling.
@@ -72,9 +64,9 @@ fn cosimulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     empty(w, "CoSimulation", &attrs)
 }
 
-fn type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn type_definitions(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     nested(w, "TypeDefinitions", &vec![], |w| {
-        for (name, items) in enumerations() {
+        for (name, items) in enumerations(t) {
             nested(
                 w,
                 "EnumerationType",
@@ -86,7 +78,7 @@ fn type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     })
 }
 
-fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+fn model_variables(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     nested(w, "ModelVariables", &vec![], |w| {
         empty(
             w,
@@ -100,7 +92,7 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 ("unit", "s".into()),
             ],
         )?;
-        for (vr, v) in VARIABLES.iter().enumerate() {
+        for (vr, v) in t.variables.iter().enumerate() {
             check_type(v);
             let (mut causality, variability, initial) = kind_of(v);
             let mut element = match v.ty {
@@ -109,7 +101,7 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 VarType::Boolean => "Boolean",
                 VarType::Enumeration(..) => "Enumeration",
             };
-            if is_structural(v.name) {
+            if t.is_structural(v.name) {
                 check_structural(v);
                 // FMI 3.0 table of `initial`: fixed structural parameters allow only "exact"
                 // (the default, written like the other parameters'); it also makes them knowns
@@ -135,8 +127,8 @@ fn model_variables(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             push_start(v, &mut attrs);
             empty(w, element, &attrs)?;
         }
-        for (i, a) in ARRAYS.iter().enumerate() {
-            array_variable(w, array_value_reference(i), a)?;
+        for (i, a) in t.arrays.iter().enumerate() {
+            array_variable(t, w, t.array_value_reference(i), a)?;
         }
         Ok(())
     })
@@ -161,7 +153,12 @@ fn check_structural(v: &Variable) {
 
 /// An array output: a `<Float64>` with one `<Dimension>` per dimension, in order, either bound
 /// to a structural parameter (by its value reference) or of fixed size.
-fn array_variable(w: &mut Writer<Vec<u8>>, vr: u32, a: &ArrayVariable) -> io::Result<()> {
+fn array_variable(
+    t: &ModelTable,
+    w: &mut Writer<Vec<u8>>,
+    vr: u32,
+    a: &ArrayVariable,
+) -> io::Result<()> {
     let mut attrs: Attrs = vec![
         ("name", a.name.to_string()),
         ("valueReference", vr.to_string()),
@@ -177,7 +174,7 @@ fn array_variable(w: &mut Writer<Vec<u8>>, vr: u32, a: &ArrayVariable) -> io::Re
         for d in a.dimensions {
             let attr = match *d {
                 Dimension::Parameter(name) => {
-                    let Some(row) = index_of(name) else {
+                    let Some(row) = t.index_of(name) else {
                         panic!(
                             "build.rs: dimension \"{name}\" of array \"{}\" is not in the table",
                             a.name
@@ -198,21 +195,24 @@ fn array_variable(w: &mut Writer<Vec<u8>>, vr: u32, a: &ArrayVariable) -> io::Re
     })
 }
 
-fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let inputs = value_references(|v| v.causality == Causality::Input);
+fn model_structure(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let inputs = value_references(t, |v| v.causality == Causality::Input);
     // At initialization the knowns are the inputs and the variables with initial="exact"
     // (FMI 3.0 §2.4.8 Model Structure): every parameter of the table, the structural parameters
     // (n_elements_length/width, causality="structuralParameter", initial="exact") included, so
     // these lists keep them. (At communication points the knowns would be the parameters with
     // causality="parameter" only, but no Output lists a parameter.)
-    let parameters = value_references(|v| v.causality == Causality::Parameter);
-    let knowns_at_init =
-        value_references(|v| matches!(v.causality, Causality::Input | Causality::Parameter));
-    let outputs = outputs();
+    let parameters = value_references(t, |v| v.causality == Causality::Parameter);
+    let knowns_at_init = value_references(t, |v| {
+        matches!(v.causality, Causality::Input | Causality::Parameter)
+    });
+    let outputs = outputs(t);
     // The array outputs follow the rows' value references. They are functions of the
     // displacement state alone (no feedthrough), and the plate starts at rest, so they depend
     // on no known in either list.
-    let arrays: Vec<u32> = (0..ARRAYS.len()).map(array_value_reference).collect();
+    let arrays: Vec<u32> = (0..t.arrays.len())
+        .map(|i| t.array_value_reference(i))
+        .collect();
     let array_unknowns = |w: &mut Writer<Vec<u8>>, element: &str| -> io::Result<()> {
         for vr in &arrays {
             empty(
@@ -229,10 +229,9 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     nested(w, "ModelStructure", &vec![], |w| {
         // In Step Mode the feedthrough outputs depend on the inputs, the rest on the state.
         for (vr, v) in &outputs {
-            let deps = if feeds_through(v) {
-                inputs.as_str()
-            } else {
-                ""
+            let deps = match dependence(t, v) {
+                Dependence::Feedthrough => inputs.as_str(),
+                Dependence::State | Dependence::StateParametersAtInit => "",
             };
             empty(
                 w,
@@ -248,12 +247,10 @@ fn model_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         // whatever the knowns, the tip position is the geometry and the mount, and the root
         // loads depend on everything.
         for (vr, v) in &outputs {
-            let deps = if feeds_through(v) {
-                knowns_at_init.as_str()
-            } else if v.name.starts_with(PARAMETER_ONLY_AT_INIT_PREFIX) {
-                parameters.as_str()
-            } else {
-                ""
+            let deps = match dependence(t, v) {
+                Dependence::Feedthrough => knowns_at_init.as_str(),
+                Dependence::StateParametersAtInit => parameters.as_str(),
+                Dependence::State => "",
             };
             empty(
                 w,

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the release library and packages target/fmu/FlexPlate.fmu (FMI 2.0) and
 # target/fmu/FlexPlate-fmi3.fmu (FMI 3.0) around the same stripped library, which exports both
-# APIs (see packaging/packager).
+# APIs (see packaging/packager), and FlexSpacecraft.fmu / FlexSpacecraft-fmi3.fmu around it too
+# (the library exports both models; the GUID or instantiationToken picks one).
 # Honours CARGO_TARGET_DIR. Usage: packaging/build_fmu.sh
 #
 # The FMU ships the library stripped: the release profile keeps debug info for the benches and
@@ -32,3 +33,11 @@ objcopy --strip-all --add-gnu-debuglink="$out/FlexPlate.so.debug" \
     --model-description "$root/modelDescription/fmi3/modelDescription.xml" \
     --documentation "$root/packaging/documentation" \
     --output "$out/FlexPlate-fmi3.fmu"
+# FlexSpacecraft: the same library, named FlexSpacecraft.so by the packager (its modelIdentifier).
+for fmi in "" fmi3; do
+    "$target/release/flexplate-packager" \
+        --library "$out/FlexPlate.so" \
+        --model-description "$root/modelDescription/flexspacecraft/${fmi:+$fmi/}modelDescription.xml" \
+        --documentation "$root/packaging/documentation-flexspacecraft" \
+        --output "$out/FlexSpacecraft${fmi:+-$fmi}.fmu"
+done

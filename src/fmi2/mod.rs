@@ -23,13 +23,17 @@
 pub mod ffi;
 
 use crate::slave::log::{Logger, Severity};
-use crate::slave::{self, CallResult, Failure, Fault, Names, Outcome, Slave};
+use crate::slave::{self, AnySlave, CallResult, Failure, Fault, Names, Outcome, Slave};
 use crate::variables::{VarType, Variable};
 
-/// The GUID of this build, rendered by build.rs into modelDescription.xml.
+/// The GUID of FlexPlate in this build, rendered by build.rs into modelDescription.xml.
 pub const GUID: &str = env!("FLEXPLATE_GUID");
-/// `modelIdentifier`: the name of the shared library and the prefix-free symbol set.
+/// FlexPlate's `modelIdentifier`: the name of the shared library and the prefix-free symbol set.
 pub const MODEL_IDENTIFIER: &str = "FlexPlate";
+/// The GUID of FlexSpacecraft in this build (modelDescription/flexspacecraft/modelDescription.xml).
+pub const SPACECRAFT_GUID: &str = env!("FLEXSPACECRAFT_GUID");
+/// FlexSpacecraft's `modelIdentifier` (the same library, under that name in its FMU).
+pub const SPACECRAFT_MODEL_IDENTIFIER: &str = "FlexSpacecraft";
 
 /// fmi2Status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -219,14 +223,15 @@ fn check_access(v: &Variable, want: Access) -> CallResult<()> {
     }
 }
 
-/// One FMI 2 instance: the slave and what FMI 2 adds to it.
+/// One FMI 2 instance: the slave (of the model its GUID names) and what FMI 2 adds to it.
 pub struct Instance {
-    slave: Slave,
+    slave: AnySlave,
 }
 
 impl Instance {
-    /// fmi2Instantiate: checks the GUID and the interface type. On refusal the reason is
-    /// logged (always, as an error) and returned.
+    /// fmi2Instantiate: checks the GUID, which picks the model (FlexPlate or FlexSpacecraft),
+    /// and the interface type. On refusal the reason is logged (always, as an error) and
+    /// returned.
     pub fn new(
         name: &str,
         fmu_type: i32,
@@ -239,20 +244,29 @@ impl Instance {
             logger.log(Severity::Error, &msg);
             Err(msg)
         };
-        if guid != GUID {
-            return refuse(format!(
-                "wrong GUID {guid}: this binary belongs to the modelDescription.xml with guid {GUID}"
-            ));
-        }
+        let model = match guid {
+            GUID => MODEL_IDENTIFIER,
+            SPACECRAFT_GUID => SPACECRAFT_MODEL_IDENTIFIER,
+            _ => {
+                return refuse(format!(
+                    "wrong GUID {guid}: this binary belongs to the modelDescription.xml with guid \
+                     {GUID} (FlexPlate) or {SPACECRAFT_GUID} (FlexSpacecraft)"
+                ));
+            }
+        };
         if fmu_type != FMI2_CO_SIMULATION {
             return refuse(format!(
-                "fmuType {fmu_type} requested, but FlexPlate is a Co-Simulation FMU only \
+                "fmuType {fmu_type} requested, but {model} is a Co-Simulation FMU only \
                  (fmuType {FMI2_CO_SIMULATION})"
             ));
         }
-        Ok(Instance {
-            slave: Slave::new(&NAMES, name, resource_location, logger),
-        })
+        let slave: AnySlave = if guid == GUID {
+            Slave::<crate::Plate>::new(&NAMES, name, resource_location, logger).into()
+        } else {
+            Slave::<crate::spacecraft::Spacecraft>::new(&NAMES, name, resource_location, logger)
+                .into()
+        };
+        Ok(Instance { slave })
     }
 
     pub fn name(&self) -> &str {
@@ -402,7 +416,10 @@ impl Instance {
     }
 
     pub fn model_exchange(&mut self) -> CallResult {
-        fail("FlexPlate is a Co-Simulation FMU; Model Exchange functions are not supported")
+        fail(format!(
+            "{} is a Co-Simulation FMU; Model Exchange functions are not supported",
+            self.slave.table().model_identifier
+        ))
     }
 
     // ---- status ------------------------------------------------------------------------

@@ -39,16 +39,16 @@ pub mod ffi;
 pub mod capabilities;
 
 use crate::slave::log::{Logger, Severity};
-use crate::slave::values::array_of;
-use crate::slave::{self, CallResult, Failure, Fault, Names, Outcome, Slave};
-use crate::variables::{ArrayVariable, Causality, VARIABLES, VarType, Variable, is_structural};
-use capabilities::{
-    FEEDTHROUGH_PREFIX, PARAMETER_ONLY_AT_INIT_PREFIX, PROVIDES_ADJOINT_DERIVATIVES,
-    PROVIDES_DIRECTIONAL_DERIVATIVES, STATE_ONLY_OUTPUTS, TIME_VALUE_REFERENCE,
-};
+use crate::slave::{self, AnySlave, CallResult, Failure, Fault, Names, Outcome, Slave};
+use crate::variables::{ArrayVariable, Causality, Dependence, ModelTable, VarType, Variable};
+use capabilities::TIME_VALUE_REFERENCE;
 
-/// The instantiationToken of this build, rendered by build.rs into the FMI 3 description.
+/// FlexPlate's instantiationToken in this build, rendered by build.rs into its FMI 3
+/// description.
 pub const INSTANTIATION_TOKEN: &str = env!("FLEXPLATE_FMI3_TOKEN");
+/// FlexSpacecraft's instantiationToken in this build
+/// (modelDescription/flexspacecraft/fmi3/modelDescription.xml).
+pub const SPACECRAFT_INSTANTIATION_TOKEN: &str = env!("FLEXSPACECRAFT_FMI3_TOKEN");
 
 /// fmi3Status. FMI 3 has no fmi2Pending.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -225,32 +225,33 @@ pub enum Type {
 enum Var {
     Time,
     Row(u32, &'static Variable),
-    /// Index in `variables::ARRAYS`.
+    /// Index in the table's arrays.
     Array(usize, &'static ArrayVariable),
 }
 
-fn lookup(vr: u32) -> CallResult<Var> {
+fn lookup(t: &ModelTable, vr: u32) -> CallResult<Var> {
     if vr == TIME_VALUE_REFERENCE {
         return Ok(Var::Time);
     }
-    if let Some(v) = VARIABLES.get(vr as usize) {
+    if let Some(v) = t.variables.get(vr as usize) {
         return Ok(Var::Row(vr, v));
     }
-    match array_of(vr) {
+    let index = vr.checked_sub(t.array_value_reference(0));
+    match index.and_then(|i| t.arrays.get(i as usize).map(|a| (i as usize, a))) {
         Some((index, a)) => Ok(Var::Array(index, a)),
         None => fail(format!(
             "unknown value reference {vr} (this FMU has 0..{}, and {TIME_VALUE_REFERENCE} for time)",
-            VARIABLES.len() + crate::variables::ARRAYS.len() - 1
+            t.variables.len() + t.arrays.len() - 1
         )),
     }
 }
 
 /// The type name of a variable in the FMI 3 description and the type it is accessed with.
-fn type_of(var: Var) -> (&'static str, Type) {
+fn type_of(t: &ModelTable, var: Var) -> (&'static str, Type) {
     match var {
         Var::Time | Var::Array(..) => ("Float64", Type::Float64),
         // A structural parameter sizes an array: FMI 3.0 makes it UInt64.
-        Var::Row(_, v) if is_structural(v.name) => ("UInt64", Type::UInt64),
+        Var::Row(_, v) if t.is_structural(v.name) => ("UInt64", Type::UInt64),
         Var::Row(_, v) => match v.ty {
             VarType::Real => ("Float64", Type::Float64),
             VarType::Integer => ("Int32", Type::Int32),
@@ -269,11 +270,11 @@ fn name_of(var: Var) -> &'static str {
 }
 
 /// Checks that every value reference exists and is accessed with `want`; the variables.
-fn typed(vrs: &[u32], want: Type) -> CallResult<Vec<Var>> {
+fn typed(t: &ModelTable, vrs: &[u32], want: Type) -> CallResult<Vec<Var>> {
     vrs.iter()
         .map(|&vr| {
-            let var = lookup(vr)?;
-            let (declared, access) = type_of(var);
+            let var = lookup(t, vr)?;
+            let (declared, access) = type_of(t, var);
             if access != want {
                 let with = match access {
                     Type::Int64 => "fmi3GetInt64/fmi3SetInt64".to_string(),
@@ -301,9 +302,10 @@ fn check_counts(n_vrs: usize, n_values: usize) -> CallResult<()> {
     Ok(())
 }
 
-/// One FMI 3 Co-Simulation instance: the slave and FMI 3's state machine over it.
+/// One FMI 3 Co-Simulation instance: the slave (of the model its token names) and FMI 3's
+/// state machine over it.
 pub struct Instance {
-    slave: Slave,
+    slave: AnySlave,
     phase: Phase,
 }
 
@@ -334,30 +336,38 @@ impl Instance {
             return refuse("instanceName is NULL or blank (FMI 3.0 §2.3.1)".into());
         };
         let token = token.unwrap_or("(NULL)");
-        if token != INSTANTIATION_TOKEN {
-            return refuse(format!(
-                "wrong instantiationToken {token}: this binary belongs to the FMI 3 \
-                 modelDescription.xml with instantiationToken {INSTANTIATION_TOKEN}"
-            ));
-        }
+        let model = match token {
+            INSTANTIATION_TOKEN => "FlexPlate",
+            SPACECRAFT_INSTANTIATION_TOKEN => "FlexSpacecraft",
+            _ => {
+                return refuse(format!(
+                    "wrong instantiationToken {token}: this binary belongs to the FMI 3 \
+                     modelDescription.xml with instantiationToken {INSTANTIATION_TOKEN} \
+                     (FlexPlate) or {SPACECRAFT_INSTANTIATION_TOKEN} (FlexSpacecraft)"
+                ));
+            }
+        };
         if requests.event_mode_used {
-            return refuse(
-                "eventModeUsed = true, but FlexPlate has no Event Mode (hasEventMode=\"false\")"
-                    .into(),
-            );
+            return refuse(format!(
+                "eventModeUsed = true, but {model} has no Event Mode (hasEventMode=\"false\")"
+            ));
         }
         if requests.n_required_intermediate_variables > 0 {
             return refuse(format!(
-                "{} requiredIntermediateVariables, but FlexPlate provides no intermediate update \
+                "{} requiredIntermediateVariables, but {model} provides no intermediate update \
                  (no variable has intermediateUpdate=\"true\")",
                 requests.n_required_intermediate_variables
             ));
         }
-        let slave = Slave::new(&NAMES, name, resource_path, logger);
+        let slave: AnySlave = if token == INSTANTIATION_TOKEN {
+            Slave::<crate::Plate>::new(&NAMES, name, resource_path, logger).into()
+        } else {
+            Slave::<crate::spacecraft::Spacecraft>::new(&NAMES, name, resource_path, logger).into()
+        };
         slave.event(|| {
             format!(
                 "fmi3InstantiateCoSimulation: FMI 3.0 Co-Simulation, instantiationToken \
-                 {INSTANTIATION_TOKEN}, earlyReturnAllowed = {} (fmi3DoStep never returns early)",
+                 {token}, earlyReturnAllowed = {} (fmi3DoStep never returns early)",
                 requests.early_return_allowed
             )
         });
@@ -511,7 +521,7 @@ impl Instance {
     }
 
     pub fn get_float64(&mut self, vrs: &[u32], values: &mut [f64]) -> CallResult {
-        let vars = typed(vrs, Type::Float64)?;
+        let vars = typed(self.slave.table(), vrs, Type::Float64)?;
         self.check_values(&vars, values.len())?;
         if vars.iter().all(|v| matches!(v, Var::Row(..))) {
             return self
@@ -556,8 +566,9 @@ impl Instance {
     /// right after instantiation (fmpy 0.3's simulate_fmu does, and never enters
     /// Configuration Mode); the arrays are resized when the plate is built.
     fn settable(&self, vars: &[Var]) -> CallResult<()> {
+        let t = self.slave.table();
         for var in vars {
-            let structural = matches!(var, Var::Row(_, v) if is_structural(v.name));
+            let structural = matches!(var, Var::Row(_, v) if t.is_structural(v.name));
             if let Var::Array(_, a) = var {
                 return fail(format!("{} is an output and cannot be set", a.name));
             }
@@ -580,7 +591,7 @@ impl Instance {
     }
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
-        let vars = typed(vrs, Type::Float64)?;
+        let vars = typed(self.slave.table(), vrs, Type::Float64)?;
         if vars.iter().any(|v| matches!(v, Var::Time)) {
             return fail("time is the independent variable and cannot be set (FMI 3.0 §2.4.7.4)");
         }
@@ -591,14 +602,14 @@ impl Instance {
 
     pub fn get_int32(&mut self, vrs: &[u32], values: &mut [i32]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        typed(vrs, Type::Int32)?;
+        typed(self.slave.table(), vrs, Type::Int32)?;
         self.slave
             .get_values(vrs, Self::checked, |k, v| values[k] = v as i32)
     }
 
     pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        self.settable(&typed(vrs, Type::Int32)?)?;
+        self.settable(&typed(self.slave.table(), vrs, Type::Int32)?)?;
         let values: Vec<f64> = values.iter().map(|&v| v as f64).collect();
         self.slave.set_values(vrs, &values, Self::checked)
     }
@@ -606,7 +617,7 @@ impl Instance {
     /// The structural parameters (FMI 3.0 declares them UInt64).
     pub fn get_uint64(&mut self, vrs: &[u32], values: &mut [u64]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        typed(vrs, Type::UInt64)?;
+        typed(self.slave.table(), vrs, Type::UInt64)?;
         self.slave
             .get_values(vrs, Self::checked, |k, v| values[k] = v as u64)
     }
@@ -615,7 +626,7 @@ impl Instance {
     /// integer); within them the plate's validation at fmi3ExitInitializationMode applies.
     pub fn set_uint64(&mut self, vrs: &[u32], values: &[u64]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        let vars = typed(vrs, Type::UInt64)?;
+        let vars = typed(self.slave.table(), vrs, Type::UInt64)?;
         self.settable(&vars)?;
         let mut wide = Vec::with_capacity(values.len());
         for (&v, var) in values.iter().zip(&vars) {
@@ -637,14 +648,14 @@ impl Instance {
     /// Enumerations (FMI 3 accesses them with fmi3GetInt64).
     pub fn get_int64(&mut self, vrs: &[u32], values: &mut [i64]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        typed(vrs, Type::Int64)?;
+        typed(self.slave.table(), vrs, Type::Int64)?;
         self.slave
             .get_values(vrs, Self::checked, |k, v| values[k] = v as i32 as i64)
     }
 
     pub fn set_int64(&mut self, vrs: &[u32], values: &[i64]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        let vars = typed(vrs, Type::Int64)?;
+        let vars = typed(self.slave.table(), vrs, Type::Int64)?;
         self.settable(&vars)?;
         let mut narrow = Vec::with_capacity(values.len());
         for (&v, var) in values.iter().zip(&vars) {
@@ -663,14 +674,14 @@ impl Instance {
 
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        typed(vrs, Type::Boolean)?;
+        typed(self.slave.table(), vrs, Type::Boolean)?;
         self.slave
             .get_values(vrs, Self::checked, |k, v| values[k] = v != 0.0)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
-        self.settable(&typed(vrs, Type::Boolean)?)?;
+        self.settable(&typed(self.slave.table(), vrs, Type::Boolean)?)?;
         let values: Vec<f64> = values.iter().map(|&b| b as i32 as f64).collect();
         self.slave.set_values(vrs, &values, Self::checked)
     }
@@ -678,7 +689,7 @@ impl Instance {
     /// A type without variables (Float32, the other integers, String, Binary, Clock): only the
     /// empty call succeeds; any value reference is refused, naming its type.
     pub fn no_variables_of(&mut self, vrs: &[u32], ty: Type) -> CallResult {
-        typed(vrs, ty)?;
+        typed(self.slave.table(), vrs, ty)?;
         Ok(Outcome::Ok)
     }
 
@@ -687,7 +698,8 @@ impl Instance {
     /// The dependencies of an output as the description declares them: `<InitialUnknown>`'s
     /// before fmi3ExitInitializationMode, `<Output>`'s after.
     fn dependencies(&self, vr: u32) -> CallResult<Vec<u32>> {
-        let v = match lookup(vr)? {
+        let t = self.slave.table();
+        let v = match lookup(t, vr)? {
             Var::Row(_, v) => v,
             // A function of the state alone (dependencies=""), zero at rest.
             Var::Array(..) => return Ok(Vec::new()),
@@ -700,21 +712,23 @@ impl Instance {
             ));
         }
         let rows = |pred: &dyn Fn(&Variable) -> bool| -> Vec<u32> {
-            (0..VARIABLES.len() as u32)
-                .filter(|&i| pred(&VARIABLES[i as usize]))
+            (0..t.variables.len() as u32)
+                .filter(|&i| pred(&t.variables[i as usize]))
                 .collect()
         };
         let initializing = matches!(self.phase, Phase::Instantiated | Phase::InitializationMode);
-        let feeds_through = v.name.starts_with(FEEDTHROUGH_PREFIX);
-        debug_assert!(feeds_through != STATE_ONLY_OUTPUTS.contains(&v.name));
-        Ok(if feeds_through && initializing {
-            rows(&|w| matches!(w.causality, Causality::Input | Causality::Parameter))
-        } else if feeds_through {
-            rows(&|w| w.causality == Causality::Input)
-        } else if initializing && v.name.starts_with(PARAMETER_ONLY_AT_INIT_PREFIX) {
-            rows(&|w| w.causality == Causality::Parameter)
-        } else {
-            Vec::new()
+        let Some(dependence) = t.dependence_of(v.name) else {
+            unreachable!("every output is classified (build.rs checks it)")
+        };
+        Ok(match dependence {
+            Dependence::Feedthrough if initializing => {
+                rows(&|w| matches!(w.causality, Causality::Input | Causality::Parameter))
+            }
+            Dependence::Feedthrough => rows(&|w| w.causality == Causality::Input),
+            Dependence::StateParametersAtInit if initializing => {
+                rows(&|w| w.causality == Causality::Parameter)
+            }
+            Dependence::State | Dependence::StateParametersAtInit => Vec::new(),
         })
     }
 
@@ -761,8 +775,9 @@ impl Instance {
 
     /// The unknowns must be outputs and the knowns inputs (FMI 3's `time` is neither).
     fn check_derivative_variables(&self, unknowns: &[u32], knowns: &[u32]) -> CallResult<()> {
+        let t = self.slave.table();
         for &vr in unknowns {
-            match lookup(vr)? {
+            match lookup(t, vr)? {
                 Var::Row(_, v) if v.causality == Causality::Output => {}
                 Var::Array(_, a) => {
                     return fail(format!(
@@ -776,7 +791,7 @@ impl Instance {
             }
         }
         for &vr in knowns {
-            if !matches!(lookup(vr)?, Var::Row(_, v) if v.causality == Causality::Input) {
+            if !matches!(lookup(t, vr)?, Var::Row(_, v) if v.causality == Causality::Input) {
                 return fail(format!("known {vr} is not an input"));
             }
         }
@@ -808,10 +823,12 @@ impl Instance {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> CallResult {
-        if !PROVIDES_DIRECTIONAL_DERIVATIVES {
-            return fail(
-                "directional derivatives are not provided (providesDirectionalDerivatives=\"false\")",
-            );
+        if !self.slave.table().provides_directional_derivatives {
+            return fail(format!(
+                "{} does not provide directional derivatives \
+                 (providesDirectionalDerivatives=\"false\")",
+                self.slave.table().model_identifier
+            ));
         }
         if seed.len() != knowns.len() || sensitivity.len() != unknowns.len() {
             return fail(format!(
@@ -835,10 +852,11 @@ impl Instance {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> CallResult {
-        if !PROVIDES_ADJOINT_DERIVATIVES {
-            return fail(
-                "adjoint derivatives are not provided (providesAdjointDerivatives=\"false\")",
-            );
+        if !self.slave.table().provides_directional_derivatives {
+            return fail(format!(
+                "{} does not provide adjoint derivatives (providesAdjointDerivatives=\"false\")",
+                self.slave.table().model_identifier
+            ));
         }
         if seed.len() != unknowns.len() || sensitivity.len() != knowns.len() {
             return fail(format!(
@@ -864,17 +882,18 @@ impl Instance {
 
     /// The reason a function this FMU does not provide is refused.
     pub fn refuse(&mut self, why: Refusal) -> CallResult {
+        let model = self.slave.table().model_identifier;
         fail(match why {
-            Refusal::ModelExchange => {
-                "FlexPlate is a Co-Simulation FMU; Model Exchange functions are not supported"
-            }
-            Refusal::EventMode => {
-                "FlexPlate has no Event Mode (hasEventMode=\"false\"; instantiate with \
+            Refusal::ModelExchange => format!(
+                "{model} is a Co-Simulation FMU; Model Exchange functions are not supported"
+            ),
+            Refusal::EventMode => format!(
+                "{model} has no Event Mode (hasEventMode=\"false\"; instantiate with \
                  eventModeUsed = false): after fmi3ExitInitializationMode it is in Step Mode"
-            }
-            Refusal::Clocks => "FlexPlate has no clocks",
+            ),
+            Refusal::Clocks => format!("{model} has no clocks"),
             Refusal::ScheduledExecution => {
-                "FlexPlate is not a Scheduled Execution FMU; it has no model partitions"
+                format!("{model} is not a Scheduled Execution FMU; it has no model partitions")
             }
         })
     }

@@ -31,19 +31,22 @@
 //! - Messages ([`log`]) that name a function of the standard take its name from the ABI
 //!   layer's [`Names`], so each API words them in its own terms.
 
+pub mod flexplate;
+pub mod flexspacecraft;
 pub mod log;
+pub mod models;
 pub mod state;
 pub mod values;
 
+use crate::Plate;
 use crate::error::Error;
-use crate::hub::HubMotion;
-use crate::model::{Outputs, Plate, Snapshot};
-use crate::params::Params;
-use crate::variables::{ARRAYS, Variable};
+use crate::spacecraft::Spacecraft;
+use crate::variables::{ModelTable, Variable};
 use log::{Logger, Severity};
+pub use models::Model;
 use state::{FmuState, SavedPhase, States, blob};
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use values::{START_INPUTS, Slot, lookup};
+use values::{Slot, lookup_in};
 
 /// How a failed call failed; the ABI layer logs the message (prefixed with the function name)
 /// and returns its status of the same name.
@@ -167,18 +170,18 @@ pub enum Failure {
 /// the slave in the layer's instance; `function` names the call (only evaluated to log).
 pub fn guard<I, T>(
     instance: &mut I,
-    slave: fn(&mut I) -> &mut Slave,
+    slave: fn(&mut I) -> &mut AnySlave,
     function: impl Fn() -> String,
     body: impl FnOnce(&mut I) -> CallResult<T>,
 ) -> Result<T, Failure> {
-    if slave(instance).poisoned {
+    if slave(instance).poisoned() {
         let s = slave(instance);
         s.log(
             Severity::Error,
             &format!(
                 "{}: the instance is unusable after a fatal error; only {} is allowed",
                 function(),
-                s.names.free_instance
+                s.names().free_instance
             ),
         );
         return Err(Failure::Unusable);
@@ -196,7 +199,7 @@ pub fn guard<I, T>(
         FaultKind::Discard => Failure::Discard,
         FaultKind::Error => Failure::Error,
         FaultKind::Fatal => {
-            s.poisoned = true;
+            s.poison();
             Failure::Fatal
         }
     })
@@ -232,8 +235,9 @@ pub enum Phase {
     Terminated,
 }
 
-/// One co-simulation slave: parameters, inputs, the plate, time, FMU states and the logger.
-pub struct Slave {
+/// One co-simulation slave of the model `M`: parameters, inputs, the model, time, FMU states
+/// and the logger.
+pub struct Slave<M: Model = Plate> {
     names: &'static Names,
     name: String,
     logger: Logger,
@@ -242,32 +246,44 @@ pub struct Slave {
     frozen: bool,
     /// After a caught panic: every call is refused ([`guard`]).
     poisoned: bool,
-    params: Params,
-    inputs: [f64; 9],
-    rates: [f64; 9],
-    /// Inputs, rates, parameters or the start time changed since the plate last saw them.
+    params: M::Params,
+    inputs: M::Inputs,
+    rates: M::Inputs,
+    /// Inputs, rates, parameters or the start time changed since the model last saw them.
     dirty: bool,
     start_time: f64,
     stop_time: Option<f64>,
     time: f64,
-    plate: Option<Plate>,
-    states: States,
+    plate: Option<M>,
+    states: States<M>,
 }
 
-impl Slave {
+/// The start values of `M`'s inputs.
+fn start_inputs<M: Model>() -> M::Inputs {
+    let mut inputs = M::Inputs::default();
+    for (v, slot) in M::TABLE.variables.iter().zip(M::SLOTS) {
+        if let Slot::Input(i) = slot {
+            inputs.as_mut()[*i] = v.start;
+        }
+    }
+    inputs
+}
+
+impl<M: Model> Slave<M> {
     /// A new instance named `name` (the ABI layer has checked its arguments).
     pub fn new(
         names: &'static Names,
         name: &str,
         resource_location: Option<&str>,
         logger: Logger,
-    ) -> Slave {
+    ) -> Self {
         logger.event(|| {
             format!(
-                "{}: instance \"{name}\" of FlexPlate {} (guid {}), resources {}",
+                "{}: instance \"{name}\" of {} {} (guid {}), resources {}",
                 names.instantiate,
+                M::TABLE.model_identifier,
                 env!("CARGO_PKG_VERSION"),
-                state::BUILD_GUID,
+                M::GUID,
                 resource_location.unwrap_or("(none)")
             )
         });
@@ -278,9 +294,9 @@ impl Slave {
             phase: Phase::Instantiated,
             frozen: false,
             poisoned: false,
-            params: Params::default(),
-            inputs: START_INPUTS,
-            rates: [0.0; 9],
+            params: M::Params::default(),
+            inputs: start_inputs::<M>(),
+            rates: M::Inputs::default(),
             dirty: true,
             start_time: 0.0,
             stop_time: None,
@@ -372,11 +388,12 @@ impl Slave {
         let warned = self.forward_warnings(self.names.exit_initialization_mode);
         self.phase = Phase::Stepping;
         self.time = self.start_time;
-        let n = self.plate.as_ref().map_or(0, |p| p.system().n());
+        let ready = self.plate.as_ref().map(|p| p.ready(self.start_time));
         self.logger.event(|| {
             format!(
-                "{}: plate ready at t = {} s, {n} generalized coordinates",
-                self.names.exit_initialization_mode, self.start_time
+                "{}: {}",
+                self.names.exit_initialization_mode,
+                ready.unwrap_or_default()
             )
         });
         Ok(Outcome::warned(warned))
@@ -395,9 +412,9 @@ impl Slave {
     pub fn reset(&mut self) -> CallResult {
         self.phase = Phase::Instantiated;
         self.frozen = false;
-        self.params = Params::default();
-        self.inputs = START_INPUTS;
-        self.rates = [0.0; 9];
+        self.params = M::Params::default();
+        self.inputs = start_inputs::<M>();
+        self.rates = M::Inputs::default();
         self.dirty = true;
         self.start_time = 0.0;
         self.stop_time = None;
@@ -414,9 +431,7 @@ impl Slave {
     /// Brings the plate up to date with the parameters, inputs and rates: before and during
     /// initialization it is (re)built when the parameters changed and put at rest at the
     /// start time; afterwards the new inputs are applied (consistent acceleration).
-    fn sync(&mut self) -> CallResult<&mut Plate> {
-        let hub = HubMotion::from_array(&self.inputs);
-        let rates = HubMotion::from_array(&self.rates);
+    fn sync(&mut self) -> CallResult<&mut M> {
         let initializing = self.initializing();
         if initializing
             && self
@@ -424,21 +439,24 @@ impl Slave {
                 .as_ref()
                 .is_none_or(|p| p.params() != &self.params)
         {
-            self.params.validate()?;
+            M::validate(&self.params)?;
             self.plate = None;
-            self.plate = Some(Plate::try_new(&self.params)?);
+            self.plate = Some(M::try_new(&self.params)?);
             self.dirty = true;
         }
         let Some(plate) = self.plate.as_mut() else {
-            return fail("the plate has not been built (internal error)");
+            return fail(format!(
+                "the {} has not been built (internal error)",
+                M::NOUN
+            ));
         };
         if self.dirty {
             if initializing {
-                plate.start_at(self.start_time, hub)?;
+                plate.start_at(self.start_time, &self.inputs)?;
             } else {
-                plate.set_hub(hub)?;
+                plate.set_inputs(&self.inputs)?;
             }
-            plate.set_rates(rates)?;
+            plate.set_rates(&self.rates)?;
             self.dirty = false;
         }
         Ok(plate)
@@ -446,14 +464,15 @@ impl Slave {
 
     /// The plate to read: brought up to date, or when frozen as it is (`what` names what
     /// could not be read before the plate was built).
-    fn plate_to_read(&mut self, what: &str) -> CallResult<&mut Plate> {
+    fn plate_to_read(&mut self, what: &str) -> CallResult<&mut M> {
         if !self.frozen {
             return self.sync();
         }
         match self.plate.as_mut() {
             Some(plate) => Ok(plate),
             None => fail(format!(
-                "no {what}: the error happened before the plate was built"
+                "no {what}: the error happened before the {} was built",
+                M::NOUN
             )),
         }
     }
@@ -487,7 +506,7 @@ impl Slave {
             return Err(self.step_fault(e));
         }
         if let Some(plate) = self.plate.as_ref() {
-            self.inputs = plate.hub().as_array();
+            self.inputs = plate.inputs();
         }
         self.time = t_end;
         Ok(Outcome::warned(warned))
@@ -520,7 +539,7 @@ impl Slave {
         let warnings = self
             .plate
             .as_mut()
-            .map(Plate::take_warnings)
+            .map(M::take_warnings)
             .unwrap_or_default();
         for w in &warnings {
             self.logger
@@ -540,19 +559,19 @@ impl Slave {
         check: impl Fn(&Variable) -> CallResult<()>,
         mut put: impl FnMut(usize, f64),
     ) -> CallResult {
-        let mut outputs: Option<Outputs> = None;
+        let mut outputs: Option<M::Outputs> = None;
         for (k, &vr) in vrs.iter().enumerate() {
-            let (v, slot) = lookup(vr)?;
+            let (v, slot) = lookup_in::<M>(vr)?;
             check(v)?;
             let value = match slot {
-                Slot::Input(i) => self.inputs[i],
-                Slot::Parameter(which) => values::parameter(&self.params, which),
+                Slot::Input(i) => self.inputs.as_ref()[i],
+                Slot::Parameter(which) => M::parameter(&self.params, which),
                 Slot::Output(which) => {
                     let o = match &outputs {
                         Some(o) => o,
                         None => outputs.insert(self.current_outputs()?),
                     };
-                    let value = values::output(o, which);
+                    let value = M::output(o, which);
                     // Finite inputs and parameters can still overflow (ω = 1e190 squares to
                     // inf): never hand out a silent NaN or inf.
                     if !value.is_finite() {
@@ -574,7 +593,7 @@ impl Slave {
     /// inputs set before the error).
     /// The number of values of the array output `ARRAYS[index]` with the current parameters.
     pub fn array_len(&self, index: usize) -> usize {
-        values::array_dimensions(&self.params, &ARRAYS[index])
+        values::array_dimensions::<M>(&self.params, &M::TABLE.arrays[index])
             .iter()
             .product()
     }
@@ -582,28 +601,25 @@ impl Slave {
     /// The values of the array output `ARRAYS[index]` (row-major, as FMI 3.0 serializes
     /// arrays) into `out`.
     pub fn get_array(&mut self, index: usize, out: &mut Vec<f64>) -> CallResult {
-        match ARRAYS[index].name {
-            "deflection_u3" => self.plate_to_read("outputs")?.corner_deflections_into(out),
-            other => unreachable!("array output {other} is not wired in slave::get_array"),
-        }
+        self.plate_to_read("outputs")?.array_into(index, out);
+        let name = M::TABLE.arrays[index].name;
         if out.len() != self.array_len(index) {
             return fail(format!(
                 "{} has {} values, but its dimensions give {}",
-                ARRAYS[index].name,
+                name,
                 out.len(),
                 self.array_len(index)
             ));
         }
         if let Some(bad) = out.iter().find(|v| !v.is_finite()) {
             return fail(format!(
-                "output {} has a value {bad} that is not finite",
-                ARRAYS[index].name
+                "output {name} has a value {bad} that is not finite"
             ));
         }
         Ok(Outcome::Ok)
     }
 
-    fn current_outputs(&mut self) -> CallResult<Outputs> {
+    fn current_outputs(&mut self) -> CallResult<M::Outputs> {
         Ok(self.plate_to_read("outputs")?.outputs())
     }
 
@@ -619,7 +635,7 @@ impl Slave {
         let mut params = self.params.clone();
         let mut inputs = self.inputs;
         for (&vr, &value) in vrs.iter().zip(values) {
-            let (v, slot) = lookup(vr)?;
+            let (v, slot) = lookup_in::<M>(vr)?;
             check(v)?;
             match slot {
                 Slot::Output(_) => {
@@ -638,7 +654,7 @@ impl Slave {
                             v.name
                         ));
                     }
-                    values::set_parameter(&mut params, which, value)?;
+                    M::set_parameter(&mut params, which, value)?;
                 }
                 Slot::Input(i) => {
                     if !value.is_finite() {
@@ -648,7 +664,7 @@ impl Slave {
                         }
                         .into());
                     }
-                    inputs[i] = value;
+                    inputs.as_mut()[i] = value;
                 }
             }
         }
@@ -673,7 +689,7 @@ impl Slave {
         let mut rates = self.rates;
         let mut ignored = Vec::new();
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let (v, slot) = lookup(vr)?;
+            let (v, slot) = lookup_in::<M>(vr)?;
             let Slot::Input(i) = slot else {
                 return fail(format!("{} is not an input", v.name));
             };
@@ -690,7 +706,7 @@ impl Slave {
                 ));
             }
             if order == 1 {
-                rates[i] = value;
+                rates.as_mut()[i] = value;
             } else {
                 ignored.push(format!("{} (order {order})", v.name));
             }
@@ -713,12 +729,13 @@ impl Slave {
         seed: &[f64],
         derivative: &mut [f64],
     ) -> CallResult {
-        let mut direction = [0.0; 9];
+        let name = M::TABLE.model_identifier;
+        let mut direction = M::Inputs::default();
         for (&vr, &dv) in knowns.iter().zip(seed) {
-            let (v, slot) = lookup(vr)?;
+            let (v, slot) = lookup_in::<M>(vr)?;
             let Slot::Input(i) = slot else {
                 return fail(format!(
-                    "known {} is not an input: FlexPlate provides the derivatives of its \
+                    "known {} is not an input: {name} provides the derivatives of its \
                      outputs with respect to its inputs",
                     v.name
                 ));
@@ -726,26 +743,25 @@ impl Slave {
             if !dv.is_finite() {
                 return fail(format!("dvKnown of {} = {dv}: must be finite", v.name));
             }
-            direction[i] += dv;
+            direction.as_mut()[i] += dv;
         }
         for &vr in unknowns {
-            let (v, slot) = lookup(vr)?;
+            let (v, slot) = lookup_in::<M>(vr)?;
             if !matches!(slot, Slot::Output(_)) {
                 return fail(format!(
-                    "unknown {} is not an output: FlexPlate provides the derivatives of its \
+                    "unknown {} is not an output: {name} provides the derivatives of its \
                      outputs with respect to its inputs",
                     v.name
                 ));
             }
         }
-        let direction = HubMotion::from_array(&direction);
         // As for the getters: when frozen, the plate as it is, nothing recomputed.
         let d = self
             .plate_to_read("derivatives")?
             .output_derivative(&direction)?;
         for (out, &vr) in derivative.iter_mut().zip(unknowns) {
-            if let Ok((_, Slot::Output(which))) = lookup(vr) {
-                *out = values::output(&d, which);
+            if let Ok((_, Slot::Output(which))) = lookup_in::<M>(vr) {
+                *out = M::output(&d, which);
             }
         }
         Ok(Outcome::Ok)
@@ -753,7 +769,7 @@ impl Slave {
 
     // ---- FMU state --------------------------------------------------------------------
 
-    fn capture(&mut self) -> CallResult<FmuState> {
+    fn capture(&mut self) -> CallResult<FmuState<M>> {
         let saved = SavedPhase::of(self.phase);
         let plate = if self.initializing() {
             None
@@ -761,7 +777,7 @@ impl Slave {
             // As it is: no input set before the error is applied now (restore applies them).
             match &self.plate {
                 Some(plate) => Some(plate.snapshot()),
-                None => return fail("no plate to save: it could not be built"),
+                None => return fail(format!("no {} to save: it could not be built", M::NOUN)),
             }
         } else {
             Some(self.sync()?.snapshot())
@@ -780,12 +796,12 @@ impl Slave {
 
     /// Continues from `s`, with its parameters and in its phase, whatever this slave's
     /// parameters and phase were (fresh, reset, failed, frozen or parameterized otherwise).
-    fn restore(&mut self, s: &FmuState) -> CallResult {
+    fn restore(&mut self, s: &FmuState<M>) -> CallResult {
         let phase = state::check(s)?;
         self.dirty = match &s.plate {
             Some(snap) => {
                 let plate = self.restore_plate(snap)?;
-                s.inputs != plate.hub().as_array() || s.rates != snap.rates.as_array()
+                s.inputs != plate.inputs() || s.rates != M::snapshot_rates(snap)
             }
             None => true,
         };
@@ -802,20 +818,14 @@ impl Slave {
 
     /// Puts the plate at `snap`, first rebuilt from the snapshot's parameters when they are
     /// not the plate's (a state carries its parameters, FMI 2.0 §2.1.8).
-    fn restore_plate(&mut self, snap: &Snapshot) -> CallResult<&Plate> {
-        if self
-            .plate
-            .as_ref()
-            .is_none_or(|p| p.params() != &snap.params)
-        {
-            let n = snap.state.d.len();
-            if !Plate::holds_coordinates(&snap.params, n) {
-                return fail(format!(
-                    "unusable FMU state: {n} generalized coordinates do not fit its parameters"
-                ));
+    fn restore_plate(&mut self, snap: &M::Snapshot) -> CallResult<&M> {
+        let params = M::snapshot_params(snap);
+        if self.plate.as_ref().is_none_or(|p| p.params() != params) {
+            if let Err(why) = M::fits(params, snap) {
+                return fail(format!("unusable FMU state: {why}"));
             }
-            self.plate = None; // the old plate's memory is freed before the new one is built
-            self.plate = Some(Plate::try_new(&snap.params)?);
+            self.plate = None; // the old model's memory is freed before the new one is built
+            self.plate = Some(M::try_new(params)?);
         }
         let plate = self.plate.as_mut().expect("built above");
         plate.restore(snap)?;
@@ -860,9 +870,190 @@ impl Slave {
 
     /// A new state (`reuse` = 0) or overwrites the state `reuse` with the serialized `bytes`.
     pub fn deserialize_state(&mut self, bytes: &[u8], reuse: usize) -> CallResult<usize> {
-        let state = blob::decode(bytes)?;
+        let state = blob::decode_as::<M>(bytes)?;
         state::check(&state)?;
         self.states.store(self.names.fmu_state, reuse, state)
+    }
+}
+
+/// A slave of either model, picked at instantiation by the GUID or instantiation token: what
+/// the ABI layers hold. Every method forwards to the [`Slave`] of its model.
+pub enum AnySlave {
+    FlexPlate(Slave<Plate>),
+    FlexSpacecraft(Slave<Spacecraft>),
+}
+
+/// `$body` with `$s` bound to the slave of whichever model `$any` holds.
+macro_rules! each {
+    ($any:expr, $s:ident => $body:expr) => {
+        match $any {
+            AnySlave::FlexPlate($s) => $body,
+            AnySlave::FlexSpacecraft($s) => $body,
+        }
+    };
+}
+
+impl From<Slave<Plate>> for AnySlave {
+    fn from(s: Slave<Plate>) -> Self {
+        AnySlave::FlexPlate(s)
+    }
+}
+
+impl From<Slave<Spacecraft>> for AnySlave {
+    fn from(s: Slave<Spacecraft>) -> Self {
+        AnySlave::FlexSpacecraft(s)
+    }
+}
+
+impl AnySlave {
+    /// The variable table of the model.
+    pub fn table(&self) -> &'static ModelTable {
+        match self {
+            AnySlave::FlexPlate(_) => <Plate as Model>::TABLE,
+            AnySlave::FlexSpacecraft(_) => <Spacecraft as Model>::TABLE,
+        }
+    }
+
+    fn poisoned(&self) -> bool {
+        each!(self, s => s.poisoned)
+    }
+
+    fn poison(&mut self) {
+        each!(self, s => s.poisoned = true)
+    }
+
+    fn names(&self) -> &'static Names {
+        each!(self, s => s.names)
+    }
+
+    pub fn name(&self) -> &str {
+        each!(self, s => s.name())
+    }
+
+    pub fn phase(&self) -> Phase {
+        each!(self, s => s.phase())
+    }
+
+    pub fn frozen(&self) -> bool {
+        each!(self, s => s.frozen())
+    }
+
+    pub fn freeze(&mut self) {
+        each!(self, s => s.freeze())
+    }
+
+    pub fn time(&self) -> f64 {
+        each!(self, s => s.time())
+    }
+
+    pub fn log(&self, severity: Severity, message: &str) {
+        each!(self, s => s.log(severity, message))
+    }
+
+    pub fn event(&self, message: impl FnOnce() -> String) {
+        each!(self, s => s.event(message))
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> CallResult {
+        each!(self, s => s.set_debug_logging(on, categories))
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> CallResult {
+        each!(self, s => s.setup_experiment(tolerance, start_time, stop_time))
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        each!(self, s => s.enter_initialization_mode())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        each!(self, s => s.exit_initialization_mode())
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        each!(self, s => s.terminate())
+    }
+
+    pub fn reset(&mut self) -> CallResult {
+        each!(self, s => s.reset())
+    }
+
+    pub fn do_step(&mut self, current: f64, h: f64) -> CallResult {
+        each!(self, s => s.do_step(current, h))
+    }
+
+    pub fn get_values(
+        &mut self,
+        vrs: &[u32],
+        check: impl Fn(&Variable) -> CallResult<()>,
+        put: impl FnMut(usize, f64),
+    ) -> CallResult {
+        each!(self, s => s.get_values(vrs, check, put))
+    }
+
+    pub fn array_len(&self, index: usize) -> usize {
+        each!(self, s => s.array_len(index))
+    }
+
+    pub fn get_array(&mut self, index: usize, out: &mut Vec<f64>) -> CallResult {
+        each!(self, s => s.get_array(index, out))
+    }
+
+    pub fn set_values(
+        &mut self,
+        vrs: &[u32],
+        values: &[f64],
+        check: impl Fn(&Variable) -> CallResult<()>,
+    ) -> CallResult {
+        each!(self, s => s.set_values(vrs, values, check))
+    }
+
+    pub fn set_input_rates(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult<Vec<String>> {
+        each!(self, s => s.set_input_rates(vrs, orders, values))
+    }
+
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        derivative: &mut [f64],
+    ) -> CallResult {
+        each!(self, s => s.directional_derivative(unknowns, knowns, seed, derivative))
+    }
+
+    pub fn get_state(&mut self, reuse: usize) -> CallResult<usize> {
+        each!(self, s => s.get_state(reuse))
+    }
+
+    pub fn set_state(&mut self, handle: usize) -> CallResult {
+        each!(self, s => s.set_state(handle))
+    }
+
+    pub fn free_state(&mut self, handle: usize) -> CallResult {
+        each!(self, s => s.free_state(handle))
+    }
+
+    pub fn serialized_state_size(&mut self, handle: usize) -> CallResult<usize> {
+        each!(self, s => s.serialized_state_size(handle))
+    }
+
+    pub fn serialize_state(&mut self, handle: usize, buffer: &mut [u8]) -> CallResult {
+        each!(self, s => s.serialize_state(handle, buffer))
+    }
+
+    pub fn deserialize_state(&mut self, bytes: &[u8], reuse: usize) -> CallResult<usize> {
+        each!(self, s => s.deserialize_state(bytes, reuse))
     }
 }
 

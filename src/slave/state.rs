@@ -2,17 +2,17 @@
 //! unique in the process ([`States`]), the checks a state must pass before it replaces an
 //! instance's ([`check`]), and the serialized form ([`blob`]).
 
+use super::models::Model;
 use super::{Fault, Phase};
-use crate::model::Snapshot;
-use crate::params::Params;
+use crate::Plate;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// The identity of this build written into every serialized state: the GUID of the FMI 2
-/// description (FMI 3 states carry the same, so a state moves between the two APIs of one
-/// build).
-pub const BUILD_GUID: &str = env!("FLEXPLATE_GUID");
+/// The identity of this build written into every serialized FlexPlate state: the GUID of the
+/// FMI 2 description (FMI 3 states carry the same, so a state moves between the two APIs of
+/// one build). Each model writes its own ([`Model::GUID`]).
+pub const BUILD_GUID: &str = <Plate as Model>::GUID;
 
 /// The phase a state was saved in, as the blob stores it. Part of the serialized format
 /// (postcard writes the variant's position): the names and order are those of format
@@ -56,34 +56,77 @@ impl SavedPhase {
 }
 
 /// Everything an FMU state holds: the instance's phase, parameters, inputs, experiment and,
-/// once the plate runs, its snapshot. The field order is the payload's (format version 4).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct FmuState {
+/// once the model runs, its snapshot. The field order is the payload's (format version 4).
+#[derive(Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct FmuState<M: Model = Plate> {
     pub(super) phase: SavedPhase,
-    pub(super) params: Params,
-    pub(super) inputs: [f64; 9],
-    pub(super) rates: [f64; 9],
+    pub(super) params: M::Params,
+    pub(super) inputs: M::Inputs,
+    pub(super) rates: M::Inputs,
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
     pub(super) time: f64,
-    pub(super) plate: Option<Snapshot>,
+    pub(super) plate: Option<M::Snapshot>,
 }
 
-impl FmuState {
+impl<M: Model> FmuState<M> {
     /// The parameters the state carries (and restores).
-    pub fn params(&self) -> &Params {
+    pub fn params(&self) -> &M::Params {
         &self.params
     }
 }
 
+// By hand: derived impls would ask the model itself to be Clone, Debug and PartialEq.
+impl<M: Model> Clone for FmuState<M> {
+    fn clone(&self) -> Self {
+        FmuState {
+            phase: self.phase,
+            params: self.params.clone(),
+            inputs: self.inputs,
+            rates: self.rates,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            time: self.time,
+            plate: self.plate.clone(),
+        }
+    }
+}
+
+impl<M: Model> PartialEq for FmuState<M> {
+    fn eq(&self, o: &Self) -> bool {
+        (self.phase, &self.params, &self.inputs, &self.rates)
+            == (o.phase, &o.params, &o.inputs, &o.rates)
+            && (self.start_time, self.stop_time, self.time) == (o.start_time, o.stop_time, o.time)
+            && self.plate == o.plate
+    }
+}
+
+impl<M: Model> std::fmt::Debug for FmuState<M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FmuState")
+            .field("phase", &self.phase)
+            .field("params", &self.params)
+            .field("inputs", &self.inputs)
+            .field("rates", &self.rates)
+            .field("start_time", &self.start_time)
+            .field("stop_time", &self.stop_time)
+            .field("time", &self.time)
+            .field(M::NOUN, &self.plate)
+            .finish()
+    }
+}
+
 /// Checks a state before it replaces an instance's: sane values, a phase it can be restored
-/// in, and for a running plate a snapshot of the state's own parameters. The phase to restore.
-pub fn check(s: &FmuState) -> Result<Phase, Fault> {
+/// in, and for a running model a snapshot of the state's own parameters. The phase to restore.
+pub fn check<M: Model>(s: &FmuState<M>) -> Result<Phase, Fault> {
     let bad = |msg: String| Err(Fault::error(format!("unusable FMU state: {msg}")));
     let Some(phase) = s.phase.restored() else {
         return bad(format!("phase {:?} cannot be restored", s.phase));
     };
-    let finite = s.inputs.iter().chain(&s.rates).all(|v| v.is_finite())
+    let finite = (s.inputs.as_ref().iter())
+        .chain(s.rates.as_ref())
+        .all(|v| v.is_finite())
         && s.start_time.is_finite()
         && s.time.is_finite()
         && s.stop_time.is_none_or(f64::is_finite);
@@ -92,13 +135,13 @@ pub fn check(s: &FmuState) -> Result<Phase, Fault> {
     }
     match &s.plate {
         None if !matches!(phase, Phase::Instantiated | Phase::Initialization) => {
-            bad(format!("phase {:?} without a plate state", s.phase))
+            bad(format!("phase {:?} without a {} state", s.phase, M::NOUN))
         }
         Some(snap) => {
-            if snap.params != s.params {
-                return bad("its plate and parameters disagree".into());
+            if M::snapshot_params(snap) != &s.params {
+                return bad(format!("its {} and parameters disagree", M::NOUN));
             }
-            s.params.validate()?;
+            M::validate(&s.params)?;
             Ok(phase)
         }
         None => Ok(phase),
@@ -116,9 +159,16 @@ fn new_state_handle() -> usize {
 
 /// An instance's FMU states by handle. `word` in the messages is the standard's spelling
 /// ("FMUstate" in FMI 2, "FMUState" in FMI 3).
-#[derive(Default)]
-pub struct States {
-    map: BTreeMap<usize, FmuState>,
+pub struct States<M: Model = Plate> {
+    map: BTreeMap<usize, FmuState<M>>,
+}
+
+impl<M: Model> Default for States<M> {
+    fn default() -> Self {
+        States {
+            map: BTreeMap::new(),
+        }
+    }
 }
 
 fn not_ours(word: &str, handle: usize) -> Fault {
@@ -128,9 +178,9 @@ fn not_ours(word: &str, handle: usize) -> Fault {
     ))
 }
 
-impl States {
+impl<M: Model> States<M> {
     /// Stores a new state (`reuse` = 0) or overwrites the state `reuse`; its handle.
-    pub fn store(&mut self, word: &str, reuse: usize, state: FmuState) -> Result<usize, Fault> {
+    pub fn store(&mut self, word: &str, reuse: usize, state: FmuState<M>) -> Result<usize, Fault> {
         if reuse != 0 {
             let slot = self
                 .map
@@ -144,7 +194,7 @@ impl States {
         Ok(handle)
     }
 
-    pub fn get(&self, word: &str, handle: usize) -> Result<&FmuState, Fault> {
+    pub fn get(&self, word: &str, handle: usize) -> Result<&FmuState<M>, Fault> {
         self.map.get(&handle).ok_or_else(|| not_ours(word, handle))
     }
 
@@ -157,11 +207,13 @@ impl States {
     }
 }
 
-/// The serialized FMU state: pointer-free, little-endian, versioned.
+/// The serialized FMU state: pointer-free, little-endian, versioned; the magic and GUID are
+/// the model's ([`Model::MAGIC`], [`Model::GUID`]), so a state of one model is refused by the
+/// other with a message.
 ///
 /// ```text
 /// offset  size  content
-/// 0       8     magic "FLXPLATE"
+/// 0       8     magic "FLXPLATE" (FlexPlate), "FLXSPCFT" (FlexSpacecraft)
 /// 8       4     format version (u32 LE)
 /// 12      4     GUID length g (u32 LE)
 /// 16      g     GUID of the build that wrote it (ASCII)
@@ -170,7 +222,7 @@ impl States {
 /// 24+g+p  8     FNV-1a 64 of all preceding bytes (u64 LE)
 /// ```
 pub mod blob {
-    use super::{BUILD_GUID as GUID, Fault, FmuState};
+    use super::{Fault, FmuState, Model, Plate};
 
     type Result<T> = std::result::Result<T, Fault>;
 
@@ -178,13 +230,14 @@ pub mod blob {
         Err(Fault::error(msg))
     }
 
-    pub const MAGIC: &[u8; 8] = b"FLXPLATE";
+    /// FlexPlate's magic.
+    pub const MAGIC: &[u8; 8] = <Plate as Model>::MAGIC;
     /// 2: FactorMemo counts steps and sweeps; 3: and held sweeps; 4: the integrator's State
     /// gains a field, and a state restores into an instance of other parameters.
     pub const VERSION: u32 = 4;
 
-    /// Bytes before the payload.
-    pub const HEADER_LEN: usize = 8 + 4 + 4 + GUID.len() + 8;
+    /// Bytes before the payload of a FlexPlate state.
+    pub const HEADER_LEN: usize = 8 + 4 + 4 + <Plate as Model>::GUID.len() + 8;
 
     fn fnv1a(bytes: &[u8]) -> u64 {
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -195,20 +248,26 @@ pub mod blob {
         h
     }
 
-    pub fn encode(state: &FmuState) -> Result<Vec<u8>> {
+    pub fn encode<M: Model>(state: &FmuState<M>) -> Result<Vec<u8>> {
         let payload = postcard::to_allocvec(state)
             .map_err(|e| Fault::error(format!("cannot serialize the FMU state: {e}")))?;
-        Ok(frame(&payload))
+        Ok(frame_as::<M>(&payload))
     }
 
-    /// Header, payload and checksum around a postcard payload (public for the fuzz harness,
-    /// which frames arbitrary payloads to reach the decoder).
+    /// FlexPlate's [`frame_as`] (public for the fuzz harness, which frames arbitrary payloads
+    /// to reach the decoder).
     pub fn frame(payload: &[u8]) -> Vec<u8> {
-        let mut out = Vec::with_capacity(payload.len() + GUID.len() + 32);
-        out.extend_from_slice(MAGIC);
+        frame_as::<Plate>(payload)
+    }
+
+    /// Header, payload and checksum around a postcard payload, for the model `M`.
+    pub fn frame_as<M: Model>(payload: &[u8]) -> Vec<u8> {
+        let guid = M::GUID;
+        let mut out = Vec::with_capacity(payload.len() + guid.len() + 32);
+        out.extend_from_slice(M::MAGIC);
         out.extend_from_slice(&VERSION.to_le_bytes());
-        out.extend_from_slice(&(GUID.len() as u32).to_le_bytes());
-        out.extend_from_slice(GUID.as_bytes());
+        out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+        out.extend_from_slice(guid.as_bytes());
         out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
         out.extend_from_slice(payload);
         let sum = fnv1a(&out);
@@ -242,11 +301,17 @@ pub mod blob {
         Ok(u64::from_le_bytes(a))
     }
 
-    /// Never panics: every malformed input is an error with a message.
+    /// FlexPlate's [`decode_as`].
     pub fn decode(bytes: &[u8]) -> Result<FmuState> {
+        decode_as::<Plate>(bytes)
+    }
+
+    /// A state of the model `M`. Never panics: every malformed input is an error with a message.
+    pub fn decode_as<M: Model>(bytes: &[u8]) -> Result<FmuState<M>> {
+        let (name, guid) = (M::TABLE.model_identifier, M::GUID);
         let mut at = 0;
-        if take(bytes, &mut at, MAGIC.len(), "the magic")? != MAGIC {
-            return fail("not a serialized FlexPlate FMU state (bad magic)");
+        if take(bytes, &mut at, M::MAGIC.len(), "the magic")? != M::MAGIC {
+            return fail(format!("not a serialized {name} FMU state (bad magic)"));
         }
         let version = u32_at(bytes, &mut at, "the format version")?;
         if version != VERSION {
@@ -256,12 +321,12 @@ pub mod blob {
             ));
         }
         let guid_len = u32_at(bytes, &mut at, "the GUID length")? as usize;
-        let guid = take(bytes, &mut at, guid_len, "the GUID")?;
-        if guid != GUID.as_bytes() {
+        let written = take(bytes, &mut at, guid_len, "the GUID")?;
+        if written != guid.as_bytes() {
             return fail(format!(
-                "serialized FMU state was written by another build of FlexPlate (guid {}); this \
-                 build has guid {GUID}",
-                String::from_utf8_lossy(guid)
+                "serialized FMU state was written by another build of {name} (guid {}); this \
+                 build has guid {guid}",
+                String::from_utf8_lossy(written)
             ));
         }
         let declared = u64_at(bytes, &mut at, "the payload length")?;
@@ -281,7 +346,7 @@ pub mod blob {
         if sum != fnv1a(&bytes[..sum_at]) {
             return fail("serialized FMU state is corrupt (checksum mismatch)");
         }
-        match postcard::take_from_bytes::<FmuState>(payload) {
+        match postcard::take_from_bytes::<FmuState<M>>(payload) {
             Ok((state, [])) => Ok(state),
             Ok((_, rest)) => fail(format!(
                 "serialized FMU state has {} unexpected trailing payload bytes",

@@ -1,173 +1,96 @@
-//! Value references → what they address, once for the whole table.
+//! Value references → what they address, once for a whole table.
 //!
-//! A value reference is a row of [`VARIABLES`]. [`SLOTS`] maps every row to a [`Slot`]: one of
-//! the nine hub-motion inputs, a [`Param`] field of [`Params`] or an [`Output`] of the plate,
-//! so a get or set is an index and a `match`, never a comparison of names. The table is built
-//! at compile time from the names below: a row left unwired, wired twice, or wired to a slot
-//! of another causality is a compile error, as is a name here that the table lacks.
+//! A value reference is a row of a model's table ([`Model::TABLE`]). The model's
+//! [`Model::SLOTS`] map every row to a [`Slot`]: one of its inputs, a parameter field or an
+//! output, so a get or set is an index and a `match`, never a comparison of names. The slots
+//! are built at compile time by [`build_slots`] from the names a model wires: a row left
+//! unwired, wired twice, or wired to a slot of another causality is a compile error, as is a
+//! name the table lacks. FlexPlate's wiring: [`super::flexplate`]; FlexSpacecraft's:
+//! [`super::flexspacecraft`].
 
 use super::Fault;
-use crate::error::Error;
-use crate::model::Outputs;
-use crate::params::{Discretization, Params};
-use crate::variables::{
-    ARRAYS, ArrayVariable, Causality, Dimension, VARIABLES, Variable, array_value_reference,
-    index_of,
+use super::models::Model;
+use crate::variables::{ArrayVariable, Causality, Dimension, Variable, index_in};
+
+pub use super::flexplate::{
+    INPUT_NAMES, Output, Param, SLOTS, START_INPUTS, output, parameter, set_parameter,
 };
 
-/// What a value reference addresses.
+/// What a value reference addresses: an input (index into the model's inputs), a parameter
+/// `P` or an output `O` of the model.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Slot {
-    /// Index into the nine hub-motion inputs (`HubMotion::as_array` order).
+pub enum Slot<P, O> {
     Input(usize),
-    Parameter(Param),
-    Output(Output),
+    Parameter(P),
+    Output(O),
 }
 
-/// A field of [`Params`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Param {
-    Length,
-    Width,
-    Thickness,
-    YoungsModulus,
-    PoissonRatio,
-    ArealDensity,
-    HubRadius,
-    MountPosition1,
-    MountPosition2,
-    MountPosition3,
-    MountYaw,
-    MountPitch,
-    MountRoll,
-    NElementsLength,
-    NElementsWidth,
-    DynamicStiffening,
-    Discretization,
-    NModesLength,
-    NModesWidth,
-    NModes,
-    RayleighAlpha,
-    RayleighBeta,
-    MaxInternalStep,
-    SpectralRadius,
-}
-
-/// A value of [`Outputs`]; components are 0-based (hub axes a1, a2, a3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Output {
-    TipU3,
-    TipU3CornerPos,
-    TipU3CornerNeg,
-    TipPosition(usize),
-    RootForce(usize),
-    RootMoment(usize),
-    RootForceElastic(usize),
-    RootMomentElastic(usize),
-    StrainEnergy,
-}
-
-/// The inputs in `HubMotion::as_array` order.
-pub const INPUT_NAMES: [&str; 9] = [
-    "omega_1", "omega_2", "omega_3", "domega_1", "domega_2", "domega_3", "accel_1", "accel_2",
-    "accel_3",
-];
-
-const PARAMETERS: [(&str, Param); 24] = [
-    ("length", Param::Length),
-    ("width", Param::Width),
-    ("thickness", Param::Thickness),
-    ("youngs_modulus", Param::YoungsModulus),
-    ("poisson_ratio", Param::PoissonRatio),
-    ("areal_density", Param::ArealDensity),
-    ("hub_radius", Param::HubRadius),
-    ("mount_position_1", Param::MountPosition1),
-    ("mount_position_2", Param::MountPosition2),
-    ("mount_position_3", Param::MountPosition3),
-    ("mount_yaw", Param::MountYaw),
-    ("mount_pitch", Param::MountPitch),
-    ("mount_roll", Param::MountRoll),
-    ("n_elements_length", Param::NElementsLength),
-    ("n_elements_width", Param::NElementsWidth),
-    ("dynamic_stiffening", Param::DynamicStiffening),
-    ("discretization", Param::Discretization),
-    ("n_modes_length", Param::NModesLength),
-    ("n_modes_width", Param::NModesWidth),
-    ("n_modes", Param::NModes),
-    ("rayleigh_alpha", Param::RayleighAlpha),
-    ("rayleigh_beta", Param::RayleighBeta),
-    ("max_internal_step", Param::MaxInternalStep),
-    ("spectral_radius", Param::SpectralRadius),
-];
-
-const OUTPUTS: [(&str, Output); 19] = [
-    ("tip_u3", Output::TipU3),
-    ("tip_u3_corner_pos", Output::TipU3CornerPos),
-    ("tip_u3_corner_neg", Output::TipU3CornerNeg),
-    ("tip_position_1", Output::TipPosition(0)),
-    ("tip_position_2", Output::TipPosition(1)),
-    ("tip_position_3", Output::TipPosition(2)),
-    ("root_force_1", Output::RootForce(0)),
-    ("root_force_2", Output::RootForce(1)),
-    ("root_force_3", Output::RootForce(2)),
-    ("root_moment_1", Output::RootMoment(0)),
-    ("root_moment_2", Output::RootMoment(1)),
-    ("root_moment_3", Output::RootMoment(2)),
-    ("root_force_elastic_1", Output::RootForceElastic(0)),
-    ("root_force_elastic_2", Output::RootForceElastic(1)),
-    ("root_force_elastic_3", Output::RootForceElastic(2)),
-    ("root_moment_elastic_1", Output::RootMomentElastic(0)),
-    ("root_moment_elastic_2", Output::RootMomentElastic(1)),
-    ("root_moment_elastic_3", Output::RootMomentElastic(2)),
-    ("strain_energy", Output::StrainEnergy),
-];
-
-const ROWS: usize = VARIABLES.len();
-
-/// The row of `name`; a compile error (in [`SLOTS`]) when the table has none.
-const fn row(name: &str) -> usize {
-    match index_of(name) {
+/// The row of `name`; a compile error (in [`build_slots`]) when the table has none.
+const fn row(variables: &[Variable], name: &str) -> usize {
+    match index_in(variables, name) {
         Some(row) => row,
-        None => panic!("src/slave/values.rs wires a name the variable table does not have"),
+        None => panic!("a model's slots wire a name its variable table does not have"),
     }
 }
 
-const fn wire(slots: &mut [Option<Slot>; ROWS], name: &str, slot: Slot) {
-    let r = row(name);
+const fn wire<P: Copy, O: Copy, const ROWS: usize>(
+    variables: &[Variable],
+    slots: &mut [Option<Slot<P, O>>; ROWS],
+    name: &str,
+    slot: Slot<P, O>,
+) {
+    let r = row(variables, name);
     if slots[r].is_some() {
-        panic!("src/slave/values.rs wires a row of the variable table twice");
+        panic!("a model's slots wire a row of its variable table twice");
     }
     let fits = matches!(
-        (slot, VARIABLES[r].causality),
+        (slot, variables[r].causality),
         (Slot::Input(_), Causality::Input)
             | (Slot::Parameter(_), Causality::Parameter)
             | (Slot::Output(_), Causality::Output)
     );
     if !fits {
-        panic!("src/slave/values.rs wires a row to a slot of another causality");
+        panic!("a model's slots wire a row to a slot of another causality");
     }
     slots[r] = Some(slot);
 }
 
-const fn build_slots() -> [Slot; ROWS] {
-    let mut wired = [None; ROWS];
+/// The slot of every row of `variables` (ROWS of them): input i is `inputs[i]`, and every
+/// parameter and output is wired by name. Evaluated at compile time, so any miswiring is a
+/// compile error.
+pub const fn build_slots<P: Copy, O: Copy, const ROWS: usize>(
+    variables: &[Variable],
+    inputs: &[&str],
+    parameters: &[(&str, P)],
+    outputs: &[(&str, O)],
+) -> [Slot<P, O>; ROWS] {
+    if variables.len() != ROWS {
+        panic!("build_slots: ROWS is not the number of rows of the table");
+    }
+    let mut wired: [Option<Slot<P, O>>; ROWS] = [None; ROWS];
     let mut i = 0;
-    while i < INPUT_NAMES.len() {
-        wire(&mut wired, INPUT_NAMES[i], Slot::Input(i));
+    while i < inputs.len() {
+        wire(variables, &mut wired, inputs[i], Slot::Input(i));
         i += 1;
     }
     let mut i = 0;
-    while i < PARAMETERS.len() {
+    while i < parameters.len() {
         wire(
+            variables,
             &mut wired,
-            PARAMETERS[i].0,
-            Slot::Parameter(PARAMETERS[i].1),
+            parameters[i].0,
+            Slot::Parameter(parameters[i].1),
         );
         i += 1;
     }
     let mut i = 0;
-    while i < OUTPUTS.len() {
-        wire(&mut wired, OUTPUTS[i].0, Slot::Output(OUTPUTS[i].1));
+    while i < outputs.len() {
+        wire(
+            variables,
+            &mut wired,
+            outputs[i].0,
+            Slot::Output(outputs[i].1),
+        );
         i += 1;
     }
     let mut slots = [Slot::Input(0); ROWS];
@@ -175,210 +98,71 @@ const fn build_slots() -> [Slot; ROWS] {
     while r < ROWS {
         match wired[r] {
             Some(slot) => slots[r] = slot,
-            None => panic!("a row of the variable table is not wired in src/slave/values.rs"),
+            None => panic!("a row of a model's variable table is not wired to a slot"),
         }
         r += 1;
     }
     slots
 }
 
-/// The slot of every row (value reference), built at compile time.
-pub static SLOTS: [Slot; ROWS] = build_slots();
-
-const fn build_start_inputs() -> [f64; 9] {
-    let mut a = [0.0; 9];
+/// The start values of the inputs `inputs` (by name) of `variables`, in [`Slot::Input`] order.
+pub const fn start_values<const N: usize>(variables: &[Variable], inputs: &[&str; N]) -> [f64; N] {
+    let mut a = [0.0; N];
     let mut i = 0;
-    while i < INPUT_NAMES.len() {
-        a[i] = VARIABLES[row(INPUT_NAMES[i])].start;
+    while i < N {
+        a[i] = variables[row(variables, inputs[i])].start;
         i += 1;
     }
     a
 }
 
-/// The start values of the inputs, in [`Slot::Input`] order.
-pub const START_INPUTS: [f64; 9] = build_start_inputs();
-
-/// The variable and slot of a value reference.
+/// The variable and slot of a value reference of the model `M`.
 #[inline]
-pub fn lookup(vr: u32) -> Result<(&'static Variable, Slot), Fault> {
-    match (VARIABLES.get(vr as usize), SLOTS.get(vr as usize)) {
+pub fn lookup_in<M: Model>(
+    vr: u32,
+) -> Result<(&'static Variable, Slot<M::Param, M::Output>), Fault> {
+    let variables = M::TABLE.variables;
+    match (variables.get(vr as usize), M::SLOTS.get(vr as usize)) {
         (Some(v), Some(&slot)) => Ok((v, slot)),
         _ => Err(Fault::error(format!(
             "unknown value reference {vr} (this FMU has 0..{})",
-            VARIABLES.len() - 1
+            variables.len() - 1
         ))),
     }
 }
 
-/// The array output of a value reference (FMI 3.0 only: the value references after the
-/// table's rows), with its index in [`ARRAYS`].
+/// FlexPlate's [`lookup_in`].
+#[inline]
+pub fn lookup(vr: u32) -> Result<(&'static Variable, super::flexplate::Slot), Fault> {
+    lookup_in::<crate::Plate>(vr)
+}
+
+/// The array output of a value reference of `M` (FMI 3.0 only: the value references after
+/// the table's rows), with its index in the table's arrays.
+pub fn array_of_in<M: Model>(vr: u32) -> Option<(usize, &'static ArrayVariable)> {
+    let index = vr.checked_sub(M::TABLE.array_value_reference(0))? as usize;
+    M::TABLE.arrays.get(index).map(|a| (index, a))
+}
+
+/// FlexPlate's [`array_of_in`].
 pub fn array_of(vr: u32) -> Option<(usize, &'static ArrayVariable)> {
-    let index = vr.checked_sub(array_value_reference(0))? as usize;
-    ARRAYS.get(index).map(|a| (index, a))
+    array_of_in::<crate::Plate>(vr)
 }
 
 /// The dimensions of `array` with the parameters `p` (its structural parameters' values).
-pub fn array_dimensions(p: &Params, array: &ArrayVariable) -> Vec<usize> {
+pub fn array_dimensions<M: Model>(p: &M::Params, array: &ArrayVariable) -> Vec<usize> {
     array
         .dimensions
         .iter()
         .map(|d| match *d {
             Dimension::Fixed(n) => n as usize,
             Dimension::Parameter(name) => {
-                let Some(Slot::Parameter(which)) = index_of(name).map(|r| SLOTS[r]) else {
+                let Some(Slot::Parameter(which)) = M::TABLE.index_of(name).map(|r| M::SLOTS[r])
+                else {
                     unreachable!("a Dimension names a parameter of the table (tested)")
                 };
-                parameter(p, which) as usize
+                M::parameter(p, which) as usize
             }
         })
         .collect()
-}
-
-/// A parameter's value as f64 (Boolean 0/1, Enumeration 1-based).
-pub fn parameter(p: &Params, which: Param) -> f64 {
-    match which {
-        Param::Length => p.length,
-        Param::Width => p.width,
-        Param::Thickness => p.thickness,
-        Param::YoungsModulus => p.youngs_modulus,
-        Param::PoissonRatio => p.poisson_ratio,
-        Param::ArealDensity => p.areal_density,
-        Param::HubRadius => p.hub_radius,
-        Param::MountPosition1 => p.mount_position_1,
-        Param::MountPosition2 => p.mount_position_2,
-        Param::MountPosition3 => p.mount_position_3,
-        Param::MountYaw => p.mount_yaw,
-        Param::MountPitch => p.mount_pitch,
-        Param::MountRoll => p.mount_roll,
-        Param::NElementsLength => p.n_elements_length as f64,
-        Param::NElementsWidth => p.n_elements_width as f64,
-        Param::DynamicStiffening => p.dynamic_stiffening as i32 as f64,
-        Param::Discretization => p.discretization.index() as f64,
-        Param::NModesLength => p.n_modes_length as f64,
-        Param::NModesWidth => p.n_modes_width as f64,
-        Param::NModes => p.n_modes as f64,
-        Param::RayleighAlpha => p.rayleigh_alpha,
-        Param::RayleighBeta => p.rayleigh_beta,
-        Param::MaxInternalStep => p.max_internal_step,
-        Param::SpectralRadius => p.spectral_radius,
-    }
-}
-
-/// Stores `value` (already checked for its access type and finiteness) into the parameter.
-pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fault> {
-    let int = value as i32;
-    match which {
-        Param::Length => p.length = value,
-        Param::Width => p.width = value,
-        Param::Thickness => p.thickness = value,
-        Param::YoungsModulus => p.youngs_modulus = value,
-        Param::PoissonRatio => p.poisson_ratio = value,
-        Param::ArealDensity => p.areal_density = value,
-        Param::HubRadius => p.hub_radius = value,
-        Param::MountPosition1 => p.mount_position_1 = value,
-        Param::MountPosition2 => p.mount_position_2 = value,
-        Param::MountPosition3 => p.mount_position_3 = value,
-        Param::MountYaw => p.mount_yaw = value,
-        Param::MountPitch => p.mount_pitch = value,
-        Param::MountRoll => p.mount_roll = value,
-        Param::NElementsLength => p.n_elements_length = int,
-        Param::NElementsWidth => p.n_elements_width = int,
-        Param::DynamicStiffening => p.dynamic_stiffening = value != 0.0,
-        Param::Discretization => {
-            p.discretization = Discretization::from_index(int).ok_or_else(|| {
-                Fault::from(Error::InvalidParameter {
-                    name: "discretization",
-                    value,
-                    valid: "1 (finite_elements), 2 (assumed_modes) or 3 (fe_modes)".into(),
-                })
-            })?
-        }
-        Param::NModesLength => p.n_modes_length = int,
-        Param::NModesWidth => p.n_modes_width = int,
-        Param::NModes => p.n_modes = int,
-        Param::RayleighAlpha => p.rayleigh_alpha = value,
-        Param::RayleighBeta => p.rayleigh_beta = value,
-        Param::MaxInternalStep => p.max_internal_step = value,
-        Param::SpectralRadius => p.spectral_radius = value,
-    }
-    Ok(())
-}
-
-/// One output of `o` (the plate's outputs, or their derivatives along a direction).
-#[inline]
-pub fn output(o: &Outputs, which: Output) -> f64 {
-    match which {
-        Output::TipU3 => o.tip_u3,
-        Output::TipU3CornerPos => o.tip_u3_corner_pos,
-        Output::TipU3CornerNeg => o.tip_u3_corner_neg,
-        Output::TipPosition(i) => o.tip_position[i],
-        Output::RootForce(i) => o.root.force[i],
-        Output::RootMoment(i) => o.root.moment[i],
-        Output::RootForceElastic(i) => o.root.force[i] - o.root.force_rigid[i],
-        Output::RootMomentElastic(i) => o.root.moment[i] - o.root.moment_rigid[i],
-        Output::StrainEnergy => o.strain_energy,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_variable_is_wired() {
-        let p = Params::default();
-        let mut o = Outputs::default();
-        o.root.force = [1.0, 2.0, 3.0];
-        o.root.force_rigid = [0.5, 0.25, 0.125];
-        for (vr, v) in VARIABLES.iter().enumerate() {
-            let (w, slot) = lookup(vr as u32).unwrap();
-            assert_eq!(w.name, v.name);
-            match slot {
-                Slot::Input(i) => {
-                    assert_eq!(INPUT_NAMES[i], v.name);
-                    assert_eq!(START_INPUTS[i], v.start);
-                }
-                Slot::Parameter(which) => {
-                    let value = parameter(&p, which);
-                    assert_eq!(value, v.start, "{}", v.name);
-                    let mut q = p.clone();
-                    set_parameter(&mut q, which, value).unwrap();
-                    assert_eq!(q, p);
-                }
-                Slot::Output(which) => {
-                    let value = output(&o, which);
-                    if let Some(i) = v.name.strip_prefix("root_force_elastic_") {
-                        let i: usize = i.parse().unwrap();
-                        assert_eq!(value, o.root.force_elastic()[i - 1], "{}", v.name);
-                    }
-                }
-            }
-        }
-        assert!(lookup(VARIABLES.len() as u32).is_err());
-        assert!(lookup(u32::MAX).is_err());
-    }
-
-    /// Every Dimension names a parameter (so `array_dimensions` never fails), and the corner
-    /// array has 4 values per element.
-    #[test]
-    fn arrays_are_sized_by_parameters() {
-        for a in ARRAYS {
-            for d in a.dimensions {
-                if let Dimension::Parameter(name) = d {
-                    let row = index_of(name).expect("a row of the table");
-                    assert!(matches!(SLOTS[row], Slot::Parameter(_)), "{name}");
-                }
-            }
-        }
-        let p = Params {
-            n_elements_length: 6,
-            n_elements_width: 2,
-            ..Default::default()
-        };
-        let (index, a) = array_of(array_value_reference(0)).unwrap();
-        assert_eq!((index, a.name), (0, "deflection_u3"));
-        assert_eq!(array_dimensions(&p, a), [6, 2, 4]);
-        assert!(array_of(array_value_reference(ARRAYS.len())).is_none());
-        assert!(array_of(0).is_none());
-    }
 }

@@ -1,65 +1,9 @@
-// THE variable table of the FlexPlate FMU. Data only: build.rs `include!`s this file to render
-// modelDescription.xml, and the crate uses it for value references, start values and the valid
-// ranges that parameter validation reports. Rows are in ModelVariables order; value references
-// are the row indices, so inserting a row can never make the XML and the code disagree.
+// THE variable table of the FlexPlate FMU (the types: `types.rs`). Data only: build.rs
+// `include!`s this file to render modelDescription/modelDescription.xml and its FMI 3 sibling.
+// FlexSpacecraft's table (`flexspacecraft.rs`) takes the plate parameters from here.
 
-/// FMI causality of a variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-}
-
-/// FMI base type of a variable. Enumerations carry their items (name, description), numbered
-/// from 1.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    Enumeration(&'static str, &'static [(&'static str, &'static str)]),
-}
-
-/// One scalar variable. `start` is the start value (for Integer, Boolean and Enumeration the
-/// value as f64: 0/1 for Boolean). `min`/`max` bound the valid range (inclusive unless the
-/// parameter validation says otherwise); `None` means unbounded.
-#[derive(Clone, Copy, Debug)]
-pub struct Variable {
-    pub name: &'static str,
-    pub causality: Causality,
-    pub ty: VarType,
-    pub unit: &'static str,
-    pub start: f64,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    pub description: &'static str,
-}
-
-const fn real(
-    name: &'static str,
-    causality: Causality,
-    unit: &'static str,
-    start: f64,
-    description: &'static str,
-) -> Variable {
-    Variable {
-        name,
-        causality,
-        ty: VarType::Real,
-        unit,
-        start,
-        min: None,
-        max: None,
-        description,
-    }
-}
-
-const fn bounded(v: Variable, min: Option<f64>, max: Option<f64>) -> Variable {
-    Variable { min, max, ..v }
-}
-
-use Causality::{Input, Output, Parameter};
+use super::Causality::{Input, Output, Parameter};
+use super::*;
 
 /// Enumeration items of `discretization`.
 pub const DISCRETIZATION_ITEMS: &[(&str, &str)] = &[
@@ -81,8 +25,8 @@ pub const DISCRETIZATION_ITEMS: &[(&str, &str)] = &[
 /// how it was chosen).
 pub const SPECTRAL_RADIUS_DEFAULT: f64 = 0.7;
 
-pub const VARIABLES: &[Variable] = &[
-    // Hub motion (inputs), body components.
+/// Hub motion (inputs), body components.
+const INPUTS: &[Variable] = &[
     real(
         "omega_1",
         Input,
@@ -146,7 +90,10 @@ pub const VARIABLES: &[Variable] = &[
         0.0,
         "acceleration a0 of the hub point O along a3",
     ),
-    // Plate and model (parameters).
+];
+
+/// Plate and model (parameters): FlexPlate's, and every plate of FlexSpacecraft's.
+pub const PLATE_PARAMETERS: &[Variable] = &[
     bounded(
         real(
             "length",
@@ -370,7 +317,10 @@ pub const VARIABLES: &[Variable] = &[
         Some(0.0),
         Some(1.0),
     ),
-    // Results (outputs).
+];
+
+/// Results (outputs).
+const OUTPUTS: &[Variable] = &[
     real(
         "tip_u3",
         Output,
@@ -506,24 +456,9 @@ pub const VARIABLES: &[Variable] = &[
     ),
 ];
 
-/// The size of one dimension of an array variable (FMI 3.0 `<Dimension>`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Dimension {
-    /// The value of a parameter of the table (by name), which FMI 3.0 then declares a
-    /// structural parameter (UInt64, set in Configuration Mode).
-    Parameter(&'static str),
-    Fixed(u64),
-}
+const N_ROWS: usize = INPUTS.len() + PLATE_PARAMETERS.len() + OUTPUTS.len();
 
-/// An array output: FMI 3.0 only (FMI 2.0 has no arrays). Its value reference follows the
-/// table's rows: `VARIABLES.len() + index in ARRAYS`.
-#[derive(Clone, Copy, Debug)]
-pub struct ArrayVariable {
-    pub name: &'static str,
-    pub unit: &'static str,
-    pub dimensions: &'static [Dimension],
-    pub description: &'static str,
-}
+pub const VARIABLES: &[Variable] = &concat::<N_ROWS>(&[INPUTS, PLATE_PARAMETERS, OUTPUTS]);
 
 pub const ARRAYS: &[ArrayVariable] = &[ArrayVariable {
     name: "deflection_u3",
@@ -538,53 +473,53 @@ pub const ARRAYS: &[ArrayVariable] = &[ArrayVariable {
                   from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)",
 }];
 
+/// How the outputs depend on the inputs: the root loads come from the plate's acceleration
+/// field and feed through from every input; deflections and strain energy are functions of the
+/// displacement state alone; the tip position too, but it starts at the geometry and the mount.
+const DEPENDENCE: &[(&str, Dependence)] = &[
+    ("tip_u3", Dependence::State),
+    ("tip_u3_corner_pos", Dependence::State),
+    ("tip_u3_corner_neg", Dependence::State),
+    ("tip_position_1", Dependence::StateParametersAtInit),
+    ("tip_position_2", Dependence::StateParametersAtInit),
+    ("tip_position_3", Dependence::StateParametersAtInit),
+    ("root_force_1", Dependence::Feedthrough),
+    ("root_force_2", Dependence::Feedthrough),
+    ("root_force_3", Dependence::Feedthrough),
+    ("root_moment_1", Dependence::Feedthrough),
+    ("root_moment_2", Dependence::Feedthrough),
+    ("root_moment_3", Dependence::Feedthrough),
+    ("root_force_elastic_1", Dependence::Feedthrough),
+    ("root_force_elastic_2", Dependence::Feedthrough),
+    ("root_force_elastic_3", Dependence::Feedthrough),
+    ("root_moment_elastic_1", Dependence::Feedthrough),
+    ("root_moment_elastic_2", Dependence::Feedthrough),
+    ("root_moment_elastic_3", Dependence::Feedthrough),
+    ("strain_energy", Dependence::State),
+];
+
+pub const MODEL: ModelTable = ModelTable {
+    model_identifier: "FlexPlate",
+    description: "Thin rectangular cantilever plate clamped to a hub in large prescribed motion, \
+                  with dynamic stiffening (Jiang & Li first-order coupling model)",
+    variables: VARIABLES,
+    arrays: ARRAYS,
+    dependence: DEPENDENCE,
+    // Exact partial derivatives of the outputs with respect to the inputs.
+    provides_directional_derivatives: true,
+};
+
 /// Value reference of the array `ARRAYS[index]`.
 pub const fn array_value_reference(index: usize) -> u32 {
-    (VARIABLES.len() + index) as u32
+    MODEL.array_value_reference(index)
 }
 
 /// Whether the parameter `name` sizes an array (FMI 3.0: a structural parameter).
 pub const fn is_structural(name: &str) -> bool {
-    let mut a = 0;
-    while a < ARRAYS.len() {
-        let dims = ARRAYS[a].dimensions;
-        let mut d = 0;
-        while d < dims.len() {
-            if let Dimension::Parameter(p) = dims[d]
-                && const_str_eq(p, name)
-            {
-                return true;
-            }
-            d += 1;
-        }
-        a += 1;
-    }
-    false
+    MODEL.is_structural(name)
 }
 
 /// Row index of a variable by name (its value reference); `None` when there is no such variable.
 pub const fn index_of(name: &str) -> Option<usize> {
-    let mut i = 0;
-    while i < VARIABLES.len() {
-        if const_str_eq(VARIABLES[i].name, name) {
-            return Some(i);
-        }
-        i += 1;
-    }
-    None
-}
-
-const fn const_str_eq(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    if a.len() != b.len() {
-        return false;
-    }
-    let mut i = 0;
-    while i < a.len() {
-        if a[i] != b[i] {
-            return false;
-        }
-        i += 1;
-    }
-    true
+    MODEL.index_of(name)
 }

@@ -5,8 +5,8 @@
 #![allow(dead_code)]
 
 use flexplate::fmi2::ffi::*;
-use flexplate::fmi2::{FMI2_CO_SIMULATION, GUID};
-use flexplate::variables::index_of;
+use flexplate::fmi2::{FMI2_CO_SIMULATION, GUID, SPACECRAFT_GUID};
+use flexplate::variables::{Causality, ModelTable, flexplate as plate, flexspacecraft, index_of};
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
@@ -76,10 +76,18 @@ pub fn vr(name: &str) -> u32 {
     index_of(name).unwrap_or_else(|| panic!("no variable {name}")) as u32
 }
 
-/// One instance and its log; freed on drop.
+/// A value reference of `table` by name.
+pub fn vr_in(table: &ModelTable, name: &str) -> u32 {
+    table
+        .index_of(name)
+        .unwrap_or_else(|| panic!("no variable {name} in {}", table.model_identifier)) as u32
+}
+
+/// One instance (of the model of `table`) and its log; freed on drop.
 pub struct Fmu {
     pub c: fmi2Component,
     pub log: Box<Log>,
+    pub table: &'static ModelTable,
 }
 
 // SAFETY: an instance may move between threads; it is used by one thread at a time.
@@ -115,13 +123,28 @@ impl Fmu {
 
     /// A Co-Simulation instance named [`NAME`] with the model's GUID; panics if refused.
     pub fn new(logging: bool) -> Fmu {
-        let (c, log) = Fmu::instantiate(NAME, FMI2_CO_SIMULATION, GUID, logging);
+        Fmu::of(GUID, &plate::MODEL, logging)
+    }
+
+    /// A FlexSpacecraft instance named [`NAME`]; panics if refused.
+    pub fn spacecraft(logging: bool) -> Fmu {
+        Fmu::of(SPACECRAFT_GUID, &flexspacecraft::MODEL, logging)
+    }
+
+    /// A Co-Simulation instance of the model `table` (whose GUID is `guid`); panics if refused.
+    pub fn of(guid: &str, table: &'static ModelTable, logging: bool) -> Fmu {
+        let (c, log) = Fmu::instantiate(NAME, FMI2_CO_SIMULATION, guid, logging);
         assert!(
             !c.is_null(),
             "fmi2Instantiate failed: {:?}",
             log.lock().unwrap()
         );
-        Fmu { c, log }
+        Fmu { c, log, table }
+    }
+
+    /// The value reference of `name` in this instance's model.
+    pub fn vr(&self, name: &str) -> u32 {
+        vr_in(self.table, name)
     }
 
     /// Experiment from 0 (no stop time), parameters and inputs set, initialized; returns the
@@ -169,20 +192,20 @@ impl Fmu {
     }
 
     pub fn set_real(&self, name: &str, value: f64) -> c_int {
-        unsafe { fmi2SetReal(self.c, &vr(name), 1, &value) }
+        unsafe { fmi2SetReal(self.c, &self.vr(name), 1, &value) }
     }
 
     pub fn set_integer(&self, name: &str, value: i32) -> c_int {
-        unsafe { fmi2SetInteger(self.c, &vr(name), 1, &value) }
+        unsafe { fmi2SetInteger(self.c, &self.vr(name), 1, &value) }
     }
 
     pub fn set_boolean(&self, name: &str, value: bool) -> c_int {
-        unsafe { fmi2SetBoolean(self.c, &vr(name), 1, &(value as c_int)) }
+        unsafe { fmi2SetBoolean(self.c, &self.vr(name), 1, &(value as c_int)) }
     }
 
     /// The values of `names` in one fmi2GetReal call; panics unless it returns fmi2OK.
     pub fn get_reals(&self, names: &[&str]) -> Vec<f64> {
-        let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+        let vrs: Vec<u32> = names.iter().map(|n| self.vr(n)).collect();
         let mut v = vec![f64::NAN; vrs.len()];
         let status = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
         assert_eq!(status, OK, "fmi2GetReal({names:?}): {:?}", self.messages());
@@ -247,7 +270,7 @@ impl Fmu {
 
     /// fmi2SetRealInputDerivatives of (input, order, value) triples.
     pub fn set_input_derivatives(&self, derivatives: &[(&str, i32, f64)]) -> c_int {
-        let vrs: Vec<u32> = derivatives.iter().map(|d| vr(d.0)).collect();
+        let vrs: Vec<u32> = derivatives.iter().map(|d| self.vr(d.0)).collect();
         let orders: Vec<c_int> = derivatives.iter().map(|d| d.1).collect();
         let values: Vec<f64> = derivatives.iter().map(|d| d.2).collect();
         unsafe {
@@ -264,7 +287,11 @@ impl Fmu {
     /// Panics unless the instance is in the error state of FMI 2.0 §4.2.4: setting an input,
     /// allowed in every stepping phase, is an illegal call there.
     pub fn assert_in_error_state(&self) {
-        assert_eq!(self.set_real("omega_1", 0.0), ERROR);
+        let mut rows = self.table.variables.iter();
+        let input = rows
+            .find(|v| v.causality == Causality::Input)
+            .expect("an input");
+        assert_eq!(self.set_real(input.name, 0.0), ERROR);
         let msg = self.last_message();
         assert!(
             msg.contains("fmi2SetReal: illegal call sequence (the instance is in Error"),

@@ -1,5 +1,6 @@
 //! Writes `FlexPlate.fmu` (FMI 2.0) or `FlexPlate-fmi3.fmu` (FMI 3.0, by the `fmiVersion` of the
-//! model description): a zip with forward-slash paths, deflated, with fixed timestamps (the same
+//! model description), or FlexSpacecraft's (the binary is named after the description's
+//! `modelIdentifier`): a zip with forward-slash paths, deflated, with fixed timestamps (the same
 //! inputs give the same bytes).
 //!
 //! ```text
@@ -22,7 +23,8 @@ use std::process::ExitCode;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-const MODEL_IDENTIFIER: &str = "FlexPlate";
+/// The models the library exports (one cdylib, named after each in its FMU).
+const MODEL_IDENTIFIERS: [&str; 2] = ["FlexPlate", "FlexSpacecraft"];
 
 struct Args {
     library: PathBuf,
@@ -113,9 +115,10 @@ fn package(args: &Args) -> Result<(), String> {
     let xml_text = std::str::from_utf8(&xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
     let (id_attribute, platform) = layout(xml_text)?;
     let guid = attribute(xml_text, id_attribute)?;
-    if !xml_text.contains(&format!("modelIdentifier=\"{MODEL_IDENTIFIER}\"")) {
+    let model = attribute(xml_text, "modelIdentifier")?;
+    if !MODEL_IDENTIFIERS.contains(&model) {
         return Err(format!(
-            "modelDescription.xml does not declare modelIdentifier {MODEL_IDENTIFIER}"
+            "modelDescription.xml declares modelIdentifier {model}, not one of {MODEL_IDENTIFIERS:?}"
         ));
     }
     let library = read(&args.library)?;
@@ -129,11 +132,7 @@ fn package(args: &Args) -> Result<(), String> {
 
     let mut files = vec![
         ("modelDescription.xml".to_string(), xml.clone(), 0o644),
-        (
-            format!("binaries/{platform}/{MODEL_IDENTIFIER}.so"),
-            library,
-            0o755,
-        ),
+        (format!("binaries/{platform}/{model}.so"), library, 0o755),
     ];
     for (name, bytes) in documentation(&args.documentation)? {
         files.push((name, bytes, 0o644));

@@ -1,0 +1,327 @@
+//! FlexSpacecraft as a [`Model`] of the slave: the free hub with its plates
+//! ([`Spacecraft`]) under external loads, its slots (the six load inputs, the [`Param`] fields
+//! of [`SpacecraftParams`], FlexPlate's plate parameters among them, the [`Output`]s) and its
+//! snapshot. It provides no directional derivatives (the table says so).
+
+use super::Fault;
+use super::flexplate as plate;
+use super::models::Model;
+use super::values::{self, build_slots, start_values};
+use crate::error::Error;
+use crate::model::Plate;
+use crate::spacecraft::{
+    ExternalLoads, Spacecraft, SpacecraftOutputs, SpacecraftParams, SpacecraftSnapshot,
+};
+use crate::variables::flexspacecraft::{MODEL, VARIABLES};
+
+/// A slot of FlexSpacecraft's table.
+pub type Slot = values::Slot<Param, Output>;
+
+/// A field of [`SpacecraftParams`]; tensor and vector components 0-based.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Param {
+    /// A parameter of the plate (FlexPlate's, by the same name).
+    Plate(plate::Param),
+    HubMass,
+    /// Entry (i, j), i <= j, of the symmetric hub inertia (setting it sets (j, i) too).
+    HubInertia(usize, usize),
+    NPlates,
+    OmegaStart(usize),
+}
+
+/// A value of [`SpacecraftOutputs`]; components 0-based.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Output {
+    Omega(usize),
+    Domega(usize),
+    Accel(usize),
+    Attitude(usize),
+    Position(usize),
+    Velocity(usize),
+    TipU3(usize),
+    PlatesForce(usize),
+    PlatesMoment(usize),
+    AngularMomentum(usize),
+    LinearMomentum(usize),
+    KineticEnergy,
+    StrainEnergy,
+    TotalEnergy,
+}
+
+/// The inputs: torque, then force ([`loads_of`] order).
+pub const INPUT_NAMES: [&str; 6] = [
+    "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3",
+];
+
+const HUB_PARAMETERS: [(&str, Param); 11] = [
+    ("hub_mass", Param::HubMass),
+    ("hub_inertia_11", Param::HubInertia(0, 0)),
+    ("hub_inertia_22", Param::HubInertia(1, 1)),
+    ("hub_inertia_33", Param::HubInertia(2, 2)),
+    ("hub_inertia_12", Param::HubInertia(0, 1)),
+    ("hub_inertia_13", Param::HubInertia(0, 2)),
+    ("hub_inertia_23", Param::HubInertia(1, 2)),
+    ("n_plates", Param::NPlates),
+    ("omega_start_1", Param::OmegaStart(0)),
+    ("omega_start_2", Param::OmegaStart(1)),
+    ("omega_start_3", Param::OmegaStart(2)),
+];
+
+const N_PARAMETERS: usize = HUB_PARAMETERS.len() + plate::PARAMETERS.len();
+
+/// The hub's parameters, then FlexPlate's (wired to the plate's fields).
+const fn parameters() -> [(&'static str, Param); N_PARAMETERS] {
+    let mut out = [("", Param::HubMass); N_PARAMETERS];
+    let mut i = 0;
+    while i < HUB_PARAMETERS.len() {
+        out[i] = HUB_PARAMETERS[i];
+        i += 1;
+    }
+    let mut k = 0;
+    while k < plate::PARAMETERS.len() {
+        out[i + k] = (plate::PARAMETERS[k].0, Param::Plate(plate::PARAMETERS[k].1));
+        k += 1;
+    }
+    out
+}
+
+const PARAMETERS: [(&str, Param); N_PARAMETERS] = parameters();
+
+const OUTPUTS: [(&str, Output); 38] = [
+    ("omega_1", Output::Omega(0)),
+    ("omega_2", Output::Omega(1)),
+    ("omega_3", Output::Omega(2)),
+    ("domega_1", Output::Domega(0)),
+    ("domega_2", Output::Domega(1)),
+    ("domega_3", Output::Domega(2)),
+    ("accel_1", Output::Accel(0)),
+    ("accel_2", Output::Accel(1)),
+    ("accel_3", Output::Accel(2)),
+    ("attitude_q0", Output::Attitude(0)),
+    ("attitude_q1", Output::Attitude(1)),
+    ("attitude_q2", Output::Attitude(2)),
+    ("attitude_q3", Output::Attitude(3)),
+    ("position_1", Output::Position(0)),
+    ("position_2", Output::Position(1)),
+    ("position_3", Output::Position(2)),
+    ("velocity_1", Output::Velocity(0)),
+    ("velocity_2", Output::Velocity(1)),
+    ("velocity_3", Output::Velocity(2)),
+    ("tip_u3_1", Output::TipU3(0)),
+    ("tip_u3_2", Output::TipU3(1)),
+    ("tip_u3_3", Output::TipU3(2)),
+    ("tip_u3_4", Output::TipU3(3)),
+    ("plates_force_1", Output::PlatesForce(0)),
+    ("plates_force_2", Output::PlatesForce(1)),
+    ("plates_force_3", Output::PlatesForce(2)),
+    ("plates_moment_1", Output::PlatesMoment(0)),
+    ("plates_moment_2", Output::PlatesMoment(1)),
+    ("plates_moment_3", Output::PlatesMoment(2)),
+    ("angular_momentum_1", Output::AngularMomentum(0)),
+    ("angular_momentum_2", Output::AngularMomentum(1)),
+    ("angular_momentum_3", Output::AngularMomentum(2)),
+    ("linear_momentum_1", Output::LinearMomentum(0)),
+    ("linear_momentum_2", Output::LinearMomentum(1)),
+    ("linear_momentum_3", Output::LinearMomentum(2)),
+    ("kinetic_energy", Output::KineticEnergy),
+    ("strain_energy", Output::StrainEnergy),
+    ("total_energy", Output::TotalEnergy),
+];
+
+const ROWS: usize = VARIABLES.len();
+
+/// The slot of every row (value reference), built at compile time.
+pub const SLOTS: [Slot; ROWS] = build_slots(VARIABLES, &INPUT_NAMES, &PARAMETERS, &OUTPUTS);
+
+/// The start values of the inputs, in [`INPUT_NAMES`] order.
+pub const START_INPUTS: [f64; 6] = start_values(VARIABLES, &INPUT_NAMES);
+
+/// The inputs as loads: torque_1..3, force_1..3.
+pub fn loads_of(inputs: &[f64; 6]) -> ExternalLoads {
+    ExternalLoads {
+        torque: [inputs[0], inputs[1], inputs[2]],
+        force: [inputs[3], inputs[4], inputs[5]],
+    }
+}
+
+/// The loads as inputs (the inverse of [`loads_of`]).
+pub fn inputs_of(loads: &ExternalLoads) -> [f64; 6] {
+    let (t, f) = (loads.torque, loads.force);
+    [t[0], t[1], t[2], f[0], f[1], f[2]]
+}
+
+impl Model for Spacecraft {
+    type Params = SpacecraftParams;
+    type Inputs = [f64; 6];
+    type Snapshot = SpacecraftSnapshot;
+    type Outputs = SpacecraftOutputs;
+    type Param = Param;
+    type Output = Output;
+
+    const TABLE: &'static crate::variables::ModelTable = &MODEL;
+    const SLOTS: &'static [Slot] = &SLOTS;
+    const GUID: &'static str = env!("FLEXSPACECRAFT_GUID");
+    const MAGIC: &'static [u8; 8] = b"FLXSPCFT";
+    const NOUN: &'static str = "spacecraft";
+
+    fn validate(params: &SpacecraftParams) -> Result<(), Error> {
+        params.validate()
+    }
+
+    fn try_new(params: &SpacecraftParams) -> Result<Self, Error> {
+        Spacecraft::try_new(params)
+    }
+
+    fn params(&self) -> &SpacecraftParams {
+        Spacecraft::params(self)
+    }
+
+    fn parameter(p: &SpacecraftParams, which: Param) -> f64 {
+        match which {
+            Param::Plate(which) => plate::parameter(&p.plate, which),
+            Param::HubMass => p.hub_mass,
+            Param::HubInertia(i, j) => p.hub_inertia[i][j],
+            Param::NPlates => p.n_plates as f64,
+            Param::OmegaStart(i) => p.omega_start[i],
+        }
+    }
+
+    fn set_parameter(p: &mut SpacecraftParams, which: Param, value: f64) -> Result<(), Fault> {
+        match which {
+            Param::Plate(which) => plate::set_parameter(&mut p.plate, which, value)?,
+            Param::HubMass => p.hub_mass = value,
+            Param::HubInertia(i, j) => {
+                p.hub_inertia[i][j] = value;
+                p.hub_inertia[j][i] = value;
+            }
+            Param::NPlates => p.n_plates = value as i32,
+            Param::OmegaStart(i) => p.omega_start[i] = value,
+        }
+        Ok(())
+    }
+
+    fn output(o: &SpacecraftOutputs, which: Output) -> f64 {
+        match which {
+            Output::Omega(i) => o.omega[i],
+            Output::Domega(i) => o.domega[i],
+            Output::Accel(i) => o.accel[i],
+            Output::Attitude(i) => o.quaternion[i],
+            Output::Position(i) => o.position[i],
+            Output::Velocity(i) => o.velocity[i],
+            Output::TipU3(k) => o.tip_u3[k],
+            Output::PlatesForce(i) => o.plates_force[i],
+            Output::PlatesMoment(i) => o.plates_moment[i],
+            Output::AngularMomentum(i) => o.angular_momentum[i],
+            Output::LinearMomentum(i) => o.linear_momentum[i],
+            Output::KineticEnergy => o.kinetic_energy,
+            Output::StrainEnergy => o.strain_energy,
+            Output::TotalEnergy => o.total_energy,
+        }
+    }
+
+    fn start_at(&mut self, t0: f64, inputs: &[f64; 6]) -> Result<(), Error> {
+        Spacecraft::start_at(self, t0, loads_of(inputs))
+    }
+
+    fn set_inputs(&mut self, inputs: &[f64; 6]) -> Result<(), Error> {
+        self.set_loads(loads_of(inputs))
+    }
+
+    fn set_rates(&mut self, rates: &[f64; 6]) -> Result<(), Error> {
+        Spacecraft::set_rates(self, loads_of(rates))
+    }
+
+    fn inputs(&self) -> [f64; 6] {
+        inputs_of(self.loads())
+    }
+
+    fn do_step(&mut self, h: f64) -> Result<(), Error> {
+        Spacecraft::do_step(self, h)
+    }
+
+    fn outputs(&mut self) -> SpacecraftOutputs {
+        Spacecraft::outputs(self)
+    }
+
+    fn take_warnings(&mut self) -> Vec<String> {
+        Spacecraft::take_warnings(self)
+    }
+
+    fn ready(&self, t0: f64) -> String {
+        let n: usize = (0..self.n_plates()).map(|k| self.plate_system(k).n()).sum();
+        format!(
+            "spacecraft ready at t = {t0} s, {} plates, {n} generalized coordinates of the \
+             plates and 6 of the hub",
+            self.n_plates()
+        )
+    }
+
+    fn snapshot(&self) -> SpacecraftSnapshot {
+        Spacecraft::snapshot(self)
+    }
+
+    fn restore(&mut self, snap: &SpacecraftSnapshot) -> Result<(), Error> {
+        Spacecraft::restore(self, snap)
+    }
+
+    fn snapshot_params(snap: &SpacecraftSnapshot) -> &SpacecraftParams {
+        &snap.params
+    }
+
+    fn snapshot_rates(snap: &SpacecraftSnapshot) -> [f64; 6] {
+        inputs_of(&snap.rates)
+    }
+
+    fn fits(params: &SpacecraftParams, snap: &SpacecraftSnapshot) -> Result<(), String> {
+        if params.validate().is_err() || snap.plates.len() != params.n_plates as usize {
+            return Err(format!(
+                "{} plate states do not fit its parameters",
+                snap.plates.len()
+            ));
+        }
+        for (k, (state, _)) in snap.plates.iter().enumerate() {
+            let n = state.d.len();
+            if !Plate::holds_coordinates(&params.plate_k(k), n) {
+                return Err(format!(
+                    "plate {} has {n} generalized coordinates, which do not fit its parameters",
+                    k + 1
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::slave::values::lookup_in;
+
+    #[test]
+    fn every_variable_is_wired() {
+        let p = SpacecraftParams::default();
+        for (vr, v) in VARIABLES.iter().enumerate() {
+            let (w, slot) = lookup_in::<Spacecraft>(vr as u32).unwrap();
+            assert_eq!(w.name, v.name);
+            match slot {
+                values::Slot::Input(i) => {
+                    assert_eq!(INPUT_NAMES[i], v.name);
+                    assert_eq!(START_INPUTS[i], v.start);
+                }
+                values::Slot::Parameter(which) => {
+                    let value = Spacecraft::parameter(&p, which);
+                    assert_eq!(value, v.start, "{}", v.name);
+                    let mut q = p.clone();
+                    Spacecraft::set_parameter(&mut q, which, value).unwrap();
+                    assert_eq!(q, p);
+                }
+                values::Slot::Output(_) => {}
+            }
+        }
+        assert!(lookup_in::<Spacecraft>(VARIABLES.len() as u32).is_err());
+        // The products of inertia stay symmetric.
+        let mut q = p.clone();
+        Spacecraft::set_parameter(&mut q, Param::HubInertia(0, 2), 0.5).unwrap();
+        assert_eq!((q.hub_inertia[0][2], q.hub_inertia[2][0]), (0.5, 0.5));
+    }
+}
