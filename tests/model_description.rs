@@ -603,3 +603,203 @@ fn fmi2_has_no_array_and_no_structural_parameter() {
     assert!(!xml.contains("structuralParameter"));
     assert!(!xml.contains("Dimension"));
 }
+
+// ---- FlexSpacecraft ------------------------------------------------------------------------
+
+use flexplate::fmi2::SPACECRAFT_GUID;
+use flexplate::fmi3::SPACECRAFT_INSTANTIATION_TOKEN;
+use flexplate::variables::{flexplate as plate_table, flexspacecraft};
+
+/// SPEC §6's feedthrough, typed here independently of the table: the accelerations and the
+/// plates' loads depend on the inputs at the same instant; nothing else does.
+const SPACECRAFT_FEEDTHROUGH: [&str; 12] = [
+    "domega_1",
+    "domega_2",
+    "domega_3",
+    "accel_1",
+    "accel_2",
+    "accel_3",
+    "plates_force_1",
+    "plates_force_2",
+    "plates_force_3",
+    "plates_moment_1",
+    "plates_moment_2",
+    "plates_moment_3",
+];
+
+/// Outputs that start at values fixed whatever the parameters (identity attitude, O at rest at
+/// the origin).
+const SPACECRAFT_FIXED_AT_START: [&str; 10] = [
+    "attitude_q0",
+    "attitude_q1",
+    "attitude_q2",
+    "attitude_q3",
+    "position_1",
+    "position_2",
+    "position_3",
+    "velocity_1",
+    "velocity_2",
+    "velocity_3",
+];
+
+#[test]
+fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
+    let md = parse_file("modelDescription/flexspacecraft/modelDescription.xml");
+    assert_eq!(md.attr("fmiVersion"), Some("2.0"));
+    assert_eq!(md.attr("modelName"), Some("FlexSpacecraft"));
+    assert_eq!(md.attr("guid"), Some(SPACECRAFT_GUID));
+    assert_ne!(SPACECRAFT_GUID, GUID);
+    let cs = md.child("CoSimulation");
+    assert_eq!(cs.attr("modelIdentifier"), Some("FlexSpacecraft"));
+    assert_eq!(cs.attr("providesDirectionalDerivative"), Some("false"));
+    assert_eq!(cs.attr("canInterpolateInputs"), Some("true"));
+    assert_eq!(cs.attr("canSerializeFMUstate"), Some("true"));
+
+    let table = flexspacecraft::VARIABLES;
+    let vars = md.child("ModelVariables").all("ScalarVariable");
+    assert_eq!(vars.len(), table.len());
+    let mut inputs = Vec::new();
+    let mut knowns_at_init = Vec::new();
+    let mut outputs = Vec::new();
+    for (row, (sv, v)) in vars.iter().zip(table).enumerate() {
+        assert_eq!(sv.attr("name"), Some(v.name));
+        assert_eq!(sv.attr("valueReference"), Some(row.to_string().as_str()));
+        let causality = match v.causality {
+            Causality::Input => "input",
+            Causality::Parameter => "parameter",
+            Causality::Output => "output",
+        };
+        assert_eq!(sv.attr("causality"), Some(causality), "{}", v.name);
+        match v.causality {
+            Causality::Input => {
+                inputs.push(row + 1);
+                knowns_at_init.push(row + 1);
+            }
+            Causality::Parameter => knowns_at_init.push(row + 1),
+            Causality::Output => outputs.push((row + 1, v.name)),
+        }
+    }
+    let names = |c: Causality| -> Vec<&str> {
+        table
+            .iter()
+            .filter(|v| v.causality == c)
+            .map(|v| v.name)
+            .collect()
+    };
+    assert_eq!(
+        names(Causality::Input),
+        [
+            "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3"
+        ]
+    );
+    assert_eq!(outputs.len(), 38);
+
+    let ms = md.child("ModelStructure");
+    for (element, knowns) in [("Outputs", &inputs), ("InitialUnknowns", &knowns_at_init)] {
+        let unknowns = ms.child(element).all("Unknown");
+        let listed: Vec<usize> = unknowns
+            .iter()
+            .map(|u| u.attr("index").unwrap().parse().unwrap())
+            .collect();
+        let expected: Vec<usize> = outputs.iter().map(|o| o.0).collect();
+        assert_eq!(listed, expected, "<{element}>");
+        for (u, (_, name)) in unknowns.iter().zip(&outputs) {
+            let deps = indices(u.attr("dependencies").unwrap());
+            if SPACECRAFT_FEEDTHROUGH.contains(name) {
+                assert_eq!(&deps, knowns, "{element} {name}");
+            } else {
+                assert!(deps.is_empty(), "{element} {name}: {deps:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn spacecraft_fmi3_description_is_its_table_with_exactly_the_feedthrough() {
+    let md = parse_file("modelDescription/flexspacecraft/fmi3/modelDescription.xml");
+    assert_eq!(md.attr("fmiVersion"), Some("3.0"));
+    assert_eq!(md.attr("modelName"), Some("FlexSpacecraft"));
+    assert_eq!(
+        md.attr("instantiationToken"),
+        Some(SPACECRAFT_INSTANTIATION_TOKEN)
+    );
+    let cs = md.child("CoSimulation");
+    assert_eq!(cs.attr("modelIdentifier"), Some("FlexSpacecraft"));
+    assert_eq!(cs.attr("providesDirectionalDerivatives"), Some("false"));
+    assert_eq!(cs.attr("providesAdjointDerivatives"), Some("false"));
+
+    let table = flexspacecraft::VARIABLES;
+    let vars = &md.child("ModelVariables").children;
+    assert_eq!(vars[0].attr("name"), Some("time"));
+    assert_eq!(vars.len(), table.len() + 1, "time and the rows; no arrays");
+    let vr_text = |c: Causality| -> Vec<u32> {
+        (0..table.len() as u32)
+            .filter(|&r| table[r as usize].causality == c)
+            .collect()
+    };
+    for (row, v) in table.iter().enumerate() {
+        let e = variable3(&md, row as u32);
+        assert_eq!(e.attr("name"), Some(v.name));
+        let element = match v.ty {
+            VarType::Real => "Float64",
+            VarType::Integer => "Int32",
+            VarType::Boolean => "Boolean",
+            VarType::Enumeration(..) => "Enumeration",
+        };
+        assert_eq!(e.name, element, "{}", v.name);
+    }
+    let inputs = vr_text(Causality::Input);
+    let parameters = vr_text(Causality::Parameter);
+    let mut knowns_at_init: Vec<u32> = inputs.iter().chain(&parameters).copied().collect();
+    knowns_at_init.sort();
+    let outputs = vr_text(Causality::Output);
+    let ms = md.child("ModelStructure");
+    for element in ["Output", "InitialUnknown"] {
+        let listed = ms.all(element);
+        let vrs: Vec<u32> = listed
+            .iter()
+            .map(|u| u.attr("valueReference").unwrap().parse().unwrap())
+            .collect();
+        assert_eq!(vrs, outputs, "<{element}>");
+        for (u, &vr) in listed.iter().zip(&outputs) {
+            let name = table[vr as usize].name;
+            let deps = value_references(u.attr("dependencies").unwrap());
+            let feedthrough = SPACECRAFT_FEEDTHROUGH.contains(&name);
+            let expected: &[u32] = match element {
+                "Output" if feedthrough => &inputs,
+                "Output" => &[],
+                _ if feedthrough => &knowns_at_init,
+                _ if SPACECRAFT_FIXED_AT_START.contains(&name) => &[],
+                // The start spin, deflections, momenta and energies follow omega_start.
+                _ => &parameters,
+            };
+            assert_eq!(deps, expected, "<{element}> {name}");
+        }
+    }
+}
+
+#[test]
+fn spacecraft_plate_parameters_are_flexplates() {
+    for p in plate_table::PLATE_PARAMETERS {
+        let row = flexspacecraft::index_of(p.name).expect("every plate parameter");
+        let s = &flexspacecraft::VARIABLES[row];
+        assert_eq!(
+            (s.causality, s.ty, s.unit, s.start, s.min, s.max),
+            (p.causality, p.ty, p.unit, p.start, p.min, p.max),
+            "{}",
+            p.name
+        );
+    }
+    let hub = |name: &str| {
+        let v = &flexspacecraft::VARIABLES[flexspacecraft::index_of(name).unwrap()];
+        (v.ty, v.start, v.min, v.max)
+    };
+    assert_eq!(hub("hub_mass"), (VarType::Real, 50.0, Some(0.0), None));
+    assert_eq!(hub("hub_inertia_22"), (VarType::Real, 5.0, Some(0.0), None));
+    assert_eq!(hub("hub_inertia_13"), (VarType::Real, 0.0, None, None));
+    assert_eq!(
+        hub("n_plates"),
+        (VarType::Integer, 2.0, Some(1.0), Some(4.0))
+    );
+    assert_eq!(hub("omega_start_2"), (VarType::Real, 0.0, None, None));
+}

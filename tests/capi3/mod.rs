@@ -2,9 +2,9 @@
 //! callback that records every message. Used by tests/fmi3_api.rs.
 #![allow(dead_code)]
 
-use flexplate::fmi3::INSTANTIATION_TOKEN;
 use flexplate::fmi3::ffi::*;
-use flexplate::variables::index_of;
+use flexplate::fmi3::{INSTANTIATION_TOKEN, SPACECRAFT_INSTANTIATION_TOKEN};
+use flexplate::variables::{ModelTable, flexplate as plate, flexspacecraft, index_of};
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
@@ -38,10 +38,11 @@ pub fn vr(name: &str) -> u32 {
     index_of(name).unwrap_or_else(|| panic!("no variable {name}")) as u32
 }
 
-/// One instance and its log; freed on drop.
+/// One instance (of the model of `table`) and its log; freed on drop.
 pub struct Fmu3 {
     pub c: fmi3Instance,
     pub log: Box<Log>,
+    pub table: &'static ModelTable,
 }
 
 impl Fmu3 {
@@ -71,9 +72,29 @@ impl Fmu3 {
     }
 
     pub fn new() -> Fmu3 {
-        let (c, log) = Fmu3::instantiate("plate#1", INSTANTIATION_TOKEN, false);
+        Fmu3::of("plate#1", INSTANTIATION_TOKEN, &plate::MODEL)
+    }
+
+    /// A FlexSpacecraft instance.
+    pub fn spacecraft() -> Fmu3 {
+        Fmu3::of(
+            "spacecraft#1",
+            SPACECRAFT_INSTANTIATION_TOKEN,
+            &flexspacecraft::MODEL,
+        )
+    }
+
+    /// An instance of the model `table` (whose token is `token`); panics if refused.
+    pub fn of(name: &str, token: &str, table: &'static ModelTable) -> Fmu3 {
+        let (c, log) = Fmu3::instantiate(name, token, false);
         assert!(!c.is_null(), "{:?}", log.lock().unwrap());
-        Fmu3 { c, log }
+        Fmu3 { c, log, table }
+    }
+
+    /// The value reference of `name` in this instance's model.
+    pub fn vr(&self, name: &str) -> u32 {
+        let row = self.table.index_of(name);
+        row.unwrap_or_else(|| panic!("no variable {name}")) as u32
     }
 
     /// Through initialization from t = 0 with Float64 parameters; the status of
@@ -90,7 +111,7 @@ impl Fmu3 {
     }
 
     pub fn set_float64(&self, name: &str, value: f64) -> c_int {
-        unsafe { fmi3SetFloat64(self.c, &vr(name), 1, &value, 1) }
+        unsafe { fmi3SetFloat64(self.c, &self.vr(name), 1, &value, 1) }
     }
 
     pub fn get_float64s(&self, vrs: &[u32]) -> Vec<f64> {
