@@ -5,6 +5,9 @@
  * fmi2SetFMUstate), NULL arguments, a discarded step, a corrupt blob and a state of other
  * parameters set into another instance, a blown-up traditional model at 20 rad/s about a2,
  * freeing with states still allocated. Value references and the GUID are read from modelDescription.xml.
+ * With FlexSpacecraft's description (modelDescription/flexspacecraft/) the cycles are
+ * FlexSpacecraft's (spacecraft_cycle): bad parameters, torque steps, states into another
+ * instance, a corrupt blob, a discarded step, reset, freeing with states allocated.
  *   leakcheck <path/to/libflexplate.so> <path/to/modelDescription.xml> [cycles]
  * Exit 0 when every call returned what it should. */
 #include <dlfcn.h>
@@ -219,6 +222,68 @@ static void cycle(int k) {
     fmi2FreeInstance(c); /* with `kept` still allocated */
 }
 
+/* FlexSpacecraft: the same library, its own GUID and variables. */
+static void spacecraft_cycle(int k) {
+    if (instantiate("{00000000-0000-0000-0000-000000000000}") != NULL) failures++;
+    C c = instantiate(guid);
+    if (!c) { failures++; return; }
+    /* bad parameters: a hub inertia that is not positive definite, n_plates out of range */
+    EXPECT(fmi2SetupExperiment(c, 0, 0, 0, 0, 0), 0);
+    small(c);
+    set(c, "hub_inertia_12", 6.0, 0);
+    EXPECT(fmi2EnterInitializationMode(c), 0);
+    EXPECT(fmi2ExitInitializationMode(c), 3);
+    EXPECT(fmi2Reset(c), 0);
+    EXPECT(fmi2SetupExperiment(c, 0, 0, 0, 0, 0), 0);
+    small(c);
+    unsigned np = vr("n_plates");
+    int five = 5;
+    EXPECT(fmi2SetInteger(c, &np, 1, &five), 0);
+    set(c, "torque_1", NAN, 3);
+    EXPECT(fmi2Reset(c), 0);
+    /* torque steps from a start spin */
+    EXPECT(fmi2SetupExperiment(c, 0, 0, 0, 0, 0), 0);
+    small(c);
+    set(c, "omega_start_3", 0.1 * k, 0);
+    EXPECT(fmi2EnterInitializationMode(c), 0);
+    EXPECT(fmi2ExitInitializationMode(c), 0);
+    double t = 0, h = 0.01, out[3];
+    unsigned ov[3] = {vr("omega_2"), vr("domega_2"), vr("total_energy")};
+    for (int i = 0; i < 10; i++, t += h) {
+        set(c, "torque_2", i < 5 ? 1.0 : -1.0, 0);
+        EXPECT_OK_OR_WARN(fmi2DoStep(c, t, h, 1));
+        EXPECT(fmi2GetReal(c, ov, 3, out), 0);
+    }
+    /* states: got, serialized, restored into another instance; corrupt blobs refused */
+    S s1 = NULL, s2 = NULL, leftover = NULL;
+    EXPECT(fmi2GetFMUstate(c, &s1), 0);
+    size_t size = 0;
+    EXPECT(fmi2SerializedFMUstateSize(c, s1, &size), 0);
+    char *buf = malloc(size);
+    EXPECT(fmi2SerializeFMUstate(c, s1, buf, size), 0);
+    C other = instantiate(guid);
+    EXPECT(fmi2SetFMUstate(other, s1), 3); /* another instance's handle */
+    EXPECT(fmi2Reset(other), 0);
+    EXPECT(fmi2DeSerializeFMUstate(other, buf, size, &s2), 0);
+    EXPECT(fmi2SetFMUstate(other, s2), 0);
+    EXPECT_OK_OR_WARN(fmi2DoStep(other, t, h, 1));
+    buf[size / 2] ^= 0x55;
+    S bad = NULL;
+    EXPECT(fmi2DeSerializeFMUstate(other, buf, size, &bad), 3);
+    EXPECT(fmi2DeSerializeFMUstate(other, buf, 7, &bad), 3);
+    free(buf);
+    fmi2FreeInstance(other); /* with s2 allocated */
+    /* a step too long for the internal steps: fmi2Discard, then back to the state */
+    EXPECT(fmi2DoStep(c, t, 1e8, 1), 2);
+    EXPECT(fmi2SetFMUstate(c, s1), 0);
+    EXPECT(fmi2FreeFMUstate(c, &s1), 0);
+    EXPECT_OK_OR_WARN(fmi2DoStep(c, t, h, 1));
+    EXPECT(fmi2GetFMUstate(c, &leftover), 0); /* freed with the instance */
+    EXPECT(fmi2Terminate(c), 0);
+    EXPECT(fmi2Reset(c), 0);
+    fmi2FreeInstance(c);
+}
+
 int main(int argc, char **argv) {
     if (argc < 3) { fprintf(stderr, "usage: %s lib.so modelDescription.xml [cycles]\n", argv[0]); return 2; }
     int cycles = argc > 3 ? atoi(argv[3]) : 3;
@@ -244,7 +309,8 @@ int main(int argc, char **argv) {
     L(fmi2SetInteger) L(fmi2SetBoolean) L(fmi2DoStep) L(fmi2GetFMUstate) L(fmi2SetFMUstate)
     L(fmi2FreeFMUstate) L(fmi2SerializedFMUstateSize) L(fmi2SerializeFMUstate)
     L(fmi2DeSerializeFMUstate)
-    for (int k = 0; k < cycles; k++) cycle(k);
+    int spacecraft = strstr(xml, "modelName=\"FlexSpacecraft\"") != NULL;
+    for (int k = 0; k < cycles; k++) (spacecraft ? spacecraft_cycle : cycle)(k);
     dlclose(lib);
     free(xml);
     printf("leakcheck: %d cycles, %d messages logged (%d errors, all expected), %d failures\n",

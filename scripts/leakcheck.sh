@@ -3,7 +3,7 @@
 # scripts/leakcheck.c (FMI 2.0, GUID from modelDescription/modelDescription.xml) and
 # scripts/leakcheck3.c (FMI 3.0 Co-Simulation, instantiationToken from
 # modelDescription/fmi3/modelDescription.xml), and runs each under valgrind memcheck: any leak
-# or invalid access fails.
+# or invalid access fails. leakcheck.c runs FlexSpacecraft's cycles too (its description's GUID).
 #   scripts/leakcheck.sh [cycles]    (default 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,9 +14,11 @@ out="$target/leakcheck"
 mkdir -p "$out"
 so="$target/release/libflexplate.so"
 status=0
-for v in 2 3; do
+for v in 2 3 2-spacecraft; do
   if [ "$v" = 2 ]; then
     driver=leakcheck; md=modelDescription/modelDescription.xml
+  elif [ "$v" = 2-spacecraft ]; then
+    driver=leakcheck; md=modelDescription/flexspacecraft/modelDescription.xml
   else
     driver=leakcheck3; md=modelDescription/fmi3/modelDescription.xml
   fi

@@ -8,8 +8,10 @@
 //!   After an error the ABI layer may [freeze](Slave::freeze) it (FMI 2.0 §4.2.4's error
 //!   state): its values then read as they are, for debugging, and nothing is recomputed
 //!   until an FMU state is set or the slave is reset.
-//! - Variables are addressed by value reference = row of [`crate::variables::VARIABLES`],
-//!   through the slot table of [`values`]. Parameters can be set while instantiated or
+//! - One slave for either model ([`Model`]: FlexPlate's [`Plate`], FlexSpacecraft's
+//!   [`Spacecraft`]); the ABI layers hold an [`AnySlave`], picked by the GUID or token.
+//! - Variables are addressed by value reference = row of the model's table ([`Model::TABLE`]),
+//!   through its slot table ([`values`], [`Model::SLOTS`]). Parameters can be set while instantiated or
 //!   initializing, where they are validated; inputs while instantiated, initializing and
 //!   stepping, never non-finite. A multi-value set is checked whole before anything changes.
 //!   The ABI layer passes its own type rule (`check`) for every variable.

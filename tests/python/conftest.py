@@ -12,6 +12,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 TARGET = os.environ.get("CARGO_TARGET_DIR") or os.path.join(ROOT, "target")
 FMU = os.path.join(TARGET, "fmu", "FlexPlate.fmu")
 FMU3 = os.path.join(TARGET, "fmu", "FlexPlate-fmi3.fmu")
+SPACECRAFT_FMU = os.path.join(TARGET, "fmu", "FlexSpacecraft.fmu")
+SPACECRAFT_FMU3 = os.path.join(TARGET, "fmu", "FlexSpacecraft-fmi3.fmu")
 
 # The paper plate (SPEC Table 1), for closed forms that do not go through the FMU.
 PAPER = dict(length=1.0, width=0.5, thickness=0.0025, youngs_modulus=7.0e10,
@@ -38,6 +40,23 @@ def fmu3_path():
         pytest.fail(f"{FMU3} is missing: build it first with packaging/build_fmu.sh",
                     pytrace=False)
     return FMU3
+
+
+def _built(path):
+    if not os.path.isfile(path):
+        pytest.fail(f"{path} is missing: build it first with packaging/build_fmu.sh",
+                    pytrace=False)
+    return path
+
+
+@pytest.fixture(scope="session")
+def spacecraft_fmu_path():
+    return _built(SPACECRAFT_FMU)
+
+
+@pytest.fixture(scope="session")
+def spacecraft_fmu3_path():
+    return _built(SPACECRAFT_FMU3)
 
 
 @pytest.fixture(scope="session")
