@@ -73,7 +73,7 @@ def test_fmu2slave_drives_torque_steps_and_replays_from_a_state(spacecraft_fmu_p
             s.setReal([vr["torque_2"]], [torque])
             if k == 30:
                 saved = s.getFMUstate()
-            assert s.doStep(t, h) == 0
+            s.doStep(t, h)  # raises unless fmi2OK
             t += h
             impulse += torque * h
             rows.append(s.getReal([vr["omega_2"], vr["angular_momentum_2"], vr["tip_u3_1"]]))
@@ -89,7 +89,7 @@ def test_fmu2slave_drives_torque_steps_and_replays_from_a_state(spacecraft_fmu_p
         t = 0.3
         for k in range(30, 60):
             s.setReal([vr["torque_2"]], [[0.0, 1.0, -0.5][k // 20]])
-            assert s.doStep(t, h) == 0
+            s.doStep(t, h)  # raises unless fmi2OK
             t += h
             again.append(s.getReal([vr["omega_2"], vr["angular_momentum_2"], vr["tip_u3_1"]]))
         assert np.array_equal(np.array(again), rows[30:])
