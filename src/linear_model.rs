@@ -187,6 +187,8 @@ fn outputs_at(plate: &Plate, u: &HubMotion, q: &[f64], v: &[f64], a: &[f64]) -> 
         a: a.to_vec(),
         a_alpha: a.to_vec(),
         hub: plate.mount().to_plate(u),
+        d_prev: q.to_vec(),
+        h_prev: 0.0,
     };
     let o = plate.outputs_of(&st);
     let (f, m, p) = (o.root.force, o.root.moment, o.tip_position);

@@ -123,23 +123,29 @@ fn first_frequency_at_rest(sys: &System) -> f64 {
     }
 }
 
+/// The plate's discretization (`params.discretization`) and its equation of motion, assembled
+/// once; `params` validated by the caller.
+pub fn build_system(params: &Params) -> Result<System> {
+    let disc = match params.discretization {
+        Discretization::FiniteElements => fem::assemble(params),
+        Discretization::AssumedModes => modes::assemble(params),
+        Discretization::FeModes => {
+            reduced::project(&fem::assemble(params), params.n_modes as usize)?.0
+        }
+    };
+    Ok(System::new(
+        disc,
+        params.dynamic_stiffening,
+        (params.rayleigh_alpha, params.rayleigh_beta),
+    ))
+}
+
 impl Plate {
     /// Validates `params`, assembles the constant matrices once and starts at rest at t = 0
     /// with the hub at rest.
     pub fn try_new(params: &Params) -> Result<Self> {
         params.validate()?;
-        let disc = match params.discretization {
-            Discretization::FiniteElements => fem::assemble(params),
-            Discretization::AssumedModes => modes::assemble(params),
-            Discretization::FeModes => {
-                reduced::project(&fem::assemble(params), params.n_modes as usize)?.0
-            }
-        };
-        let sys = System::new(
-            disc,
-            params.dynamic_stiffening,
-            (params.rayleigh_alpha, params.rayleigh_beta),
-        );
+        let sys = build_system(params)?;
         let solver = GeneralizedAlpha::new(&sys, Scheme::new(params.spectral_radius))?;
         let omega1 = if params.dynamic_stiffening {
             f64::NAN // only the traditional model loses stability by spinning
@@ -475,7 +481,7 @@ impl Plate {
         }
         let n = self.sys.n();
         let st = &snap.state;
-        if [&st.d, &st.v, &st.a, &st.a_alpha]
+        if [&st.d, &st.v, &st.a, &st.a_alpha, &st.d_prev]
             .iter()
             .any(|x| x.len() != n)
         {
@@ -489,8 +495,11 @@ impl Plate {
                 .chain(&st.v)
                 .chain(&st.a)
                 .chain(&st.a_alpha)
+                .chain(&st.d_prev)
                 .all(|v| v.is_finite())
-                && st.t.is_finite();
+                && st.t.is_finite()
+                && st.h_prev.is_finite()
+                && st.h_prev >= 0.0;
         let inputs_finite = [&st.hub, &snap.hub, &snap.rates]
             .iter()
             .all(|h| h.validate().is_ok());

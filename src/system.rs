@@ -323,6 +323,12 @@ impl System {
         self.coefficients_of(change, op, false)
     }
 
+    /// The gyroscopic part of the damping operator at `hub`, G = 2 Σ W_ij M_ij (no Rayleigh
+    /// damping).
+    pub fn gyroscopic_coefficients(&self, hub: &HubMotion) -> Coefficients {
+        self.coefficients_of(&hub.terms(), Combination::DAMPING, false)
+    }
+
     /// The coefficients for the hub terms `t`; `constant`: with the parts that do not depend
     /// on the hub motion (K, m, Rayleigh damping).
     fn coefficients_of(&self, t: &HubTerms, op: Combination, constant: bool) -> Coefficients {

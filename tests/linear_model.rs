@@ -93,6 +93,8 @@ fn the_parts_rebuild_the_operators_and_outputs_at_any_input_and_state() {
             a: a.clone(),
             a_alpha: a.clone(),
             hub: u_b,
+            d_prev: q.clone(),
+            h_prev: 0.0,
         };
         let o = plate.outputs_of(&st);
         let want = DMatrix::from_column_slice(
@@ -214,6 +216,8 @@ fn at_steady_state(plate: &mut Plate, lm: &LinearModel) {
             a: vec![0.0; n],
             a_alpha: vec![0.0; n],
             hub: hub_b,
+            d_prev: lm.q_steady.column(0).iter().copied().collect(),
+            h_prev: 0.0,
         },
         hub: lm.input,
         rates: HubMotion::default(),

@@ -181,7 +181,7 @@ pub mod blob {
     pub const MAGIC: &[u8; 8] = b"FLXPLATE";
     /// 2: FactorMemo counts steps and sweeps; 3: and held sweeps; 4: the integrator's State
     /// gains a field, and a state restores into an instance of other parameters.
-    pub const VERSION: u32 = 4;
+    pub const VERSION: u32 = 5;
 
     /// Bytes before the payload.
     pub const HEADER_LEN: usize = 8 + 4 + 4 + GUID.len() + 8;

@@ -17,15 +17,28 @@
 //! the start of the step is m q̈ with q̈ the consistent acceleration, which the state keeps
 //! beside a (q̈ in `State::a`, a in `State::a_alpha`). Solving for Δ = a₊ - a:
 //!
-//!   S Δ = f₊ - c₊ v* - k₊ d* - m b,   S = μ m + γ h c + β h² k,
+//!   S Δ = f₊ - c₊ v* - k₊ d* - m b,   S = μ m + (γ + κ) h c + β h² k,
 //!   v* = v + h a,  d* = d + h v + h²/2 a,  b = (a - α_f q̈)/(1 - α_f),  μ = (1 - α_m)/(1 - α_f),
 //!
 //! and the consistent acceleration at t + h follows from the same equation with no solve:
-//! q̈₊ = b + μ Δ. So the root loads, which need q̈, stay consistent with the state at every
-//! communication point. At ρ∞ = 1 (α_m = α_f = 1/2) and a = q̈ this is the trapezoidal rule
+//! q̈₊ = b + μ Δ (plus the damping weight's term below). So the root loads, which need q̈,
+//! stay consistent with the state at every communication point. At ρ∞ = 1 (α_m = α_f = 1/2) and a = q̈ this is the trapezoidal rule
 //! S = m + h/2 c + h²/4 k, term for term. At an input jump both q̈ and a change by the jump
 //! m Δq̈ = Δf - Δc q̇ - Δk q, so a held input is integrated exactly as held over the step and
 //! ρ∞ = 1 stays today's trapezoidal rule.
+//!
+//! The damping force is weighted so that its impulse is that of the displacement change.
+//! A held input jump excites the in-plane modes far beyond the step's resolution (ωh ≈ 100),
+//! and their stretch Δs, through the Coriolis coupling 2ω × ṡ, kicks the bending modes by
+//! the impulse c Δs whatever the path. The trapezoidal rule's damping term sums exactly to
+//! that (h (v + v₊)/2 = d₊ − d); generalized-α's, h [(1 − α_f) v₊ + α_f v], differs from
+//! d₊ − d by h²(β − γ/2)Δ, and Δ is huge for those modes: at ρ∞ = 0.7 and 10 ms the bending
+//! amplitude after a spin-up jump came out 46× the converged one. So the balance takes the
+//! damping force on v_c = (1 − α_f) v₊ + α_f v + h(β − γ/2)Δ = (d₊ − d)/h + (1/2 − α_f)(v₊ − v),
+//! which is still second order (it is q̇ at t + (1 − α_f)h up to O(h²)) and whose impulse over
+//! any run is c(Δd + (1/2 − α_f) h Δv): exact for a transient that settles. In S this is the
+//! weight (γ + κ) h of c, κ = (β − γ/2)/(1 − α_f) (0 at ρ∞ = 1, 0.014 at 0.7), and the
+//! consistent acceleration gains κh m⁻¹ c₊Δ.
 //!
 //! S changes with the hub motion only through γh c and βh² k. So S is factored at a reference
 //! hub motion and reused: the step solves with the reference factors and refines,
@@ -44,7 +57,7 @@ use super::linear::{EffectiveLu, MassFactor};
 use crate::discrete::dot;
 use crate::error::{Error, Result};
 use crate::hub::HubMotion;
-use crate::system::{Combination, System};
+use crate::system::{Coefficients, Combination, System};
 use serde::{Deserialize, Serialize};
 
 /// Integrator state: time, displacements, velocities and accelerations of the generalized
@@ -61,6 +74,10 @@ pub struct State {
     /// `a` at ρ∞ = 1 and at the start of a run.
     pub a_alpha: Vec<f64>,
     pub hub: HubMotion,
+    /// The displacements one step back and that step's length (0: no step yet), for the
+    /// gyroscopic velocity v_g (module docs).
+    pub d_prev: Vec<f64>,
+    pub h_prev: f64,
 }
 
 /// By hand for `clone_from`, which copies into the vectors already there: the step's backup
@@ -74,6 +91,8 @@ impl Clone for State {
             a: self.a.clone(),
             a_alpha: self.a_alpha.clone(),
             hub: self.hub,
+            d_prev: self.d_prev.clone(),
+            h_prev: self.h_prev,
         }
     }
 
@@ -84,6 +103,8 @@ impl Clone for State {
         self.a.clone_from(&source.a);
         self.a_alpha.clone_from(&source.a_alpha);
         self.hub = source.hub;
+        self.d_prev.clone_from(&source.d_prev);
+        self.h_prev = source.h_prev;
     }
 }
 
@@ -96,6 +117,8 @@ impl State {
             a: vec![0.0; n],
             a_alpha: vec![0.0; n],
             hub,
+            d_prev: vec![0.0; n],
+            h_prev: 0.0,
         }
     }
 }
@@ -138,7 +161,7 @@ impl Scheme {
         (1.0 - self.alpha_m) / (1.0 - self.alpha_f)
     }
 
-    /// S = μ m + γ h c + β h² k.
+    /// S = μ m + γ h c + β h² k, before the gyroscopic weight of [`Scheme::gyroscopic`].
     pub fn effective_op(&self, h: f64) -> Combination {
         Combination {
             m: self.mass_weight(),
@@ -146,13 +169,37 @@ impl Scheme {
             k: self.beta * h * h,
         }
     }
+
+    /// The weights (w₁, w₀) of the displacement differences (d₊ − d)/h and (d − d₋)/h₋ in
+    /// the gyroscopic velocity v_g = w₁ (d₊ − d)/h + w₀ (d − d₋)/h₋: their centres t + h/2
+    /// and t − h₋/2 extrapolated linearly to the balance's time t + (1 − α_f) h. `h_prev` 0:
+    /// no step before (a start at rest), taken as one of length h. (1, 0) at ρ∞ = 1.
+    pub fn gyroscopic(&self, h: f64, h_prev: f64) -> (f64, f64) {
+        let h_prev = if h_prev > 0.0 { h_prev } else { h };
+        let w1 = ((1.0 - self.alpha_f) * h + 0.5 * h_prev) / (0.5 * (h + h_prev));
+        (w1, 1.0 - w1)
+    }
+
+    /// The trapezoidal rule, for which the gyroscopic velocity is generalized-α's own.
+    fn is_trapezoidal(&self) -> bool {
+        self.spectral_radius == 1.0
+    }
 }
 
-/// The (hub motion, step) at which the effective matrix was last factored.
+/// The (hub motion, step, gyroscopic weight) at which the effective matrix was last
+/// factored.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Reference {
     pub hub: HubMotion,
     pub h: f64,
+    /// The weight g of the gyroscopic operator in S (0 for the trapezoidal rule).
+    pub gyro: f64,
+}
+
+/// The gyroscopic operator at the end of a step and its weight g in S.
+struct Gyroscopic {
+    coefficients: Coefficients,
+    weight: f64,
 }
 
 /// What the solver remembers about its factorization; part of the saved state so that a
@@ -227,6 +274,10 @@ pub struct GeneralizedAlpha {
     product: Vec<f64>,
     /// Scratch of the fused products (the combination of their vectors).
     combined: Vec<f64>,
+    /// e* of the gyroscopic correction, then e* + g Δ.
+    gyro_excess: Vec<f64>,
+    /// The displacements at the start of the step (the next step's d₋).
+    d_start: Vec<f64>,
     pub stats: Stats,
 }
 
@@ -268,6 +319,8 @@ impl GeneralizedAlpha {
             correction: vec![0.0; n],
             product: vec![0.0; n],
             combined: vec![0.0; n],
+            gyro_excess: vec![0.0; n],
+            d_start: vec![0.0; n],
             stats: Stats::default(),
         })
     }
@@ -299,8 +352,8 @@ impl GeneralizedAlpha {
     }
 
     fn factor_at(&mut self, sys: &System, r: Reference) -> Result<()> {
-        let op = self.scheme.effective_op(r.h);
-        sys.assemble_into(&r.hub, op, &mut self.values);
+        let coefficients = self.effective_coefficients(sys, &r);
+        sys.assemble_coefficients_into(&coefficients, &mut self.values);
         self.memo = FactorMemo::default();
         self.effective.refactor(&self.values)?;
         self.memo.reference = Some(r);
@@ -431,11 +484,19 @@ impl GeneralizedAlpha {
             &mut self.rhs,
             &mut self.combined,
         );
+        let gyroscopic = self.gyroscopic_excess(sys, st, h, hub_next);
+        if let Some(gyro) = &gyroscopic {
+            let minus_g = gyro.coefficients.map(|c| -c);
+            sys.mul_add_coefficients_into(&minus_g, &self.gyro_excess, &mut self.rhs);
+        }
+        let weight = gyroscopic.as_ref().map_or(0.0, |g| g.weight);
         let held = st.hub == *hub_next;
         let mut change = std::mem::take(&mut self.change);
-        let solved = self.solve_effective(sys, hub_next, held, h, &mut change, norm_inf(&st.a));
+        let solved =
+            self.solve_effective(sys, hub_next, held, h, weight, &mut change, norm_inf(&st.a));
         self.change = change;
         solved?;
+        self.d_start.copy_from_slice(&st.d);
         let (h_gamma, hh_beta) = (gamma * h, beta * h * h);
         for i in 0..st.d.len() {
             let delta = self.change[i];
@@ -444,20 +505,90 @@ impl GeneralizedAlpha {
             st.a_alpha[i] += delta;
             st.a[i] = self.a_mass[i] + mu * delta;
         }
+        if let Some(gyro) = gyroscopic {
+            // m q̈₊ = m(b + μΔ) + G₊ (e* + g Δ): the balance's gyroscopic force was G₊ v_g.
+            for (e, delta) in self.gyro_excess.iter_mut().zip(&self.change) {
+                *e += gyro.weight * delta;
+            }
+            self.product.fill(0.0);
+            sys.mul_add_coefficients_into(&gyro.coefficients, &self.gyro_excess, &mut self.product);
+            self.mass.solve_in_place(&mut self.product);
+            for (a, p) in st.a.iter_mut().zip(&self.product) {
+                *a += p;
+            }
+        }
+        std::mem::swap(&mut st.d_prev, &mut self.d_start);
+        st.h_prev = h;
         st.t += h;
         st.hub = *hub_next;
         self.stats.steps += 1;
         Ok(())
     }
 
-    /// The reference a step of length `h` at `hub` solves against: `h` itself, or the
-    /// reference's step when the two differ by round-off only ([`STEP_ROUNDOFF`]).
-    fn target(&self, hub: &HubMotion, h: f64) -> Reference {
-        let h = match self.memo.reference {
-            Some(r) if (h - r.h).abs() <= STEP_ROUNDOFF * r.h => r.h,
-            _ => h,
+    /// The reference a step of length `h` and gyroscopic weight `gyro` at `hub` solves
+    /// against: `h` and `gyro` themselves, or the reference's when they differ by round-off
+    /// only ([`STEP_ROUNDOFF`]).
+    fn target(&self, hub: &HubMotion, h: f64, gyro: f64) -> Reference {
+        let near = |a: f64, b: f64| (a - b).abs() <= STEP_ROUNDOFF * b.abs();
+        let (h, gyro) = match self.memo.reference {
+            Some(r) => (
+                if near(h, r.h) { r.h } else { h },
+                if near(gyro, r.gyro) { r.gyro } else { gyro },
+            ),
+            None => (h, gyro),
         };
-        Reference { hub: *hub, h }
+        Reference { hub: *hub, h, gyro }
+    }
+
+    /// S at the reference `r`: μ m + γh c + βh² k + g G, with G the gyroscopic part of c.
+    fn effective_coefficients(&self, sys: &System, r: &Reference) -> Coefficients {
+        let mut c = sys.coefficients(&r.hub, self.scheme.effective_op(r.h));
+        if r.gyro != 0.0 {
+            for (c, g) in c.iter_mut().zip(sys.gyroscopic_coefficients(&r.hub)) {
+                *c += r.gyro * g;
+            }
+        }
+        c
+    }
+
+    /// The gyroscopic force's correction for a step of length `h` from `st` to `hub_next`:
+    /// the balance takes it on v_g = w₁ (d₊ − d)/h + w₀ (d − d₋)/h₋ instead of generalized-α's
+    /// v_f = (1 − α_f) v₊ + α_f v (module docs). With d₊ = d* + βh²Δ and v₊ = v* + γhΔ,
+    /// (v_g − v_f)/(1 − α_f) = e* + g Δ; e* goes to `gyro_excess`, and g and G₊'s coefficients
+    /// are returned. `None` for the trapezoidal rule (v_g = v_f) and without spin (G₊ = 0).
+    fn gyroscopic_excess(
+        &mut self,
+        sys: &System,
+        st: &State,
+        h: f64,
+        hub_next: &HubMotion,
+    ) -> Option<Gyroscopic> {
+        if self.scheme.is_trapezoidal() || hub_next.omega == [0.0; 3] {
+            return None;
+        }
+        let Scheme {
+            alpha_f,
+            gamma,
+            beta,
+            ..
+        } = self.scheme;
+        let (w1, w0) = self.scheme.gyroscopic(h, st.h_prev);
+        // Before the first step the velocity estimate is the state's own q̇.
+        let start = st.h_prev == 0.0;
+        for i in 0..st.d.len() {
+            let previous = if start {
+                st.v[i]
+            } else {
+                (st.d[i] - st.d_prev[i]) / st.h_prev
+            };
+            let v_g = w1 * (self.d_pred[i] - st.d[i]) / h + w0 * previous;
+            let v_f = (1.0 - alpha_f) * self.v_pred[i] + alpha_f * st.v[i];
+            self.gyro_excess[i] = (v_g - v_f) / (1.0 - alpha_f);
+        }
+        Some(Gyroscopic {
+            coefficients: sys.gyroscopic_coefficients(hub_next),
+            weight: h * (w1 * beta - (1.0 - alpha_f) * gamma) / (1.0 - alpha_f),
+        })
     }
 
     /// x = S(hub, h)⁻¹ rhs, by refinement on the reference factors or a refactorization.
@@ -467,16 +598,18 @@ impl GeneralizedAlpha {
     /// changed) and one pair of triangular solves. x is the step's change of acceleration, so
     /// the tolerance relative to |x| is a tolerance relative to the local truncation error
     /// (see [`SOLVE_TOL`]); `floor_scale` (|q̈|) sets the round-off floor.
+    #[allow(clippy::too_many_arguments)]
     fn solve_effective(
         &mut self,
         sys: &System,
         hub: &HubMotion,
         held: bool,
         h: f64,
+        gyro: f64,
         x: &mut [f64],
         floor_scale: f64,
     ) -> Result<()> {
-        let current = self.target(hub, h);
+        let current = self.target(hub, h, gyro);
         let usable = self
             .memo
             .reference
@@ -532,11 +665,10 @@ impl GeneralizedAlpha {
         if reference == current {
             return Some(0);
         }
-        let s = self.scheme;
-        let mut delta = sys.coefficients(&current.hub, s.effective_op(current.h));
+        let mut delta = self.effective_coefficients(sys, current);
         for (d, r) in delta
             .iter_mut()
-            .zip(sys.coefficients(&reference.hub, s.effective_op(reference.h)))
+            .zip(self.effective_coefficients(sys, reference))
         {
             *d = r - *d; // -(S - S_ref)
         }
