@@ -35,12 +35,18 @@ fn the_default_integrator_gives_the_converged_coriolis_kick_at_coarse_steps() {
         (2.5e-6..3.3e-6).contains(&converged),
         "converged amplitude {converged:e}"
     );
-    let rho = Params::default().spectral_radius; // the default, 0.7
-    for h in [0.01, 0.005] {
+    let rho = Params::default().spectral_radius; // 0.7
+    for (h, measured) in [(0.01, 5.9e-3), (0.005, 4.4e-3)] {
         let amplitude = kick_amplitude(rho, h);
         let error = (amplitude - converged).abs() / converged;
         println!("rho {rho}, h = {h}: {amplitude:.4e} m against {converged:.4e} m ({error:.2e})");
-        // Acceptance (issue 22): within 20 %; before the damping weight it was 46x and 12x.
-        assert!(error < 0.2, "h = {h}: {error:e}");
+        // The issue's acceptance: within 20 % (generalized-alpha's own velocities in the
+        // gyroscopic term gave 46x at 10 ms and 12x at 5 ms).
+        assert!(error < 0.2, "acceptance, h = {h}: {error:e}");
+        // Near the measurement (3x margin).
+        assert!(error < 3.0 * measured, "h = {h}: {error:e}");
     }
+    // The most dissipative scheme, ρ∞ = 0, at 10 ms: 5.3e-2 measured (it was 92x).
+    let error = (kick_amplitude(0.0, 0.01) - converged).abs() / converged;
+    assert!(error < 0.08, "rho 0: {error:e}");
 }

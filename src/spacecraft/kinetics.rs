@@ -27,7 +27,7 @@
 //! momenta exact invariants. The traditional model drops G from T altogether (its plate
 //! equations have no Kd terms), so the Kd forms are left out here too.
 
-use crate::discrete::{Pattern, dot};
+use crate::discrete::Pattern;
 use crate::hub::cross;
 use crate::system::System;
 
@@ -59,12 +59,16 @@ impl Entries {
         e
     }
 
-    /// y = A x.
-    fn mul_into(&self, x: &[f64], y: &mut [f64]) {
-        y.fill(0.0);
+    /// The bilinear forms xᵀ A y for the pairs (x, y) of `pairs`, in one pass over A.
+    fn forms<const K: usize>(&self, pairs: [(&[f64], &[f64]); K]) -> [f64; K] {
+        let mut sums = [0.0; K];
         for ((&i, &j), &v) in self.rows.iter().zip(&self.cols).zip(&self.values) {
-            y[i as usize] += v * x[j as usize];
+            let (i, j) = (i as usize, j as usize);
+            for (sum, (x, y)) in sums.iter_mut().zip(&pairs) {
+                *sum += x[i] * v * y[j];
+            }
         }
+        sums
     }
 }
 
@@ -77,8 +81,6 @@ pub struct PlateInertia {
     mass: f64,
     first_moment: [f64; 3],
     inertia: [[f64; 3]; 3],
-    scratch: Vec<f64>,
-    products: Vec<Vec<f64>>,
 }
 
 /// One plate's second-order kinetic quantities at an instant, plate frame, about O_p.
@@ -136,27 +138,25 @@ impl PlateInertia {
     pub fn new(sys: &System) -> Self {
         let disc = &sys.disc;
         let pattern = &disc.pattern;
-        let m = std::array::from_fn(|i| std::array::from_fn(|j| Entries::of(pattern, &disc.m[i][j])));
+        let m =
+            std::array::from_fn(|i| std::array::from_fn(|j| Entries::of(pattern, &disc.m[i][j])));
         let kd = if sys.dynamic_stiffening {
             disc.kd.iter().map(|k| Entries::of(pattern, k)).collect()
         } else {
             Vec::new()
         };
-        let n = sys.n();
         PlateInertia {
             m,
             kd,
             mass: disc.rigid.mass,
             first_moment: disc.rigid.first_moment,
             inertia: disc.rigid.inertia,
-            scratch: vec![0.0; n],
-            products: vec![vec![0.0; n]; 9],
         }
     }
 
     /// The kinetic quantities at (q, q̇, q̈) = (`d`, `v`, `a`); `moments` are the plate's load
     /// vectors (`System::moments`).
-    pub fn kinetics(&mut self, sys: &System, d: &[f64], v: &[f64], a: &[f64]) -> Kinetics {
+    pub fn kinetics(&self, sys: &System, d: &[f64], v: &[f64], a: &[f64]) -> Kinetics {
         let [[u, xu, yu], [ud, xud, yud], [udd, xudd, yudd]] = sys.moments.of([d, v, a]);
         let (mut u, mut xu, mut yu) = (u, xu, yu);
         let (mut ud, mut xud, mut yud) = (ud, xud, yud);
@@ -164,12 +164,8 @@ impl PlateInertia {
         // Foreshortening: ∫ρ w G_c for the weight w ∈ {1, x, y} and c ∈ {1, 2}, with its first
         // and second time derivatives (the Kd are symmetric).
         for (l, kd) in self.kd.iter().enumerate() {
-            kd.mul_into(d, &mut self.scratch);
-            let g = 0.5 * dot(d, &self.scratch);
-            let g_rate = dot(v, &self.scratch);
-            let mut g_accel = dot(a, &self.scratch);
-            kd.mul_into(v, &mut self.scratch);
-            g_accel += dot(v, &self.scratch);
+            let [qq, vq, aq, vv] = kd.forms([(d, d), (v, d), (a, d), (v, v)]);
+            let (g, g_rate, g_accel) = (0.5 * qq, vq, aq + vv);
             let component = l / 3; // Kd1* act on u1, Kd2* on u2
             let (m0, m1, m2) = match l % 3 {
                 0 => (&mut u, &mut ud, &mut udd),
@@ -180,32 +176,27 @@ impl PlateInertia {
             m1[component] -= g_rate;
             m2[component] -= g_accel;
         }
-        // Π_ij = qᵀM_ij q, Π̇_ij = ∫ρ ũ_i ũ̇_j = qᵀ M_ij q̇ = q̇·(M_ji q), and ∫ρ ũ_i ũ̈_j.
-        for i in 0..3 {
-            for j in 0..3 {
-                self.m[i][j].mul_into(d, &mut self.products[3 * i + j]);
-            }
-        }
+        // Π_ij = qᵀM_ij q, Π̇_ij = ∫ρ ũ_i ũ̇_j = qᵀ M_ij q̇, ∫ρ ũ_i ũ̈_j = qᵀ M_ij q̈, and
+        // ½ q̇ᵀ m q̇ = ½ Σ_i q̇ᵀ M_ii q̇.
         let (mut pi, mut pi_d, mut pi_dd) = ([[0.0; 3]; 3], [[0.0; 3]; 3], [[0.0; 3]; 3]);
+        let mut relative_energy = 0.0;
         for i in 0..3 {
             for j in 0..3 {
-                pi[i][j] = dot(d, &self.products[3 * i + j]);
-                pi_d[i][j] = dot(v, &self.products[3 * j + i]);
-                pi_dd[i][j] = dot(a, &self.products[3 * j + i]);
+                let [qq, qv, qa, vv] = self.m[i][j].forms([(d, d), (d, v), (d, a), (v, v)]);
+                (pi[i][j], pi_d[i][j], pi_dd[i][j]) = (qq, qv, qa);
+                if i == j {
+                    relative_energy += 0.5 * vv;
+                }
             }
         }
         let pi_rate: [[f64; 3]; 3] =
             std::array::from_fn(|i| std::array::from_fn(|j| pi_d[i][j] + pi_d[j][i]));
-        let mut relative_energy = 0.0;
-        for i in 0..3 {
-            self.m[i][i].mul_into(v, &mut self.scratch);
-            relative_energy += 0.5 * dot(v, &self.scratch);
-        }
 
         let j1 = first_order_inertia(&xu, &yu);
         let j2 = second_order_inertia(&pi);
-        let inertia =
-            std::array::from_fn(|k| std::array::from_fn(|l| self.inertia[k][l] + j1[k][l] + j2[k][l]));
+        let inertia = std::array::from_fn(|k| {
+            std::array::from_fn(|l| self.inertia[k][l] + j1[k][l] + j2[k][l])
+        });
         let j1d = first_order_inertia(&xud, &yud);
         let j2d = second_order_inertia(&pi_rate);
         let inertia_rate = std::array::from_fn(|k| std::array::from_fn(|l| j1d[k][l] + j2d[k][l]));
@@ -256,8 +247,13 @@ impl Kinetics {
             + (0..3)
                 .map(|i| v[i] * (w_s[i] + self.first_moment_rate[i]))
                 .sum::<f64>()
-            + 0.5 * (0..3).map(|i| w[i] * mat_vec(&self.inertia, w)[i]).sum::<f64>()
-            + (0..3).map(|i| w[i] * self.relative_momentum[i]).sum::<f64>()
+            + 0.5
+                * (0..3)
+                    .map(|i| w[i] * mat_vec(&self.inertia, w)[i])
+                    .sum::<f64>()
+            + (0..3)
+                .map(|i| w[i] * self.relative_momentum[i])
+                .sum::<f64>()
             + self.relative_energy
     }
 

@@ -29,7 +29,7 @@ pub mod params;
 use crate::discrete::dot;
 use crate::error::{Error, Result};
 use crate::hub::{HubMotion, cross};
-use crate::model::{DIVERGED_DEFLECTION, VALIDITY_DEFLECTION, build_system};
+use crate::model::{DIVERGED_DEFLECTION, VALIDITY_DEFLECTION, build_system, internal_steps};
 use crate::mount::Mount;
 use crate::solver::linear::SparseLu;
 use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State};
@@ -59,10 +59,7 @@ impl ExternalLoads {
         const NAMES: [&str; 6] = [
             "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3",
         ];
-        for (name, v) in NAMES
-            .iter()
-            .zip(self.torque.iter().chain(&self.force))
-        {
+        for (name, v) in NAMES.iter().zip(self.torque.iter().chain(&self.force)) {
             if !v.is_finite() {
                 return Err(Error::InvalidInput { name, value: *v });
             }
@@ -194,11 +191,17 @@ pub struct SpacecraftSnapshot {
     /// The Newton Jacobian's inverse (column-major), kept so that a restored run replays bit
     /// for bit.
     pub jacobian_inverse: Option<Vec<f64>>,
+    /// The predictor's last accelerations and step.
+    pub previous_accelerations: Option<([f64; 6], f64)>,
     pub warned_deflection: bool,
 }
 
-/// Newton's tolerance on the hub accelerations, relative to their size.
-const NEWTON_TOL: f64 = 1e-11;
+/// Newton's tolerance on the hub accelerations, relative to their size: the residual left
+/// is then about 1e-4 of it (the iteration contracts by about 1e-4), far below what would
+/// show in the momenta.
+const NEWTON_TOL: f64 = 1e-9;
+/// A residual this small relative to the terms it sums is round-off.
+const ROUND_OFF: f64 = 1e-14;
 /// Iterations before the Jacobian is renewed, and in all.
 const MAX_ITERATIONS: usize = 12;
 /// A Newton iteration that shrinks the correction by less than this renews the Jacobian.
@@ -214,6 +217,9 @@ pub struct Spacecraft {
     rates: ExternalLoads,
     /// The inverse of the Newton Jacobian ∂R/∂ξ̇₊, kept between steps.
     jacobian_inverse: Option<Matrix6<f64>>,
+    /// The accelerations at the start of the last internal step and its length (the
+    /// predictor's slope; `None` after a jump of the loads).
+    previous_accelerations: Option<(Vector6<f64>, f64)>,
     warned_deflection: bool,
     warnings: Vec<String>,
     pub stats: Stats,
@@ -251,6 +257,7 @@ impl Spacecraft {
             loads: ExternalLoads::default(),
             rates: ExternalLoads::default(),
             jacobian_inverse: None,
+            previous_accelerations: None,
             warned_deflection: false,
             warnings: Vec::new(),
             stats: Stats::default(),
@@ -301,6 +308,9 @@ impl Spacecraft {
             loads: self.loads,
             rates: self.rates,
             jacobian_inverse: self.jacobian_inverse.map(|j| j.as_slice().to_vec()),
+            previous_accelerations: self
+                .previous_accelerations
+                .map(|(y, h)| (std::array::from_fn(|i| y[i]), h)),
             warned_deflection: self.warned_deflection,
         }
     }
@@ -321,8 +331,17 @@ impl Spacecraft {
         }
         for ((st, _), wing) in snap.plates.iter().zip(&self.wings) {
             let n = wing.sys.n();
-            if [st.d.len(), st.v.len(), st.a.len(), st.a_alpha.len()] != [n; 4] {
-                return bad(format!("a plate state does not have {n} generalized coordinates"));
+            if [
+                st.d.len(),
+                st.v.len(),
+                st.a.len(),
+                st.a_alpha.len(),
+                st.d_prev.len(),
+            ] != [n; 5]
+            {
+                return bad(format!(
+                    "a plate state does not have {n} generalized coordinates"
+                ));
             }
         }
         let jacobian = match &snap.jacobian_inverse {
@@ -338,6 +357,9 @@ impl Spacecraft {
         self.loads = snap.loads;
         self.rates = snap.rates;
         self.jacobian_inverse = jacobian;
+        self.previous_accelerations = snap
+            .previous_accelerations
+            .map(|(y, h)| (Vector6::from_column_slice(&y), h));
         self.warned_deflection = snap.warned_deflection;
         Ok(())
     }
@@ -405,6 +427,7 @@ impl Spacecraft {
             std::mem::swap(&mut wing.state, &mut wing.trial);
         }
         self.loads = *loads;
+        self.previous_accelerations = None;
         Ok(())
     }
 
@@ -442,9 +465,10 @@ impl Spacecraft {
         hub
     }
 
-    /// The residual of the hub's equations at the end of `trial` with its accelerations `y`;
-    /// every plate's trial state is left at that end.
-    fn residual(&mut self, trial: &Trial, y: &Vector6<f64>) -> Result<Vector6<f64>> {
+    /// The residual of the hub's equations at the end of `trial` with its accelerations `y`,
+    /// and the size of the terms it sums (for its round-off); every plate's trial state is
+    /// left at that end.
+    fn residual(&mut self, trial: &Trial, y: &Vector6<f64>) -> Result<(Vector6<f64>, f64)> {
         let hub = self.trial_hub(trial, y);
         let motion = hub.motion();
         let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
@@ -474,33 +498,49 @@ impl Spacecraft {
         let j_dw = mat_vec(j, &hub.domega);
         let w_jw = cross(&hub.omega, &mat_vec(j, &hub.omega));
         let mut r = Vector6::zeros();
+        let mut scale: f64 = 0.0;
         for i in 0..3 {
-            r[i] = self.params.hub_mass * motion.accel[i] - ext.force[i] - force[i];
-            r[i + 3] = j_dw[i] + w_jw[i] - ext.torque[i] - moment[i];
+            let terms = [
+                self.params.hub_mass * motion.accel[i],
+                ext.force[i],
+                force[i],
+            ];
+            r[i] = terms[0] - terms[1] - terms[2];
+            let moments = [j_dw[i], w_jw[i], ext.torque[i], moment[i]];
+            r[i + 3] = moments[0] + moments[1] - moments[2] - moments[3];
+            let size = |t: &[f64]| t.iter().map(|v| v.abs()).sum::<f64>();
+            scale = scale.max(size(&terms)).max(size(&moments));
         }
-        Ok(r)
+        Ok((r, scale))
     }
 
     /// The Jacobian ∂R/∂y at `y` by forward differences, inverted.
-    fn jacobian_at(&mut self, trial: &Trial, y: &Vector6<f64>, r: &Vector6<f64>) -> Result<Matrix6<f64>> {
+    fn jacobian_at(
+        &mut self,
+        trial: &Trial,
+        y: &Vector6<f64>,
+        r: &Vector6<f64>,
+    ) -> Result<Matrix6<f64>> {
         self.stats.jacobians += 1;
         let mut jac = Matrix6::zeros();
         let scale = 1e-3 * (1.0 + y.amax());
         for k in 0..6 {
             let mut yk = *y;
             yk[k] += scale;
-            let rk = self.residual(trial, &yk)?;
+            let (rk, _) = self.residual(trial, &yk)?;
             jac.set_column(k, &((rk - r) / scale));
         }
-        jac.try_inverse().ok_or_else(|| {
-            Error::Singular("the hub's Newton Jacobian is singular".into())
-        })
+        jac.try_inverse()
+            .ok_or_else(|| Error::Singular("the hub's Newton Jacobian is singular".into()))
     }
 
     /// Solves the hub's equations at the end of `trial` for its accelerations, from `y0`.
     fn newton(&mut self, trial: Trial, y0: Vector6<f64>) -> Result<Vector6<f64>> {
         let mut y = y0;
-        let mut r = self.residual(&trial, &y)?;
+        let (mut r, mut scale) = self.residual(&trial, &y)?;
+        if r.amax() <= ROUND_OFF * scale {
+            return Ok(y); // already consistent (a jump to the same loads, a start at rest)
+        }
         let mut last_correction = f64::INFINITY;
         let mut renewed = false;
         for iteration in 0..MAX_ITERATIONS {
@@ -510,13 +550,13 @@ impl Spacecraft {
             }
             let correction = -(self.jacobian_inverse.expect("set above") * r);
             y += correction;
-            r = self.residual(&trial, &y)?;
+            (r, scale) = self.residual(&trial, &y)?;
             self.stats.newton_iterations += 1;
             let size = correction.amax();
             if !size.is_finite() {
                 break;
             }
-            if size <= NEWTON_TOL * y.amax() || size == 0.0 {
+            if size <= NEWTON_TOL * y.amax() || r.amax() <= ROUND_OFF * scale {
                 return Ok(y);
             }
             let slow = size > SLOW_CONTRACTION * last_correction;
@@ -535,21 +575,7 @@ impl Spacecraft {
     /// Advances by `h` in equal internal steps no longer than `max_internal_step`; on failure
     /// the state of the start of the step is restored.
     pub fn do_step(&mut self, h: f64) -> Result<()> {
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(Error::InvalidStep(format!(
-                "communication step {h} must be positive and finite"
-            )));
-        }
-        let substeps = (h / self.params.plate.max_internal_step * (1.0 - 1e-12))
-            .ceil()
-            .max(1.0);
-        if substeps > 1e9 {
-            return Err(Error::InvalidStep(format!(
-                "communication step {h} needs {substeps} internal steps"
-            )));
-        }
-        let substeps = substeps as u64;
-        let dt = h / substeps as f64;
+        let (substeps, dt) = internal_steps(h, self.params.plate.max_internal_step)?;
         self.backup = self.hub;
         for w in &mut self.wings {
             w.backup.clone_from(&w.state);
@@ -573,7 +599,14 @@ impl Spacecraft {
 
     fn internal_step(&mut self, dt: f64, loads: ExternalLoads) -> Result<()> {
         let trial = Trial::Step { dt, loads };
-        let y = self.newton(trial, self.hub.accelerations())?;
+        // Predictor: the accelerations extrapolated linearly from the last step.
+        let now = self.hub.accelerations();
+        let predicted = match self.previous_accelerations {
+            Some((before, h_before)) if h_before > 0.0 => now + (now - before) * (dt / h_before),
+            _ => now,
+        };
+        let y = self.newton(trial, predicted)?;
+        self.previous_accelerations = Some((now, dt));
         let start = self.hub.rates();
         let mut next = self.trial_hub(&trial, &y);
         next.pose = self.hub.pose.advanced(dt, &start, &next.rates());
@@ -588,7 +621,12 @@ impl Spacecraft {
     fn check(&mut self) -> Result<()> {
         let length = self.params.plate.length;
         let mut max_tip: f64 = 0.0;
-        let mut finite = self.hub.omega.iter().chain(&self.hub.velocity).all(|v| v.is_finite());
+        let mut finite = self
+            .hub
+            .omega
+            .iter()
+            .chain(&self.hub.velocity)
+            .all(|v| v.is_finite());
         for wing in &self.wings {
             let st = &wing.state;
             finite &= st.d.iter().chain(&st.v).chain(&st.a).all(|v| v.is_finite());
@@ -632,8 +670,8 @@ impl Spacecraft {
         // Momenta about O and kinetic energy, a components.
         let mut momentum: [f64; 3] = std::array::from_fn(|i| p.hub_mass * hub.velocity[i]);
         let mut angular = jw;
-        let mut kinetic = 0.5 * p.hub_mass * dot(&hub.velocity, &hub.velocity)
-            + 0.5 * dot(&hub.omega, &jw);
+        let mut kinetic =
+            0.5 * p.hub_mass * dot(&hub.velocity, &hub.velocity) + 0.5 * dot(&hub.omega, &jw);
         let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
         let mut strain = 0.0;
         let mut tip_u3 = [0.0; 4];

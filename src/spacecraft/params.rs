@@ -125,7 +125,10 @@ mod tests {
         p.hub_inertia[0][1] = 6.0;
         p.hub_inertia[1][0] = 6.0;
         let e = p.validate().unwrap_err().to_string();
-        assert!(e.contains("hub_inertia_22") && e.contains("positive definite"), "{e}");
+        assert!(
+            e.contains("hub_inertia_22") && e.contains("positive definite"),
+            "{e}"
+        );
         let p = SpacecraftParams {
             n_plates: 5,
             ..Default::default()
