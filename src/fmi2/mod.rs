@@ -23,7 +23,7 @@
 pub mod ffi;
 
 use crate::slave::log::{Logger, Severity};
-use crate::slave::{self, AnySlave, CallResult, Failure, Fault, Names, Outcome, Slave};
+use crate::slave::{self, AnySlave, CallResult, Failure, Fault, ModelKind, Names, Outcome};
 use crate::variables::{VarType, Variable};
 
 /// The GUID of FlexPlate in this build, rendered by build.rs into modelDescription.xml.
@@ -32,8 +32,6 @@ pub const GUID: &str = env!("FLEXPLATE_GUID");
 pub const MODEL_IDENTIFIER: &str = "FlexPlate";
 /// The GUID of FlexSpacecraft in this build (modelDescription/flexspacecraft/modelDescription.xml).
 pub const SPACECRAFT_GUID: &str = env!("FLEXSPACECRAFT_GUID");
-/// FlexSpacecraft's `modelIdentifier` (the same library, under that name in its FMU).
-pub const SPACECRAFT_MODEL_IDENTIFIER: &str = "FlexSpacecraft";
 
 /// fmi2Status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -244,9 +242,9 @@ impl Instance {
             logger.log(Severity::Error, &msg);
             Err(msg)
         };
-        let model = match guid {
-            GUID => MODEL_IDENTIFIER,
-            SPACECRAFT_GUID => SPACECRAFT_MODEL_IDENTIFIER,
+        let kind = match guid {
+            GUID => ModelKind::FlexPlate,
+            SPACECRAFT_GUID => ModelKind::FlexSpacecraft,
             _ => {
                 return refuse(format!(
                     "wrong GUID {guid}: this binary belongs to the modelDescription.xml with guid \
@@ -256,17 +254,14 @@ impl Instance {
         };
         if fmu_type != FMI2_CO_SIMULATION {
             return refuse(format!(
-                "fmuType {fmu_type} requested, but {model} is a Co-Simulation FMU only \
-                 (fmuType {FMI2_CO_SIMULATION})"
+                "fmuType {fmu_type} requested, but {} is a Co-Simulation FMU only \
+                 (fmuType {FMI2_CO_SIMULATION})",
+                kind.identifier()
             ));
         }
-        let slave: AnySlave = if guid == GUID {
-            Slave::<crate::Plate>::new(&NAMES, name, resource_location, logger).into()
-        } else {
-            Slave::<crate::spacecraft::Spacecraft>::new(&NAMES, name, resource_location, logger)
-                .into()
-        };
-        Ok(Instance { slave })
+        Ok(Instance {
+            slave: AnySlave::new(kind, &NAMES, name, resource_location, logger),
+        })
     }
 
     pub fn name(&self) -> &str {

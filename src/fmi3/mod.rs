@@ -39,7 +39,7 @@ pub mod ffi;
 pub mod capabilities;
 
 use crate::slave::log::{Logger, Severity};
-use crate::slave::{self, AnySlave, CallResult, Failure, Fault, Names, Outcome, Slave};
+use crate::slave::{self, AnySlave, CallResult, Failure, Fault, ModelKind, Names, Outcome};
 use crate::variables::{ArrayVariable, Causality, Dependence, ModelTable, VarType, Variable};
 use capabilities::TIME_VALUE_REFERENCE;
 
@@ -336,9 +336,9 @@ impl Instance {
             return refuse("instanceName is NULL or blank (FMI 3.0 §2.3.1)".into());
         };
         let token = token.unwrap_or("(NULL)");
-        let model = match token {
-            INSTANTIATION_TOKEN => "FlexPlate",
-            SPACECRAFT_INSTANTIATION_TOKEN => "FlexSpacecraft",
+        let kind = match token {
+            INSTANTIATION_TOKEN => ModelKind::FlexPlate,
+            SPACECRAFT_INSTANTIATION_TOKEN => ModelKind::FlexSpacecraft,
             _ => {
                 return refuse(format!(
                     "wrong instantiationToken {token}: this binary belongs to the FMI 3 \
@@ -347,6 +347,7 @@ impl Instance {
                 ));
             }
         };
+        let model = kind.identifier();
         if requests.event_mode_used {
             return refuse(format!(
                 "eventModeUsed = true, but {model} has no Event Mode (hasEventMode=\"false\")"
@@ -359,11 +360,7 @@ impl Instance {
                 requests.n_required_intermediate_variables
             ));
         }
-        let slave: AnySlave = if token == INSTANTIATION_TOKEN {
-            Slave::<crate::Plate>::new(&NAMES, name, resource_path, logger).into()
-        } else {
-            Slave::<crate::spacecraft::Spacecraft>::new(&NAMES, name, resource_path, logger).into()
-        };
+        let slave = AnySlave::new(kind, &NAMES, name, resource_path, logger);
         slave.event(|| {
             format!(
                 "fmi3InstantiateCoSimulation: FMI 3.0 Co-Simulation, instantiationToken \

@@ -907,13 +907,56 @@ impl From<Slave<Spacecraft>> for AnySlave {
     }
 }
 
+/// The models the library exports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelKind {
+    FlexPlate,
+    FlexSpacecraft,
+}
+
+impl ModelKind {
+    pub fn table(self) -> &'static ModelTable {
+        match self {
+            ModelKind::FlexPlate => <Plate as Model>::TABLE,
+            ModelKind::FlexSpacecraft => <Spacecraft as Model>::TABLE,
+        }
+    }
+
+    /// Its `modelIdentifier`.
+    pub fn identifier(self) -> &'static str {
+        self.table().model_identifier
+    }
+}
+
 impl AnySlave {
+    /// A new instance of the model `kind` (see [`Slave::new`]).
+    pub fn new(
+        kind: ModelKind,
+        names: &'static Names,
+        name: &str,
+        resource_location: Option<&str>,
+        logger: Logger,
+    ) -> AnySlave {
+        match kind {
+            ModelKind::FlexPlate => {
+                Slave::<Plate>::new(names, name, resource_location, logger).into()
+            }
+            ModelKind::FlexSpacecraft => {
+                Slave::<Spacecraft>::new(names, name, resource_location, logger).into()
+            }
+        }
+    }
+
+    pub fn kind(&self) -> ModelKind {
+        match self {
+            AnySlave::FlexPlate(_) => ModelKind::FlexPlate,
+            AnySlave::FlexSpacecraft(_) => ModelKind::FlexSpacecraft,
+        }
+    }
+
     /// The variable table of the model.
     pub fn table(&self) -> &'static ModelTable {
-        match self {
-            AnySlave::FlexPlate(_) => <Plate as Model>::TABLE,
-            AnySlave::FlexSpacecraft(_) => <Spacecraft as Model>::TABLE,
-        }
+        self.kind().table()
     }
 
     fn poisoned(&self) -> bool {
