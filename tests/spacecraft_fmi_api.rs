@@ -79,7 +79,8 @@ fn the_guid_picks_the_model_and_a_wrong_one_names_both() {
 
 #[test]
 fn bad_parameters_are_refused_naming_the_variable_with_logging_off() {
-    let cases: &[(&[(&str, f64)], &[(&str, i32)], &str)] = &[
+    type Case<'a> = (&'a [(&'a str, f64)], &'a [(&'a str, i32)], &'a str);
+    let cases: &[Case] = &[
         // J12 = 6 with J11 = J22 = 5: not positive definite.
         (&[("hub_inertia_12", 6.0)], &[], "hub_inertia_22"),
         (&[("hub_inertia_11", -1.0)], &[], "hub_inertia_11"),

@@ -880,6 +880,10 @@ impl<M: Model> Slave<M> {
 
 /// A slave of either model, picked at instantiation by the GUID or instantiation token: what
 /// the ABI layers hold. Every method forwards to the [`Slave`] of its model.
+// The variants differ in size (FlexPlate's inputs, outputs and plate are inline), but an
+// instance is one heap allocation of the ABI layer (`abi::boxed`): boxing a variant would only
+// add an indirection to every call.
+#[allow(clippy::large_enum_variant)]
 pub enum AnySlave {
     FlexPlate(Slave<Plate>),
     FlexSpacecraft(Slave<Spacecraft>),

@@ -116,11 +116,12 @@ pub const fn start_values<const N: usize>(variables: &[Variable], inputs: &[&str
     a
 }
 
+/// A slot of the model `M`.
+pub type SlotOf<M> = Slot<<M as Model>::Param, <M as Model>::Output>;
+
 /// The variable and slot of a value reference of the model `M`.
 #[inline]
-pub fn lookup_in<M: Model>(
-    vr: u32,
-) -> Result<(&'static Variable, Slot<M::Param, M::Output>), Fault> {
+pub fn lookup_in<M: Model>(vr: u32) -> Result<(&'static Variable, SlotOf<M>), Fault> {
     let variables = M::TABLE.variables;
     match (variables.get(vr as usize), M::SLOTS.get(vr as usize)) {
         (Some(v), Some(&slot)) => Ok((v, slot)),
