@@ -56,6 +56,7 @@ pub mod reduced;
 pub mod reference;
 pub mod slave;
 pub mod solver;
+pub mod spacecraft;
 pub mod system;
 pub mod variables;
 

@@ -123,6 +123,23 @@ fn first_frequency_at_rest(sys: &System) -> f64 {
     }
 }
 
+/// A communication step `h` > 0 split into equal internal steps no longer than `max`: their
+/// number and length.
+pub fn internal_steps(h: f64, max: f64) -> Result<(u64, f64)> {
+    if !(h > 0.0 && h.is_finite()) {
+        return Err(Error::InvalidStep(format!(
+            "communication step {h} must be positive and finite"
+        )));
+    }
+    let substeps = (h / max * (1.0 - 1e-12)).ceil().max(1.0);
+    if substeps > 1e9 {
+        return Err(Error::InvalidStep(format!(
+            "communication step {h} needs {substeps} internal steps"
+        )));
+    }
+    Ok((substeps as u64, h / substeps))
+}
+
 /// The plate's discretization (`params.discretization`) and its equation of motion, assembled
 /// once; `params` validated by the caller.
 pub fn build_system(params: &Params) -> Result<System> {
@@ -280,21 +297,7 @@ impl Plate {
     /// Advances by `h` > 0 in equal internal steps no longer than `max_internal_step`.
     /// On failure the state of the start of the step is restored and an error returned.
     pub fn do_step(&mut self, h: f64) -> Result<()> {
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(Error::InvalidStep(format!(
-                "communication step {h} must be positive and finite"
-            )));
-        }
-        let substeps = (h / self.params.max_internal_step * (1.0 - 1e-12))
-            .ceil()
-            .max(1.0);
-        if substeps > 1e9 {
-            return Err(Error::InvalidStep(format!(
-                "communication step {h} needs {substeps} internal steps"
-            )));
-        }
-        let substeps = substeps as u64;
-        let dt = h / substeps as f64;
+        let (substeps, dt) = internal_steps(h, self.params.max_internal_step)?;
         self.backup.clone_from(&self.state);
         let (t0, hub0) = (self.state.t, self.hub);
         for k in 1..=substeps {

@@ -147,12 +147,29 @@ impl Mount {
         (self.position + self.rotation * Vector3::from(*p_b)).into()
     }
 
+    /// The velocity of O_p in plate components, Cᵀ (v + ω × r), for the hub's velocity `v`
+    /// of O and angular velocity `omega` (hub components).
+    pub fn velocity_to_plate(&self, omega: &[f64; 3], v: &[f64; 3]) -> [f64; 3] {
+        let w_r = cross(omega, &self.position.into());
+        self.in_plate_components(&std::array::from_fn(|i| v[i] + w_r[i]))
+    }
+
+    /// A vector in plate components as hub components, C x.
+    pub fn vector_to_hub(&self, x: &[f64; 3]) -> [f64; 3] {
+        (self.rotation * Vector3::from(*x)).into()
+    }
+
+    /// The offset r = O_p − O, hub components.
+    pub fn position(&self) -> [f64; 3] {
+        self.position.into()
+    }
+
     fn in_plate_components(&self, v: &[f64; 3]) -> [f64; 3] {
         (self.rotation.transpose() * Vector3::from(*v)).into()
     }
 
     /// F = C F_b, M_O = C M_b + r × F.
-    fn wrench_to_hub(&self, force_b: &[f64; 3], moment_b: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
+    pub fn wrench_to_hub(&self, force_b: &[f64; 3], moment_b: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
         let force = self.rotation * Vector3::from(*force_b);
         let moment = self.rotation * Vector3::from(*moment_b) + self.position.cross(&force);
         (force.into(), moment.into())

@@ -1,0 +1,280 @@
+//! One plate's contribution to the spacecraft's momenta, kinetic energy and hub loads, from
+//! the kinetic energy kept to second order in the deformation (docs/SPACECRAFT.md).
+//!
+//! Plate frame b, origin O_p (velocity v_p, acceleration α, angular velocity ω). The
+//! displacement is u = ũ − G with ũ = (s, r, u3) = N q linear in q and the foreshortening
+//! G = (G1, G2, 0) quadratic, whose integrals are the Kd quadratic forms:
+//!
+//!   ∫ρ G1 = ½ qᵀKd1 q,  ∫ρ x G1 = ½ qᵀKd1X q,  ∫ρ y G1 = ½ qᵀKd1Y q   (and Kd2, Kd2X, Kd2Y)
+//!
+//! To second order, with U = ∫ρ u, J' = ∫ρ (|p+u|² I − (p+u)(p+u)ᵀ) and
+//! h = ∫ρ (p + u) × u̇ (the relative angular momentum about O_p):
+//!
+//!   J' = J + [2 (p·u) I − p uᵀ − u pᵀ] + [tr Π I − Π],  Π_ij = ∫ρ ũ_i ũ_j = qᵀ M_ij q
+//!   h  = ∫ρ p × u̇ + ∫ρ ũ × ũ̇
+//!   P  = m v_p + ω × (S + U) + U̇                      (= ∂T/∂v_p)
+//!   H  = J' ω + (S + U) × v_p + h                       (= ∂T/∂ω, about O_p)
+//!   T  = ½ m |v_p|² + v_p·(ω × (S + U)) + v_p·U̇ + ½ ωᵀJ'ω + ω·h + ½ q̇ᵀ m q̇
+//!
+//! and the loads of the plate on the hub follow from the momentum balance of the plate,
+//! F = −(Ṗ + ω × P), M_Op = −(Ḣ + ω × H + v_p × P):
+//!
+//!   F = −[m α + dω × (S + U) + ω × (ω × (S + U)) + 2 ω × U̇ + Ü]
+//!   M = −[(S + U) × α + J̇' ω + J' dω + ω × (J' ω) + ḣ + ω × h]
+//!
+//! (v_p drops out of M by the Jacobi identity.) To first order these are FlexPlate's root
+//! loads ([`crate::loads::inertial`]); the second-order terms are what make the system's
+//! momenta exact invariants. The traditional model drops G from T altogether (its plate
+//! equations have no Kd terms), so the Kd forms are left out here too.
+
+use crate::discrete::Pattern;
+use crate::hub::cross;
+use crate::system::System;
+
+/// The non-zeros of one constant matrix, for products that skip its structural zeros on the
+/// shared pattern (the M_ij and Kd blocks fill only their own DOF types).
+#[derive(Clone, Debug)]
+struct Entries {
+    rows: Vec<u32>,
+    cols: Vec<u32>,
+    values: Vec<f64>,
+}
+
+impl Entries {
+    fn of(pattern: &Pattern, values: &[f64]) -> Self {
+        let mut e = Entries {
+            rows: Vec::new(),
+            cols: Vec::new(),
+            values: Vec::new(),
+        };
+        for j in 0..pattern.n {
+            for p in pattern.col_ptr[j]..pattern.col_ptr[j + 1] {
+                if values[p] != 0.0 {
+                    e.rows.push(pattern.row_idx[p] as u32);
+                    e.cols.push(j as u32);
+                    e.values.push(values[p]);
+                }
+            }
+        }
+        e
+    }
+
+    /// The bilinear forms xᵀ A y for the pairs (x, y) of `pairs`, in one pass over A.
+    fn forms<const K: usize>(&self, pairs: [(&[f64], &[f64]); K]) -> [f64; K] {
+        let mut sums = [0.0; K];
+        for ((&i, &j), &v) in self.rows.iter().zip(&self.cols).zip(&self.values) {
+            let (i, j) = (i as usize, j as usize);
+            for (sum, (x, y)) in sums.iter_mut().zip(&pairs) {
+                *sum += x[i] * v * y[j];
+            }
+        }
+        sums
+    }
+}
+
+/// What one plate's kinetics needs of its discretization, extracted once.
+#[derive(Clone, Debug)]
+pub struct PlateInertia {
+    m: [[Entries; 3]; 3],
+    /// Kd1, Kd1X, Kd1Y, Kd2, Kd2X, Kd2Y (`basis::KD_NAMES`); empty for the traditional model.
+    kd: Vec<Entries>,
+    mass: f64,
+    first_moment: [f64; 3],
+    inertia: [[f64; 3]; 3],
+}
+
+/// One plate's second-order kinetic quantities at an instant, plate frame, about O_p.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Kinetics {
+    pub mass: f64,
+    /// S + U, U̇, Ü.
+    pub first_moment: [f64; 3],
+    pub first_moment_rate: [f64; 3],
+    pub first_moment_accel: [f64; 3],
+    /// J' and dJ'/dt.
+    pub inertia: [[f64; 3]; 3],
+    pub inertia_rate: [[f64; 3]; 3],
+    /// h and dh/dt.
+    pub relative_momentum: [f64; 3],
+    pub relative_momentum_rate: [f64; 3],
+    /// ½ q̇ᵀ m q̇.
+    pub relative_energy: f64,
+}
+
+pub fn mat_vec(a: &[[f64; 3]; 3], x: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| (0..3).map(|j| a[i][j] * x[j]).sum())
+}
+
+fn add3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| a[i] + b[i])
+}
+
+/// 2 (p·u) I − p uᵀ − u pᵀ from the moments ∫ρ x u and ∫ρ y u (p = (x, y, 0)).
+fn first_order_inertia(xu: &[f64; 3], yu: &[f64; 3]) -> [[f64; 3]; 3] {
+    let pu = xu[0] + yu[1];
+    let rows = [*xu, *yu, [0.0; 3]];
+    std::array::from_fn(|k| {
+        std::array::from_fn(|l| if k == l { 2.0 * pu } else { 0.0 } - rows[k][l] - rows[l][k])
+    })
+}
+
+/// tr Π I − Π.
+fn second_order_inertia(pi: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    let tr = pi[0][0] + pi[1][1] + pi[2][2];
+    std::array::from_fn(|k| std::array::from_fn(|l| if k == l { tr } else { 0.0 } - pi[k][l]))
+}
+
+/// ∫ρ p × w from the moments ∫ρ x w, ∫ρ y w.
+fn p_cross(xw: &[f64; 3], yw: &[f64; 3]) -> [f64; 3] {
+    [yw[2], -xw[2], xw[1] - yw[0]]
+}
+
+/// ∫ρ a × b from the bilinear moments c_ij = ∫ρ a_i b_j.
+fn cross_moment(c: &[[f64; 3]; 3]) -> [f64; 3] {
+    [c[1][2] - c[2][1], c[2][0] - c[0][2], c[0][1] - c[1][0]]
+}
+
+impl PlateInertia {
+    pub fn new(sys: &System) -> Self {
+        let disc = &sys.disc;
+        let pattern = &disc.pattern;
+        let m =
+            std::array::from_fn(|i| std::array::from_fn(|j| Entries::of(pattern, &disc.m[i][j])));
+        let kd = if sys.dynamic_stiffening {
+            disc.kd.iter().map(|k| Entries::of(pattern, k)).collect()
+        } else {
+            Vec::new()
+        };
+        PlateInertia {
+            m,
+            kd,
+            mass: disc.rigid.mass,
+            first_moment: disc.rigid.first_moment,
+            inertia: disc.rigid.inertia,
+        }
+    }
+
+    /// The kinetic quantities at (q, q̇, q̈) = (`d`, `v`, `a`); `moments` are the plate's load
+    /// vectors (`System::moments`).
+    pub fn kinetics(&self, sys: &System, d: &[f64], v: &[f64], a: &[f64]) -> Kinetics {
+        let [[u, xu, yu], [ud, xud, yud], [udd, xudd, yudd]] = sys.moments.of([d, v, a]);
+        let (mut u, mut xu, mut yu) = (u, xu, yu);
+        let (mut ud, mut xud, mut yud) = (ud, xud, yud);
+        let (mut udd, mut xudd, mut yudd) = (udd, xudd, yudd);
+        // Foreshortening: ∫ρ w G_c for the weight w ∈ {1, x, y} and c ∈ {1, 2}, with its first
+        // and second time derivatives (the Kd are symmetric).
+        for (l, kd) in self.kd.iter().enumerate() {
+            let [qq, vq, aq, vv] = kd.forms([(d, d), (v, d), (a, d), (v, v)]);
+            let (g, g_rate, g_accel) = (0.5 * qq, vq, aq + vv);
+            let component = l / 3; // Kd1* act on u1, Kd2* on u2
+            let (m0, m1, m2) = match l % 3 {
+                0 => (&mut u, &mut ud, &mut udd),
+                1 => (&mut xu, &mut xud, &mut xudd),
+                _ => (&mut yu, &mut yud, &mut yudd),
+            };
+            m0[component] -= g;
+            m1[component] -= g_rate;
+            m2[component] -= g_accel;
+        }
+        // Π_ij = qᵀM_ij q, Π̇_ij = ∫ρ ũ_i ũ̇_j = qᵀ M_ij q̇, ∫ρ ũ_i ũ̈_j = qᵀ M_ij q̈, and
+        // ½ q̇ᵀ m q̇ = ½ Σ_i q̇ᵀ M_ii q̇.
+        let (mut pi, mut pi_d, mut pi_dd) = ([[0.0; 3]; 3], [[0.0; 3]; 3], [[0.0; 3]; 3]);
+        let mut relative_energy = 0.0;
+        for i in 0..3 {
+            for j in 0..3 {
+                let [qq, qv, qa, vv] = self.m[i][j].forms([(d, d), (d, v), (d, a), (v, v)]);
+                (pi[i][j], pi_d[i][j], pi_dd[i][j]) = (qq, qv, qa);
+                if i == j {
+                    relative_energy += 0.5 * vv;
+                }
+            }
+        }
+        let pi_rate: [[f64; 3]; 3] =
+            std::array::from_fn(|i| std::array::from_fn(|j| pi_d[i][j] + pi_d[j][i]));
+
+        let j1 = first_order_inertia(&xu, &yu);
+        let j2 = second_order_inertia(&pi);
+        let inertia = std::array::from_fn(|k| {
+            std::array::from_fn(|l| self.inertia[k][l] + j1[k][l] + j2[k][l])
+        });
+        let j1d = first_order_inertia(&xud, &yud);
+        let j2d = second_order_inertia(&pi_rate);
+        let inertia_rate = std::array::from_fn(|k| std::array::from_fn(|l| j1d[k][l] + j2d[k][l]));
+        Kinetics {
+            mass: self.mass,
+            first_moment: add3(self.first_moment, u),
+            first_moment_rate: ud,
+            first_moment_accel: udd,
+            inertia,
+            inertia_rate,
+            relative_momentum: add3(p_cross(&xud, &yud), cross_moment(&pi_d)),
+            relative_momentum_rate: add3(p_cross(&xudd, &yudd), cross_moment(&pi_dd)),
+            relative_energy,
+        }
+    }
+}
+
+/// The plate's motion relative to the hub frame's: velocity and acceleration of O_p and the
+/// angular velocity and acceleration, plate components.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FrameMotion {
+    pub velocity: [f64; 3],
+    pub omega: [f64; 3],
+    pub domega: [f64; 3],
+    pub accel: [f64; 3],
+}
+
+impl Kinetics {
+    /// P = m v_p + ω × (S + U) + U̇.
+    pub fn linear_momentum(&self, f: &FrameMotion) -> [f64; 3] {
+        let w_s = cross(&f.omega, &self.first_moment);
+        std::array::from_fn(|i| self.mass * f.velocity[i] + w_s[i] + self.first_moment_rate[i])
+    }
+
+    /// H = J' ω + (S + U) × v_p + h, about O_p.
+    pub fn angular_momentum(&self, f: &FrameMotion) -> [f64; 3] {
+        let jw = mat_vec(&self.inertia, &f.omega);
+        let s_v = cross(&self.first_moment, &f.velocity);
+        std::array::from_fn(|i| jw[i] + s_v[i] + self.relative_momentum[i])
+    }
+
+    /// T = ½ m |v_p|² + v_p·(ω × (S + U)) + v_p·U̇ + ½ ωᵀJ'ω + ω·h + ½ q̇ᵀ m q̇.
+    pub fn kinetic_energy(&self, f: &FrameMotion) -> f64 {
+        let v = &f.velocity;
+        let w = &f.omega;
+        let w_s = cross(w, &self.first_moment);
+        0.5 * self.mass * v.iter().map(|x| x * x).sum::<f64>()
+            + (0..3)
+                .map(|i| v[i] * (w_s[i] + self.first_moment_rate[i]))
+                .sum::<f64>()
+            + 0.5
+                * (0..3)
+                    .map(|i| w[i] * mat_vec(&self.inertia, w)[i])
+                    .sum::<f64>()
+            + (0..3)
+                .map(|i| w[i] * self.relative_momentum[i])
+                .sum::<f64>()
+            + self.relative_energy
+    }
+
+    /// The force and the moment about O_p that the plate exerts on the hub.
+    pub fn loads(&self, f: &FrameMotion) -> ([f64; 3], [f64; 3]) {
+        let (w, dw, al) = (&f.omega, &f.domega, &f.accel);
+        let s = &self.first_moment;
+        let dw_s = cross(dw, s);
+        let w_w_s = cross(w, &cross(w, s));
+        let w_ud = cross(w, &self.first_moment_rate);
+        let force = std::array::from_fn(|i| {
+            -(self.mass * al[i] + dw_s[i] + w_w_s[i] + 2.0 * w_ud[i] + self.first_moment_accel[i])
+        });
+        let s_a = cross(s, al);
+        let jd_w = mat_vec(&self.inertia_rate, w);
+        let j_dw = mat_vec(&self.inertia, dw);
+        let w_jw = cross(w, &mat_vec(&self.inertia, w));
+        let w_h = cross(w, &self.relative_momentum);
+        let moment = std::array::from_fn(|i| {
+            -(s_a[i] + jd_w[i] + j_dw[i] + w_jw[i] + self.relative_momentum_rate[i] + w_h[i])
+        });
+        (force, moment)
+    }
+}

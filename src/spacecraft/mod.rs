@@ -1,0 +1,740 @@
+//! FlexSpacecraft: a free rigid hub carrying `n_plates` FlexPlate plates, driven by external
+//! torques and forces, hub and plates integrated together (SPEC §6, docs/SPACECRAFT.md).
+//!
+//! Unknowns: the hub's velocity v of O and angular velocity ω (a components), each plate's q.
+//! One kinetic energy, kept to second order in the deformation, gives both: the plates'
+//! equations are FlexPlate's with (ω, dω, a0) now unknowns (a0 = v̇ + ω × v), and the hub's are
+//! the momentum balances of the whole body in quasi-velocities,
+//!
+//!   m_hub a0 = F_ext + Σ_k F_k,   J_hub dω + ω × (J_hub ω) = τ_ext + Σ_k M_k,
+//!
+//! with F_k, M_k the second-order loads of plate k on the hub ([`kinetics`]). So the system's
+//! momenta and, without damping, its energy are invariants of the model.
+//!
+//! Time stepping: each internal step is one implicit step of the whole system. The plates take
+//! their generalized-α step (FlexPlate's [`GeneralizedAlpha`], its factor reuse and the
+//! Coriolis-exact damping weight) towards the hub motion at the step's end; the hub's
+//! velocities take the same generalized-α step (Newmark updates of its own acceleration
+//! variable, balance (1 − α_m) ã₊ + α_m ã = (1 − α_f) ξ̇₊ + α_f ξ̇ with ξ = (v, ω)), and the
+//! hub's accelerations at the step's end ξ̇₊ are found by Newton's method such that the hub
+//! equations hold there with the plates' consistent accelerations. The Jacobian (6 × 6) is
+//! made by differences and kept while it converges fast. At an input jump the accelerations
+//! of hub and plates jump together (the same balance at the instant). The attitude and
+//! position follow by kinematics ([`attitude`]).
+
+pub mod attitude;
+pub mod kinetics;
+pub mod params;
+
+use crate::discrete::dot;
+use crate::error::{Error, Result};
+use crate::hub::{HubMotion, cross};
+use crate::model::{DIVERGED_DEFLECTION, VALIDITY_DEFLECTION, build_system, internal_steps};
+use crate::mount::Mount;
+use crate::solver::linear::SparseLu;
+use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State};
+use crate::system::{Combination, System};
+use attitude::{Pose, RateSample, rotate};
+use kinetics::{FrameMotion, Kinetics, PlateInertia, mat_vec};
+use nalgebra::{Matrix6, Vector6};
+pub use params::SpacecraftParams;
+use serde::{Deserialize, Serialize};
+
+/// External loads on the hub: torque about O and force at O, a components.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ExternalLoads {
+    pub torque: [f64; 3],
+    pub force: [f64; 3],
+}
+
+impl ExternalLoads {
+    fn advanced(&self, rate: &ExternalLoads, dt: f64) -> ExternalLoads {
+        ExternalLoads {
+            torque: std::array::from_fn(|i| self.torque[i] + rate.torque[i] * dt),
+            force: std::array::from_fn(|i| self.force[i] + rate.force[i] * dt),
+        }
+    }
+
+    pub fn validate(&self) -> Result<()> {
+        const NAMES: [&str; 6] = [
+            "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3",
+        ];
+        for (name, v) in NAMES.iter().zip(self.torque.iter().chain(&self.force)) {
+            if !v.is_finite() {
+                return Err(Error::InvalidInput { name, value: *v });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The hub's state: velocities, their consistent accelerations (a-frame derivatives v̇, dω),
+/// the generalized-α acceleration variable of (v, ω), and the pose.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct HubState {
+    pub t: f64,
+    pub velocity: [f64; 3],
+    pub omega: [f64; 3],
+    pub dvelocity: [f64; 3],
+    pub domega: [f64; 3],
+    pub alpha_variable: [f64; 6],
+    pub pose: Pose,
+}
+
+impl HubState {
+    fn accelerations(&self) -> Vector6<f64> {
+        Vector6::from_iterator(self.dvelocity.iter().chain(&self.domega).copied())
+    }
+
+    /// The hub motion (FlexPlate's input, a components at O).
+    fn motion(&self) -> HubMotion {
+        let w_v = cross(&self.omega, &self.velocity);
+        HubMotion {
+            omega: self.omega,
+            domega: self.domega,
+            accel: std::array::from_fn(|i| self.dvelocity[i] + w_v[i]),
+        }
+    }
+
+    fn rates(&self) -> RateSample {
+        RateSample {
+            omega: self.omega,
+            domega: self.domega,
+            velocity: self.velocity,
+            dvelocity: self.dvelocity,
+        }
+    }
+}
+
+/// One plate on the hub: its pose, equation of motion, integrator and state.
+struct Wing {
+    mount: Mount,
+    sys: System,
+    solver: GeneralizedAlpha,
+    inertia: PlateInertia,
+    state: State,
+    /// The state a trial of the current step reached.
+    trial: State,
+    backup: State,
+}
+
+impl Wing {
+    fn frame(&self, hub: &HubState, motion_b: &HubMotion) -> FrameMotion {
+        FrameMotion {
+            velocity: self.mount.velocity_to_plate(&hub.omega, &hub.velocity),
+            omega: motion_b.omega,
+            domega: motion_b.domega,
+            accel: motion_b.accel,
+        }
+    }
+
+    fn kinetics_of(&mut self, trial: bool) -> Kinetics {
+        let st = if trial { &self.trial } else { &self.state };
+        self.inertia.kinetics(&self.sys, &st.d, &st.v, &st.a)
+    }
+
+    /// Loads on the hub (a components, about O) of the trial state at hub state `hub`.
+    fn trial_loads(&mut self, hub: &HubState) -> ([f64; 3], [f64; 3]) {
+        let motion_b = self.trial.hub;
+        let frame = self.frame(hub, &motion_b);
+        let (f, m) = self.kinetics_of(true).loads(&frame);
+        self.mount.wrench_to_hub(&f, &m)
+    }
+}
+
+/// What a Newton evaluation advances: a step of length `dt` to the loads `loads` at its end,
+/// or a jump of the accelerations at the current instant.
+#[derive(Clone, Copy, Debug)]
+enum Trial {
+    Step { dt: f64, loads: ExternalLoads },
+    Jump { loads: ExternalLoads },
+}
+
+/// Counters for benchmarks and notes.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Stats {
+    pub steps: u64,
+    pub newton_iterations: u64,
+    pub jacobians: u64,
+}
+
+/// Everything the spacecraft reports.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SpacecraftOutputs {
+    pub omega: [f64; 3],
+    pub domega: [f64; 3],
+    pub accel: [f64; 3],
+    pub quaternion: [f64; 4],
+    pub position: [f64; 3],
+    /// Velocity of O, e components.
+    pub velocity: [f64; 3],
+    pub tip_u3: [f64; 4],
+    pub plates_force: [f64; 3],
+    pub plates_moment: [f64; 3],
+    /// About the inertial origin, e components.
+    pub angular_momentum: [f64; 3],
+    pub linear_momentum: [f64; 3],
+    pub kinetic_energy: f64,
+    pub strain_energy: f64,
+    pub total_energy: f64,
+}
+
+/// Everything needed to continue a run exactly; it round-trips through serde.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SpacecraftSnapshot {
+    pub params: SpacecraftParams,
+    pub hub: HubState,
+    /// Each plate's solver state (plate frame) and factorization memo.
+    pub plates: Vec<(State, FactorMemo)>,
+    pub loads: ExternalLoads,
+    pub rates: ExternalLoads,
+    /// The Newton Jacobian's inverse (column-major), kept so that a restored run replays bit
+    /// for bit.
+    pub jacobian_inverse: Option<Vec<f64>>,
+    /// The predictor's last accelerations and step.
+    pub previous_accelerations: Option<([f64; 6], f64)>,
+    pub warned_deflection: bool,
+}
+
+/// Newton's tolerance on the hub accelerations, relative to their size: the residual left
+/// is then about 1e-4 of it (the iteration contracts by about 1e-4), far below what would
+/// show in the momenta.
+const NEWTON_TOL: f64 = 1e-9;
+/// A residual this small relative to the terms it sums is round-off.
+const ROUND_OFF: f64 = 1e-14;
+/// Iterations before the Jacobian is renewed, and in all.
+const MAX_ITERATIONS: usize = 12;
+/// A Newton iteration that shrinks the correction by less than this renews the Jacobian.
+const SLOW_CONTRACTION: f64 = 0.2;
+
+pub struct Spacecraft {
+    params: SpacecraftParams,
+    scheme: Scheme,
+    hub: HubState,
+    backup: HubState,
+    wings: Vec<Wing>,
+    loads: ExternalLoads,
+    rates: ExternalLoads,
+    /// The inverse of the Newton Jacobian ∂R/∂ξ̇₊, kept between steps.
+    jacobian_inverse: Option<Matrix6<f64>>,
+    /// The accelerations at the start of the last internal step and its length (the
+    /// predictor's slope; `None` after a jump of the loads).
+    previous_accelerations: Option<(Vector6<f64>, f64)>,
+    warned_deflection: bool,
+    warnings: Vec<String>,
+    pub stats: Stats,
+}
+
+impl Spacecraft {
+    /// Validates, assembles every plate once and starts at t = 0 in the steady spin
+    /// `omega_start` with the plates in their steady deflection under it.
+    pub fn try_new(params: &SpacecraftParams) -> Result<Self> {
+        params.validate()?;
+        let scheme = Scheme::new(params.plate.spectral_radius);
+        let mut wings = Vec::new();
+        for k in 0..params.n_plates as usize {
+            let plate = params.plate_k(k);
+            let sys = build_system(&plate)?;
+            let solver = GeneralizedAlpha::new(&sys, scheme)?;
+            let inertia = PlateInertia::new(&sys);
+            let state = State::at_rest(sys.n(), 0.0, HubMotion::default());
+            wings.push(Wing {
+                mount: Mount::of_params(&plate),
+                sys,
+                solver,
+                inertia,
+                trial: state.clone(),
+                backup: state.clone(),
+                state,
+            });
+        }
+        let mut sc = Spacecraft {
+            params: params.clone(),
+            scheme,
+            hub: HubState::default(),
+            backup: HubState::default(),
+            wings,
+            loads: ExternalLoads::default(),
+            rates: ExternalLoads::default(),
+            jacobian_inverse: None,
+            previous_accelerations: None,
+            warned_deflection: false,
+            warnings: Vec::new(),
+            stats: Stats::default(),
+        };
+        sc.start_at(0.0, ExternalLoads::default())?;
+        Ok(sc)
+    }
+
+    pub fn params(&self) -> &SpacecraftParams {
+        &self.params
+    }
+
+    pub fn time(&self) -> f64 {
+        self.hub.t
+    }
+
+    pub fn hub(&self) -> &HubState {
+        &self.hub
+    }
+
+    pub fn loads(&self) -> &ExternalLoads {
+        &self.loads
+    }
+
+    pub fn n_plates(&self) -> usize {
+        self.wings.len()
+    }
+
+    /// Plate k's solver state (plate frame).
+    pub fn plate_state(&self, k: usize) -> &State {
+        &self.wings[k].state
+    }
+
+    pub fn plate_system(&self, k: usize) -> &System {
+        &self.wings[k].sys
+    }
+
+    /// The state, to continue from with [`Spacecraft::restore`] (in this or another instance).
+    pub fn snapshot(&self) -> SpacecraftSnapshot {
+        SpacecraftSnapshot {
+            params: self.params.clone(),
+            hub: self.hub,
+            plates: self
+                .wings
+                .iter()
+                .map(|w| (w.state.clone(), w.solver.memo()))
+                .collect(),
+            loads: self.loads,
+            rates: self.rates,
+            jacobian_inverse: self.jacobian_inverse.map(|j| j.as_slice().to_vec()),
+            previous_accelerations: self
+                .previous_accelerations
+                .map(|(y, h)| (std::array::from_fn(|i| y[i]), h)),
+            warned_deflection: self.warned_deflection,
+        }
+    }
+
+    /// Continues from `snap`, which must have been taken with this spacecraft's parameters
+    /// (build a new one from `snap.params` otherwise).
+    pub fn restore(&mut self, snap: &SpacecraftSnapshot) -> Result<()> {
+        let bad = |why: String| Err(Error::BadState(why));
+        if snap.params != self.params {
+            return bad("the state was saved with other parameters".into());
+        }
+        if snap.plates.len() != self.wings.len() {
+            return bad(format!(
+                "{} plates in the state, {} in the spacecraft",
+                snap.plates.len(),
+                self.wings.len()
+            ));
+        }
+        for ((st, _), wing) in snap.plates.iter().zip(&self.wings) {
+            let n = wing.sys.n();
+            if [
+                st.d.len(),
+                st.v.len(),
+                st.a.len(),
+                st.a_alpha.len(),
+                st.d_prev.len(),
+            ] != [n; 5]
+            {
+                return bad(format!(
+                    "a plate state does not have {n} generalized coordinates"
+                ));
+            }
+        }
+        let jacobian = match &snap.jacobian_inverse {
+            Some(values) if values.len() == 36 => Some(Matrix6::from_column_slice(values)),
+            Some(_) => return bad("the Newton Jacobian does not have 36 entries".into()),
+            None => None,
+        };
+        for ((st, memo), wing) in snap.plates.iter().zip(&mut self.wings) {
+            wing.solver.restore_memo(&wing.sys, memo)?;
+            wing.state.clone_from(st);
+        }
+        self.hub = snap.hub;
+        self.loads = snap.loads;
+        self.rates = snap.rates;
+        self.jacobian_inverse = jacobian;
+        self.previous_accelerations = snap
+            .previous_accelerations
+            .map(|(y, h)| (Vector6::from_column_slice(&y), h));
+        self.warned_deflection = snap.warned_deflection;
+        Ok(())
+    }
+
+    /// Back to t = 0 (see [`Spacecraft::start_at`]).
+    pub fn start(&mut self) -> Result<()> {
+        let loads = self.loads;
+        self.start_at(0.0, loads)
+    }
+
+    /// Back to time `t0` under the external loads `loads`: the spin `omega_start`, O at rest at the origin, a = e, the plates in
+    /// their steady deflection under the spin, the accelerations consistent with the loads.
+    pub fn start_at(&mut self, t0: f64, loads: ExternalLoads) -> Result<()> {
+        loads.validate()?;
+        if !t0.is_finite() {
+            return Err(Error::InvalidStep(format!("start time {t0} is not finite")));
+        }
+        self.hub = HubState {
+            t: t0,
+            omega: self.params.omega_start,
+            ..Default::default()
+        };
+        let motion = self.hub.motion();
+        for wing in &mut self.wings {
+            let motion_b = wing.mount.to_plate(&motion);
+            let mut st = State::at_rest(wing.sys.n(), t0, motion_b);
+            steady_deflection_into(&wing.sys, &motion_b, &mut st.d)?;
+            wing.solver.consistent_acceleration(&wing.sys, &mut st)?;
+            wing.solver.forget_factors();
+            wing.state = st;
+        }
+        self.jacobian_inverse = None;
+        self.warned_deflection = false;
+        self.rates = ExternalLoads::default();
+        self.loads = ExternalLoads::default();
+        self.jump_to(&loads)
+    }
+
+    /// The external loads from now on (held; or ramped with [`Spacecraft::set_rates`]). The
+    /// accelerations of hub and plates jump with them, so the outputs that feed through
+    /// (accelerations, plate loads) reflect them at once.
+    pub fn set_loads(&mut self, loads: ExternalLoads) -> Result<()> {
+        loads.validate()?;
+        if loads != self.loads {
+            self.jump_to(&loads)?;
+        }
+        Ok(())
+    }
+
+    pub fn set_rates(&mut self, rates: ExternalLoads) -> Result<()> {
+        rates.validate()?;
+        self.rates = rates;
+        Ok(())
+    }
+
+    fn jump_to(&mut self, loads: &ExternalLoads) -> Result<()> {
+        let before = self.hub.accelerations();
+        let y = self.newton(Trial::Jump { loads: *loads }, before)?;
+        let jump = y - before;
+        for i in 0..6 {
+            self.hub.alpha_variable[i] += jump[i];
+        }
+        self.set_accelerations(&y);
+        for wing in &mut self.wings {
+            std::mem::swap(&mut wing.state, &mut wing.trial);
+        }
+        self.loads = *loads;
+        self.previous_accelerations = None;
+        Ok(())
+    }
+
+    fn set_accelerations(&mut self, y: &Vector6<f64>) {
+        self.hub.dvelocity = [y[0], y[1], y[2]];
+        self.hub.domega = [y[3], y[4], y[5]];
+    }
+
+    /// The hub state at the end of a trial: for a step, the generalized-α update of (v, ω)
+    /// with ξ̇₊ = `y`; for a jump, the same velocities with the accelerations `y`.
+    fn trial_hub(&self, trial: &Trial, y: &Vector6<f64>) -> HubState {
+        let mut hub = self.hub;
+        hub.dvelocity = [y[0], y[1], y[2]];
+        hub.domega = [y[3], y[4], y[5]];
+        if let Trial::Step { dt, .. } = trial {
+            let s = &self.scheme;
+            let old = self.hub.accelerations();
+            let mut velocities = [0.0; 6];
+            for i in 0..6 {
+                let a = self.hub.alpha_variable[i];
+                let a_next = ((1.0 - s.alpha_f) * y[i] + s.alpha_f * old[i] - s.alpha_m * a)
+                    / (1.0 - s.alpha_m);
+                let xi = if i < 3 {
+                    self.hub.velocity[i]
+                } else {
+                    self.hub.omega[i - 3]
+                };
+                velocities[i] = xi + dt * ((1.0 - s.gamma) * a + s.gamma * a_next);
+                hub.alpha_variable[i] = a_next;
+            }
+            hub.velocity = [velocities[0], velocities[1], velocities[2]];
+            hub.omega = [velocities[3], velocities[4], velocities[5]];
+            hub.t += dt;
+        }
+        hub
+    }
+
+    /// The residual of the hub's equations at the end of `trial` with its accelerations `y`,
+    /// and the size of the terms it sums (for its round-off); every plate's trial state is
+    /// left at that end.
+    fn residual(&mut self, trial: &Trial, y: &Vector6<f64>) -> Result<(Vector6<f64>, f64)> {
+        let hub = self.trial_hub(trial, y);
+        let motion = hub.motion();
+        let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
+        for wing in &mut self.wings {
+            let motion_b = wing.mount.to_plate(&motion);
+            wing.trial.clone_from(&wing.state);
+            match trial {
+                Trial::Step { dt, .. } => {
+                    wing.solver
+                        .step(&wing.sys, &mut wing.trial, *dt, &motion_b)?
+                }
+                Trial::Jump { .. } => {
+                    wing.solver
+                        .change_hub(&wing.sys, &mut wing.trial, &motion_b)?
+                }
+            }
+            let (f, m) = wing.trial_loads(&hub);
+            for i in 0..3 {
+                force[i] += f[i];
+                moment[i] += m[i];
+            }
+        }
+        let ext = match trial {
+            Trial::Step { loads, .. } | Trial::Jump { loads } => loads,
+        };
+        let j = &self.params.hub_inertia;
+        let j_dw = mat_vec(j, &hub.domega);
+        let w_jw = cross(&hub.omega, &mat_vec(j, &hub.omega));
+        let mut r = Vector6::zeros();
+        let mut scale: f64 = 0.0;
+        for i in 0..3 {
+            let terms = [
+                self.params.hub_mass * motion.accel[i],
+                ext.force[i],
+                force[i],
+            ];
+            r[i] = terms[0] - terms[1] - terms[2];
+            let moments = [j_dw[i], w_jw[i], ext.torque[i], moment[i]];
+            r[i + 3] = moments[0] + moments[1] - moments[2] - moments[3];
+            let size = |t: &[f64]| t.iter().map(|v| v.abs()).sum::<f64>();
+            scale = scale.max(size(&terms)).max(size(&moments));
+        }
+        Ok((r, scale))
+    }
+
+    /// The Jacobian ∂R/∂y at `y` by forward differences, inverted.
+    fn jacobian_at(
+        &mut self,
+        trial: &Trial,
+        y: &Vector6<f64>,
+        r: &Vector6<f64>,
+    ) -> Result<Matrix6<f64>> {
+        self.stats.jacobians += 1;
+        let mut jac = Matrix6::zeros();
+        let scale = 1e-3 * (1.0 + y.amax());
+        for k in 0..6 {
+            let mut yk = *y;
+            yk[k] += scale;
+            let (rk, _) = self.residual(trial, &yk)?;
+            jac.set_column(k, &((rk - r) / scale));
+        }
+        jac.try_inverse()
+            .ok_or_else(|| Error::Singular("the hub's Newton Jacobian is singular".into()))
+    }
+
+    /// Solves the hub's equations at the end of `trial` for its accelerations, from `y0`.
+    fn newton(&mut self, trial: Trial, y0: Vector6<f64>) -> Result<Vector6<f64>> {
+        let mut y = y0;
+        let (mut r, mut scale) = self.residual(&trial, &y)?;
+        if r.amax() <= ROUND_OFF * scale {
+            return Ok(y); // already consistent (a jump to the same loads, a start at rest)
+        }
+        let mut last_correction = f64::INFINITY;
+        let mut renewed = false;
+        for iteration in 0..MAX_ITERATIONS {
+            if self.jacobian_inverse.is_none() {
+                self.jacobian_inverse = Some(self.jacobian_at(&trial, &y, &r)?);
+                renewed = true;
+            }
+            let correction = -(self.jacobian_inverse.expect("set above") * r);
+            y += correction;
+            (r, scale) = self.residual(&trial, &y)?;
+            self.stats.newton_iterations += 1;
+            let size = correction.amax();
+            if !size.is_finite() {
+                break;
+            }
+            if size <= NEWTON_TOL * y.amax() || r.amax() <= ROUND_OFF * scale {
+                return Ok(y);
+            }
+            let slow = size > SLOW_CONTRACTION * last_correction;
+            if slow && !renewed && iteration > 0 {
+                self.jacobian_inverse = None;
+            }
+            last_correction = size;
+        }
+        Err(Error::Singular(format!(
+            "the hub's equations did not converge in {MAX_ITERATIONS} Newton iterations at t = \
+             {} s (last correction {last_correction:.3e})",
+            self.hub.t
+        )))
+    }
+
+    /// Advances by `h` in equal internal steps no longer than `max_internal_step`; on failure
+    /// the state of the start of the step is restored.
+    pub fn do_step(&mut self, h: f64) -> Result<()> {
+        let (substeps, dt) = internal_steps(h, self.params.plate.max_internal_step)?;
+        self.backup = self.hub;
+        for w in &mut self.wings {
+            w.backup.clone_from(&w.state);
+        }
+        let (t0, loads0) = (self.hub.t, self.loads);
+        for k in 1..=substeps {
+            let tau = if k == substeps { h } else { dt * k as f64 };
+            let loads = loads0.advanced(&self.rates, tau);
+            if let Err(e) = self.internal_step(dt, loads).and_then(|_| self.check()) {
+                self.hub = self.backup;
+                for w in &mut self.wings {
+                    w.state.clone_from(&w.backup);
+                }
+                return Err(e);
+            }
+        }
+        self.loads = loads0.advanced(&self.rates, h);
+        self.hub.t = t0 + h;
+        Ok(())
+    }
+
+    fn internal_step(&mut self, dt: f64, loads: ExternalLoads) -> Result<()> {
+        let trial = Trial::Step { dt, loads };
+        // Predictor: the accelerations extrapolated linearly from the last step.
+        let now = self.hub.accelerations();
+        let predicted = match self.previous_accelerations {
+            Some((before, h_before)) if h_before > 0.0 => now + (now - before) * (dt / h_before),
+            _ => now,
+        };
+        let y = self.newton(trial, predicted)?;
+        self.previous_accelerations = Some((now, dt));
+        let start = self.hub.rates();
+        let mut next = self.trial_hub(&trial, &y);
+        next.pose = self.hub.pose.advanced(dt, &start, &next.rates());
+        self.hub = next;
+        for wing in &mut self.wings {
+            std::mem::swap(&mut wing.state, &mut wing.trial);
+        }
+        self.stats.steps += 1;
+        Ok(())
+    }
+
+    fn check(&mut self) -> Result<()> {
+        let length = self.params.plate.length;
+        let mut max_tip: f64 = 0.0;
+        let mut finite = self
+            .hub
+            .omega
+            .iter()
+            .chain(&self.hub.velocity)
+            .all(|v| v.is_finite());
+        for wing in &self.wings {
+            let st = &wing.state;
+            finite &= st.d.iter().chain(&st.v).chain(&st.a).all(|v| v.is_finite());
+            for row in &wing.sys.disc.tip_rows {
+                max_tip = max_tip.max(dot(row, &st.d).abs());
+            }
+        }
+        if !finite || max_tip > DIVERGED_DEFLECTION * length {
+            let reason = if finite {
+                format!("tip deflection {max_tip:.3e} m exceeds the plate length {length} m")
+            } else {
+                "non-finite hub rates or generalized coordinates".to_string()
+            };
+            return Err(Error::Diverged {
+                time: self.hub.t,
+                reason,
+            });
+        }
+        if !self.warned_deflection && max_tip > VALIDITY_DEFLECTION * length {
+            self.warned_deflection = true;
+            self.warnings.push(format!(
+                "t = {:.6} s: tip deflection {max_tip:.4} m is {:.1} % of the length; the \
+                 first-order coupling model is accurate only for deflections of a few percent",
+                self.hub.t,
+                100.0 * max_tip / length
+            ));
+        }
+        Ok(())
+    }
+
+    pub fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
+    }
+
+    /// Every output at the current state.
+    pub fn outputs(&mut self) -> SpacecraftOutputs {
+        let hub = self.hub;
+        let motion = hub.motion();
+        let p = &self.params;
+        let jw = mat_vec(&p.hub_inertia, &hub.omega);
+        // Momenta about O and kinetic energy, a components.
+        let mut momentum: [f64; 3] = std::array::from_fn(|i| p.hub_mass * hub.velocity[i]);
+        let mut angular = jw;
+        let mut kinetic =
+            0.5 * p.hub_mass * dot(&hub.velocity, &hub.velocity) + 0.5 * dot(&hub.omega, &jw);
+        let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
+        let mut strain = 0.0;
+        let mut tip_u3 = [0.0; 4];
+        for (k, wing) in self.wings.iter_mut().enumerate() {
+            let motion_b = wing.mount.to_plate(&motion);
+            let frame = wing.frame(&hub, &motion_b);
+            let kin = wing.kinetics_of(false);
+            let pk = kin.linear_momentum(&frame);
+            let hk = kin.angular_momentum(&frame);
+            let (pa, ha) = wing.mount.wrench_to_hub(&pk, &hk);
+            let (f, m) = kin.loads(&frame);
+            let (fa, ma) = wing.mount.wrench_to_hub(&f, &m);
+            for i in 0..3 {
+                momentum[i] += pa[i];
+                angular[i] += ha[i];
+                force[i] += fa[i];
+                moment[i] += ma[i];
+            }
+            kinetic += kin.kinetic_energy(&frame);
+            strain += wing.sys.strain_energy(&wing.state.d);
+            tip_u3[k] = dot(&wing.sys.disc.tip_rows[0], &wing.state.d);
+        }
+        let q = &hub.pose.quaternion;
+        let linear_momentum = rotate(q, &momentum);
+        let h_e = rotate(q, &angular);
+        let x_p = cross(&hub.pose.position, &linear_momentum);
+        SpacecraftOutputs {
+            omega: hub.omega,
+            domega: hub.domega,
+            accel: motion.accel,
+            quaternion: *q,
+            position: hub.pose.position,
+            velocity: rotate(q, &hub.velocity),
+            tip_u3,
+            plates_force: force,
+            plates_moment: moment,
+            angular_momentum: std::array::from_fn(|i| h_e[i] + x_p[i]),
+            linear_momentum,
+            kinetic_energy: kinetic,
+            strain_energy: strain,
+            total_energy: kinetic + strain,
+        }
+    }
+}
+
+/// The steady deflection under the constant hub motion `motion_b` (plate frame): k q = f.
+fn steady_deflection_into(sys: &System, motion_b: &HubMotion, q: &mut [f64]) -> Result<()> {
+    sys.load_into(motion_b, q);
+    if q.iter().all(|v| *v == 0.0) {
+        return Ok(());
+    }
+    let mut values = vec![0.0; sys.pattern().nnz()];
+    sys.assemble_into(motion_b, Combination::STIFFNESS, &mut values);
+    let mut lu = SparseLu::new(sys.pattern())?;
+    lu.refactor(&values)?;
+    lu.solve_in_place(q);
+    if q.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::Singular(format!(
+            "no steady deflection at the start spin omega_start = {:?} rad/s (the plate \
+             buckles or diverges there)",
+            motion_b.omega
+        )))
+    }
+}
