@@ -1,0 +1,81 @@
+"""The ModelStructure as a master that solves loops from fmi2GetDirectionalDerivative sees it:
+the declared output dependencies are exactly the inputs with non-zero partial derivatives
+(docs/COUPLING.md). A declared dependency that is zero at a generic state, or a non-zero
+derivative that is not declared, would make such a master build a wrong loop."""
+
+import math
+
+import numpy as np
+import pytest
+
+from conftest import initialize
+
+INPUTS = [f"{q}_{i}" for q in ("omega", "domega", "accel") for i in (1, 2, 3)]
+
+
+def declared(md):
+    """{output name: set of input names} from <ModelStructure><Outputs>."""
+    out = {}
+    for u in md.outputs:
+        out[u.variable.name] = {d.name for d in (u.dependencies or [])}
+    return out
+
+
+@pytest.mark.parametrize("discretization", [1, 2, 3])
+def test_declared_dependencies_are_the_nonzero_derivatives(md, slave, vr, discretization):
+    deps = declared(md)
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    assert set(deps) == set(outputs)
+    s = slave()
+    # A generic state: a mount turned about all three axes and offset, all nine inputs non-zero
+    # and ramped, a few steps in (deflected, moving).
+    initialize(s, vr, mount_position_1=0.3, mount_position_2=-0.1, mount_position_3=0.05,
+               mount_yaw=0.4, mount_pitch=-0.3, mount_roll=0.2, discretization=discretization)
+    u = dict(zip(INPUTS, [0.3, 0.7, -0.4, 0.5, -0.9, 0.6, 0.2, -0.3, 0.4]))
+    t, h = 0.0, 0.01
+    for _ in range(20):
+        s.setReal([vr[n] for n in INPUTS], list(u.values()))
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+    scale = {}
+    for o in outputs:
+        scale[o] = max(1.0, abs(s.getReal([vr[o]])[0]))
+    wrong = []
+    for o in outputs:
+        for i in INPUTS:
+            d = s.getDirectionalDerivative([vr[o]], [vr[i]], [1.0])[0]
+            assert math.isfinite(d)
+            nonzero = abs(d) > 1e-12 * scale[o]
+            if nonzero != (i in deps[o]):
+                wrong.append(f"d{o}/d{i} = {d:.3e}, declared: {i in deps[o]}")
+    assert not wrong, "\n".join(wrong)
+    # Deflections and energies have no feedthrough; the root loads depend on all nine inputs.
+    assert all(not deps[o] for o in outputs if o.startswith(("tip_", "strain")))
+    assert all(deps[o] == set(INPUTS) for o in outputs if o.startswith("root_"))
+
+
+def test_directional_derivative_predicts_the_output_after_the_next_step_s_input(md, slave, vr):
+    """The examples' loop uses M(dω_new) = M_after_doStep + G (dω_new − dω_held): check it
+    against the output a step later with zero step length is not allowed, so against a second
+    instance set to the same state and the new input before its doStep (getReal after setReal
+    in that instance only, as a measurement, not a master's call sequence)."""
+    a, b = slave("a"), slave("b")
+    for s in (a, b):
+        initialize(s, vr)
+    names = ["omega_2", "domega_2"]
+    t, h = 0.0, 0.01
+    for k in range(30):
+        w, dw = 0.1 * k * h, 0.5 + 0.3 * math.sin(k)
+        for s in (a, b):
+            s.setReal([vr[n] for n in names], [w, dw])
+            s.setRealInputDerivatives([vr["omega_2"]], [1], [0.1])
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+    m_held = a.getReal([vr["root_moment_2"]])[0]
+    g = a.getDirectionalDerivative([vr["root_moment_2"]], [vr["domega_2"]], [1.0])[0]
+    dw_new = -1.7
+    b.setReal([vr["domega_2"]], [dw_new])
+    m_new = b.getReal([vr["root_moment_2"]])[0]
+    predicted = m_held + g * (dw_new - dw)
+    assert abs(predicted - m_new) < 1e-9 * max(1.0, abs(m_new)), (predicted, m_new)
+    assert np.isfinite(g) and g != 0.0
