@@ -61,7 +61,7 @@ class CallLog:
 
     def wrap(self, name, slave):
         for f in ("setReal", "getReal", "doStep", "getDirectionalDerivative",
-                  "setRealInputDerivatives"):
+                  "setRealInputDerivatives", "setFMUstate"):
             orig = getattr(slave, f)
 
             def logged(*a, _f=f, _orig=orig, **k):
@@ -72,12 +72,13 @@ class CallLog:
 
     def violations(self):
         """(instance, index) where getReal or getDirectionalDerivative follows a setReal or
-        setRealInputDerivatives with no doStep in between (after initialization)."""
+        setRealInputDerivatives with no doStep (or fmi2SetFMUstate, which restores a state
+        with its inputs) in between, after initialization."""
         dirty, bad = {}, []
         for i, (name, f) in enumerate(self.calls):
             if f in ("setReal", "setRealInputDerivatives"):
                 dirty[name] = True
-            elif f == "doStep":
+            elif f in ("doStep", "setFMUstate"):
                 dirty[name] = False
             elif dirty.get(name, False):
                 bad.append((name, i, f))
