@@ -165,3 +165,42 @@ def test_call_log_flags_a_get_after_set():
 def coupling_study_calllog():
     import coupling_study
     return coupling_study.CallLog()
+
+
+def test_compliant_loop_equals_the_examples_probing_loop(md, slave, vr):
+    """examples/spacecraft.py closes the loop by probing (setReal domega_2 = 0 and 1, getReal:
+    a get after a set, which FMI 2.0 §4.2.4 does not allow in CS). The study's exact closure
+    reads the moment after doStep and moves it with the directional derivative instead; both
+    give the same hub acceleration to round-off (two wings, 100 steps of 2 ms, 10 N m)."""
+    import math as m
+    names = ["mount_position_1", "mount_yaw"]
+    probing, compliant = [], []
+    for group, mounts in ((probing, "pq"), (compliant, "rs")):
+        for name, (pos, yaw) in zip(mounts, ((0.5, 0.0), (-0.5, m.pi))):
+            s = slave(name)
+            s.setupExperiment(startTime=0.0)
+            s.enterInitializationMode()
+            s.setReal([vr[n] for n in names], [pos, yaw])
+            s.exitInitializationMode()
+            group.append(s)
+    h, j_hub, u = 0.002, 24.375, 10.0
+    w_p = w_c = dw_held = 0.0
+    m2, dw2 = vr["root_moment_2"], vr["domega_2"]
+    for k in range(100):
+        t = k * h
+        m_held = sum(s.getReal([m2])[0] for s in compliant)
+        g = sum(s.getDirectionalDerivative([m2], [dw2], [1.0])[0] for s in compliant)
+        dw_c = (u + m_held - g * dw_held) / (j_hub - g)
+        m0 = m1 = 0.0
+        for s in probing:
+            s.setReal([vr["omega_2"], dw2], [w_p, 0.0])
+            m0 += s.getReal([m2])[0]
+            s.setReal([dw2], [1.0])
+            m1 += s.getReal([m2])[0]
+        dw_p = (u + m0) / (j_hub - (m1 - m0))
+        assert abs(dw_c - dw_p) < 1e-12 * abs(dw_p), (k, dw_c, dw_p)
+        for s, w, dw in [(s, w_p, dw_p) for s in probing] + [(s, w_c, dw_c) for s in compliant]:
+            s.setReal([vr["omega_2"], dw2], [w, dw])
+            s.setRealInputDerivatives([vr["omega_2"]], [1], [dw])
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        w_p, w_c, dw_held = w_p + h * dw_p, w_c + h * dw_c, dw_c
