@@ -26,7 +26,8 @@ of the reference peak) and of ω2 at the end, at steps 10, 2 and 1 ms, against t
 at --ref-step (0.25 ms), whose own convergence is printed (against 2 × --ref-step).
 Then, for the jacobi closure, the hub-to-wings inertia ratio below which it diverges, per
 step (bisection on the pulse: diverged = a failed step or |ω2| past 10 times the rigid
-body's peak). Writes coupling.csv, coupling_<scenario>.png and coupling_table.md into --out.
+body's peak). Writes coupling.csv, coupling_<scenario>_<hub>.png and coupling_table.md
+into --out.
 """
 
 from __future__ import annotations
@@ -397,31 +398,36 @@ def main(argv=None):
 
 
 def plot(curves, args):
+    """coupling_<scenario>_<hub>.png: the reference and every closure at the largest step
+    (a diverged run is cut at twice the reference's range)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     for scenario in args.scenarios:
-        hub_kind = args.hubs[0]
-        fig, axes = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
-        ref = curves[(scenario, hub_kind, "reference")]
-        for ax, col in zip(axes, ("tip_u3_pos", "omega_2")):
-            ax.plot(ref["time"], ref[col], "k-", lw=1.5,
-                    label=f"rollback, {args.ref_step * 1e3:g} ms (reference)")
-        for key, d in curves.items():
-            if key[:2] != (scenario, hub_kind) or len(key) < 4 or key[3] != args.steps[0]:
-                continue
+        for hub_kind in args.hubs:
+            fig, axes = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+            ref = curves[(scenario, hub_kind, "reference")]
             for ax, col in zip(axes, ("tip_u3_pos", "omega_2")):
-                ax.plot(d["time"], d[col], "--", label=f"{key[2]}, {key[3] * 1e3:g} ms")
-        axes[0].set_ylabel("tip_u3, wing at +a1 [m]")
-        axes[1].set_ylabel("ω2 [rad/s]")
-        axes[1].set_xlabel("t [s]")
-        for ax in axes:
-            ax.grid(True)
-            ax.legend(fontsize=8)
-        fig.suptitle(f"Coupling study, {scenario}, {hub_kind} hub, {args.steps[0] * 1e3:g} ms steps")
-        fig.tight_layout()
-        fig.savefig(os.path.join(args.out, f"coupling_{scenario}.png"), dpi=110)
-        plt.close(fig)
+                ax.plot(ref["time"], ref[col], "k-", lw=1.5,
+                        label=f"rollback, {args.ref_step * 1e3:g} ms (reference)")
+                lo, hi = np.min(ref[col]), np.max(ref[col])
+                ax.set_ylim(lo - 0.5 * (hi - lo), hi + 0.5 * (hi - lo))
+            for key, d in curves.items():
+                if key[:2] != (scenario, hub_kind) or len(key) < 4 or key[3] != max(args.steps):
+                    continue
+                for ax, col in zip(axes, ("tip_u3_pos", "omega_2")):
+                    ax.plot(d["time"], d[col], "--", label=f"{key[2]}, {key[3] * 1e3:g} ms")
+            axes[0].set_ylabel("tip_u3, wing at +a1 [m]")
+            axes[1].set_ylabel("ω2 [rad/s]")
+            axes[1].set_xlabel("t [s]")
+            for ax in axes:
+                ax.grid(True)
+                ax.legend(fontsize=8)
+            fig.suptitle(f"Coupling study: {scenario}, {hub_kind} hub, "
+                         f"{max(args.steps) * 1e3:g} ms steps")
+            fig.tight_layout()
+            fig.savefig(os.path.join(args.out, f"coupling_{scenario}_{hub_kind}.png"), dpi=110)
+            plt.close(fig)
 
 
 if __name__ == "__main__":
