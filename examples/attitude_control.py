@@ -15,10 +15,11 @@ The algebraic loop. root_moment_2 feeds through from domega_2 (the plate's rigid
 −J_plate·dω2, plus the elastic reaction to the new acceleration, which is also instantaneous
 because the FMU makes q̈ consistent with the inputs), and dω2 is what the hub equation solves
 for. Because the plate model is linear in dω2 at a given state, M_plate(dω2) = M0 + G·dω2
-exactly. At each communication point, with the FMU at t_k (after its doStep, outputs valid for
-any new input), the master sets omega_2 = ω_k and domega_2 = 0 and reads M0, and asks the FMU
-for G = ∂root_moment_2/∂domega_2 (fmi2GetDirectionalDerivative, exact; no probing, the FMU
-state does not advance). Then it solves the loop in closed form
+exactly. At each communication point, with the FMU at t_k, the master reads M_held (after the
+doStep, at the inputs held over it: ω_k through omega_2's ramp, dω_{k−1}) and asks the FMU for
+G = ∂root_moment_2/∂domega_2 (fmi2GetDirectionalDerivative, exact), so M0 = M_held − G dω_{k−1}
+with only the calls FMI 2.0 CS allows there (§4.2.4: no getReal after a setReal before the
+next doStep, so no probing). Then it solves the loop in closed form
 
     (J_hub − G) dω_k = u_k + M0
 
@@ -32,7 +33,7 @@ tiny (about −4e-5 kg m², not −J_plate = −1.25): the FMU makes the plate's
 with the new input, and an elastic plate's distributed mass cannot be accelerated instantly, so
 the rigid part −J_plate·dω2 and the elastic part (root_moment_elastic_2 ≈ +J_plate·dω2) cancel
 at the instant of a change. Splitting the moment as "−J_plate·dω2 implicit + root_moment_elastic_2
-explicit" would therefore be wrong here (root_moment_elastic_2 feeds through too); the probed G
+explicit" would therefore be wrong here (root_moment_elastic_2 feeds through too); the FMU's G
 covers whatever the FMU's feedthrough actually is.
 
 Maneuvers: --maneuver slew (default: 90° in --slew-time 10 s, cycloidal profile) or spinup (the
@@ -101,8 +102,8 @@ class PlateSlave:
         self.fmu.setBoolean([self.vr["dynamic_stiffening"]], [dynamic_stiffening])
         self.fmu.exitInitializationMode()
 
-    def moment(self, omega, domega):
-        self.fmu.setReal([self.vr["omega_2"], self.vr["domega_2"]], [omega, domega])
+    def moment(self):
+        """root_moment_2 after the last doStep (or initialization), at the inputs held then."""
         return self.fmu.getReal([self.vr["root_moment_2"]])[0]
 
     def moment_derivative(self):
@@ -137,7 +138,7 @@ def simulate(model, args, md, unzipdir, j_plate):
     amount = math.radians(args.angle) if args.maneuver == "slew" else args.omega
     slave = None if model == "rigid" else PlateSlave(
         unzipdir, md, model == "present", f"plate_{model}")
-    theta, omega = 0.0, 0.0
+    theta, omega, domega = 0.0, 0.0, 0.0
     rows, failure, g_seen = [], None, []
     try:
         for k in range(n + 1):
@@ -147,11 +148,11 @@ def simulate(model, args, md, unzipdir, j_plate):
             if slave is None:
                 domega, m_plate, tip = u / j_tot, -j_plate * (u / j_tot), 0.0
             else:
-                m0 = slave.moment(omega, 0.0)
+                m_held, dw_held = slave.moment(), domega
                 g = slave.moment_derivative()
                 g_seen.append(g)
-                domega = (u + m0) / (args.j_hub - g)
-                m_plate = slave.moment(omega, domega)
+                domega = (u + m_held - g * dw_held) / (args.j_hub - g)
+                m_plate = m_held + g * (domega - dw_held)
                 tip = slave.get("tip_u3")
             rows.append((t, theta, omega, domega, u, m_plate, tip, th_r))
             if k == n:

@@ -15,10 +15,12 @@ the PD bandwidth (default 8 rad/s, near the first wing mode 12.57 rad/s) are fas
 the wings' flexibility shows in the attitude error and the wheel torque.
 
 The algebraic loop is closed as examples/attitude_control.py does: the root moments feed through
-from domega_2 and the plate model is linear in it, M_i(dω) = M0_i + G_i dω. At each
-communication point the master probes each instance at domega_2 = 0 and 1 (setReal/getReal
-only), solves (J_hub − G_pos − G_neg) dω = u + M0_pos + M0_neg in closed form, sets domega_2 =
-dω and omega_2's input derivative dω, and steps both instances.
+from domega_2 and the plate model is linear in it, M_i(dω) = M_held_i + G_i (dω − dω_held). At
+each communication point the master reads each instance's moment after its doStep and its
+G_i = ∂root_moment_2/∂domega_2 (fmi2GetDirectionalDerivative; no getReal after a setReal, which
+FMI 2.0 CS does not allow), solves (J_hub − G_pos − G_neg) dω = u + Σ(M_held_i − G_i dω_held)
+in closed form, sets domega_2 = dω and omega_2's input derivative dω, and steps both instances.
+docs/COUPLING.md measures this scheme against others (it is explicit over the step).
 
 Compared: present model (dynamic_stiffening=true), traditional (false) and rigid wings (no FMU:
 J_tot dω2/dt = u, the rigid part of the loads, J_wings from the geometry with the offset).
@@ -77,7 +79,7 @@ def simulate(model, args, md, unzipdir, j_wings):
         wings = [wing(unzipdir, md, f"{model}_wing_pos", (args.r_hub, 0.0, 0.0), 0.0, flexible),
                  wing(unzipdir, md, f"{model}_wing_neg", (-args.r_hub, 0.0, 0.0), math.pi,
                       flexible)]
-    theta, omega = 0.0, 0.0
+    theta, omega, domega = 0.0, 0.0, 0.0
     rows, failure, g_seen = [], None, []
     try:
         for k in range(n + 1):
@@ -88,11 +90,11 @@ def simulate(model, args, md, unzipdir, j_wings):
                 domega = u / j_tot
                 m_sum, tips = -j_wings * domega, (0.0, 0.0)
             else:
-                m0 = sum(w.moment(omega, 0.0) for w in wings)
-                g = sum(w.moment(omega, 1.0) for w in wings) - m0
+                m_held, dw_held = sum(w.moment() for w in wings), domega
+                g = sum(w.moment_derivative() for w in wings)
                 g_seen.append(g)
-                domega = (u + m0) / (args.j_hub - g)
-                m_sum = sum(w.moment(omega, domega) for w in wings)
+                domega = (u + m_held - g * dw_held) / (args.j_hub - g)
+                m_sum = m_held + g * (domega - dw_held)
                 tips = tuple(w.get("tip_u3") for w in wings)
             rows.append((t, theta - th_r, omega, domega, u, tips[0], tips[1], m_sum, theta))
             if k == n:

@@ -204,3 +204,31 @@ def test_compliant_loop_equals_the_examples_probing_loop(md, slave, vr):
             s.setRealInputDerivatives([vr["omega_2"]], [1], [dw])
             s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         w_p, w_c, dw_held = w_p + h * dw_p, w_c + h * dw_c, dw_c
+
+
+def test_examples_loops_use_only_allowed_calls(md, unzipdir, monkeypatch):
+    """examples/attitude_control.py and examples/spacecraft.py read the plates' moments only
+    after doStep and move them with the directional derivative (no getReal after setReal)."""
+    import argparse
+    import attitude_control
+    import coupling_study
+    import spacecraft
+    log = coupling_study.CallLog()
+    init = attitude_control.PlateSlave.__init__
+
+    def logged_init(self, unzip, md_, flexible, name, reals=None):
+        init(self, unzip, md_, flexible, name, reals)
+        log.wrap(name, self.fmu)
+    monkeypatch.setattr(attitude_control.PlateSlave, "__init__", logged_init)
+    common = dict(step=0.01, stop_time=0.3, bandwidth=8.0, slew_time=1.5)
+    _, failure, _ = attitude_control.simulate(
+        "present", argparse.Namespace(j_hub=5.0, maneuver="slew", angle=90.0, omega=20.0, **common),
+        md, unzipdir, attitude_control.plate_inertia(md))
+    assert failure is None
+    _, failure, _ = spacecraft.simulate(
+        "present", argparse.Namespace(j_hub=24.375, angle=20.0, r_hub=0.5, **common),
+        md, unzipdir, 8.125)
+    assert failure is None
+    names = {n for n, _ in log.calls}
+    assert {"plate_present", "present_wing_pos", "present_wing_neg"} <= names
+    assert not log.violations(), log.violations()[:5]
