@@ -5,7 +5,8 @@ The spacecraft of examples/spacecraft.py (the paper plate as two wings clamped a
 a1, J_wings = 8.125 kg m² about a2, a rigid hub of 3 J_wings) in two scenarios (examples/ssp):
 a torque pulse (10 N·m about a2 for 2 s, no feedback) and the 20° slew under the attitude
 controller (PD 8 rad/s, rigid-body feedforward, 25 N·m wheel limit; sampled, one step of
-computational delay in every closure). Closed three ways:
+computational delay in every closure). Hubs: 3axis (the same inertia about a1 and a3) or
+planar (a1 and a3 locked, so only the motion about a2 exists). Closed four ways:
 
 - flexspacecraft: FlexSpacecraft.fmu (hub and plates in one FMU) + the controller FMU,
   stepped by libcosim's fixed-step master (spacecraft SSP package);
@@ -19,15 +20,19 @@ computational delay in every closure). Closed three ways:
   (exact: the plate model is linear in dω at a given state), so
       (J − ΣG) dω = u + ΣM_held − ΣG dω_held − ω × Jω
   gives the hub acceleration that is consistent with the plates' reaction at that instant; the
-  plates then get ω, dω and dω as ω's input derivative (fmi2SetRealInputDerivatives).
+  plates then get ω, dω and dω as ω's input derivative (fmi2SetRealInputDerivatives). This is
+  the examples' scheme (examples/attitude_control.py, examples/spacecraft.py);
+- rollback: the same FMUs, the step made implicit with fmi2GetFMUstate/fmi2SetFMUstate
+  (implicit_step): the held dω for which the hub's impulse over the step matches the plates'
+  moments at both ends.
 
 Errors of tip_u3 of the wing at +a1 (its peak, and the largest error over the run, both in %
-of the reference peak) and of ω2 at the end, at steps 10, 2 and 1 ms, against the exact loop
-at --ref-step (0.25 ms), whose own convergence is printed (against 2 × --ref-step).
-Then, for the jacobi closure, the hub-to-wings inertia ratio below which it diverges, per
-step (bisection on the pulse: diverged = a failed step or |ω2| past 10 times the rigid
-body's peak). Writes coupling.csv, coupling_<scenario>_<hub>.png and coupling_table.md
-into --out.
+of the reference peak) and of ω2 at the end, at steps 10, 2 and 1 ms, against the rollback
+closure at --ref-step (0.25 ms), whose own convergence is printed (against 2 × --ref-step).
+Then, for the jacobi and exact closures, the hub-to-wings inertia ratio below which they
+diverge, per step and hub (bisection on the pulse: diverged = a failed step or |ω2| past 10
+times the rigid body's peak within 2 s). Writes coupling.csv, coupling_<scenario>_<hub>.png
+and coupling_table.md into --out (docs/COUPLING.md shows them).
 """
 
 from __future__ import annotations
