@@ -312,12 +312,12 @@ def main(argv=None):
     ap.add_argument("--build", default=build_ssp.OUT, help="where packages are built")
     ap.add_argument("--out", default=os.path.join(ROOT, "results"))
     ap.add_argument("--quick", action="store_true",
-                    help="pulse, 3-axis hub, 2 s, steps 10 and 2 ms, reference 1 ms, no "
+                    help="pulse, 3-axis hub, 2 s, steps 10 and 1 ms, reference 0.5 ms, no "
                          "bisection (smoke tests)")
     args = ap.parse_args(argv)
     if args.quick:
         args.scenarios, args.hubs, args.stop_time = ["pulse"], ["3axis"], 2.0
-        args.steps, args.ref_step, args.no_divergence = [0.01, 0.002], 0.001, True
+        args.steps, args.ref_step, args.no_divergence = [0.01, 0.001], 0.0005, True
     if not os.path.isfile(args.fmu):
         sys.exit(f"coupling_study: {args.fmu} not found; build it with packaging/build_fmu.sh")
     os.makedirs(args.out, exist_ok=True)

@@ -117,21 +117,21 @@ def test_coupling_study_quick(fmu_path, tmp_path):
     p = run("coupling_study.py", "--quick", "--out", str(tmp_path), check=False)
     table = read_table(tmp_path / "coupling.csv")
     e = {(r["closure"], float(r["step"])): r for r in table}
-    # The rollback closure converges: 2 ms against 1 ms within 0.5 % of the tip peak.
-    assert abs(float(e[("rollback", 0.002)]["tip_peak_error_pct"])) < 0.5
+    # The rollback closure converges: 1 ms against 0.5 ms within 0.5 % of the tip peak.
+    assert abs(float(e[("rollback", 0.001)]["tip_peak_error_pct"])) < 0.5
     # At 10 ms: Jacobi (libcosim) worse than the exact-feedthrough loop, worse than rollback.
     jac, exact, rb = (abs(float(e[(c, 0.01)]["tip_peak_error_pct"]))
                       for c in ("jacobi", "exact", "rollback"))
     assert jac > 20.0 and 5.0 < exact < jac and rb < 1.0, (jac, exact, rb)
-    # At 2 ms both explicit closures diverge with a 3-axis hub of 3 J_wings (about a3 the wings'
-    # in-plane modes; docs/COUPLING.md), the implicit one does not.
-    assert e[("jacobi", 0.002)]["status"].startswith("DIVERGED")
-    assert e[("exact", 0.002)]["status"].startswith("DIVERGED")
-    assert e[("rollback", 0.002)]["status"] == "ok"
+    # At 1 ms both explicit closures diverge with a 3-axis hub of 3 J_wings (about a3 the wings'
+    # in-plane modes; docs/COUPLING.md: at 0.42 s and 0.58 s), the implicit one does not.
+    assert e[("jacobi", 0.001)]["status"].startswith("DIVERGED")
+    assert e[("exact", 0.001)]["status"].startswith("DIVERGED")
+    assert e[("rollback", 0.001)]["status"] == "ok"
     # FlexSpacecraft's rows: run once the FMU exists, else named as missing (exit code 1).
     if os.path.isfile(SPACECRAFT_FMU):
         assert p.returncode == 0, p.stderr[-3000:]
-        assert abs(float(e[("flexspacecraft", 0.002)]["tip_peak_error_pct"])) < 5.0
+        assert abs(float(e[("flexspacecraft", 0.001)]["tip_peak_error_pct"])) < 5.0
     else:
         assert p.returncode == 1 and "FlexSpacecraft.fmu is missing" in p.stderr
 
