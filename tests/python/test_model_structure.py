@@ -55,10 +55,9 @@ def test_declared_dependencies_are_the_nonzero_derivatives(md, slave, vr, discre
 
 
 def test_directional_derivative_predicts_the_output_after_the_next_step_s_input(md, slave, vr):
-    """The examples' loop uses M(dω_new) = M_after_doStep + G (dω_new − dω_held): check it
-    against the output a step later with zero step length is not allowed, so against a second
-    instance set to the same state and the new input before its doStep (getReal after setReal
-    in that instance only, as a measurement, not a master's call sequence)."""
+    """The examples' loop uses M(dω_new) = M_after_doStep + G (dω_new − dω_held). Checked
+    against a second instance driven identically, which is then given the new input and read
+    (a getReal after a setReal: used here as a measurement, not as a master's call sequence)."""
     a, b = slave("a"), slave("b")
     for s in (a, b):
         initialize(s, vr)
