@@ -150,6 +150,16 @@ enum Trial {
     Jump { loads: ExternalLoads },
 }
 
+impl Trial {
+    /// Which Newton Jacobian this trial uses.
+    fn kind(&self) -> usize {
+        match self {
+            Trial::Step { .. } => 0,
+            Trial::Jump { .. } => 1,
+        }
+    }
+}
+
 /// Counters for benchmarks and notes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Stats {
@@ -188,9 +198,9 @@ pub struct SpacecraftSnapshot {
     pub plates: Vec<(State, FactorMemo)>,
     pub loads: ExternalLoads,
     pub rates: ExternalLoads,
-    /// The Newton Jacobian's inverse (column-major), kept so that a restored run replays bit
-    /// for bit.
-    pub jacobian_inverse: Option<Vec<f64>>,
+    /// The Newton Jacobians' inverses (steps, jumps; column-major), kept so that a restored
+    /// run replays bit for bit.
+    pub jacobian_inverse: [Option<Vec<f64>>; 2],
     /// The predictor's last accelerations and step.
     pub previous_accelerations: Option<([f64; 6], f64)>,
     pub warned_deflection: bool,
@@ -200,6 +210,9 @@ pub struct SpacecraftSnapshot {
 /// is then about 1e-4 of it (the iteration contracts by about 1e-4), far below what would
 /// show in the momenta.
 const NEWTON_TOL: f64 = 1e-9;
+/// Broyden updates only from residual changes above this fraction of the residual's terms
+/// (below it the plates' refinement tolerance, 1e-6 of a step's change, is what changed).
+const BROYDEN_FLOOR: f64 = 1e-9;
 /// A residual this small relative to the terms it sums is round-off.
 const ROUND_OFF: f64 = 1e-14;
 /// Iterations before the Jacobian is renewed, and in all.
@@ -215,10 +228,12 @@ pub struct Spacecraft {
     wings: Vec<Wing>,
     loads: ExternalLoads,
     rates: ExternalLoads,
-    /// The inverse of the Newton Jacobian ∂R/∂ξ̇₊, kept between steps.
-    jacobian_inverse: Option<Matrix6<f64>>,
+    /// The inverses of the Newton Jacobians ∂R/∂ξ̇₊ of a step and of a jump (they differ:
+    /// the plates respond to the hub over a step through S⁻¹, at a jump through m⁻¹), kept
+    /// between calls.
+    jacobian_inverse: [Option<Matrix6<f64>>; 2],
     /// The accelerations at the start of the last internal step and its length (the
-    /// predictor's slope; `None` after a jump of the loads).
+    /// predictor's slope; `None` before the first step).
     previous_accelerations: Option<(Vector6<f64>, f64)>,
     warned_deflection: bool,
     warnings: Vec<String>,
@@ -256,7 +271,7 @@ impl Spacecraft {
             wings,
             loads: ExternalLoads::default(),
             rates: ExternalLoads::default(),
-            jacobian_inverse: None,
+            jacobian_inverse: [None; 2],
             previous_accelerations: None,
             warned_deflection: false,
             warnings: Vec::new(),
@@ -307,7 +322,9 @@ impl Spacecraft {
                 .collect(),
             loads: self.loads,
             rates: self.rates,
-            jacobian_inverse: self.jacobian_inverse.map(|j| j.as_slice().to_vec()),
+            jacobian_inverse: self
+                .jacobian_inverse
+                .map(|j| j.map(|j| j.as_slice().to_vec())),
             previous_accelerations: self
                 .previous_accelerations
                 .map(|(y, h)| (std::array::from_fn(|i| y[i]), h)),
@@ -344,11 +361,14 @@ impl Spacecraft {
                 ));
             }
         }
-        let jacobian = match &snap.jacobian_inverse {
-            Some(values) if values.len() == 36 => Some(Matrix6::from_column_slice(values)),
-            Some(_) => return bad("the Newton Jacobian does not have 36 entries".into()),
-            None => None,
-        };
+        let mut jacobian = [None; 2];
+        for (j, saved) in jacobian.iter_mut().zip(&snap.jacobian_inverse) {
+            *j = match saved {
+                Some(values) if values.len() == 36 => Some(Matrix6::from_column_slice(values)),
+                Some(_) => return bad("a Newton Jacobian does not have 36 entries".into()),
+                None => None,
+            };
+        }
         for ((st, memo), wing) in snap.plates.iter().zip(&mut self.wings) {
             wing.solver.restore_memo(&wing.sys, memo)?;
             wing.state.clone_from(st);
@@ -391,7 +411,8 @@ impl Spacecraft {
             wing.solver.forget_factors();
             wing.state = st;
         }
-        self.jacobian_inverse = None;
+        self.jacobian_inverse = [None; 2];
+        self.previous_accelerations = None;
         self.warned_deflection = false;
         self.rates = ExternalLoads::default();
         self.loads = ExternalLoads::default();
@@ -427,7 +448,6 @@ impl Spacecraft {
             std::mem::swap(&mut wing.state, &mut wing.trial);
         }
         self.loads = *loads;
-        self.previous_accelerations = None;
         Ok(())
     }
 
@@ -544,14 +564,29 @@ impl Spacecraft {
         let mut last_correction = f64::INFINITY;
         let mut renewed = false;
         for iteration in 0..MAX_ITERATIONS {
-            if self.jacobian_inverse.is_none() {
-                self.jacobian_inverse = Some(self.jacobian_at(&trial, &y, &r)?);
+            let kind = trial.kind();
+            if self.jacobian_inverse[kind].is_none() {
+                self.jacobian_inverse[kind] = Some(self.jacobian_at(&trial, &y, &r)?);
                 renewed = true;
             }
-            let correction = -(self.jacobian_inverse.expect("set above") * r);
+            let inverse = self.jacobian_inverse[kind].expect("set above");
+            let correction = -(inverse * r);
             y += correction;
+            let before = r;
             (r, scale) = self.residual(&trial, &y)?;
             self.stats.newton_iterations += 1;
+            // Broyden's update of the inverse (the "good" one): the secant condition on this
+            // iteration's step, so the kept Jacobian follows the slowly changing system and
+            // the iteration converges superlinearly instead of at the old Jacobian's rate.
+            // Skipped where the change of the residual is down at the solves' round-off.
+            let change = r - before;
+            let h_change = inverse * change;
+            let denominator = correction.dot(&h_change);
+            if change.amax() > BROYDEN_FLOOR * scale && denominator.abs() > 0.0 {
+                let update =
+                    (correction - h_change) * (correction.transpose() * inverse) / denominator;
+                self.jacobian_inverse[kind] = Some(inverse + update);
+            }
             let size = correction.amax();
             if !size.is_finite() {
                 break;
@@ -561,7 +596,7 @@ impl Spacecraft {
             }
             let slow = size > SLOW_CONTRACTION * last_correction;
             if slow && !renewed && iteration > 0 {
-                self.jacobian_inverse = None;
+                self.jacobian_inverse[kind] = None;
             }
             last_correction = size;
         }
@@ -599,7 +634,8 @@ impl Spacecraft {
 
     fn internal_step(&mut self, dt: f64, loads: ExternalLoads) -> Result<()> {
         let trial = Trial::Step { dt, loads };
-        // Predictor: the accelerations extrapolated linearly from the last step.
+        // Predictor: the accelerations extrapolated linearly from the start of the last step
+        // (after any jump there) to the start of this one (after its jump).
         let now = self.hub.accelerations();
         let predicted = match self.previous_accelerations {
             Some((before, h_before)) if h_before > 0.0 => now + (now - before) * (dt / h_before),
