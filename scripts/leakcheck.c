@@ -1,13 +1,17 @@
-/* Lifecycle driver for valgrind: loads the release libflexplate.so with dlopen, as an
+/* Lifecycle driver for valgrind, and the C API harness of the Windows test: loads the library
+ * with dlopen (LoadLibrary on Windows: library.h, so one file builds for both), as an
  * importer does, and runs instantiate / setup / initialize / step / get-set-free state /
  * serialize / deserialize / reset / free cycles, error paths included: wrong GUID, bad
  * parameter, NaN input, wrong call order (each fmi2Error left by fmi2Reset or
  * fmi2SetFMUstate), NULL arguments, a discarded step, a corrupt blob and a state of other
  * parameters set into another instance, a blown-up traditional model at 20 rad/s about a2,
- * freeing with states still allocated. Value references and the GUID are read from modelDescription.xml.
- *   leakcheck <path/to/libflexplate.so> <path/to/modelDescription.xml> [cycles]
+ * freeing with states still allocated. Then the paper's spin-up (Omega = 20 rad/s in 5 s, 8x4,
+ * 10 ms steps), present and traditional, with a state moved to a second instance and a reset;
+ * it prints "value NAME X" lines (%.17g) that scripts/windows_test.sh compares between the
+ * Linux and the Windows build. Value references and the GUID are read from modelDescription.xml.
+ *   leakcheck <path/to/libflexplate.so|FlexPlate.dll> <path/to/modelDescription.xml> [cycles]
  * Exit 0 when every call returned what it should. */
-#include <dlfcn.h>
+#include "library.h"
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -36,12 +40,6 @@ static void logger(void *env, const char *name, int status, const char *cat, con
     if (getenv("LEAKCHECK_VERBOSE")) fprintf(stderr, "[%d] %s\n", status, buf);
 }
 
-static void *lib;
-static void *sym(const char *n) {
-    void *p = dlsym(lib, n);
-    if (!p) { fprintf(stderr, "missing %s\n", n); exit(2); }
-    return p;
-}
 #define F(ret, name, ...) static ret (*name)(__VA_ARGS__);
 F(C, fmi2Instantiate, const char *, int, const char *, const char *, const Callbacks *, int, int)
 F(void, fmi2FreeInstance, C)
@@ -219,6 +217,102 @@ static void cycle(int k) {
     fmi2FreeInstance(c); /* with `kept` still allocated */
 }
 
+/* The paper's hub motion: omega_2 rises to W = 20 rad/s over T = 5 s with a smooth
+ * acceleration W/T (1 - cos 2 pi t/T), then holds. Returns omega_2, writes domega_2. */
+static double hub(double t, double *domega) {
+    const double T = 5.0, W = 20.0, pi = 3.14159265358979323846;
+    if (t >= T) { *domega = 0.0; return W; }
+    double s = 2.0 * pi * t / T;
+    *domega = W / T * (1.0 - cos(s));
+    return W / T * (t - T / (2.0 * pi) * sin(s));
+}
+
+#define N_OUT 5
+static const char *out_names[N_OUT] = {"tip_u3", "tip_u3_corner_pos", "root_force_1",
+                                       "root_moment_2", "strain_energy"};
+
+/* Initializes c on the default (paper) mesh, present or traditional. */
+static void start(C c, int traditional) {
+    EXPECT(fmi2SetupExperiment(c, 0, 0, 0, 1, 10.0), 0);
+    unsigned ds = vr("dynamic_stiffening");
+    int flag = !traditional;
+    EXPECT(fmi2SetBoolean(c, &ds, 1, &flag), 0);
+    EXPECT(fmi2EnterInitializationMode(c), 0);
+    EXPECT(fmi2ExitInitializationMode(c), 0);
+}
+
+/* One communication step of the spin-up from step i; returns its status, outputs into y. */
+static St spin_step(C c, int i, const unsigned *out, double *y) {
+    double h = 0.01, t = i * h, dw, w = hub(t, &dw);
+    set(c, "omega_2", w, 0);
+    set(c, "domega_2", dw, 0);
+    St s = fmi2DoStep(c, t, h, 1);
+    if (s <= 1) EXPECT(fmi2GetReal(c, out, N_OUT, y), 0);
+    return s;
+}
+
+/* The spin-up for 10 s. Present: outputs every 0.5 s and the peak tip_u3 printed; at 5 s the
+ * serialized state goes into a second instance, which must then step bit for bit alike; after
+ * the run fmi2Reset and the first second again, bit for bit. Traditional: it must end in
+ * fmi2Error (the divergence), whose time is printed. */
+static void spinup(int traditional) {
+    unsigned out[N_OUT];
+    for (int k = 0; k < N_OUT; k++) out[k] = vr(out_names[k]);
+    C c = instantiate(guid), twin = NULL;
+    if (!c) { failures++; return; }
+    start(c, traditional);
+    double y[N_OUT], z[N_OUT], first[N_OUT], peak = 0.0;
+    int steps = 1000, diverged = 0;
+    for (int i = 0; i < steps; i++) {
+        St s = spin_step(c, i, out, y);
+        if (s == 3 && traditional) {
+            printf("value traditional_error_time %.17g\n", (i + 1) * 0.01);
+            diverged = 1;
+            break;
+        }
+        if (s > 1) { fprintf(stderr, "spin-up step %d returned %d\n", i, s); failures++; break; }
+        if (traditional) continue;
+        if (y[0] > peak) peak = y[0];
+        if (i == 99) memcpy(first, y, sizeof y);
+        if ((i + 1) % 50 == 0)
+            for (int k = 0; k < N_OUT; k++) printf("value %s@%.1f %.17g\n", out_names[k], (i + 1) * 0.01, y[k]);
+        if (twin) {
+            if (spin_step(twin, i, out, z) > 1 || memcmp(y, z, sizeof y)) {
+                fprintf(stderr, "second instance differs at step %d\n", i);
+                failures++;
+            }
+        }
+        if (i == 499) { /* state of c -> serialized -> deserialized into a fresh instance */
+            S st = NULL, copy = NULL;
+            size_t size = 0;
+            EXPECT(fmi2GetFMUstate(c, &st), 0);
+            EXPECT(fmi2SerializedFMUstateSize(c, st, &size), 0);
+            char *blob = malloc(size);
+            EXPECT(fmi2SerializeFMUstate(c, st, blob, size), 0);
+            twin = instantiate(guid);
+            start(twin, 0);
+            EXPECT(fmi2DeSerializeFMUstate(twin, blob, size, &copy), 0);
+            EXPECT(fmi2SetFMUstate(twin, copy), 0);
+            EXPECT(fmi2FreeFMUstate(twin, &copy), 0);
+            EXPECT(fmi2FreeFMUstate(c, &st), 0);
+            free(blob);
+        }
+    }
+    if (traditional) {
+        if (!diverged) { fprintf(stderr, "traditional spin-up did not end in fmi2Error\n"); failures++; }
+    } else {
+        printf("value peak_tip_u3 %.17g\n", peak);
+        if (!(peak > 0.0521 && peak < 0.0523)) { fprintf(stderr, "peak tip_u3 %g, not ~0.0522\n", peak); failures++; }
+        EXPECT(fmi2Reset(c), 0);
+        start(c, 0);
+        for (int i = 0; i < 100; i++) EXPECT_OK_OR_WARN(spin_step(c, i, out, y));
+        if (memcmp(y, first, sizeof y)) { fprintf(stderr, "run after fmi2Reset differs\n"); failures++; }
+        EXPECT(fmi2Terminate(c), 0);
+    }
+    if (twin) fmi2FreeInstance(twin);
+    fmi2FreeInstance(c);
+}
+
 int main(int argc, char **argv) {
     if (argc < 3) { fprintf(stderr, "usage: %s lib.so modelDescription.xml [cycles]\n", argv[0]); return 2; }
     int cycles = argc > 3 ? atoi(argv[3]) : 3;
@@ -236,8 +330,7 @@ int main(int argc, char **argv) {
     size_t gl = strcspn(g, "\"");
     memcpy(guid, g, gl < sizeof guid - 1 ? gl : sizeof guid - 1);
 
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
+    if (!open_library(argv[1])) return 2;
 #define L(name) *(void **)&name = sym(#name);
     L(fmi2Instantiate) L(fmi2FreeInstance) L(fmi2SetupExperiment) L(fmi2EnterInitializationMode)
     L(fmi2ExitInitializationMode) L(fmi2Terminate) L(fmi2Reset) L(fmi2SetReal) L(fmi2GetReal)
@@ -245,7 +338,9 @@ int main(int argc, char **argv) {
     L(fmi2FreeFMUstate) L(fmi2SerializedFMUstateSize) L(fmi2SerializeFMUstate)
     L(fmi2DeSerializeFMUstate)
     for (int k = 0; k < cycles; k++) cycle(k);
-    dlclose(lib);
+    spinup(1);
+    spinup(0);
+    close_library();
     free(xml);
     printf("leakcheck: %d cycles, %d messages logged (%d errors, all expected), %d failures\n",
            cycles, messages, errors_logged, failures);

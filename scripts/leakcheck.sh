@@ -22,7 +22,8 @@ for v in 2 3; do
   fi
   gcc -std=c11 -D_GNU_SOURCE -O1 -g -Wall -Wextra -Werror -o "$out/$driver" "scripts/$driver.c" -ldl -lm
   # A plain run first: a failed expectation shows without valgrind's noise.
-  "$out/$driver" "$so" "$md" 1 || status=1
+  "$out/$driver" "$so" "$md" 1 > "$out/plain$v.log" || status=1
+  grep -v '^value ' "$out/plain$v.log" || true
   s=0
   valgrind --leak-check=full --show-leak-kinds=definite,indirect,possible \
     --errors-for-leak-kinds=definite,indirect,possible --error-exitcode=1 --track-origins=yes \

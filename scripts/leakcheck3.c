@@ -1,6 +1,6 @@
 /* FMI 3.0 lifecycle driver for valgrind, the counterpart of leakcheck.c: loads the release
- * libflexplate.so with dlopen, as an importer does, and runs fmi3InstantiateCoSimulation /
- * configure (the UInt64 structural parameters) / initialize / step / get-set (Float64 and the
+ * library with dlopen (LoadLibrary on Windows: library.h), as an importer does, and runs
+ * fmi3InstantiateCoSimulation / configure (the UInt64 structural parameters) / initialize / step / get-set (Float64 and the
  * deflection_u3 array, Int32, Int64 enumeration, Boolean, time) / get,
  * overwrite, set, free, serialize, deserialize FMU states / directional and adjoint
  * derivatives / variable dependencies / reset / free cycles, error paths included: wrong
@@ -12,7 +12,7 @@
  * FMI 3 modelDescription.xml.
  *   leakcheck3 <path/to/libflexplate.so> <path/to/fmi3/modelDescription.xml> [cycles]
  * Exit 0 when every call returned what it should. */
-#include <dlfcn.h>
+#include "library.h"
 #include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
@@ -35,12 +35,6 @@ static void log_message(void *env, St status, const char *category, const char *
     if (getenv("LEAKCHECK_VERBOSE")) fprintf(stderr, "[%d %s] %s\n", status, category, message);
 }
 
-static void *lib;
-static void *sym(const char *n) {
-    void *p = dlsym(lib, n);
-    if (!p) { fprintf(stderr, "missing %s\n", n); exit(2); }
-    return p;
-}
 #define F(ret, name, ...) static ret (*name)(__VA_ARGS__);
 F(I, fmi3InstantiateCoSimulation, const char *, const char *, const char *, bool, bool, bool, bool,
   const VR *, size_t, void *, LogMessage, void *)
@@ -379,8 +373,7 @@ int main(int argc, char **argv) {
     size_t gl = strcspn(g, "\"");
     memcpy(token, g, gl < sizeof token - 1 ? gl : sizeof token - 1);
 
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
-    if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
+    if (!open_library(argv[1])) return 2;
 #define L(name) *(void **)&name = sym(#name);
     L(fmi3InstantiateCoSimulation) L(fmi3InstantiateModelExchange)
     L(fmi3InstantiateScheduledExecution) L(fmi3FreeInstance) L(fmi3SetDebugLogging)
@@ -394,7 +387,7 @@ int main(int argc, char **argv) {
     L(fmi3GetDirectionalDerivative) L(fmi3GetAdjointDerivative) L(fmi3GetOutputDerivatives)
     L(fmi3DoStep) L(fmi3EnterEventMode) L(fmi3UpdateDiscreteStates) L(fmi3GetIntervalDecimal)
     for (int k = 0; k < cycles; k++) cycle(k);
-    dlclose(lib);
+    close_library();
     free(xml);
     if (env_mismatch) { fprintf(stderr, "%d messages with another instanceEnvironment\n", env_mismatch); failures++; }
     printf("leakcheck3: %d cycles, %d messages logged (%d errors, all expected), %d failures\n",

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # README command 2: every test. Rust formatting, clippy (warnings denied), the Rust test suite,
-# the packaged FMU, the Python venv and the fmpy/pytest suite (tests/python). Fails on any failure.
+# the packaged FMUs with Linux and Windows binaries, the Windows binary's C API harness under
+# Wine (scripts/windows_test.sh), the Python venv and the fmpy/pytest suite (tests/python).
+# Fails on any failure. FLEXPLATE_WINDOWS=0 packages and tests the Linux binary only (the
+# Windows route needs root and about 15 min on a fresh machine, 1-2 min once cached).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -11,8 +14,15 @@ step "cargo clippy --all-targets -- -D warnings"
 cargo clippy --workspace --all-targets -- -D warnings
 step "cargo test"
 cargo test --workspace
-step "packaging/build_fmu.sh"
-packaging/build_fmu.sh
+if [ "${FLEXPLATE_WINDOWS:-1}" = 0 ]; then
+    step "packaging/build_fmu.sh (Linux only: FLEXPLATE_WINDOWS=0)"
+    packaging/build_fmu.sh
+else
+    step "packaging/build_fmu.sh --windows"
+    packaging/build_fmu.sh --windows
+    step "scripts/windows_test.sh"
+    scripts/windows_test.sh
+fi
 step "python venv"
 py="$(scripts/venv.sh | tail -n 1)"
 step "pytest tests/python"

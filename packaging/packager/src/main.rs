@@ -1,19 +1,24 @@
 //! Writes `FlexPlate.fmu` (FMI 2.0) or `FlexPlate-fmi3.fmu` (FMI 3.0, by the `fmiVersion` of the
-//! model description): a zip with forward-slash paths, deflated, with fixed timestamps (the same
+//! model description; the binaries are named after its `modelIdentifier`): a zip with forward-slash paths, deflated, with fixed timestamps (the same
 //! inputs give the same bytes).
 //!
 //! ```text
 //! modelDescription.xml
-//! binaries/linux64/FlexPlate.so      (FMI 2; the cdylib, renamed from libflexplate.so)
-//! binaries/x86_64-linux/FlexPlate.so (FMI 3; the same library, which exports both APIs)
-//! documentation/index.html           (and any other file of the documentation folder)
+//! binaries/linux64/FlexPlate.so         (FMI 2; the cdylib, renamed from libflexplate.so)
+//! binaries/x86_64-linux/FlexPlate.so    (FMI 3; the same library, which exports both APIs)
+//! binaries/win64/FlexPlate.dll          (FMI 2, with a Windows library: packaging/cross.sh)
+//! binaries/x86_64-windows/FlexPlate.dll (FMI 3, the same DLL)
+//! documentation/index.html              (and any other file of the documentation folder)
 //! ```
 //!
-//! Before writing, it checks that the library carries the GUID (FMI 2) or instantiationToken
-//! (FMI 3) of the model description, so a stale binary can never be packaged with a newer
-//! description.
+//! `--library` may be given once per platform; the platform is read from the binary's own
+//! header (ELF or PE, and its machine), never from its name, so a library cannot land in
+//! another platform's folder. Before writing, it checks that each library carries the GUID
+//! (FMI 2) or instantiationToken (FMI 3) of the model description, so a stale binary can never
+//! be packaged with a newer description.
 //!
-//! Usage: `flexplate-packager --library L --model-description M --documentation D --output O`
+//! Usage: `flexplate-packager --library L [--library L2 ..] --model-description M
+//! --documentation D --output O`
 
 use std::fs;
 use std::io::Write;
@@ -22,24 +27,26 @@ use std::process::ExitCode;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-const MODEL_IDENTIFIER: &str = "FlexPlate";
-
 struct Args {
-    library: PathBuf,
+    libraries: Vec<PathBuf>,
     model_description: PathBuf,
     documentation: PathBuf,
     output: PathBuf,
 }
 
 fn parse_args() -> Result<Args, String> {
-    let mut library = None;
+    let mut libraries = Vec::new();
     let mut model_description = None;
     let mut documentation = None;
     let mut output = None;
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
+        if flag == "--library" {
+            let value = it.next().ok_or("--library needs a value")?;
+            libraries.push(PathBuf::from(value));
+            continue;
+        }
         let slot = match flag.as_str() {
-            "--library" => &mut library,
             "--model-description" => &mut model_description,
             "--documentation" => &mut documentation,
             "--output" => &mut output,
@@ -50,8 +57,11 @@ fn parse_args() -> Result<Args, String> {
         ));
     }
     let need = |v: Option<PathBuf>, name: &str| v.ok_or_else(|| format!("missing {name}"));
+    if libraries.is_empty() {
+        return Err("missing --library".into());
+    }
     Ok(Args {
-        library: need(library, "--library")?,
+        libraries,
         model_description: need(model_description, "--model-description")?,
         documentation: need(documentation, "--documentation")?,
         output: need(output, "--output")?,
@@ -71,13 +81,39 @@ fn attribute<'a>(xml: &'a str, attribute: &str) -> Result<&'a str, String> {
     Ok(&xml[start..start + len])
 }
 
-/// The identity attribute and the binaries folder of the description's FMI version.
-fn layout(xml: &str) -> Result<(&'static str, &'static str), String> {
+/// The FMI version of the description: 2 or 3.
+fn fmi_version(xml: &str) -> Result<u8, String> {
     match attribute(xml, "fmiVersion")? {
-        "2.0" => Ok(("guid", "linux64")),
-        "3.0" => Ok(("instantiationToken", "x86_64-linux")),
+        "2.0" => Ok(2),
+        "3.0" => Ok(3),
         other => Err(format!("fmiVersion {other} is not packaged (2.0 or 3.0)")),
     }
+}
+
+/// A shared library's platform, read from its header: (FMI 2 folder, FMI 3 folder, extension).
+/// FMI 2 names no aarch64 folder; fmpy and the Reference FMUs use FMI 3's `aarch64-linux`.
+fn platform(library: &[u8]) -> Result<(&'static str, &'static str, &'static str), String> {
+    let u16_at = |i: usize| library.get(i..i + 2).map(|b| u16::from_le_bytes([b[0], b[1]]));
+    let u32_at = |i: usize| {
+        library
+            .get(i..i + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    };
+    if library.starts_with(b"\x7fELF") {
+        return match (library.get(4), u16_at(18)) {
+            (Some(2), Some(62)) => Ok(("linux64", "x86_64-linux", "so")),
+            (Some(2), Some(183)) => Ok(("aarch64-linux", "aarch64-linux", "so")),
+            _ => Err("an ELF library of an unsupported class or machine".into()),
+        };
+    }
+    if library.starts_with(b"MZ") {
+        let pe = u32_at(0x3c).ok_or("a truncated PE header")? as usize;
+        if library.get(pe..pe + 4) == Some(b"PE\0\0") && u16_at(pe + 4) == Some(0x8664) {
+            return Ok(("win64", "x86_64-windows", "dll"));
+        }
+        return Err("a PE library of an unsupported machine (x86-64 only)".into());
+    }
+    Err("neither an ELF nor a PE library".into())
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, String> {
@@ -111,30 +147,30 @@ fn documentation(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, String> {
 fn package(args: &Args) -> Result<(), String> {
     let xml = read(&args.model_description)?;
     let xml_text = std::str::from_utf8(&xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
-    let (id_attribute, platform) = layout(xml_text)?;
+    let version = fmi_version(xml_text)?;
+    let id_attribute = if version == 2 { "guid" } else { "instantiationToken" };
     let guid = attribute(xml_text, id_attribute)?;
-    if !xml_text.contains(&format!("modelIdentifier=\"{MODEL_IDENTIFIER}\"")) {
-        return Err(format!(
-            "modelDescription.xml does not declare modelIdentifier {MODEL_IDENTIFIER}"
-        ));
+    // The binaries' name: FMI 2 and 3 both require it to be the CoSimulation modelIdentifier.
+    let model_identifier = attribute(xml_text, "modelIdentifier")?;
+    let mut files = vec![("modelDescription.xml".to_string(), xml.clone(), 0o644)];
+    for path in &args.libraries {
+        let library = read(path)?;
+        let (fmi2, fmi3, extension) =
+            platform(&library).map_err(|e| format!("{}: {e}", path.display()))?;
+        if !library.windows(guid.len()).any(|w| w == guid.as_bytes()) {
+            return Err(format!(
+                "{} does not contain the {id_attribute} {guid} of {}: rebuild the library",
+                path.display(),
+                args.model_description.display()
+            ));
+        }
+        let folder = if version == 2 { fmi2 } else { fmi3 };
+        let name = format!("binaries/{folder}/{model_identifier}.{extension}");
+        if files.iter().any(|(n, _, _)| *n == name) {
+            return Err(format!("two libraries for {name}"));
+        }
+        files.push((name, library, 0o755));
     }
-    let library = read(&args.library)?;
-    if !library.windows(guid.len()).any(|w| w == guid.as_bytes()) {
-        return Err(format!(
-            "{} does not contain the {id_attribute} {guid} of {}: rebuild the library",
-            args.library.display(),
-            args.model_description.display()
-        ));
-    }
-
-    let mut files = vec![
-        ("modelDescription.xml".to_string(), xml.clone(), 0o644),
-        (
-            format!("binaries/{platform}/{MODEL_IDENTIFIER}.so"),
-            library,
-            0o755,
-        ),
-    ];
     for (name, bytes) in documentation(&args.documentation)? {
         files.push((name, bytes, 0o644));
     }
