@@ -11,7 +11,8 @@
 # registry and the build output inside it), so a second run reuses it; rm -rf that folder to
 # start over. The Debian mirror is the first non-security one in the machine's apt sources
 # (FLEXPLATE_DEBIAN_MIRROR overrides it). /proc, /dev and /src are mounted only while a command
-# runs and unmounted by a trap, also when it fails; mounts left by a killed run are removed first.
+# runs and unmounted by a trap, also when it fails; mounts left by a killed run are removed first
+# (a lock file keeps two runs from sharing the chroot).
 # Needs root (debootstrap, chroot, mount), like CI.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,6 +23,9 @@ chroot_dir="$cross/root"
 suite=trixie
 packages="rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64 ca-certificates"
 stamp="$chroot_dir/.flexplate-ready"
+# One user of the chroot at a time: a second waits (it would unmount the first one's mounts).
+exec 9>"$cross/lock"
+flock 9
 
 # The first deb URI of a non-security suite in the machine's apt sources (deb822 or one-line).
 mirror() {

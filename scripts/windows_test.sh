@@ -54,6 +54,8 @@ start=$SECONDS
 packaging/cross.sh run env WINEPREFIX=/build/wine WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml=" \
     sh -ec '
         cd /build/wintest
+        mkdir -p -m 700 /build/xdg
+        export XDG_RUNTIME_DIR=/build/xdg
         for driver in leakcheck leakcheck3; do
             x86_64-w64-mingw32-gcc '"${flags[*]}"' -o $driver.exe /src/scripts/$driver.c
         done

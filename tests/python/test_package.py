@@ -1,13 +1,17 @@
 """The package itself: a lean FMU whose library carries no debug info and exports the FMI 2.0
-Co-Simulation interface (packaging/build_fmu.sh)."""
+Co-Simulation interface (packaging/build_fmu.sh), and with `--windows` the same for its DLL."""
 
 import ctypes
 import os
 import struct
 import zipfile
 
+import pytest
+from fmpy import supported_platforms
+
 MAX_FMU_BYTES = 2_000_000
 SO_PATH = "binaries/linux64/FlexPlate.so"
+DLL_PATH = "binaries/win64/FlexPlate.dll"
 
 # fmi2Functions.h: the functions common to both interfaces and the Co-Simulation ones.
 FMI2_CS = """
@@ -40,14 +44,61 @@ def elf(data):
     return sections, exports
 
 
-def packaged_library(fmu_path):
+def pe(data):
+    """(section names, exported names, COFF symbol table offset) of a PE32+ file."""
+    assert data[:2] == b"MZ", "not a PE file"
+    pe_at, = struct.unpack_from("<I", data, 0x3C)
+    assert data[pe_at:pe_at + 4] == b"PE\0\0"
+    _, nsections, _, symtab, _, opt_size, _ = struct.unpack_from("<HHIIIHH", data, pe_at + 4)
+    opt = pe_at + 24
+    assert struct.unpack_from("<H", data, opt)[0] == 0x20B, "not PE32+"
+    export_rva, _ = struct.unpack_from("<II", data, opt + 112)
+    # Section header: name, virtual size, virtual address, raw size, raw offset, ...
+    sections = [struct.unpack_from("<8sIIII", data, opt + opt_size + 40 * i) for i in range(nsections)]
+
+    def offset(rva):
+        for _, vsize, va, raw, ptr in sections:
+            if va <= rva < va + max(vsize, raw):
+                return rva - va + ptr
+        raise AssertionError(f"RVA {rva:#x} in no section")
+
+    def string(rva):
+        at = offset(rva)
+        return data[at:data.index(b"\0", at)].decode()
+
+    names = [n.rstrip(b"\0").decode() for n, *_ in sections]
+    # Export directory: flags, time, version, name, base, #functions, #names, the three tables.
+    count, names_rva = struct.unpack_from("<I4xI", data, offset(export_rva) + 24)
+    exports = {string(struct.unpack_from("<I", data, offset(names_rva) + 4 * i)[0])
+               for i in range(count)}
+    return names, exports, symtab
+
+
+def packaged_library(fmu_path, path=SO_PATH):
     with zipfile.ZipFile(fmu_path) as z:
-        return z.read(SO_PATH)
+        return z.read(path)
 
 
-def test_fmu_is_at_most_2_mb(fmu_path):
-    size = os.path.getsize(fmu_path)
-    assert size <= MAX_FMU_BYTES, f"{fmu_path} is {size} bytes (bound {MAX_FMU_BYTES})"
+def windows_library(fmu_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        if DLL_PATH not in z.namelist():
+            pytest.skip("no Windows binary: packaging/build_fmu.sh --windows adds it")
+        return z.read(DLL_PATH)
+
+
+@pytest.mark.parametrize("name", ["FlexPlate.fmu", "FlexPlate-fmi3.fmu"])
+def test_fmu_is_at_most_2_mb_per_platform(fmu_path, name):
+    # The shared files plus one platform's binary: what a master of that platform extracts.
+    path = os.path.join(os.path.dirname(fmu_path), name)
+    with zipfile.ZipFile(path) as z:
+        binaries = {}
+        for info in z.infolist():
+            if info.filename.startswith("binaries/"):
+                binaries[info.filename.split("/")[1]] = info.compress_size
+    assert binaries
+    for platform, own in binaries.items():
+        size = os.path.getsize(path) - sum(binaries.values()) + own
+        assert size <= MAX_FMU_BYTES, f"{name} for {platform}: {size} bytes (bound {MAX_FMU_BYTES})"
 
 
 def test_packaged_library_has_no_debug_info(fmu_path):
@@ -74,3 +125,24 @@ def test_exports_the_cs_interface_and_only_fmi_functions(fmu_path, unzipdir):
     lib = ctypes.CDLL(os.path.join(unzipdir, SO_PATH))
     for f in FMI2_CS:
         getattr(lib, f"fmi2{f}")
+
+
+def test_windows_library_is_stripped_and_exports_only_the_fmi_functions(fmu_path):
+    sections, exports, symtab = pe(windows_library(fmu_path))
+    # Long section names (/4 ...: .debug_info and the like) and the COFF symbol table go with -s.
+    debug = [n for n in sections if n.startswith(("/", ".debug"))]
+    assert not debug and symtab == 0, f"the DLL carries {debug}, symbol table at {symtab}"
+    missing = [f"fmi2{f}" for f in FMI2_CS if f"fmi2{f}" not in exports]
+    assert not missing, f"not exported: {missing}"
+    extra = sorted(s for s in exports if not s.startswith(("fmi2", "fmi3")))
+    assert not extra, f"exports beyond the fmi2 and fmi3 functions: {extra}"
+    fmi3 = os.path.join(os.path.dirname(fmu_path), "FlexPlate-fmi3.fmu")
+    with zipfile.ZipFile(fmi3) as z:
+        assert z.read("binaries/x86_64-windows/FlexPlate.dll") == windows_library(fmu_path)
+
+
+def test_fmpy_sees_linux_and_windows_binaries(fmu_path):
+    windows_library(fmu_path)
+    for name in ["FlexPlate.fmu", "FlexPlate-fmi3.fmu"]:
+        platforms = supported_platforms(os.path.join(os.path.dirname(fmu_path), name))
+        assert {"linux64", "win64"} <= set(platforms), f"{name}: {platforms}"
