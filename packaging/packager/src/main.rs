@@ -93,7 +93,11 @@ fn fmi_version(xml: &str) -> Result<u8, String> {
 /// A shared library's platform, read from its header: (FMI 2 folder, FMI 3 folder, extension).
 /// FMI 2 names no aarch64 folder; fmpy and the Reference FMUs use FMI 3's `aarch64-linux`.
 fn platform(library: &[u8]) -> Result<(&'static str, &'static str, &'static str), String> {
-    let u16_at = |i: usize| library.get(i..i + 2).map(|b| u16::from_le_bytes([b[0], b[1]]));
+    let u16_at = |i: usize| {
+        library
+            .get(i..i + 2)
+            .map(|b| u16::from_le_bytes([b[0], b[1]]))
+    };
     let u32_at = |i: usize| {
         library
             .get(i..i + 4)
@@ -148,7 +152,11 @@ fn package(args: &Args) -> Result<(), String> {
     let xml = read(&args.model_description)?;
     let xml_text = std::str::from_utf8(&xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
     let version = fmi_version(xml_text)?;
-    let id_attribute = if version == 2 { "guid" } else { "instantiationToken" };
+    let id_attribute = if version == 2 {
+        "guid"
+    } else {
+        "instantiationToken"
+    };
     let guid = attribute(xml_text, id_attribute)?;
     // The binaries' name: FMI 2 and 3 both require it to be the CoSimulation modelIdentifier.
     let model_identifier = attribute(xml_text, "modelIdentifier")?;
