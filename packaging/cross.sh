@@ -23,6 +23,7 @@ chroot_dir="$cross/root"
 suite=trixie
 packages="rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64 ca-certificates"
 stamp="$chroot_dir/.flexplate-ready"
+bootstrapped="$cross/.debootstrap-done"
 # One user of the chroot at a time: a second waits (it would unmount the first one's mounts).
 exec 9>"$cross/lock"
 flock 9
@@ -81,20 +82,22 @@ setup() {
         apt-get update -qq
         DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends debootstrap >/dev/null
     fi
-    if [ ! -x "$chroot_dir/usr/bin/apt-get" ]; then
+    if [ ! -f "$bootstrapped" ]; then
         local url
         url="$(mirror)"
         [ -n "$url" ] || { echo "cross.sh: no Debian mirror in the apt sources" >&2; exit 1; }
         echo "cross.sh: debootstrap $suite from the machine's mirror into $chroot_dir"
-        rm -rf "$chroot_dir"
+        # A half-made chroot of an interrupted run goes; never with a host folder mounted in it.
+        unmount_all
+        rm -rf --one-file-system "$chroot_dir"
         debootstrap --variant=minbase "$suite" "$chroot_dir" "$url" >"$cross/debootstrap.log" 2>&1 || {
             tail -n 30 "$cross/debootstrap.log" >&2
             exit 1
         }
+        touch "$bootstrapped"
     fi
     # The crates registry is reached through the machine's CA bundle (a proxy may sign it).
-    cp "${SSL_CERT_FILE:-/etc/ssl/certs/ca-certificates.crt}" "$chroot_dir/etc/ssl/certs/host-ca.crt" 2>/dev/null ||
-        { mkdir -p "$chroot_dir/etc/ssl/certs"; cp "${SSL_CERT_FILE:-/etc/ssl/certs/ca-certificates.crt}" "$chroot_dir/etc/ssl/certs/host-ca.crt"; }
+    cp "${SSL_CERT_FILE:-/etc/ssl/certs/ca-certificates.crt}" "$chroot_dir/etc/ssl/certs/host-ca.crt"
     cp /etc/resolv.conf "$chroot_dir/etc/resolv.conf" 2>/dev/null || true
     trap unmount_all EXIT
     mount_all

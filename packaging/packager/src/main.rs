@@ -220,3 +220,42 @@ fn main() -> ExitCode {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::platform;
+
+    fn elf(class: u8, machine: u16) -> Vec<u8> {
+        let mut b = b"\x7fELF".to_vec();
+        b.resize(64, 0);
+        b[4] = class;
+        b[18..20].copy_from_slice(&machine.to_le_bytes());
+        b
+    }
+
+    fn pe(machine: u16) -> Vec<u8> {
+        let mut b = b"MZ".to_vec();
+        b.resize(0x86, 0);
+        b[0x3c..0x40].copy_from_slice(&0x80u32.to_le_bytes());
+        b[0x80..0x84].copy_from_slice(b"PE\0\0");
+        b[0x84..0x86].copy_from_slice(&machine.to_le_bytes());
+        b
+    }
+
+    #[test]
+    fn platform_comes_from_the_header() {
+        assert_eq!(platform(&elf(2, 62)), Ok(("linux64", "x86_64-linux", "so")));
+        assert_eq!(
+            platform(&elf(2, 183)),
+            Ok(("aarch64-linux", "aarch64-linux", "so"))
+        );
+        assert_eq!(
+            platform(&pe(0x8664)),
+            Ok(("win64", "x86_64-windows", "dll"))
+        );
+        assert!(platform(&elf(1, 3)).is_err()); // 32-bit x86
+        assert!(platform(&pe(0x14c)).is_err()); // win32
+        assert!(platform(b"MZ").is_err()); // truncated
+        assert!(platform(b"#!/bin/sh").is_err());
+    }
+}
