@@ -2,12 +2,15 @@
 # Builds the release library and packages, for every model of `models` below, target/fmu/NAME.fmu
 # (FMI 2.0) and target/fmu/NAME-fmi3.fmu (FMI 3.0) around the same stripped library, which
 # exports both APIs and every model (see packaging/packager).
-# Honours CARGO_TARGET_DIR. Usage: packaging/build_fmu.sh [--windows]
+# Honours CARGO_TARGET_DIR. Usage: packaging/build_fmu.sh [--windows] [--aarch64]
 #
 # --windows also cross-compiles the library for x86_64-pc-windows-gnu in the Debian chroot of
 # packaging/cross.sh (set up on first use: about 8 min here, then cached under target/cross/)
 # and puts it beside the Linux one: binaries/win64/NAME.dll (FMI 2) and
 # binaries/x86_64-windows/NAME.dll (FMI 3). scripts/windows_test.sh runs it under Wine.
+# --aarch64 builds aarch64-unknown-linux-gnu the same way, for the FMI 3 FMU only
+# (binaries/aarch64-linux/NAME.so): FMI 2 names no aarch64 folder, and fmpy's FMI 2 looks in
+# linux64 on any 64-bit Linux. scripts/windows_test.sh runs it under qemu-user.
 #
 # The FMU ships the library stripped: the release profile keeps debug info for the benches and
 # scripts/count_instructions.sh, and it would make the FMU 2x and the .so 5x larger, all of
@@ -20,11 +23,12 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 target="${CARGO_TARGET_DIR:-$root/target}"
 out="$target/fmu"
-windows=0
+windows=0 aarch64=0
 for arg in "$@"; do
     case "$arg" in
     --windows) windows=1 ;;
-    *) echo "usage: packaging/build_fmu.sh [--windows]" >&2; exit 2 ;;
+    --aarch64) aarch64=1 ;;
+    *) echo "usage: packaging/build_fmu.sh [--windows] [--aarch64]" >&2; exit 2 ;;
     esac
 done
 
@@ -42,34 +46,44 @@ objcopy --only-keep-debug "$target/release/libflexplate.so" "$out/FlexPlate.so.d
 objcopy --strip-all --add-gnu-debuglink="$out/FlexPlate.so.debug" \
     "$target/release/libflexplate.so" "$out/FlexPlate.so"
 libraries=(--library "$out/FlexPlate.so")
+fmi3_only=()
 
-if [ "$windows" = 1 ]; then
-    # In the chroot: the repository is /src, the build output /build (inside the cached chroot).
-    # std is built from Debian's rust-web-src for the target (-Zbuild-std, hence RUSTC_BOOTSTRAP);
-    # panic_unwind because every export catches panics (STYLE.md: never panic = "abort").
-    start=$SECONDS
-    packaging/cross.sh run env RUSTC_BOOTSTRAP=1 CARGO_TARGET_DIR=/build \
-        CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+# cross_build TRIPLE TOOL-PREFIX BUILT-FILE OUTPUT-FILE: the library for TRIPLE, stripped, into
+# $out/OUTPUT-FILE. In the chroot the repository is /src and the build output /build (inside
+# the cached chroot). std is built from Debian's rust-web-src for the target (-Zbuild-std,
+# hence RUSTC_BOOTSTRAP); panic_unwind because every export catches panics (STYLE.md: never
+# panic = "abort"). No debug info: the release profile's is for the host's benches.
+cross_build() {
+    local start=$SECONDS linker
+    linker="CARGO_TARGET_$(echo "$1" | tr 'a-z-' 'A-Z_')_LINKER=$2-gcc"
+    packaging/cross.sh run env RUSTC_BOOTSTRAP=1 CARGO_TARGET_DIR=/build "$linker" \
         CARGO_PROFILE_RELEASE_DEBUG=0 sh -ec '
             cd /src
-            cargo build --locked --release --lib -p flexplate --target x86_64-pc-windows-gnu \
+            cargo build --locked --release --lib -p flexplate --target "$1" \
                 -Zbuild-std=std,panic_unwind
-            x86_64-w64-mingw32-strip --strip-all -o /build/FlexPlate.dll \
-                /build/x86_64-pc-windows-gnu/release/flexplate.dll'
-    cp "$target/cross/root/build/FlexPlate.dll" "$out/FlexPlate.dll"
-    echo "build_fmu.sh: Windows library in $((SECONDS - start)) s"
+            "$2-strip" --strip-all -o "/build/$4" "/build/$1/release/$3"' sh "$@"
+    cp "$target/cross/root/build/$4" "$out/$4"
+    echo "build_fmu.sh: $1 library in $((SECONDS - start)) s"
+}
+
+if [ "$windows" = 1 ]; then
+    cross_build x86_64-pc-windows-gnu x86_64-w64-mingw32 flexplate.dll FlexPlate.dll
     libraries+=(--library "$out/FlexPlate.dll")
+fi
+if [ "$aarch64" = 1 ]; then
+    cross_build aarch64-unknown-linux-gnu aarch64-linux-gnu libflexplate.so FlexPlate-aarch64.so
+    fmi3_only+=(--library "$out/FlexPlate-aarch64.so")
 fi
 
 for model in "${models[@]}"; do
     read -r name folder <<<"$model"
     for version in 2 3; do
         if [ "$version" = 2 ]; then
-            md="$folder/modelDescription.xml" fmu="$out/$name.fmu"
+            md="$folder/modelDescription.xml" fmu="$out/$name.fmu" extra=()
         else
-            md="$folder/fmi3/modelDescription.xml" fmu="$out/$name-fmi3.fmu"
+            md="$folder/fmi3/modelDescription.xml" fmu="$out/$name-fmi3.fmu" extra=("${fmi3_only[@]}")
         fi
-        "$target/release/flexplate-packager" "${libraries[@]}" \
+        "$target/release/flexplate-packager" "${libraries[@]}" "${extra[@]}" \
             --model-description "$root/$md" \
             --documentation "$root/packaging/documentation" \
             --output "$fmu"

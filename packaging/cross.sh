@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The cross toolchain for the Windows binary: a Debian trixie chroot (debootstrap, minbase) with
 # Debian's rustc-web, cargo-web and rust-web-src (the standard library's source, for
-# -Zbuild-std), the MinGW-w64 cross compiler and Wine. The host's rustup toolchain has no
+# -Zbuild-std), the MinGW-w64 cross compiler and Wine (and for aarch64 Linux, its gcc and
+# qemu-user). The host's rustup toolchain has no
 # Windows target and none can be fetched here; Debian's packages can.
 #
 #   packaging/cross.sh setup            create or update the chroot (idempotent; a no-op when done)
@@ -21,7 +22,10 @@ mkdir -p "$target/cross"
 cross="$(cd "$target/cross" && pwd)"
 chroot_dir="$cross/root"
 suite=trixie
-packages="rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64 ca-certificates"
+# (aarch64: build_fmu.sh --aarch64; its C compiler and libc, and qemu-user to run it.)
+packages="rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64 ca-certificates
+    gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user"
+packages="$(echo $packages)"
 stamp="$chroot_dir/.flexplate-ready"
 bootstrapped="$cross/.debootstrap-done"
 # One user of the chroot at a time: a second waits (it would unmount the first one's mounts).

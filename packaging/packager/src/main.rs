@@ -90,9 +90,12 @@ fn fmi_version(xml: &str) -> Result<u8, String> {
     }
 }
 
-/// A shared library's platform, read from its header: (FMI 2 folder, FMI 3 folder, extension).
-/// FMI 2 names no aarch64 folder; fmpy and the Reference FMUs use FMI 3's `aarch64-linux`.
-fn platform(library: &[u8]) -> Result<(&'static str, &'static str, &'static str), String> {
+/// The FMI 2 folder (if FMI 2 has one), the FMI 3 folder and the file extension of a platform.
+type Platform = (Option<&'static str>, &'static str, &'static str);
+
+/// A shared library's platform, read from its header. FMI 2 names no aarch64 folder (fmpy's
+/// FMI 2 reads `linux64` on any 64-bit Linux), so an aarch64 library goes into FMI 3 FMUs only.
+fn platform(library: &[u8]) -> Result<Platform, String> {
     let u16_at = |i: usize| {
         library
             .get(i..i + 2)
@@ -105,15 +108,15 @@ fn platform(library: &[u8]) -> Result<(&'static str, &'static str, &'static str)
     };
     if library.starts_with(b"\x7fELF") {
         return match (library.get(4), u16_at(18)) {
-            (Some(2), Some(62)) => Ok(("linux64", "x86_64-linux", "so")),
-            (Some(2), Some(183)) => Ok(("aarch64-linux", "aarch64-linux", "so")),
+            (Some(2), Some(62)) => Ok((Some("linux64"), "x86_64-linux", "so")),
+            (Some(2), Some(183)) => Ok((None, "aarch64-linux", "so")),
             _ => Err("an ELF library of an unsupported class or machine".into()),
         };
     }
     if library.starts_with(b"MZ") {
         let pe = u32_at(0x3c).ok_or("a truncated PE header")? as usize;
         if library.get(pe..pe + 4) == Some(b"PE\0\0") && u16_at(pe + 4) == Some(0x8664) {
-            return Ok(("win64", "x86_64-windows", "dll"));
+            return Ok((Some("win64"), "x86_64-windows", "dll"));
         }
         return Err("a PE library of an unsupported machine (x86-64 only)".into());
     }
@@ -172,7 +175,16 @@ fn package(args: &Args) -> Result<(), String> {
                 args.model_description.display()
             ));
         }
-        let folder = if version == 2 { fmi2 } else { fmi3 };
+        let folder = match (version, fmi2) {
+            (3, _) => fmi3,
+            (_, Some(folder)) => folder,
+            (_, None) => {
+                return Err(format!(
+                    "{}: FMI 2 has no binaries folder for {fmi3}",
+                    path.display()
+                ));
+            }
+        };
         let name = format!("binaries/{folder}/{model_identifier}.{extension}");
         if files.iter().any(|(n, _, _)| *n == name) {
             return Err(format!("two libraries for {name}"));
@@ -244,14 +256,14 @@ mod tests {
 
     #[test]
     fn platform_comes_from_the_header() {
-        assert_eq!(platform(&elf(2, 62)), Ok(("linux64", "x86_64-linux", "so")));
         assert_eq!(
-            platform(&elf(2, 183)),
-            Ok(("aarch64-linux", "aarch64-linux", "so"))
+            platform(&elf(2, 62)),
+            Ok((Some("linux64"), "x86_64-linux", "so"))
         );
+        assert_eq!(platform(&elf(2, 183)), Ok((None, "aarch64-linux", "so")));
         assert_eq!(
             platform(&pe(0x8664)),
-            Ok(("win64", "x86_64-windows", "dll"))
+            Ok((Some("win64"), "x86_64-windows", "dll"))
         );
         assert!(platform(&elf(1, 3)).is_err()); // 32-bit x86
         assert!(platform(&pe(0x14c)).is_err()); // win32
