@@ -101,6 +101,7 @@ setup() {
         touch "$bootstrapped"
     fi
     # The crates registry is reached through the machine's CA bundle (a proxy may sign it).
+    mkdir -p "$chroot_dir/etc/ssl/certs"
     cp "${SSL_CERT_FILE:-/etc/ssl/certs/ca-certificates.crt}" "$chroot_dir/etc/ssl/certs/host-ca.crt"
     cp /etc/resolv.conf "$chroot_dir/etc/resolv.conf" 2>/dev/null || true
     trap unmount_all EXIT
