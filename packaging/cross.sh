@@ -27,6 +27,9 @@ packages="rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64 ca-certif
     gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user"
 packages="$(echo $packages)"
 stamp="$chroot_dir/.flexplate-ready"
+# A signal ends the script through exit, so the EXIT traps below unmount.
+trap 'exit 130' INT
+trap 'exit 143' TERM HUP
 bootstrapped="$cross/.debootstrap-done"
 # One user of the chroot at a time: a second waits (it would unmount the first one's mounts).
 exec 9>"$cross/lock"
