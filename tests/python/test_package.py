@@ -111,8 +111,9 @@ def test_packaged_library_has_no_debug_info(fmu_path):
     assert os.path.isfile(os.path.join(os.path.dirname(fmu_path), "FlexPlate.so.debug"))
 
 
-def test_exports_the_cs_interface_and_only_fmi_functions(fmu_path, unzipdir):
-    _, exports = elf(packaged_library(fmu_path))
+def check_exports_and_fmi3_copy(fmu_path, exports, library, fmi3_path):
+    """The FMI 2 CS functions exported, nothing but fmi2/fmi3 ones, and the FMI 3 FMU's copy
+    at fmi3_path the same library."""
     missing = [f"fmi2{f}" for f in FMI2_CS if f"fmi2{f}" not in exports]
     assert not missing, f"not exported: {missing}"
     # One library serves both FMUs: the fmi3 functions (tests/python/test_fmi3.py) beside them.
@@ -120,7 +121,13 @@ def test_exports_the_cs_interface_and_only_fmi_functions(fmu_path, unzipdir):
     assert not extra, f"exports beyond the fmi2 and fmi3 functions: {extra}"
     fmi3 = os.path.join(os.path.dirname(fmu_path), "FlexPlate-fmi3.fmu")
     with zipfile.ZipFile(fmi3) as z:
-        assert z.read("binaries/x86_64-linux/FlexPlate.so") == packaged_library(fmu_path)
+        assert z.read(fmi3_path) == library
+
+
+def test_exports_the_cs_interface_and_only_fmi_functions(fmu_path, unzipdir):
+    _, exports = elf(packaged_library(fmu_path))
+    check_exports_and_fmi3_copy(fmu_path, exports, packaged_library(fmu_path),
+                                "binaries/x86_64-linux/FlexPlate.so")
     # And the dynamic loader resolves them from the extracted FMU.
     lib = ctypes.CDLL(os.path.join(unzipdir, SO_PATH))
     for f in FMI2_CS:
@@ -132,13 +139,8 @@ def test_windows_library_is_stripped_and_exports_only_the_fmi_functions(fmu_path
     # Long section names (/4 ...: .debug_info and the like) and the COFF symbol table go with -s.
     debug = [n for n in sections if n.startswith(("/", ".debug"))]
     assert not debug and symtab == 0, f"the DLL carries {debug}, symbol table at {symtab}"
-    missing = [f"fmi2{f}" for f in FMI2_CS if f"fmi2{f}" not in exports]
-    assert not missing, f"not exported: {missing}"
-    extra = sorted(s for s in exports if not s.startswith(("fmi2", "fmi3")))
-    assert not extra, f"exports beyond the fmi2 and fmi3 functions: {extra}"
-    fmi3 = os.path.join(os.path.dirname(fmu_path), "FlexPlate-fmi3.fmu")
-    with zipfile.ZipFile(fmi3) as z:
-        assert z.read("binaries/x86_64-windows/FlexPlate.dll") == windows_library(fmu_path)
+    check_exports_and_fmi3_copy(fmu_path, exports, windows_library(fmu_path),
+                                "binaries/x86_64-windows/FlexPlate.dll")
 
 
 def test_fmpy_sees_linux_and_windows_binaries(fmu_path):
