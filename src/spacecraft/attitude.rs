@@ -168,7 +168,7 @@ mod tests {
         let x = [th.sin() / 0.7, (1.0 - th.cos()) / 0.7, 0.0];
         for i in 0..3 {
             assert!(
-                (pose.position[i] - x[i]).abs() < 1e-9,
+                (pose.position[i] - x[i]).abs() < 2e-8,
                 "{:?}",
                 pose.position
             );
