@@ -278,3 +278,69 @@ impl Kinetics {
         (force, moment)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+
+    /// A deformed, moving plate state (q, q̇) of a 4×2 FE plate, reproducible.
+    fn state(n: usize) -> (Vec<f64>, Vec<f64>) {
+        let f = |k: usize, a: usize, b: usize| 1e-3 * (((k * a) % b) as f64 - 0.5 * b as f64);
+        (
+            (0..n).map(|k| f(k, 7, 11)).collect(),
+            (0..n).map(|k| f(k, 5, 13) * 10.0).collect(),
+        )
+    }
+
+    #[test]
+    fn the_momenta_are_the_gradients_of_the_kinetic_energy() {
+        // P = ∂T/∂v_p and H = ∂T/∂ω by central differences of T (T is quadratic in the
+        // velocities, so the differences are exact to round-off), for the present and the
+        // traditional model. (Flipping the sign of (S + U) × v_p in H fails it.)
+        for stiffening in [true, false] {
+            let p = Params {
+                n_elements_length: 4,
+                n_elements_width: 2,
+                hub_radius: 0.3,
+                dynamic_stiffening: stiffening,
+                ..Default::default()
+            };
+            let sys = System::new(crate::fem::assemble(&p), stiffening, (0.0, 0.0));
+            let inertia = PlateInertia::new(&sys);
+            let (d, v) = state(sys.n());
+            let a = vec![0.0; sys.n()];
+            let frame = FrameMotion {
+                velocity: [0.4, -0.7, 0.2],
+                omega: [0.3, 1.1, -0.6],
+                ..Default::default()
+            };
+            let kin = inertia.kinetics(&sys, &d, &v, &a);
+            let t = |f: &FrameMotion| kin.kinetic_energy(f);
+            let e = 1e-3;
+            let gradient = |field: fn(&mut FrameMotion) -> &mut [f64; 3]| -> [f64; 3] {
+                std::array::from_fn(|i| {
+                    let (mut plus, mut minus) = (frame, frame);
+                    field(&mut plus)[i] += e;
+                    field(&mut minus)[i] -= e;
+                    (t(&plus) - t(&minus)) / (2.0 * e)
+                })
+            };
+            let dp = gradient(|f| &mut f.velocity);
+            let dh = gradient(|f| &mut f.omega);
+            let (pm, hm) = (kin.linear_momentum(&frame), kin.angular_momentum(&frame));
+            for i in 0..3 {
+                assert!(
+                    (dp[i] - pm[i]).abs() < 1e-10 * (1.0 + pm[i].abs()),
+                    "P {dp:?} {pm:?}"
+                );
+                assert!(
+                    (dh[i] - hm[i]).abs() < 1e-10 * (1.0 + hm[i].abs()),
+                    "H {dh:?} {hm:?}"
+                );
+            }
+            // The deformation's share is visible: J' differs from J at second order too.
+            assert!((kin.inertia[1][1] - sys.disc.rigid.inertia[1][1]).abs() > 1e-8);
+        }
+    }
+}
