@@ -48,7 +48,10 @@ impl Block {
         cols.sort_unstable();
         cols.dedup();
         let size = rows.len() * cols.len();
-        if cols.len() > BLOCK_MAX_COLS || (entries.len() as f64) < BLOCK_MIN_FILL * size as f64 {
+        if cols.is_empty()
+            || cols.len() > BLOCK_MAX_COLS
+            || (entries.len() as f64) < BLOCK_MIN_FILL * size as f64
+        {
             return None;
         }
         let mut val = vec![0.0; size];
@@ -522,6 +525,18 @@ mod tests {
             ..Default::default()
         };
         System::new(crate::fem::assemble(&p), true, rayleigh)
+    }
+
+    #[test]
+    fn an_all_zero_matrix_is_a_term_that_adds_nothing() {
+        // Regression: an all-zero matrix (here M11 of a one-DOF bending system) was stored
+        // as a dense block with no columns, and its product panicked ("chunk size must be
+        // non-zero") whenever its coefficient was not zero, e.g. in the mass of every step.
+        let pattern = Pattern::from_groups(1, &[vec![0]]);
+        let zero = Term::new(&pattern, &[0.0]);
+        let mut y = [1.0];
+        zero.mul_add_into(2.0, &[3.0], &mut y);
+        assert_eq!(y, [1.0]);
     }
 
     #[test]
