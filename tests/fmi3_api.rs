@@ -36,8 +36,12 @@ fn spin_up(t: f64) -> (f64, f64) {
 fn version_and_every_function_of_the_header() {
     let v = unsafe { CStr::from_ptr(fmi3GetVersion()) };
     assert_eq!(v.to_str().unwrap(), "3.0");
-    // Every function of fmi3Functions.h (v3.0.2); this does not compile if one is missing.
-    let functions: [*const (); 73] = [
+    // Every function of fmi3Functions.h (v3.0.2) is defined with the header's signature
+    // family; this does not compile if one is missing. Whether the library EXPORTS them (the
+    // symbols a master's dlsym finds) is checked on the packaged FMU's ELF dynamic symbol
+    // table by tests/python/test_package.py (as for FMI 2). A function pointer is never null,
+    // so nothing is asserted about the values here.
+    let _functions: [*const (); 73] = [
         fmi3GetVersion as *const (),
         fmi3SetDebugLogging as *const (),
         fmi3InstantiateModelExchange as *const (),
@@ -112,7 +116,6 @@ fn version_and_every_function_of_the_header() {
         fmi3EnterStepMode as *const (),
         fmi3GetOutputDerivatives as *const (),
     ];
-    assert!(functions.iter().all(|f| !f.is_null()));
     // fmi3DoStep and fmi3ActivateModelPartition complete the list of 75.
     let _ = (
         fmi3DoStep as *const (),

@@ -358,6 +358,57 @@ mod tests {
         assert!(lookup(u32::MAX).is_err());
     }
 
+    /// Every output slot reads the field its name says: an output with a distinct value in
+    /// every field, and the expected value found from the variable's name alone (not from
+    /// OUTPUTS or `output`), so two swapped slots or a component off by one fail.
+    #[test]
+    fn every_output_slot_reads_the_field_its_name_says() {
+        let mut o = Outputs {
+            tip_u3: 1.0,
+            tip_u3_corner_pos: 2.0,
+            tip_u3_corner_neg: 3.0,
+            tip_position: [4.0, 5.0, 6.0],
+            strain_energy: 7.0,
+            ..Default::default()
+        };
+        o.root.force = [11.0, 12.0, 13.0];
+        o.root.moment = [21.0, 22.0, 23.0];
+        o.root.force_rigid = [0.5, 0.25, 0.125];
+        o.root.moment_rigid = [0.0625, 0.03125, 0.015625];
+        let component = |name: &str, prefix: &str| -> Option<usize> {
+            name.strip_prefix(prefix)
+                .map(|i| i.parse::<usize>().expect("a component 1-3") - 1)
+        };
+        let mut checked = 0;
+        for (vr, v) in VARIABLES.iter().enumerate() {
+            let (_, slot) = lookup(vr as u32).unwrap();
+            let Slot::Output(which) = slot else { continue };
+            let n = v.name;
+            let expected = if let Some(i) = component(n, "root_force_elastic_") {
+                o.root.force[i] - o.root.force_rigid[i]
+            } else if let Some(i) = component(n, "root_moment_elastic_") {
+                o.root.moment[i] - o.root.moment_rigid[i]
+            } else if let Some(i) = component(n, "root_force_") {
+                o.root.force[i]
+            } else if let Some(i) = component(n, "root_moment_") {
+                o.root.moment[i]
+            } else if let Some(i) = component(n, "tip_position_") {
+                o.tip_position[i]
+            } else {
+                match n {
+                    "tip_u3" => o.tip_u3,
+                    "tip_u3_corner_pos" => o.tip_u3_corner_pos,
+                    "tip_u3_corner_neg" => o.tip_u3_corner_neg,
+                    "strain_energy" => o.strain_energy,
+                    other => panic!("an output this test does not know: {other}"),
+                }
+            };
+            assert_eq!(output(&o, which), expected, "{n}");
+            checked += 1;
+        }
+        assert_eq!(checked, OUTPUTS.len());
+    }
+
     /// Every Dimension names a parameter (so `array_dimensions` never fails), and the corner
     /// array has 4 values per element.
     #[test]
