@@ -10,7 +10,7 @@
 
 mod common;
 
-use common::{root_loads, run};
+use common::{rel, root_loads, run};
 use flexplate::{HubMotion, Params, Plate};
 
 /// The paper plate (ρ = 7.5 kg/m², L = 1, W = 0.5, R = 0): mass, first and second moments.
@@ -320,4 +320,52 @@ fn step_sizes_that_vary_slightly_are_refined_not_refactored() {
         (peak_varied / peak - 1.0).abs() <= 2e-3,
         "{peak_varied} vs {peak}"
     );
+}
+
+/// Peak tip_u3 and peak |root_moment_2| of the paper's Ω = 20 spin-up (default 8×4 mesh,
+/// 10 ms held steps, 10 s) at spectral radius `rho`.
+fn paper_peaks(rho: f64) -> [f64; 2] {
+    let p = Params {
+        spectral_radius: rho,
+        ..Params::default()
+    };
+    let mut plate = Plate::try_new(&p).unwrap();
+    let history = run(&mut plate, 0.01, 10.0, |t| {
+        HubMotion::paper_spin_up(t, 5.0, 20.0)
+    })
+    .unwrap();
+    history.iter().fold([0.0f64; 2], |[tip, moment], (_, o)| {
+        [tip.max(o.tip_u3), moment.max(o.root.moment[1].abs())]
+    })
+}
+
+#[test]
+fn the_default_spectral_radius_keeps_the_paper_peaks() {
+    // SPEC §5: the default ρ∞ damps the unresolved in-plane modes while the resolved bending
+    // modes keep their amplitude: the paper's peaks move by less than 0.05 % against ρ∞ = 1
+    // (the trapezoidal rule, no numerical damping).
+    let rho = flexplate::variables::SPECTRAL_RADIUS_DEFAULT;
+    let (damped, trapezoidal) = (paper_peaks(rho), paper_peaks(1.0));
+    let change = [0, 1].map(|i| damped[i] / trapezoidal[i] - 1.0);
+    println!(
+        "Ω = 20, ρ∞ = {rho} against 1: peak tip_u3 {:.6e} vs {:.6e} m ({:+.2e}), peak \
+         |root_moment_2| {:.6e} vs {:.6e} N·m ({:+.2e})",
+        damped[0], trapezoidal[0], change[0], damped[1], trapezoidal[1], change[1]
+    );
+    // The acceptance bound of SPEC §5.
+    assert!(
+        change.iter().all(|c| c.abs() < 5e-4),
+        "SPEC §5: peaks moved by {change:?}"
+    );
+    // Near the measurement: +2.21e-4 (tip) and +3.03e-4 (root moment); bounds 3.5e-4 and
+    // 4.5e-4 (1.5-1.6× margin).
+    assert!(change[0].abs() < 3.5e-4, "tip peak moved by {}", change[0]);
+    assert!(
+        change[1].abs() < 4.5e-4,
+        "root moment peak moved by {}",
+        change[1]
+    );
+    // The peaks are the paper's case (a run that failed to spin up would agree trivially):
+    // 5.217 cm and 10.10 N·m (docs/VERIFICATION.md, the trapezoidal rule on 8×4).
+    assert!(rel(trapezoidal[0], 0.05217) < 1e-3, "{}", trapezoidal[0]);
 }

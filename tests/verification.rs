@@ -10,6 +10,7 @@ use flexplate::fem::element::AcmElement;
 use flexplate::fem::mesh::Mesh;
 use flexplate::hub::HubMotion;
 use flexplate::solver::generalized_alpha::{jacobi_energy, kinetic_energy};
+use flexplate::system::Combination;
 use flexplate::{Error, Params, Plate, loads, modal};
 
 use flexplate::reference::{CANTILEVER_BETA1, PAPER_PLATE_LAMBDA as PAPER_LAMBDA, ROTATING_BEAM};
@@ -118,12 +119,6 @@ fn spin_about_a2_present_model_stiffens_traditional_model_diverges() {
         .map(|g| first_frequencies(&p, [0.0, g * unit, 0.0], 1)[0])
         .collect();
     assert!(rising.windows(2).all(|w| w[1] > w[0]), "{rising:?}");
-    // With Coriolis coupling the picture barely changes (SPEC §4).
-    let plate = Plate::try_new(&p).unwrap();
-    let omega = [0.0, 3.0 * unit, 0.0];
-    let with = modal::frequencies(plate.system(), omega, true, 1).unwrap()[0];
-    let without = modal::frequencies(plate.system(), omega, false, 1).unwrap()[0];
-    assert!(rel(with, without) < 0.02, "{with} vs {without}");
 }
 
 /// Global N3,x and N3,y rows of the assembled plate at (x, y): the element's local rows
@@ -233,30 +228,43 @@ fn dynamic_stiffness_matrices_equal_the_literal_h_integrals() {
 }
 
 #[test]
-fn assembled_mass_is_the_plate_mass() {
+fn assembled_mass_and_first_moment_are_the_plate_s() {
+    // ∫ρ u_i dA and ∫ρ x u_i dA for a rigid translation u_i = 1, by the elements' quadrature:
+    // the free nodes' share (Z_i · T, X_i · T) plus the clamped nodes' share (the clamp
+    // projection) is the plate mass ρLW and first moment ρW((R+L)² - R²)/2, which the
+    // rigid-plate part of the root loads takes in closed form from `RigidBody` (compared here
+    // with the quadrature: `RigidBody::of_plate` is not its own reference).
     let p = Params {
         hub_radius: 0.2,
         ..Params::default()
     };
     let plate = Plate::try_new(&p).unwrap();
     let disc = &plate.system().disc;
-    let total = p.areal_density * p.length * p.width;
-    assert!(rel(disc.rigid.mass, total) < 1e-15);
-    // ∫ρ u3 dA for a rigid translation u3 = 1: the free nodes' share (Z3 · T) plus the clamped
-    // nodes' share (the clamp projection) is the plate mass.
+    let (rho, w, r, xt) = (p.areal_density, p.width, p.hub_radius, p.tip_x());
+    let total = rho * p.length * w;
+    let first_moment = rho * w * (xt * xt - r * r) / 2.0;
     let cp = disc.clamp.as_ref().unwrap();
     let mesh = Mesh::new(&p);
-    for (component, z) in disc.z.iter().enumerate() {
+    for component in 0..3 {
         let mut t = vec![0.0; mesh.n_free()];
         for i in 1..=mesh.nx {
             for j in 0..=mesh.ny {
                 t[mesh.free_dof(i, j, component).unwrap()] = 1.0;
             }
         }
-        let sum = flexplate::discrete::dot(z, &t) + cp.z[component][component];
+        let dot = flexplate::discrete::dot;
+        let mass = dot(&disc.z[component], &t) + cp.z[component][component];
+        let moment = dot(&disc.x[component], &t) + cp.x[component][component];
+        // Measured: round-off (1e-15); bound 1e-12.
         assert!(
-            rel(sum, total) < 1e-12,
-            "component {component}: {sum} vs {total}"
+            rel(mass, total) < 1e-12 && rel(mass, disc.rigid.mass) < 1e-12,
+            "component {component}: {mass} vs {total}, rigid {}",
+            disc.rigid.mass
+        );
+        assert!(
+            rel(moment, first_moment) < 1e-12 && rel(moment, disc.rigid.first_moment[0]) < 1e-12,
+            "component {component}: {moment} vs {first_moment}, rigid {:?}",
+            disc.rigid.first_moment
         );
     }
 }
@@ -457,6 +465,123 @@ fn integrator_is_second_order_in_dt_for_every_spectral_radius() {
     }
 }
 
+/// The one-step amplification matrix of the undamped oscillator q̈ + ω² q = 0 (m = 1, h = 1,
+/// k = (ωh)²) as the integrator steps it: column j is the step from the unit state j of
+/// (q, q̇, a), a being Chung & Hulbert's acceleration variable, with q̈ = -k q consistent.
+fn integrator_amplification(rho: f64, omega_h: f64) -> nalgebra::Matrix3<f64> {
+    use flexplate::discrete::{Discrete, Pattern, RigidBody};
+    use flexplate::solver::{GeneralizedAlpha, Scheme, State};
+    let k = omega_h * omega_h;
+    let mut disc = Discrete::zeros(
+        Pattern::from_groups(1, &[vec![0]]),
+        RigidBody::of_plate(&Params::default()),
+    );
+    disc.m[2][2] = vec![1.0];
+    disc.k = vec![k];
+    let sys = flexplate::system::System::new(disc, true, (0.0, 0.0));
+    let mut solver = GeneralizedAlpha::new(&sys, Scheme::new(rho)).unwrap();
+    let rest = HubMotion::default();
+    nalgebra::Matrix3::from_fn(|i, j| {
+        let mut st = State::at_rest(1, 0.0, rest);
+        st.d[0] = (j == 0) as u8 as f64;
+        st.v[0] = (j == 1) as u8 as f64;
+        st.a_alpha[0] = (j == 2) as u8 as f64;
+        st.a[0] = -k * st.d[0];
+        solver.step(&sys, &mut st, 1.0, &rest).unwrap();
+        [st.d[0], st.v[0], st.a_alpha[0]][i]
+    })
+}
+
+/// The same matrix from Chung & Hulbert's (1993) equations as published, written out here:
+/// α_m = (2ρ∞ - 1)/(ρ∞ + 1), α_f = ρ∞/(ρ∞ + 1), γ = 1/2 - α_m + α_f,
+/// β = (1 - α_m + α_f)²/4; d₊ = d + h v + h²[(1/2 - β) a + β a₊], v₊ = v + h[(1 - γ) a + γ a₊],
+/// (1 - α_m) a₊ + α_m a + k[(1 - α_f) d₊ + α_f d] = 0.
+fn published_amplification(rho: f64, omega_h: f64) -> nalgebra::Matrix3<f64> {
+    let (am, af) = ((2.0 * rho - 1.0) / (rho + 1.0), rho / (rho + 1.0));
+    let (g, b) = (0.5 - am + af, 0.25 * (1.0 - am + af).powi(2));
+    let k = omega_h * omega_h;
+    nalgebra::Matrix3::from_fn(|i, j| {
+        let (d, v, a) = (
+            (j == 0) as u8 as f64,
+            (j == 1) as u8 as f64,
+            (j == 2) as u8 as f64,
+        );
+        let a_next = -(am * a + (1.0 - af) * k * (d + v + (0.5 - b) * a) + af * k * d)
+            / (1.0 - am + (1.0 - af) * k * b);
+        let d_next = d + v + (0.5 - b) * a + b * a_next;
+        let v_next = v + (1.0 - g) * a + g * a_next;
+        [d_next, v_next, a_next][i]
+    })
+}
+
+fn spectral_radius(a: &nalgebra::Matrix3<f64>) -> f64 {
+    a.complex_eigenvalues()
+        .iter()
+        .fold(0.0f64, |m, z| m.max(z.norm()))
+}
+
+#[test]
+fn single_dof_amplification_is_chung_hulberts_with_radius_rho_at_infinity() {
+    for rho in [0.0, 0.5, 0.7, 0.8, 1.0] {
+        // The integrator's step is the published scheme: every entry of the amplification
+        // matrix over ωh from 1e-3 to 1e4. Measured: 3.3e-16 of the largest entry at most
+        // (round-off); bound 1e-14. A parameter off by 1 % or a term of the step missing is
+        // off by 1e-3 or more.
+        let mut worst = 0.0f64;
+        for omega_h in [1e-3, 0.1, 1.0, 10.0, 1e4] {
+            let (a, b) = (
+                integrator_amplification(rho, omega_h),
+                published_amplification(rho, omega_h),
+            );
+            worst = worst.max((a - b).amax() / b.amax());
+        }
+        // ωh → ∞: all three roots tend to -ρ∞ (Chung & Hulbert's choice of α_m, α_f for a
+        // given ρ∞), so the characteristic polynomial tends to (λ + ρ∞)³: trace -3ρ∞, sum of
+        // the principal 2×2 minors 3ρ∞², determinant -ρ∞³, each to O((ωh)⁻²) (1e-12 at 1e6;
+        // measured 5e-12 to 1.6e-11, bound 1e-10). The roots of the triple root split as the
+        // cube root of that, so the spectral radius itself is ρ∞ + 1e-4 (measured 7.8e-5 to
+        // 1.0e-4, bound 3e-4).
+        let a = integrator_amplification(rho, 1e6);
+        let minors = a[(0, 0)] * a[(1, 1)] - a[(0, 1)] * a[(1, 0)] + a[(0, 0)] * a[(2, 2)]
+            - a[(0, 2)] * a[(2, 0)]
+            + a[(1, 1)] * a[(2, 2)]
+            - a[(1, 2)] * a[(2, 1)];
+        let invariants = [a.trace(), minors, a.determinant()];
+        let expected = [-3.0 * rho, 3.0 * rho * rho, -rho.powi(3)];
+        let invariant_error = invariants
+            .iter()
+            .zip(expected)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+        let radius_inf = spectral_radius(&a);
+        // ωh → 0: the principal roots keep their modulus to third order: Chung & Hulbert's
+        // algorithmic damping ratio is ξ̄ = O((ωh)³), so 1 - |λ| = ξ̄ ωh = O((ωh)⁴) for ρ∞ < 1
+        // (measured rates 3.97-4.00 from ωh = 0.02 → 0.04 → 0.08; bound ±0.05), and zero for
+        // the trapezoidal rule (measured 9e-16, bound 1e-13). A first-order scheme (γ ≠ 1/2 -
+        // α_m + α_f) has ξ̄ = O(ωh): rate 2.
+        let loss: Vec<f64> = [0.02, 0.04, 0.08]
+            .iter()
+            .map(|&w| 1.0 - spectral_radius(&integrator_amplification(rho, w)))
+            .collect();
+        let rates = [(loss[1] / loss[0]).log2(), (loss[2] / loss[1]).log2()];
+        println!(
+            "ρ∞ = {rho}: against the published matrix {worst:.1e}; ωh = 1e6: invariants off by \
+             {invariant_error:.1e}, spectral radius {radius_inf:.6}; 1 - ρ(ωh) at 0.02, 0.04, \
+             0.08: {loss:?}, rates {rates:.3?}"
+        );
+        assert!(worst < 1e-14, "ρ∞ = {rho}: {worst}");
+        assert!(invariant_error < 1e-10, "ρ∞ = {rho}: {invariants:?}");
+        assert!((radius_inf - rho).abs() < 3e-4, "ρ∞ = {rho}: {radius_inf}");
+        if rho == 1.0 {
+            assert!(loss.iter().all(|l| l.abs() < 1e-13), "{loss:?}");
+        } else {
+            assert!(
+                rates.iter().all(|r| (r - 4.0).abs() < 0.05),
+                "ρ∞ = {rho}: {rates:?}"
+            );
+        }
+    }
+}
+
 /// Smooth forcing (spin-up with linearly interpolated inputs): the largest tip deflection
 /// error at dt = h/8, h/16, h/32 against a run at h/256, and the two observed rates.
 fn convergence_in_dt(rho: f64) -> ([f64; 3], [f64; 2]) {
@@ -556,29 +681,190 @@ fn paper_spin_up_traditional_model_bounded_at_10_divergent_at_20() {
     }
 }
 
+/// D = E h³ / 12 of a ν = 0 plate, from its parameters (not `Params::bending_stiffness`).
+fn rigidity_at_zero_poisson(p: &Params) -> f64 {
+    assert_eq!(p.poisson_ratio, 0.0);
+    p.youngs_modulus * p.thickness.powi(3) / 12.0
+}
+
+/// The quasi-static deflection at the hub motion `hub`: k(hub) q = f(hub), by a dense LU.
+fn quasi_static(p: &Params, hub: &HubMotion) -> (Plate, Vec<f64>) {
+    let plate = Plate::try_new(p).unwrap();
+    let sys = plate.system();
+    let mut kv = vec![0.0; sys.pattern().nnz()];
+    sys.assemble_into(hub, Combination::STIFFNESS, &mut kv);
+    let k = sys.pattern().to_dense(&kv);
+    let mut f = vec![0.0; sys.n()];
+    sys.load_into(hub, &mut f);
+    let q = k.lu().solve(&nalgebra::DVector::from_vec(f)).unwrap();
+    let q = q.as_slice().to_vec();
+    (plate, q)
+}
+
 #[test]
-fn strain_energy_output_obeys_clapeyron_at_static_equilibrium() {
-    // A hub accelerating steadily along a3 with heavy damping settles to K q = f; then the
-    // strain energy equals ½ fᵀ q (Clapeyron), computed here from the load vector itself.
+fn uniform_load_bends_the_zero_poisson_plate_as_the_cantilever_beam() {
+    // ν = 0: a plate clamped along one edge and free on the others bends cylindrically under a
+    // uniform load (w = w(x) meets the free-edge conditions M_yy = -D(w_yy + ν w_xx) = 0 and
+    // V_y = 0), so it is the cantilever of rigidity D W under q = ρ W g: tip deflection
+    // ρ g L⁴ / (8 D), strain energy ½ ∫ q w dx = ρ² g² W L⁵ / (40 D). a0_3 = -9.81 (the hub at
+    // rest in gravity along -a3: a0 - g) loads the plate towards +a3. Held from rest with
+    // heavy mass damping the plate settles on K q = f (decay e^{-20 t}, 10 s), through the
+    // integrator and the outputs.
     let p = Params {
         rayleigh_alpha: 40.0,
-        ..paper(8, 4, 0.01)
+        ..beam_params(8, 4)
     };
-    let mut plate = Plate::try_new(&p).unwrap();
+    let g = 9.81;
     let hub = HubMotion {
-        accel: [0.0, 0.0, -9.81],
+        accel: [0.0, 0.0, -g],
         ..Default::default()
     };
+    let mut plate = Plate::try_new(&p).unwrap();
     plate.start_at(0.0, hub).unwrap();
     for _ in 0..1000 {
         plate.do_step(0.01).unwrap();
     }
+    let out = plate.outputs();
+    let d = rigidity_at_zero_poisson(&p);
+    let rho = p.areal_density;
+    let tip = rho * g * p.length.powi(4) / (8.0 * d);
+    let energy = (rho * g).powi(2) * p.width * p.length.powi(5) / (40.0 * d);
+    let (e_tip, e_energy) = (rel(out.tip_u3, tip), rel(out.strain_energy, energy));
+    let e_corners = [out.tip_u3_corner_pos, out.tip_u3_corner_neg].map(|c| rel(c, tip));
+    println!(
+        "tip_u3 {:.6} m vs ρgL⁴/(8D) {tip:.6} m ({e_tip:.1e}); corners {e_corners:?}; \
+         strain energy {:.6e} J vs ρ²g²WL⁵/(40D) {energy:.6e} J ({e_energy:.1e})",
+        out.tip_u3, out.strain_energy
+    );
+    // Measured on 8×4 (ACM's discretization error): tip 1.2e-4 (0.100915 m against
+    // 0.100903 m), corners 2.0e-4, energy 1.9e-5; bounds 2e-4, 3e-4 and 4e-5 (1.5-2× margin).
+    // A stiffness or load scaled by 1.1 is off by 10 %, a sign of the load by 200 %.
+    assert!(e_tip < 2e-4, "tip {} vs {tip}", out.tip_u3);
+    assert!(e_corners.iter().all(|e| *e < 3e-4), "corners {e_corners:?}");
+    assert!(e_energy < 4e-5, "energy {} vs {energy}", out.strain_energy);
+    // And the strain_energy output is ½ qᵀ K q of this state: at equilibrium ½ fᵀ q
+    // (Clapeyron), f from the load vector itself.
     let mut f = vec![0.0; plate.system().n()];
     plate.system().load_into(&hub, &mut f);
     let work = 0.5 * flexplate::discrete::dot(&f, &plate.state().d);
-    let energy = plate.outputs().strain_energy;
     assert!(
-        energy > 0.0 && rel(energy, work) < 1e-6,
-        "strain energy {energy} vs ½ fᵀq {work}"
+        rel(out.strain_energy, work) < 1e-6,
+        "{} vs {work}",
+        out.strain_energy
     );
+}
+
+#[test]
+fn centrifugal_stretch_of_the_finite_elements_matches_the_bar_solution() {
+    // ν = 0, constant spin Ω about a2: the membrane is in plane stress with no lateral strain,
+    // so s = s(x) is the bar E h s'' + ρΩ² s = -ρΩ² x, s(0) = 0, s'(L) = 0 (the ρΩ² s term is
+    // the -Ω² M11 softening of k): s = sin(kx)/(k cos kL) - x, s(L) = tan(kL)/k - L with
+    // k² = ρΩ²/(Eh). At 20 rad/s kL = 4.1e-3: s(L) = k²L³/3 (1 + 2k²L²/5 + ...) = 5.7 µm, and
+    // the softening is 6.9e-6 of it, so the bound below sees a dropped or flipped softening.
+    let p = beam_params(8, 4);
+    let omega = 20.0;
+    let (plate, q) = quasi_static(&p, &HubMotion::spin(1, omega));
+    let disc = &plate.system().disc;
+    let s_tip = flexplate::discrete::dot(&disc.tip_in_plane_rows[0], &q);
+    let r_tip = flexplate::discrete::dot(&disc.tip_in_plane_rows[1], &q);
+    let k = omega * (p.areal_density / (p.youngs_modulus * p.thickness)).sqrt();
+    let exact = (k * p.length).tan() / k - p.length;
+    let bar = k * k * p.length.powi(3) / 3.0;
+    println!(
+        "s(L) = {s_tip:.9e} m vs tan(kL)/k - L = {exact:.9e} m ({:.1e}; without the softening \
+         {bar:.9e}, {:.1e} off)",
+        rel(s_tip, exact),
+        rel(bar, exact)
+    );
+    // Measured 2.2e-8 (linear elements are nodally exact for the bar without the softening);
+    // bound 1e-7 (4.5× margin), 70× below the softening's 6.9e-6.
+    assert!(rel(s_tip, exact) < 1e-7, "{s_tip} vs {exact}");
+    // Nothing else moves: no lateral stretch (ν = 0) and no bending.
+    assert!(r_tip.abs() < 1e-12 * exact, "r(L) = {r_tip}");
+    let u3 = flexplate::discrete::dot(&disc.tip_rows[0], &q);
+    assert!(u3.abs() < 1e-12 * exact, "u3(L) = {u3}");
+}
+
+#[test]
+fn angular_acceleration_about_a2_bends_the_beam_by_the_triangular_load() {
+    // ν = 0, hub at rest with dω2 about a2: a = dω × p = -dω2 x a3, so the plate carries ρ dω2 x
+    // per unit area towards +a3 (the tip lags), the beam load p₀ x / L growing from the root,
+    // p₀ = ρ W dω2 L: tip deflection 11 p₀ L⁴ / (120 D W) = 11 ρ dω2 L⁵ / (120 D). The quasi-
+    // static solve keeps the s-u3 coupling dω2 (M13 - M31) of k, a relative effect of order
+    // dω2 ρ / (E h / L²) = 4e-8 here.
+    let p = beam_params(8, 4);
+    let dw2 = 2.0;
+    let hub = HubMotion {
+        domega: [0.0, dw2, 0.0],
+        ..Default::default()
+    };
+    let (plate, q) = quasi_static(&p, &hub);
+    let disc = &plate.system().disc;
+    let tip = flexplate::discrete::dot(&disc.tip_rows[0], &q);
+    let exact =
+        11.0 * p.areal_density * dw2 * p.length.powi(5) / (120.0 * rigidity_at_zero_poisson(&p));
+    println!(
+        "tip u3 {tip:.7e} m vs 11ρ dω2 L⁵/(120 D) {exact:.7e} m ({:.1e})",
+        rel(tip, exact)
+    );
+    // Measured 1.3e-4 (ACM on 8×4, as for the uniform load); bound 2e-4 (1.5× margin).
+    assert!(rel(tip, exact) < 2e-4, "{tip} vs {exact}");
+}
+
+/// The lowest mode (M-normalized) of k(hub) x = λ m x, by inverse iteration on dense matrices.
+fn lowest_mode(sys: &flexplate::system::System, hub: &HubMotion) -> Vec<f64> {
+    let dense = |op: Combination| {
+        let mut v = vec![0.0; sys.pattern().nnz()];
+        sys.assemble_into(hub, op, &mut v);
+        sys.pattern().to_dense(&v)
+    };
+    let (k, m) = (dense(Combination::STIFFNESS), dense(Combination::MASS));
+    let lu = k.lu();
+    let mut x = nalgebra::DVector::from_element(sys.n(), 1.0);
+    for _ in 0..60 {
+        x = lu.solve(&(&m * &x)).unwrap();
+        let norm = x.dot(&(&m * &x)).sqrt();
+        x /= norm;
+    }
+    x.as_slice().to_vec()
+}
+
+#[test]
+fn coriolis_shift_of_the_first_frequency_about_a2_matches_perturbation_theory() {
+    // Spun at Ω about a2, c = 2Ω (M13 - M31) (SPEC §1). The first mode φ (M-normalized, without
+    // c) is pure bending, so c couples it to the in-plane modes only, through v = M13 φ (the
+    // s rows). Second-order perturbation of (s² m + s c + k) x = 0: λ² = ω² [1 - 4Ω²
+    // Σ_m g_m² / (ω_m² - λ²)], g_m = φ_mᵀ v, and with the in-plane modes 200× higher than ω
+    // (from 2.4e3 rad/s) Σ_m g_m² / ω_m² = vᵀ k⁻¹ v to 3e-5 of itself: the frequency drops by
+    // δ = 2 Ω² vᵀ k⁻¹ v, relative. A static solve, independent of the gyroscopic eigensolver.
+    let p = beam_params(8, 4);
+    let plate = Plate::try_new(&p).unwrap();
+    let sys = plate.system();
+    for gamma in [3.0, 5.0] {
+        let omega = gamma * beam_unit(&p);
+        let hub = HubMotion::spin(1, omega);
+        let phi = lowest_mode(sys, &hub);
+        let m13 = sys.pattern().to_dense(&sys.disc.m[0][2]);
+        let v = &m13 * nalgebra::DVector::from_column_slice(&phi);
+        let mut kv = vec![0.0; sys.pattern().nnz()];
+        sys.assemble_into(&hub, Combination::STIFFNESS, &mut kv);
+        let k = sys.pattern().to_dense(&kv);
+        let kinv_v = k.lu().solve(&v).unwrap();
+        let predicted = 2.0 * omega * omega * v.dot(&kinv_v);
+        let with = modal::frequencies(sys, [0.0, omega, 0.0], true, 1).unwrap()[0];
+        let without = modal::frequencies(sys, [0.0, omega, 0.0], false, 1).unwrap()[0];
+        let shift = 1.0 - with / without;
+        println!(
+            "γ = {gamma}: Coriolis shift {shift:.4e}, perturbation theory {predicted:.4e} \
+             ({:+.1e})",
+            shift / predicted - 1.0
+        );
+        // Measured -1.6e-3 (γ = 3: shift 3.53e-6, the reviewer's 3.5e-6 on 16×4) and -1.0e-2
+        // (γ = 5: 9.79e-6); bound 3e-2. The former bound, rel(with, without) < 0.02, was
+        // 5000× the effect: c scaled by 10 passed it; c scaled by 1.1 moves this ratio by 21 %.
+        assert!(
+            (shift / predicted - 1.0).abs() < 3e-2,
+            "γ = {gamma}: {shift} vs {predicted}"
+        );
+    }
 }
