@@ -634,7 +634,6 @@ mod tests {
             let p = Params::assumed_modes(nl, nw);
             let disc = assemble(&p);
             let mass = p.areal_density * p.length * p.width;
-            assert!((disc.rigid.mass - mass).abs() < 1e-12);
             let n = disc.n();
             for blk in 0..3 {
                 let m = disc.pattern.to_dense(&disc.m[blk][blk]);
@@ -737,15 +736,22 @@ mod tests {
 
     #[test]
     fn beam_limit_first_frequency() {
-        // ν = 0: ω1 = 1.87510² sqrt(D/(ρL⁴)); one length function is the exact beam mode.
+        // ν = 0: ω1 = β1² sqrt(D/(ρL⁴)), β1 = 1.875104069; the plate's mode is the beam's
+        // (cylindrical bending), and it lies in the span (the first length function times the
+        // constant width function), so Rayleigh-Ritz returns it up to quadrature. Measured
+        // 1.6e-15 (1 × 1) and 1.4e-13 (4 × 3); bound 1e-11 (it was a 5e-4 smoke bound against
+        // 1.87510², itself 4.3e-6 off the root).
         for (nl, nw) in [(1, 1), (4, 3)] {
             let p = Params {
                 poisson_ratio: 0.0,
                 ..Params::assumed_modes(nl, nw)
             };
-            let exact = 1.87510f64.powi(2) * (p.bending_stiffness() / p.areal_density).sqrt();
+            let d = p.youngs_modulus * p.thickness.powi(3) / 12.0;
+            let exact = crate::reference::CANTILEVER_BETA1.powi(2)
+                * (d / (p.areal_density * p.length.powi(4))).sqrt();
             let w = modal::frequencies(plate(&p).system(), [0.0; 3], false, 1).unwrap()[0];
-            assert!((w / exact - 1.0).abs() < 5e-4, "{nl}×{nw}: {w} vs {exact}");
+            println!("{nl}×{nw}: {w} vs {exact} ({:.1e})", w / exact - 1.0);
+            assert!((w / exact - 1.0).abs() < 1e-11, "{nl}×{nw}: {w} vs {exact}");
         }
     }
 

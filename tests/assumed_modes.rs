@@ -99,7 +99,39 @@ fn spin_up_tip_deflection_agrees_with_the_finite_elements() {
         // The tip lags (u3 > 0) during the spin-up in both.
         assert!(fe[250] > 0.0 && am[250] > 0.0);
         assert!(diff < bound, "Ω = {omega}: {diff}");
+        // Near the measurement (2.48 % and 2.39 %): 2.9 %, a 1.2× margin.
+        assert!(diff < 0.029, "Ω = {omega}: measured {diff}");
     }
+}
+
+#[test]
+fn spin_about_a2_follows_the_first_order_beam_relation() {
+    // The finite elements' check of tests/verification.rs on the assumed modes: ν = 0, spin
+    // about a2 without the Coriolis coupling, first-order theory gives λ² = λ_flap(γ)² - γ²
+    // (λ_flap: the rotating cantilever of SPEC §4's table), λ = ω sqrt(ρL⁴/D),
+    // γ = Ω sqrt(ρL⁴/D). The traditional model (no Kd) instead gives λ² = λ₀² - γ² exactly
+    // (src/modes.rs), so a wrong Kd shows here alone.
+    let p = Params {
+        poisson_ratio: 0.0,
+        ..Params::assumed_modes(4, 3)
+    };
+    let d = p.youngs_modulus * p.thickness.powi(3) / 12.0;
+    let unit = (d / (p.areal_density * p.length.powi(4))).sqrt();
+    let plate = Plate::try_new(&p).unwrap();
+    let mut worst = 0.0f64;
+    for (gamma, lambda_flap) in flexplate::reference::ROTATING_BEAM.iter().take(6) {
+        let omega = [0.0, gamma * unit, 0.0];
+        let lambda = modal::frequencies(plate.system(), omega, false, 1).unwrap()[0] / unit;
+        let expected = (lambda_flap * lambda_flap - gamma * gamma).sqrt();
+        let error = (lambda / expected - 1.0).abs();
+        println!("γ = {gamma}: λ = {lambda:.5}, sqrt(λ_flap² - γ²) = {expected:.5} ({error:.1e})");
+        worst = worst.max(error);
+    }
+    // SPEC §4's 0.1 % (the FE test's bound), and near the measurement: 4.3e-6 at γ = 0 rising
+    // to 2.2e-4 at γ = 5 (the 4 × 3 basis's truncation, as about a3: src/modes.rs), bound
+    // 4e-4 (1.8× margin).
+    assert!(worst < 1e-3, "SPEC §4: {worst}");
+    assert!(worst < 4e-4, "measured: {worst}");
 }
 
 #[test]
