@@ -297,11 +297,18 @@ mod tests {
                 }
             }
         }
-        // SPEC §4: the paper plate's first frequency, 12.57 rad/s within 0.2 %.
-        assert!(
-            (frequencies[0] / 12.57 - 1.0).abs() < 2e-3,
-            "{frequencies:?}"
-        );
+        // The subspace iteration's frequencies are the full model's, from the dense eigensolver
+        // of `modal` (12.57 rad/s itself is checked to 2e-4 in tests/verification.rs, which this
+        // test used to repeat at 2e-3). It stops at 1e-10 relative change of the eigenvalues;
+        // measured 5.9e-11 (the first six), bound 5e-10.
+        let sys = crate::system::System::new(full, true, (0.0, 0.0));
+        let dense = crate::modal::frequencies(&sys, [0.0; 3], false, 6).unwrap();
+        let worst = frequencies
+            .iter()
+            .zip(&dense)
+            .fold(0.0f64, |m, (a, b)| m.max((a / b - 1.0).abs()));
+        println!("subspace iteration against the dense eigensolver: {worst:.1e}");
+        assert!(worst < 5e-10, "{frequencies:?} vs {dense:?}");
     }
 
     #[test]

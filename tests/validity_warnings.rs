@@ -4,6 +4,14 @@
 mod capi;
 use capi::*;
 
+/// SPEC §4's first frequency of the paper plate at rest, λ sqrt(D/(ρL⁴)) with λ = 3.4392
+/// (12.568 rad/s); the default 8×4 mesh is within 0.02 % of it (tests/verification.rs).
+fn first_frequency_reference() -> f64 {
+    let p = flexplate::Params::default();
+    let d = p.youngs_modulus * p.thickness.powi(3) / (12.0 * (1.0 - p.poisson_ratio.powi(2)));
+    flexplate::reference::PAPER_PLATE_LAMBDA * (d / (p.areal_density * p.length.powi(4))).sqrt()
+}
+
 fn warnings(f: &Fmu) -> Vec<String> {
     f.with_status(WARNING)
         .into_iter()
@@ -33,7 +41,14 @@ fn traditional_model_spun_past_its_first_frequency_warns_once_with_the_numbers()
         .and_then(|s| s.split(' ').next())
         .and_then(|s| s.parse().ok())
         .unwrap_or_else(|| panic!("no frequency in {msg}"));
-    assert!((12.0..13.5).contains(&omega1), "{omega1}");
+    // The 8×4 mesh's 12.5699 rad/s printed to 4 decimals: within 2e-4 (+ the rounding) of
+    // SPEC's 12.568 (measured 1.5e-4). The smoke window 12.0-13.5 it replaces passed any
+    // frequency within 7 %.
+    let reference = first_frequency_reference();
+    assert!(
+        (omega1 / reference - 1.0).abs() < 2e-4 + 5e-5 / reference,
+        "{omega1} vs {reference}"
+    );
     // Once per run: more steps and a faster spin about a1 and a2 do not repeat it.
     let mut t = 0.0;
     for k in 0..5 {
@@ -90,9 +105,13 @@ fn spin_up_to_20_warns_before_the_traditional_model_diverges() {
         t_warn < t_fail,
         "warned at {t_warn} s, failed at {t_fail} s"
     );
+    // Warned at the first communication point whose omega_2 exceeds the first frequency
+    // ω1 (12.568 rad/s within 2e-4): omega_2 rises by at most dω2·h = 2Ω/T · h = 0.08 rad/s a
+    // step, so w_warn is in [ω1, ω1 + 0.08]. (It replaces a 12.0-13.5 smoke window.)
+    let w1 = first_frequency_reference();
     assert!(
-        (12.0..13.5).contains(&w_warn),
-        "warned at omega_2 = {w_warn}"
+        w_warn > w1 * (1.0 - 2e-4) && w_warn < w1 * (1.0 + 2e-4) + 2.0 * omega / period * h,
+        "warned at omega_2 = {w_warn}, first frequency {w1}"
     );
     let w: Vec<String> = warnings(&f)
         .into_iter()
