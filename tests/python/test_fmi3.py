@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi3 import FMU3Slave, fmi3LogMessageCallback
+from fmpy.fmi3 import FMU3Model, FMU3Slave
 from fmpy.validation import validate_fmu
 
 from conftest import FMU, FMU3, inputs, paper_spin_up
@@ -294,10 +294,36 @@ def test_illegal_calls_terminate_and_reset_recovers(slave3, vr3):
     s.reset()
     initialize3(s)
     run3(s, vr3, 0.0, 2)
-    # Event Mode, Configuration Mode, Model Exchange and clocks are refused with a reason.
+    # Event Mode, Configuration Mode misuse, Model Exchange and clocks are refused with a
+    # reason.
     with pytest.raises(FMICallException):
         s.enterEventMode()
     assert "no Event Mode" in s.log.errors()[-1]
+    # Configuration Mode: only from Instantiated, and only the structural parameters in it.
+    s.reset()
+    initialize3(s)
+    with pytest.raises(FMICallException):
+        s.enterConfigurationMode()
+    assert "fmi3EnterConfigurationMode: illegal call sequence" in s.log.errors()[-1], \
+        s.log.messages
+    s.reset()
+    s.enterConfigurationMode()
+    with pytest.raises(FMICallException):
+        s.setFloat64([vr3["thickness"]], [0.003])
+    assert "thickness is not a structural parameter" in s.log.errors()[-1], s.log.messages
+    # Clocks: none, said so.
+    s.reset()
+    initialize3(s)
+    with pytest.raises(FMICallException):
+        s.fmi3GetIntervalDecimal(s.component, None, 0, None, None)
+    assert "no clocks" in s.log.errors()[-1], s.log.messages
+    # Model Exchange: instantiation refused (NULL), with the reason logged.
+    log = Log()
+    me = FMU3Model(guid=s.guid, unzipDirectory=s.unzipDirectory,
+                   modelIdentifier=s.modelIdentifier, instanceName="me")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        me.instantiate(logMessage=log.callback)
+    assert "Co-Simulation FMU only" in log.errors()[-1], log.messages
 
 
 def test_bad_input_is_refused_with_a_message(slave3, vr3, md3, unzip3):
@@ -349,7 +375,6 @@ def test_bad_input_is_refused_with_a_message(slave3, vr3, md3, unzip3):
                                  instanceName="events")
         slave3_event.instantiate(logMessage=log2.callback, eventModeUsed=True)
     assert "Event Mode" in log2.errors()[-1]
-    assert fmi3LogMessageCallback  # the callback type fmpy wraps our recorder in
 
 
 def test_deflection_u3_is_the_deformed_plate_on_the_configured_mesh(slave3, vr3, md3):

@@ -48,7 +48,9 @@ def test_pulse_free_vibration_first_frequency(fmu_path):
     f = dominant_frequency(res["time"], res["tip_u3"])
     expected = first_frequency()  # 12.57 rad/s from lambda = 3.4392
     print(f"pulse test: first frequency {f:.4f} rad/s, closed form {expected:.4f} rad/s")
-    assert abs(f / expected - 1.0) < 0.005
+    # Measured 12.5652 against 12.5682 (-2.4e-4: the 8×4 mesh's +1.5e-4 and the zero-crossing
+    # estimate over 10 s at 5 ms); bound 1e-3 (4× margin; it was 5e-3).
+    assert abs(f / expected - 1.0) < 1e-3
 
 
 def test_thickness_start_value_scales_frequency(fmu_path):
@@ -58,11 +60,43 @@ def test_thickness_start_value_scales_frequency(fmu_path):
     f2 = dominant_frequency(*_tip(pulse_response(
         fmu_path, 6.0, 0.002, dict(fine, thickness=2 * PAPER["thickness"]))))
     print(f"thickness x2: {f1:.4f} -> {f2:.4f} rad/s, ratio {f2 / f1:.5f} (2^1.5 = {2 ** 1.5:.5f})")
-    assert abs((f2 / f1) / 2 ** 1.5 - 1.0) < 0.005
+    # The start value reaches the FMU; the ratio is exact for the discrete model (the test
+    # below), so what is left is the zero-crossing estimate: measured -5.4e-4, bound 1.5e-3
+    # (2.8× margin; it was 5e-3).
+    assert abs((f2 / f1) / 2 ** 1.5 - 1.0) < 1.5e-3
 
 
 def _tip(res):
     return res["time"], res["tip_u3"]
+
+
+def test_thickness_scales_the_discrete_bending_frequencies_exactly(tmp_path):
+    """The exact form of the check above, on the discrete model: at rest the bending block
+    (K ∝ D ∝ h³, mass fixed by the areal density) is uncoupled from the membrane (∝ h), so
+    every bending eigenvalue of K x = ω² M x scales by 8 and ω1 by 2^1.5 to round-off. The
+    linearize binary's JSON (M and the constant stiffness) at both thicknesses; scipy's
+    symmetric-definite solver."""
+    import json
+    from scipy.linalg import eigh
+
+    def first_frequency_of(thickness):
+        path = tmp_path / f"linear-{thickness}.json"
+        code, _, err = cargo_bin("linearize", "--thickness", str(thickness), "--out", str(path))
+        assert code == 0, err
+        with open(path) as f:
+            parts = json.load(f)["parts"]
+        k, m = np.array(parts["stiffness"]["constant"]), np.array(parts["M"])
+        # The largest eigenvalue of m x = μ k x, μ = 1/ω1², is resolved to round-off of
+        # itself; ω1² as the smallest of k x = λ m x only to ε λ_max (1e-8 of it here).
+        n = len(m)
+        return 1.0 / math.sqrt(eigh(m, k, eigvals_only=True, subset_by_index=[n - 1, n - 1])[0])
+
+    h = PAPER["thickness"]
+    f1, f2 = first_frequency_of(h), first_frequency_of(2 * h)
+    error = (f2 / f1) / 2 ** 1.5 - 1.0
+    print(f"linearize: ω1 {f1:.10f} -> {f2:.10f} rad/s, ratio / 2^1.5 - 1 = {error:.1e}")
+    # Measured -9.3e-14 (the issue's reviewer: about 1e-10); bound 1e-11.
+    assert abs(error) < 1e-11
 
 
 def test_traditional_model_above_first_frequency_raises_fmi_error(fmu_path):
@@ -105,29 +139,25 @@ def test_get_set_fmu_state_replays_bit_identically(slave, vr):
     s.freeFMUstate(restored)
 
 
-def test_two_instances_in_one_process(slave, vr):
-    a, b = slave("a"), slave("b")
-    initialize(a, vr)
-    initialize(b, vr, thickness=2 * PAPER["thickness"])
-    ra, rb = [], []
-    for k in range(100):  # interleaved
-        ra.append(_run(a, vr, k * 0.01, 1)[0])
-        rb.append(_run(b, vr, k * 0.01, 1)[0])
-    c = slave("c")
-    initialize(c, vr)
-    alone = _run(c, vr, 0.0, 100)
-    assert np.array_equal(np.array(ra), alone)
-    # The thicker plate is stiffer (8x D): it deflects clearly less under the same motion.
-    assert np.max(np.abs(np.array(rb)[:, 0])) < 0.5 * np.max(np.abs(alone[:, 0]))
+@pytest.mark.parametrize("name, value, valid", [
+    ("poisson_ratio", 0.7, "(-1, 0.5)"), ("thickness", 0.0, "(0, inf)"),
+    ("n_elements_width", 3, "an even number")], ids=lambda v: str(v))
+def test_bad_parameter_is_refused_at_initialization_naming_it(fmu_path, name, value, valid):
+    """The refusal comes from initialization (never a step: fmi_call_logger sees no
+    fmi2DoStep) and the logged message names the parameter and its valid range."""
+    messages, calls = [], []
 
+    def logger(env, instance, status, category, message):
+        messages.append((status, message.decode()))
 
-@pytest.mark.parametrize("params", [{"poisson_ratio": 0.7}, {"thickness": 0.0},
-                                    {"n_elements_width": 3}], ids=lambda p: str(p))
-def test_bad_parameter_raises_fmi_error(slave, vr, params):
-    s = slave()
-    with pytest.raises(FMICallException):
-        initialize(s, vr, **params)
-        _run(s, vr, 0.0, 1)
+    with pytest.raises(FMICallException) as e:
+        simulate_fmu(fmu_path, stop_time=0.1, output_interval=0.01, start_values={name: value},
+                     output=["tip_u3"], logger=logger, fmi_call_logger=calls.append)
+    print(f"{name} = {value}: {e.value}; logged {messages}")
+    assert not any(c.startswith("fmi2DoStep") for c in calls), calls
+    errors = [m for st, m in messages if st == 3]
+    assert errors, messages
+    assert name in errors[-1] and valid in errors[-1], errors[-1]
 
 
 def test_nan_input_raises_fmi_error(slave, vr):
@@ -145,7 +175,10 @@ def test_nan_input_raises_fmi_error(slave, vr):
 
 
 SPINUP_OUTPUTS = ["tip_u3", "tip_u3_corner_pos", "root_force_1", "root_moment_2", "strain_energy"]
-NON_DEFAULT = {"thickness": 0.003, "n_elements_length": 8, "n_elements_width": 4}
+# Every kind of parameter the state must carry: a material one, the mesh (the state's size) and
+# the integrator's (tests/python/test_masters.py ran the same case once more; merged here).
+NON_DEFAULT = {"thickness": 0.003, "n_elements_length": 6, "n_elements_width": 2,
+               "spectral_radius": 0.5}
 
 
 @pytest.mark.parametrize("h", [1 / 64, 0.01], ids=["dyadic interval", "interval 0.01"])
@@ -206,35 +239,26 @@ def test_simulate_fmu_state_carries_its_parameters(fmu_path, slave, vr):
     assert np.array_equal(_run(fresh, vr, 0.1, 10), _run(s, vr, 0.1, 10))
 
 
-def test_warnings_reach_a_simulate_fmu_user_with_logging_off(fmu_path):
-    """A returned fmi2Warning has called the logger (FMI 2.0 §2.1.3), also with fmpy's default
-    debug_logging=False; events are not logged then."""
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), -float("inf")], ids=str)
+def test_non_finite_input_mid_run_is_refused_and_the_process_survives(fmu_path, bad):
+    """simulate_fmu with omega_2 non-finite from t = 0.05 s: fmi2SetReal returns fmi2Error
+    with a message naming omega_2 (no NaN output, no crash), and the same process then runs
+    the clean signal to its closed-form-consistent end."""
+    stop, h = 0.1, 0.01
+    sig = spinup_signals(10.0, 5.0, stop, h)
+    sig["omega_2"][sig["time"] >= 0.05 - 1e-12] = bad
     messages = []
 
-    def logger(env, name, status, category, message):
-        messages.append((status, category.decode(), message.decode()))
+    def logger(env, instance, status, category, message):
+        messages.append((status, message.decode()))
 
-    stop, h = 6.0, 0.01
-    with pytest.raises(FMICallException):
-        simulate_fmu(fmu_path, stop_time=stop, output_interval=h,
-                     input=spinup_signals(20.0, 5.0, stop, h),
-                     start_values={"dynamic_stiffening": False}, output=["tip_u3"],
+    with pytest.raises(FMICallException) as e:
+        simulate_fmu(fmu_path, stop_time=stop, output_interval=h, input=sig, output=["tip_u3"],
                      logger=logger)
-    warnings = [m for s, c, m in messages if (s, c) == (1, "logStatusWarning")]
-    assert any("the traditional model (dynamic_stiffening = false) is unstable there" in m
-               for m in warnings), messages
-    errors = [m for s, c, m in messages if (s, c) == (3, "logStatusError")]
-    assert any(m.startswith("fmi2DoStep: solution diverged") for m in errors), messages
-    assert all(s in (1, 3) for s, _, _ in messages), messages
-
-
-def test_process_survives_bad_inputs(fmu_path):
-    res = simulate_fmu(fmu_path, stop_time=0.1, output_interval=0.01,
-                       input=spinup_signals(10.0, 5.0, 0.1, 0.01), output=["tip_u3"])
-    assert np.all(np.isfinite(res["tip_u3"]))
-
-
-def test_closed_forms_are_consistent():
-    # The independent reference itself: lambda = 3.4392 gives 12.57 rad/s (SPEC §4).
-    assert abs(first_frequency() - 12.57) < 0.01
-    assert math.isclose(2 ** 1.5, 2.8284271, rel_tol=1e-7)
+    assert "fmi2SetReal" in str(e.value)
+    errors = [m for st, m in messages if st == 3]
+    assert errors and "omega_2" in errors[-1], messages
+    res = simulate_fmu(fmu_path, stop_time=stop, output_interval=h,
+                       input=spinup_signals(10.0, 5.0, stop, h), output=["tip_u3"])
+    assert len(res) == 11 and np.all(np.isfinite(res["tip_u3"]))
+    assert np.max(res["tip_u3"]) > 0.0  # the tip lags during the spin-up (SPEC §1)

@@ -15,9 +15,9 @@ and FMU2Slave with logging off (fmpy's default). Each check is against an indepe
   run equals a fresh instance's solo run of the same case bit for bit;
 - logging off: the traditional model spun past its first frequency (12.57 rad/s) returns
   fmi2Warning, so (FMI 2.0 §2.1.3) the logger must receive the "unstable" warning although
-  loggingOn is false;
-- simulate_fmu(fmu_state=blob) from a state serialized mid-run with non-default parameters
-  continues that run: bit for bit equal to the uninterrupted run after the restore point.
+  loggingOn is false, and the divergence that follows its error message;
+- (a state serialized mid-run with non-default parameters continuing under
+  simulate_fmu(fmu_state=blob): tests/python/test_fmu.py.)
 """
 
 import time
@@ -259,7 +259,7 @@ def test_two_interleaved_instances_equal_their_solo_runs(slave, vr, md):
     assert not np.array_equal(np.array(ra), np.array(rb))
 
 
-# ---- logging off, state restore ------------------------------------------------------------------
+# ---- logging off ------------------------------------------------------------------
 
 FMI2_WARNING, FMI2_ERROR = 1, 3
 def test_instability_warning_reaches_the_logger_with_logging_off(fmu_path):
@@ -271,55 +271,23 @@ def test_instability_warning_reaches_the_logger_with_logging_off(fmu_path):
     def logger(env, instance, status, category, message):
         messages.append((status, message.decode()))
 
-    try:
+    with pytest.raises(FMICallException) as e:
         simulate_fmu(fmu_path, stop_time=stop, output_interval=h,
                      input=inputs(t, **spin_up_signals(t)), output=["tip_u3"],
                      start_values={"dynamic_stiffening": False}, debug_logging=False,
                      logger=logger, fmi_call_logger=calls.append)
-        diverged = False
-    except FMICallException:
-        diverged = True
+    assert "fmi2DoStep" in str(e.value)
     warned = [c.split("(")[0] for c in calls if c.endswith("-> WARNING")]
     warnings = [m for st, m in messages if st == FMI2_WARNING]
     errors = [m for st, m in messages if st == FMI2_ERROR]
     print(f"calls that returned fmi2Warning: {warned}; logged warnings: {warnings}; "
           f"logged errors: {errors}")
-    if diverged:  # errors pass the filter: their absence would mean the capture is broken
-        assert errors, "fmi2Error returned but nothing logged"
+    # Only warnings and errors reach a logger with logging off (no events).
+    assert {st for st, _ in messages} <= {FMI2_WARNING, FMI2_ERROR}, messages
+    # The divergence is reported (its message, not only the status).
+    assert any(m.startswith("fmi2DoStep: solution diverged") for m in errors), messages
     assert warned, "no call returned fmi2Warning: the instability was not detected"
     assert warnings, f"{len(warned)} calls returned fmi2Warning with loggingOn = false, " \
                      "but the logger got no warning (FMI 2.0 §2.1.3)"
-    assert any("unstable" in m for m in warnings)
-
-
-RESTORE_PARAMS = {"thickness": 0.003, "n_elements_length": 6, "n_elements_width": 2,
-                  "spectral_radius": 0.5}
-RESTORE_H = 2.0**-7          # dyadic: the communication points of both runs are exact
-RESTORE_AT, RESTORE_STOP = 1.0, 2.0
-
-
-def restore_case_input():
-    t = np.arange(int(round(RESTORE_STOP / RESTORE_H)) + 1) * RESTORE_H
-    sig = spin_up_signals(t, omega=10.0, period=2.0)
-    return inputs(t, accel_3=np.full(len(t), 1.0), **sig)
-
-
-def test_simulate_fmu_from_a_serialized_state_continues_the_run(fmu_path, unzipdir, slave, md):
-    names = output_names(md)
-    run = dict(stop_time=RESTORE_STOP, output_interval=RESTORE_H, input=restore_case_input(),
-               output=names)
-    whole = simulate_fmu(fmu_path, start_values=RESTORE_PARAMS, **run)
-    # The same run stopped at RESTORE_AT by a master, its state saved and serialized.
-    s = slave("saved")
-    simulate_fmu(unzipdir, fmu_instance=s, start_values=RESTORE_PARAMS, terminate=False,
-                 step_finished=lambda t, _: t < RESTORE_AT - 1e-9, **run)
-    state = s.getFMUstate()
-    blob = s.serializeFMUstate(state)
-    s.freeFMUstate(state)
-    # fmpy instantiates with the start values (not RESTORE_PARAMS) and sets the state: the
-    # state must carry its parameters (FMI-CHECKLIST "A state carries its parameters").
-    rest = simulate_fmu(fmu_path, start_time=RESTORE_AT, fmu_state=blob, **run)
-    after = whole[whole["time"] >= RESTORE_AT]
-    assert np.array_equal(rest["time"], after["time"])
-    for n in names:
-        assert np.array_equal(rest[n], after[n]), n
+    assert any("the traditional model (dynamic_stiffening = false) is unstable there" in m
+               for m in warnings), warnings

@@ -19,6 +19,26 @@ FMI2_CS = """
     GetIntegerStatus GetBooleanStatus GetStringStatus
 """.split()
 
+# fmi3Functions.h (v3.0.2): all 75 functions (a Co-Simulation FMU exports the Model Exchange and
+# Scheduled Execution ones too, refusing them: every symbol of the header must resolve).
+FMI3_ALL = """
+    GetVersion SetDebugLogging InstantiateModelExchange InstantiateCoSimulation
+    InstantiateScheduledExecution FreeInstance EnterInitializationMode ExitInitializationMode
+    EnterEventMode Terminate Reset GetFloat32 GetFloat64 GetInt8 GetUInt8 GetInt16 GetUInt16
+    GetInt32 GetUInt32 GetInt64 GetUInt64 GetBoolean GetString GetBinary GetClock SetFloat32
+    SetFloat64 SetInt8 SetUInt8 SetInt16 SetUInt16 SetInt32 SetUInt32 SetInt64 SetUInt64
+    SetBoolean SetString SetBinary SetClock GetNumberOfVariableDependencies
+    GetVariableDependencies GetFMUState SetFMUState FreeFMUState SerializedFMUStateSize
+    SerializeFMUState DeserializeFMUState GetDirectionalDerivative GetAdjointDerivative
+    EnterConfigurationMode ExitConfigurationMode GetIntervalDecimal GetIntervalFraction
+    GetShiftDecimal GetShiftFraction SetIntervalDecimal SetIntervalFraction SetShiftDecimal
+    SetShiftFraction EvaluateDiscreteStates UpdateDiscreteStates EnterContinuousTimeMode
+    CompletedIntegratorStep SetTime SetContinuousStates GetContinuousStateDerivatives
+    GetEventIndicators GetContinuousStates GetNominalsOfContinuousStates
+    GetNumberOfEventIndicators GetNumberOfContinuousStates EnterStepMode GetOutputDerivatives
+    DoStep ActivateModelPartition
+""".split()
+
 
 def elf(data):
     """(section name -> bytes, defined global dynamic symbols) of a little-endian ELF64 file."""
@@ -74,3 +94,13 @@ def test_exports_the_cs_interface_and_only_fmi_functions(fmu_path, unzipdir):
     lib = ctypes.CDLL(os.path.join(unzipdir, SO_PATH))
     for f in FMI2_CS:
         getattr(lib, f"fmi2{f}")
+
+
+def test_fmi3_library_exports_every_function_of_the_header(fmu3_path):
+    with zipfile.ZipFile(fmu3_path) as z:
+        _, exports = elf(z.read("binaries/x86_64-linux/FlexPlate.so"))
+    assert len(set(FMI3_ALL)) == 75
+    missing = [f"fmi3{f}" for f in FMI3_ALL if f"fmi3{f}" not in exports]
+    assert not missing, f"not exported: {missing}"
+    extra = sorted(s for s in exports if s.startswith("fmi3") and s[4:] not in FMI3_ALL)
+    assert not extra, f"fmi3 exports not in the header: {extra}"
