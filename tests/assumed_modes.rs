@@ -99,7 +99,7 @@ fn spin_up_tip_deflection_agrees_with_the_finite_elements() {
         // The tip lags (u3 > 0) during the spin-up in both.
         assert!(fe[250] > 0.0 && am[250] > 0.0);
         assert!(diff < bound, "Ω = {omega}: {diff}");
-        // Near the measurement (2.48 % and 2.39 %): 2.9 %, a 1.2× margin.
+        // Near the measurement (2.47 % and 2.40 %): 2.9 %, a 1.2× margin.
         assert!(diff < 0.029, "Ω = {omega}: measured {diff}");
     }
 }

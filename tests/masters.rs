@@ -357,11 +357,13 @@ fn the_default_spectral_radius_keeps_the_paper_peaks() {
         change.iter().all(|c| c.abs() < 5e-4),
         "SPEC §5: peaks moved by {change:?}"
     );
-    // Near the measurement: +2.21e-4 (tip) and +3.03e-4 (root moment); bounds 3.5e-4 and
-    // 4.5e-4 (1.5-1.6× margin).
-    assert!(change[0].abs() < 3.5e-4, "tip peak moved by {}", change[0]);
+    // Near the measurement: -2.8e-5 (tip) and +2.8e-6 (root moment) with the gyroscopic force
+    // on displacement differences (issue 22 §1; +2.2e-4 and +3.0e-4 before it, which the
+    // Coriolis kick of the in-plane transient inflated); bounds 4e-5 (1.4× margin: ρ∞ = 0.6
+    // gives -5.6e-5) and 1e-5 (3.6×: at that level the sampled peak's own jitter counts).
+    assert!(change[0].abs() < 4e-5, "tip peak moved by {}", change[0]);
     assert!(
-        change[1].abs() < 4.5e-4,
+        change[1].abs() < 1e-5,
         "root moment peak moved by {}",
         change[1]
     );

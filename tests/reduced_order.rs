@@ -146,8 +146,8 @@ fn the_default_n_modes_meets_the_accuracy_bounds() {
     assert!(a.peaks.iter().all(|e| e.abs() < 2e-3), "{:?}", a.peaks);
     assert!(a.to_20.iter().all(|e| *e < 5e-3), "{:?}", a.to_20);
     assert!(a.motion < 1e-2, "3-axis motion: {}", a.motion);
-    // Near what the default measures (docs/VERIFICATION.md, n_modes = 6): peaks -9.7e-7,
-    // -1.1e-5, -4.0e-6, -4.1e-5 (bound 1e-4, 2.4× the worst), frequencies 5.0e-6 / 4.7e-6
+    // Near what the default measures (n_modes = 6): peaks -4.9e-7, -1.0e-5, -2.4e-6, -4.0e-5
+    // (docs/VERIFICATION.md's -9.7e-7 .. -4.1e-5 before issue 22 §1; bound 1e-4, 2.5× the worst), frequencies 5.0e-6 / 4.7e-6
     // (bound 1.5e-5, 3×), the 3-axis motion 6.1e-3 (bound 8e-3, 1.3×). The issue's bounds
     // above let a 50-100× regression through; these do not.
     assert!(
