@@ -324,4 +324,62 @@ mod tests {
         Spacecraft::set_parameter(&mut q, Param::HubInertia(0, 2), 0.5).unwrap();
         assert_eq!((q.hub_inertia[0][2], q.hub_inertia[2][0]), (0.5, 0.5));
     }
+    /// Every output slot reads the field its name says (distinct values in every field, the
+    /// expected one found from the name alone), so two swapped slots or a component off by
+    /// one fail.
+    #[test]
+    fn every_output_slot_reads_the_field_its_name_says() {
+        let v3 = |base: f64| [base + 1.0, base + 2.0, base + 3.0];
+        let o = SpacecraftOutputs {
+            omega: v3(0.0),
+            domega: v3(10.0),
+            accel: v3(20.0),
+            quaternion: [30.0, 31.0, 32.0, 33.0],
+            position: v3(40.0),
+            velocity: v3(50.0),
+            tip_u3: [61.0, 62.0, 63.0, 64.0],
+            plates_force: v3(70.0),
+            plates_moment: v3(80.0),
+            angular_momentum: v3(90.0),
+            linear_momentum: v3(100.0),
+            kinetic_energy: 111.0,
+            strain_energy: 112.0,
+            total_energy: 113.0,
+        };
+        let fields: [(&str, &[f64]); 11] = [
+            ("omega_", &o.omega),
+            ("domega_", &o.domega),
+            ("accel_", &o.accel),
+            ("position_", &o.position),
+            ("velocity_", &o.velocity),
+            ("tip_u3_", &o.tip_u3),
+            ("plates_force_", &o.plates_force),
+            ("plates_moment_", &o.plates_moment),
+            ("angular_momentum_", &o.angular_momentum),
+            ("linear_momentum_", &o.linear_momentum),
+            ("attitude_q", &o.quaternion),
+        ];
+        let mut checked = 0;
+        for (vr, v) in VARIABLES.iter().enumerate() {
+            let (_, slot) = lookup_in::<Spacecraft>(vr as u32).unwrap();
+            let values::Slot::Output(which) = slot else {
+                continue;
+            };
+            let n = v.name;
+            let field = fields.iter().find_map(|(prefix, values)| {
+                let i: usize = n.strip_prefix(prefix)?.parse().ok()?;
+                // attitude_q0..q3 count from 0, the vectors from 1.
+                Some(values[if *prefix == "attitude_q" { i } else { i - 1 }])
+            });
+            let expected = field.unwrap_or_else(|| match n {
+                "kinetic_energy" => o.kinetic_energy,
+                "strain_energy" => o.strain_energy,
+                "total_energy" => o.total_energy,
+                other => panic!("an output this test does not know: {other}"),
+            });
+            assert_eq!(Spacecraft::output(&o, which), expected, "{n}");
+            checked += 1;
+        }
+        assert_eq!(checked, OUTPUTS.len());
+    }
 }
