@@ -31,53 +31,67 @@ use crate::discrete::Pattern;
 use crate::hub::cross;
 use crate::system::System;
 
-/// The non-zeros of one constant matrix, for products that skip its structural zeros on the
-/// shared pattern (the M_ij and Kd blocks fill only their own DOF types).
+/// Several constant matrices on the union of their non-zeros, so that their forms take one
+/// pass: the products x_i y_j are formed once per entry. The six Kd share the bending DOFs'
+/// pattern; the nine M_ij of a modal discretization are all dense.
 #[derive(Clone, Debug)]
-struct Entries {
+struct Merged<const K: usize> {
     rows: Vec<u32>,
     cols: Vec<u32>,
-    values: Vec<f64>,
+    values: Vec<[f64; K]>,
 }
 
-impl Entries {
-    fn of(pattern: &Pattern, values: &[f64]) -> Self {
-        let mut e = Entries {
+impl<const K: usize> Merged<K> {
+    fn of(pattern: &Pattern, matrices: [&[f64]; K]) -> Self {
+        let mut e = Merged {
             rows: Vec::new(),
             cols: Vec::new(),
             values: Vec::new(),
         };
         for j in 0..pattern.n {
             for p in pattern.col_ptr[j]..pattern.col_ptr[j + 1] {
-                if values[p] != 0.0 {
+                let values: [f64; K] = std::array::from_fn(|l| matrices[l][p]);
+                if values != [0.0; K] {
                     e.rows.push(pattern.row_idx[p] as u32);
                     e.cols.push(j as u32);
-                    e.values.push(values[p]);
+                    e.values.push(values);
                 }
             }
         }
         e
     }
 
-    /// The bilinear forms xᵀ A y for the pairs (x, y) of `pairs`, in one pass over A.
-    fn forms<const K: usize>(&self, pairs: [(&[f64], &[f64]); K]) -> [f64; K] {
-        let mut sums = [0.0; K];
-        for ((&i, &j), &v) in self.rows.iter().zip(&self.cols).zip(&self.values) {
+    /// [qᵀA q, qᵀA q̇, qᵀA q̈, q̇ᵀA q̇] for each of the K matrices A.
+    fn forms(&self, d: &[f64], v: &[f64], a: &[f64]) -> [[f64; 4]; K] {
+        let mut sums = [[0.0; 4]; K];
+        for ((&i, &j), values) in self.rows.iter().zip(&self.cols).zip(&self.values) {
             let (i, j) = (i as usize, j as usize);
-            for (sum, (x, y)) in sums.iter_mut().zip(&pairs) {
-                *sum += x[i] * v * y[j];
+            let products = [d[i] * d[j], d[i] * v[j], d[i] * a[j], v[i] * v[j]];
+            for (sum, value) in sums.iter_mut().zip(values) {
+                for (s, p) in sum.iter_mut().zip(products) {
+                    *s += value * p;
+                }
             }
         }
         sums
     }
 }
 
+/// The nine M_ij: one merged pass where they share their non-zeros (modal discretizations),
+/// else one pass each (finite elements, where each block couples its own DOF types).
+#[derive(Clone, Debug)]
+enum MassBlocks {
+    Merged(Merged<9>),
+    Separate(Box<[Merged<1>; 9]>),
+}
+
 /// What one plate's kinetics needs of its discretization, extracted once.
 #[derive(Clone, Debug)]
 pub struct PlateInertia {
-    m: [[Entries; 3]; 3],
-    /// Kd1, Kd1X, Kd1Y, Kd2, Kd2X, Kd2Y (`basis::KD_NAMES`); empty for the traditional model.
-    kd: Vec<Entries>,
+    /// M_ij in row-major order (3i + j).
+    m: MassBlocks,
+    /// Kd1, Kd1X, Kd1Y, Kd2, Kd2X, Kd2Y (`basis::KD_NAMES`); none for the traditional model.
+    kd: Option<Merged<6>>,
     mass: f64,
     first_moment: [f64; 3],
     inertia: [[f64; 3]; 3],
@@ -138,13 +152,21 @@ impl PlateInertia {
     pub fn new(sys: &System) -> Self {
         let disc = &sys.disc;
         let pattern = &disc.pattern;
-        let m =
-            std::array::from_fn(|i| std::array::from_fn(|j| Entries::of(pattern, &disc.m[i][j])));
-        let kd = if sys.dynamic_stiffening {
-            disc.kd.iter().map(|k| Entries::of(pattern, k)).collect()
+        let blocks: [&[f64]; 9] = std::array::from_fn(|k| disc.m[k / 3][k % 3].as_slice());
+        let merged = Merged::of(pattern, blocks);
+        let separate: Box<[Merged<1>; 9]> =
+            Box::new(std::array::from_fn(|k| Merged::of(pattern, [blocks[k]])));
+        // A merged pass costs 9 products per entry of the union, separate passes one per
+        // entry of each block: merge where the blocks share their non-zeros.
+        let total: usize = separate.iter().map(|e| e.values.len()).sum();
+        let m = if merged.values.len() * 9 <= 2 * total {
+            MassBlocks::Merged(merged)
         } else {
-            Vec::new()
+            MassBlocks::Separate(separate)
         };
+        let kd = sys
+            .dynamic_stiffening
+            .then(|| Merged::of(pattern, std::array::from_fn(|l| disc.kd[l].as_slice())));
         PlateInertia {
             m,
             kd,
@@ -163,9 +185,10 @@ impl PlateInertia {
         let (mut udd, mut xudd, mut yudd) = (udd, xudd, yudd);
         // Foreshortening: ∫ρ w G_c for the weight w ∈ {1, x, y} and c ∈ {1, 2}, with its first
         // and second time derivatives (the Kd are symmetric).
-        for (l, kd) in self.kd.iter().enumerate() {
-            let [qq, vq, aq, vv] = kd.forms([(d, d), (v, d), (a, d), (v, v)]);
-            let (g, g_rate, g_accel) = (0.5 * qq, vq, aq + vv);
+        // (The Kd are symmetric: q̇ᵀKd q = qᵀKd q̇.)
+        let kd_forms = self.kd.as_ref().map(|kd| kd.forms(d, v, a));
+        for (l, [qq, qv, qa, vv]) in kd_forms.into_iter().flatten().enumerate() {
+            let (g, g_rate, g_accel) = (0.5 * qq, qv, qa + vv);
             let component = l / 3; // Kd1* act on u1, Kd2* on u2
             let (m0, m1, m2) = match l % 3 {
                 0 => (&mut u, &mut ud, &mut udd),
@@ -178,11 +201,15 @@ impl PlateInertia {
         }
         // Π_ij = qᵀM_ij q, Π̇_ij = ∫ρ ũ_i ũ̇_j = qᵀ M_ij q̇, ∫ρ ũ_i ũ̈_j = qᵀ M_ij q̈, and
         // ½ q̇ᵀ m q̇ = ½ Σ_i q̇ᵀ M_ii q̇.
+        let forms: [[f64; 4]; 9] = match &self.m {
+            MassBlocks::Merged(m) => m.forms(d, v, a),
+            MassBlocks::Separate(blocks) => std::array::from_fn(|k| blocks[k].forms(d, v, a)[0]),
+        };
         let (mut pi, mut pi_d, mut pi_dd) = ([[0.0; 3]; 3], [[0.0; 3]; 3], [[0.0; 3]; 3]);
         let mut relative_energy = 0.0;
         for i in 0..3 {
             for j in 0..3 {
-                let [qq, qv, qa, vv] = self.m[i][j].forms([(d, d), (d, v), (d, a), (v, v)]);
+                let [qq, qv, qa, vv] = forms[3 * i + j];
                 (pi[i][j], pi_d[i][j], pi_dd[i][j]) = (qq, qv, qa);
                 if i == j {
                     relative_energy += 0.5 * vv;
