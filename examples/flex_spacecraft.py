@@ -66,8 +66,9 @@ class Spacecraft:
     def step(self, t, h):
         self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
-    def close(self):
-        self.fmu.terminate()
+    def close(self, failed=False):
+        if not failed:  # after fmi2Error only fmi2Reset, fmi2SetFMUstate or freeing are legal
+            self.fmu.terminate()
         self.fmu.freeInstance()
 
 
@@ -79,7 +80,7 @@ def pitch(q0, q2):
 def run_stiffening(unzipdir, md, args):
     """Constant torque_2 on a light hub, present against traditional; rows per model."""
     from fmpy.fmi1 import FMICallException
-    h, t_end = 0.01, (8.0 if args.quick else 15.0)
+    h, t_end = 0.01, 15.0  # a few seconds of run time also with --quick
     inertia = {f"hub_inertia_{i}{i}": 2.5 for i in (1, 2, 3)}
     results = {}
     for present in (True, False):
@@ -97,7 +98,7 @@ def run_stiffening(unzipdir, md, args):
                 rows.append([t, *sc.get(OUTPUTS)])  # the state kept: the step's start
                 break
             t = (k + 1) * h
-        sc.close()
+        sc.close(failed=failure is not None)
         results[name] = (np.array(rows), failure)
         print(f"{name:<12} omega_2 {rows[-1][1]:8.3f} rad/s, tip {rows[-1][5]:+.4f} m"
               f"{'  (' + failure + ')' if failure else ''}")
@@ -173,7 +174,7 @@ def main(argv=None):
     ap.add_argument("--bandwidth", type=float, default=8.0, help="PD bandwidth [rad/s]")
     ap.add_argument("--steps", default="0.01,0.002,0.0005",
                     help="slew communication steps [s], the last the reference")
-    ap.add_argument("--quick", action="store_true", help="short runs on 4x2 plates (smoke tests)")
+    ap.add_argument("--quick", action="store_true", help="short slew runs on 4x2 plates (smoke tests)")
     args = ap.parse_args(argv)
     if not os.path.isfile(args.fmu):
         sys.exit(f"flex_spacecraft: {args.fmu} not found; build it with packaging/build_fmu.sh")

@@ -151,3 +151,27 @@ def test_linear_model_quick(fmu_path, tmp_path):
     assert peak > 0 and np.max(np.abs(step["tip_u3_linear"] - step["tip_u3_fmu"])) < 0.01 * peak
     assert "linear model vs FMU" in out
     assert (tmp_path / "linear_model.png").stat().st_size > 10_000
+
+
+def test_flex_spacecraft_quick(spacecraft_fmu_path, tmp_path):
+    out = run_example("flex_spacecraft.py", "--fmu", spacecraft_fmu_path, "--out", str(tmp_path),
+                      "--steps", "0.01,0.005", "--stop-time", "2")
+    # Dynamic stiffening on a free hub: the present model spins past the first frequency
+    # (12.57 rad/s at rest); the traditional one stalls below about 13 rad/s and its step is
+    # refused once a tip passes the plate length (about 14.2 s), the state kept.
+    d = read_csv(tmp_path / "flex_spacecraft_stiffening.csv")
+    assert np.max(d["present_omega_2"]) > 15.0
+    assert "traditional" in out and "(error)" in out
+    assert np.max(d["traditional_omega_2"]) < 13.0
+    # Torque 6 N m on the total inertia about a2 (hub 2.5 plus two wings of rho W L^3 / 3):
+    # the rigid-body rate at 5 s, before the traditional wings soften.
+    t = d["time"]
+    i = np.searchsorted(t, 5.0)
+    rigid = 6.0 / (2.5 + 2 * 7.5 * 0.5 / 3.0) * t[i]
+    assert abs(d["present_omega_2"][i] - rigid) < 0.02 * rigid
+    # The slew converges as the step shrinks: 10 ms within 20 % of 5 ms in the attitude error.
+    errs = {}
+    for ms in ("10", "5"):
+        s = read_csv(tmp_path / f"flex_spacecraft_slew_{ms}ms.csv")
+        errs[ms] = np.max(np.abs(s["attitude_error"]))
+    assert abs(errs["10"] / errs["5"] - 1.0) < 0.2, errs
