@@ -101,16 +101,19 @@ def test_spacecraft_package_in_libcosim(tmp_path):
     assert np.max(np.abs(d["tip_u3_pos"] + d["tip_u3_neg"])) < 1e-6 * np.max(np.abs(d["tip_u3_pos"]))
     # The same spacecraft closed implicitly from FlexPlate instances (the study's reference
     # closure at the same step): FlexSpacecraft's hub equations add second-order terms the
-    # plates' first-order root loads lack, so agreement is to a few percent, not round-off.
+    # plates' first-order root loads lack, so agreement is to those terms, not round-off
+    # (measured 1.5e-4 on the tip peak and 1.3e-4 on the attitude error; bounds 3x that).
     import coupling_study
     ref, failure = coupling_study.exact_loop("slew", build_ssp.STEP, 2.0, build_ssp.hub_inertia(),
                                              os.path.join(TARGET, "fmu", "FlexPlate.fmu"),
                                              build_ssp.OUT, rollback=True)
     assert failure is None
     peak = np.max(np.abs(ref["tip_u3_pos"]))
-    assert abs(np.max(np.abs(d["tip_u3_pos"])) / peak - 1) < 0.05
-    assert np.max(np.abs(d["attitude_error_2"] - ref["attitude_error_2"])) < 0.05 * np.max(
+    tip = abs(np.max(np.abs(d["tip_u3_pos"])) / peak - 1)
+    att = np.max(np.abs(d["attitude_error_2"] - ref["attitude_error_2"])) / np.max(
         np.abs(ref["attitude_error_2"]))
+    print(f"FlexSpacecraft against the rollback closure: tip peak {tip:.2e}, attitude {att:.2e}")
+    assert tip < 5e-4 and att < 4e-4
 
 
 def test_coupling_study_quick(fmu_path, tmp_path):
