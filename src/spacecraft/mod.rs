@@ -18,8 +18,9 @@
 //! variable, balance (1 − α_m) ã₊ + α_m ã = (1 − α_f) ξ̇₊ + α_f ξ̇ with ξ = (v, ω)), and the
 //! hub's accelerations at the step's end ξ̇₊ are found by Newton's method such that the hub
 //! equations hold there with the plates' consistent accelerations. The Jacobian (6 × 6) is
-//! made by differences and kept while it converges fast. At an input jump the accelerations
-//! of hub and plates jump together (the same balance at the instant). The attitude and
+//! made by differences, kept and Broyden-updated while it converges fast; a jump of the
+//! inputs (the accelerations of hub and plates jump together, the same balance at the
+//! instant) has its own, since there the plates respond through m⁻¹, not S⁻¹. The attitude and
 //! position follow by kinematics ([`attitude`]).
 
 pub mod attitude;
