@@ -28,6 +28,8 @@ import sys
 
 import numpy as np
 
+from spacecraft import reference  # the same cycloidal slew as the two-FlexPlate loop
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 DEFAULT_FMU = os.path.join(ROOT, "target", "fmu", "FlexSpacecraft.fmu")
@@ -142,16 +144,6 @@ def run_slew(unzipdir, md, args, h):
         sc.step(t, h)
     sc.close()
     return np.array(rows)
-
-
-def reference(t, angle, duration):
-    """examples/spacecraft.py's cycloidal slew: (θ_ref, ω_ref, α_ref) at t."""
-    if t >= duration:
-        return angle, 0.0, 0.0
-    a = 2.0 * math.pi / duration
-    return (angle / duration * (t - math.sin(a * t) / a),
-            angle / duration * (1.0 - math.cos(a * t)),
-            angle / duration * a * math.sin(a * t))
 
 
 def write_csv(path, header, rows):
