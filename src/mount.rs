@@ -154,16 +154,6 @@ impl Mount {
         self.in_plate_components(&std::array::from_fn(|i| v[i] + w_r[i]))
     }
 
-    /// A vector in plate components as hub components, C x.
-    pub fn vector_to_hub(&self, x: &[f64; 3]) -> [f64; 3] {
-        (self.rotation * Vector3::from(*x)).into()
-    }
-
-    /// The offset r = O_p − O, hub components.
-    pub fn position(&self) -> [f64; 3] {
-        self.position.into()
-    }
-
     fn in_plate_components(&self, v: &[f64; 3]) -> [f64; 3] {
         (self.rotation.transpose() * Vector3::from(*v)).into()
     }

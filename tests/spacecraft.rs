@@ -146,17 +146,11 @@ fn damping_never_adds_energy_and_the_momenta_stay_conserved() {
     let alpha = SpacecraftParams {
         plate: Params {
             spectral_radius: 0.7,
+            rayleigh_alpha: 0.0,
+            rayleigh_beta: 0.0,
             ..damped.plate.clone()
         },
         ..damped.clone()
-    };
-    let alpha = SpacecraftParams {
-        plate: Params {
-            rayleigh_alpha: 0.0,
-            rayleigh_beta: 0.0,
-            ..alpha.plate
-        },
-        ..alpha
     };
     let d = free_motion_drift(&alpha, h, 20.0);
     println!("rho 0.7: energy rise {:.3e}", d.energy_rise);
@@ -164,12 +158,9 @@ fn damping_never_adds_energy_and_the_momenta_stay_conserved() {
     assert!(d.angular < 1e-4 && d.linear < 1e-4);
 }
 
-fn paper_torque_run(
-    plate: Params,
-    h: f64,
-    t_end: f64,
-    inertia: f64,
-) -> (Spacecraft, Vec<SpacecraftOutputs>) {
+/// One plate on a hub of inertia `inertia` under the torque inertia·dω(t) of the paper's
+/// Ω = 20 spin-up (with its rate over each step); the outputs after each step.
+fn paper_torque_run(plate: Params, h: f64, t_end: f64, inertia: f64) -> Vec<SpacecraftOutputs> {
     let p = SpacecraftParams {
         plate,
         hub_mass: 1e9,
@@ -199,7 +190,7 @@ fn paper_torque_run(
         sc.do_step(h).unwrap();
         out.push(sc.outputs());
     }
-    (sc, out)
+    out
 }
 
 #[test]
@@ -208,7 +199,7 @@ fn a_huge_hub_under_the_torque_of_the_paper_spin_up_is_flexplate_under_that_moti
     // 1e-9 of the plate's load, so the plate's tip is FlexPlate's under the prescribed ω(t)
     // (5.218 cm, SPEC; the same step and input derivatives here).
     let h = 0.01;
-    let (_, out) = paper_torque_run(Params::default(), h, 8.0, 1e9);
+    let out = paper_torque_run(Params::default(), h, 8.0, 1e9);
     let mut plate = Plate::try_new(&Params::default()).unwrap();
     plate.start_at(0.0, HubMotion::default()).unwrap();
     let mut prescribed: f64 = 0.0;

@@ -17,31 +17,36 @@
 //! the start of the step is m q̈ with q̈ the consistent acceleration, which the state keeps
 //! beside a (q̈ in `State::a`, a in `State::a_alpha`). Solving for Δ = a₊ - a:
 //!
-//!   S Δ = f₊ - c₊ v* - k₊ d* - m b,   S = μ m + (γ + κ) h c + β h² k,
+//!   S Δ = f₊ - c₊ v* - k₊ d* - m b,   S = μ m + γ h c + β h² k,
 //!   v* = v + h a,  d* = d + h v + h²/2 a,  b = (a - α_f q̈)/(1 - α_f),  μ = (1 - α_m)/(1 - α_f),
 //!
 //! and the consistent acceleration at t + h follows from the same equation with no solve:
-//! q̈₊ = b + μ Δ (plus the damping weight's term below). So the root loads, which need q̈,
-//! stay consistent with the state at every communication point. At ρ∞ = 1 (α_m = α_f = 1/2) and a = q̈ this is the trapezoidal rule
-//! S = m + h/2 c + h²/4 k, term for term. At an input jump both q̈ and a change by the jump
-//! m Δq̈ = Δf - Δc q̇ - Δk q, so a held input is integrated exactly as held over the step and
-//! ρ∞ = 1 stays today's trapezoidal rule.
+//! q̈₊ = b + μ Δ (plus the gyroscopic term below). So the root loads, which need q̈, stay
+//! consistent with the state at every communication point. At ρ∞ = 1 (α_m = α_f = 1/2) and
+//! a = q̈ this is the trapezoidal rule S = m + h/2 c + h²/4 k, term for term. At an input jump
+//! both q̈ and a change by the jump m Δq̈ = Δf - Δc q̇ - Δk q, so a held input is integrated
+//! exactly as held over the step and ρ∞ = 1 stays today's trapezoidal rule.
 //!
-//! The damping force is weighted so that its impulse is that of the displacement change.
-//! A held input jump excites the in-plane modes far beyond the step's resolution (ωh ≈ 100),
-//! and their stretch Δs, through the Coriolis coupling 2ω × ṡ, kicks the bending modes by
-//! the impulse c Δs whatever the path. The trapezoidal rule's damping term sums exactly to
-//! that (h (v + v₊)/2 = d₊ − d); generalized-α's, h [(1 − α_f) v₊ + α_f v], differs from
-//! d₊ − d by h²(β − γ/2)Δ, and Δ is huge for those modes: at ρ∞ = 0.7 and 10 ms the bending
-//! amplitude after a spin-up jump came out 46× the converged one. So the balance takes the
-//! damping force on v_c = (1 − α_f) v₊ + α_f v + h(β − γ/2)Δ = (d₊ − d)/h + (1/2 − α_f)(v₊ − v),
-//! which is still second order (it is q̇ at t + (1 − α_f)h up to O(h²)) and whose impulse over
-//! any run is c(Δd + (1/2 − α_f) h Δv): exact for a transient that settles. In S this is the
-//! weight (γ + κ) h of c, κ = (β − γ/2)/(1 − α_f) (0 at ρ∞ = 1, 0.014 at 0.7), and the
-//! consistent acceleration gains κh m⁻¹ c₊Δ.
+//! The gyroscopic force is taken on displacement differences, so that its impulse is that of
+//! the displacement change. A held input jump excites the in-plane modes far beyond the
+//! step's resolution (ωh ≈ 100), and their stretch Δs, through the Coriolis coupling 2ω × ṡ,
+//! kicks the bending modes by the impulse G Δs whatever the path. The trapezoidal rule's
+//! damping term sums exactly to that (h (v + v₊)/2 = d₊ − d); generalized-α's,
+//! h [(1 − α_f) v₊ + α_f v], differs from d₊ − d by h²(β − γ/2)Δ, huge for those modes (at
+//! ρ∞ = 0.7 and 10 ms the bending amplitude after a spin jump came out 46× the converged
+//! one). So the balance takes the gyroscopic part G of c (not the Rayleigh part) on
 //!
-//! S changes with the hub motion only through γh c and βh² k. So S is factored at a reference
-//! hub motion and reused: the step solves with the reference factors and refines,
+//!   v_g = w₁ (d₊ − d)/h + w₀ (d − d₋)/h₋      ([`Scheme::gyroscopic`]),
+//!
+//! the two displacement differences extrapolated linearly from their centres t + h/2 and
+//! t − h₋/2 to the balance's time t + (1 − α_f)h: second order, and its impulse telescopes to
+//! G Δd for any transient that settles. With d₊ = d* + βh²Δ this adds g G to S,
+//! g = h (w₁β − (1 − α_f)γ)/(1 − α_f), and −G₊ e* to the right-hand side, e* the predictor's
+//! part of (v_g − v_f)/(1 − α_f); the consistent acceleration gains m⁻¹ G₊ (e* + g Δ). The
+//! state keeps d₋ and h₋ for it. At ρ∞ = 1, w₁ = 1 and w₀ = 0: v_g = v_f, nothing changes.
+//!
+//! S changes with the hub motion only through γh c + g G and βh² k. So S is factored at a
+//! reference hub motion and reused: the step solves with the reference factors and refines,
 //! x ← x + S_ref⁻¹ (b - S x), until the error left is below [`SOLVE_TOL`] of Δ, a small
 //! fraction of the step's truncation error. The factors are renewed when that is cheaper on
 //! average than refining on them, when a held hub motion has cost a refactorization in sweeps,

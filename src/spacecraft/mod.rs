@@ -129,7 +129,7 @@ impl Wing {
         }
     }
 
-    fn kinetics_of(&mut self, trial: bool) -> Kinetics {
+    fn kinetics_of(&self, trial: bool) -> Kinetics {
         let st = if trial { &self.trial } else { &self.state };
         self.inertia.kinetics(&self.sys, &st.d, &st.v, &st.a)
     }
@@ -699,7 +699,7 @@ impl Spacecraft {
     }
 
     /// Every output at the current state.
-    pub fn outputs(&mut self) -> SpacecraftOutputs {
+    pub fn outputs(&self) -> SpacecraftOutputs {
         let hub = self.hub;
         let motion = hub.motion();
         let p = &self.params;
@@ -712,12 +712,13 @@ impl Spacecraft {
         let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
         let mut strain = 0.0;
         let mut tip_u3 = [0.0; 4];
-        for (k, wing) in self.wings.iter_mut().enumerate() {
+        for (k, wing) in self.wings.iter().enumerate() {
             let motion_b = wing.mount.to_plate(&motion);
             let frame = wing.frame(&hub, &motion_b);
             let kin = wing.kinetics_of(false);
             let pk = kin.linear_momentum(&frame);
             let hk = kin.angular_momentum(&frame);
+            // The momenta move to the hub as a wrench does: P_a = C P, H_O = C H + r × P_a.
             let (pa, ha) = wing.mount.wrench_to_hub(&pk, &hk);
             let (f, m) = kin.loads(&frame);
             let (fa, ma) = wing.mount.wrench_to_hub(&f, &m);
