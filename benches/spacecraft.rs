@@ -87,9 +87,11 @@ fn main() {
         plate_fe * 1e6
     );
     println!(
-        "ratio {:.2} (target <= 2.5); Newton {:.2} evaluations a step, {} Jacobians",
+        "ratio {:.2} (target <= 2.5); hub residuals a step: {:.2} of the step, {:.2} of the \
+         input jump; {} Jacobians",
         sc_fe / plate_fe,
-        (s.newton_iterations + s.steps) as f64 / s.steps as f64,
+        s.residuals[0] as f64 / s.steps as f64,
+        s.residuals[1] as f64 / s.steps as f64,
         s.jacobians
     );
     println!(

@@ -58,6 +58,10 @@
 //! refactorization are part of the saved state, so a restored run takes the same path and
 //! replays bit for bit.
 
+mod retarget;
+
+pub use retarget::StepEnd;
+
 use super::linear::{EffectiveLu, MassFactor};
 use crate::discrete::dot;
 use crate::error::{Error, Result};
@@ -283,6 +287,12 @@ pub struct GeneralizedAlpha {
     gyro_excess: Vec<f64>,
     /// The displacements at the start of the step (the next step's d₋).
     d_start: Vec<f64>,
+    /// The last step's h and h₋, and whether it had a gyroscopic term ([`StepEnd`]).
+    last_h: f64,
+    last_h_prev: f64,
+    last_gyroscopic: bool,
+    /// Scratch of [`GeneralizedAlpha::retarget`].
+    correction_total: Vec<f64>,
     pub stats: Stats,
 }
 
@@ -326,6 +336,10 @@ impl GeneralizedAlpha {
             combined: vec![0.0; n],
             gyro_excess: vec![0.0; n],
             d_start: vec![0.0; n],
+            last_h: 0.0,
+            last_h_prev: 0.0,
+            last_gyroscopic: false,
+            correction_total: vec![0.0; n],
             stats: Stats::default(),
         })
     }
@@ -495,6 +509,7 @@ impl GeneralizedAlpha {
             sys.mul_add_coefficients_into(&minus_g, &self.gyro_excess, &mut self.rhs);
         }
         let weight = gyroscopic.as_ref().map_or(0.0, |g| g.weight);
+        self.last_gyroscopic = gyroscopic.is_some();
         let held = st.hub == *hub_next;
         let mut change = std::mem::take(&mut self.change);
         let solved =
@@ -522,6 +537,7 @@ impl GeneralizedAlpha {
                 *a += p;
             }
         }
+        (self.last_h, self.last_h_prev) = (h, st.h_prev);
         std::mem::swap(&mut st.d_prev, &mut self.d_start);
         st.h_prev = h;
         st.t += h;
@@ -571,29 +587,34 @@ impl GeneralizedAlpha {
         if self.scheme.is_trapezoidal() || hub_next.omega == [0.0; 3] {
             return None;
         }
-        let Scheme {
-            alpha_f,
-            gamma,
-            beta,
-            ..
-        } = self.scheme;
+        let mut excess = std::mem::take(&mut self.gyro_excess);
+        self.excess_into(st, h, &mut excess);
+        self.gyro_excess = excess;
+        Some(Gyroscopic {
+            coefficients: sys.gyroscopic_coefficients(hub_next),
+            weight: self.gyroscopic_weight(h, st.h_prev),
+        })
+    }
+
+    /// e* = (v_g − v_f)/(1 − α_f) with the predictors d*, v* of a step of length `h` from
+    /// `st`, into `out`.
+    fn excess_into(&self, st: &State, h: f64, out: &mut [f64]) {
+        let alpha_f = self.scheme.alpha_f;
         let (w1, w0) = self.scheme.gyroscopic(h, st.h_prev);
         // Before the first step the velocity estimate is the state's own q̇.
         let start = st.h_prev == 0.0;
         for i in 0..st.d.len() {
+            let v_pred = st.v[i] + h * st.a_alpha[i];
+            let d_pred = st.d[i] + h * st.v[i] + 0.5 * h * h * st.a_alpha[i];
             let previous = if start {
                 st.v[i]
             } else {
                 (st.d[i] - st.d_prev[i]) / st.h_prev
             };
-            let v_g = w1 * (self.d_pred[i] - st.d[i]) / h + w0 * previous;
-            let v_f = (1.0 - alpha_f) * self.v_pred[i] + alpha_f * st.v[i];
-            self.gyro_excess[i] = (v_g - v_f) / (1.0 - alpha_f);
+            let v_g = w1 * (d_pred - st.d[i]) / h + w0 * previous;
+            let v_f = (1.0 - alpha_f) * v_pred + alpha_f * st.v[i];
+            out[i] = (v_g - v_f) / (1.0 - alpha_f);
         }
-        Some(Gyroscopic {
-            coefficients: sys.gyroscopic_coefficients(hub_next),
-            weight: h * (w1 * beta - (1.0 - alpha_f) * gamma) / (1.0 - alpha_f),
-        })
     }
 
     /// x = S(hub, h)⁻¹ rhs, by refinement on the reference factors or a refactorization.
@@ -667,6 +688,20 @@ impl GeneralizedAlpha {
         x: &mut [f64],
         floor_scale: f64,
     ) -> Option<u32> {
+        self.refine_to(sys, reference, current, x, floor_scale, 0.0)
+    }
+
+    /// [`GeneralizedAlpha::refine`] to the error SOLVE_TOL |x|, or `absolute` where that is
+    /// larger (a correction of a solution refined to SOLVE_TOL of its own size).
+    fn refine_to(
+        &mut self,
+        sys: &System,
+        reference: &Reference,
+        current: &Reference,
+        x: &mut [f64],
+        floor_scale: f64,
+        absolute: f64,
+    ) -> Option<u32> {
         if reference == current {
             return Some(0);
         }
@@ -702,7 +737,8 @@ impl GeneralizedAlpha {
             let theta = size / previous;
             let bound = theta.max(previous_theta);
             let estimate = size * bound / (1.0 - bound);
-            if bound < 1.0 && ESTIMATE_SAFETY * estimate <= SOLVE_TOL * norm_inf(x) {
+            if bound < 1.0 && ESTIMATE_SAFETY * estimate <= (SOLVE_TOL * norm_inf(x)).max(absolute)
+            {
                 return Some(sweep);
             }
             let stalled = theta >= if sweep == 1 { 1.0 } else { MAX_CONTRACTION };

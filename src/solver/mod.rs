@@ -3,4 +3,4 @@
 pub mod generalized_alpha;
 pub mod linear;
 
-pub use generalized_alpha::{FactorMemo, GeneralizedAlpha, Reference, Scheme, State};
+pub use generalized_alpha::{FactorMemo, GeneralizedAlpha, Reference, Scheme, State, StepEnd};

@@ -27,48 +27,81 @@
 //! momenta exact invariants. The traditional model drops G from T altogether (its plate
 //! equations have no Kd terms), so the Kd forms are left out here too.
 
-use crate::discrete::Pattern;
+use crate::discrete::{Pattern, dot};
 use crate::hub::cross;
 use crate::system::System;
 
-/// Several constant matrices on the union of their non-zeros, so that their forms take one
-/// pass: the products x_i y_j are formed once per entry. The six Kd share the bending DOFs'
-/// pattern; the nine M_ij of a modal discretization are all dense.
+/// Several constant matrices on the union of their non-zeros, so that their products take one
+/// pass, by columns (only the columns with entries: each M_ij block of a finite-element plate
+/// touches its own DOF types). The six Kd share the bending DOFs' pattern; the nine M_ij of a
+/// modal discretization are all dense.
 #[derive(Clone, Debug)]
 struct Merged<const K: usize> {
+    /// Each non-empty column: its index and the end of its entries in `rows` and `values`.
+    columns: Vec<(u32, u32)>,
     rows: Vec<u32>,
-    cols: Vec<u32>,
     values: Vec<[f64; K]>,
 }
 
 impl<const K: usize> Merged<K> {
     fn of(pattern: &Pattern, matrices: [&[f64]; K]) -> Self {
         let mut e = Merged {
+            columns: Vec::new(),
             rows: Vec::new(),
-            cols: Vec::new(),
             values: Vec::new(),
         };
         for j in 0..pattern.n {
+            let before = e.rows.len();
             for p in pattern.col_ptr[j]..pattern.col_ptr[j + 1] {
                 let values: [f64; K] = std::array::from_fn(|l| matrices[l][p]);
                 if values != [0.0; K] {
                     e.rows.push(pattern.row_idx[p] as u32);
-                    e.cols.push(j as u32);
                     e.values.push(values);
                 }
+            }
+            if e.rows.len() > before {
+                e.columns.push((j as u32, e.rows.len() as u32));
             }
         }
         e
     }
 
-    /// [qᵀA q, qᵀA q̇, qᵀA q̈, q̇ᵀA q̇] for each of the K matrices A.
-    fn forms(&self, d: &[f64], v: &[f64], a: &[f64]) -> [[f64; 4]; K] {
-        let mut sums = [[0.0; 4]; K];
-        for ((&i, &j), values) in self.rows.iter().zip(&self.cols).zip(&self.values) {
-            let (i, j) = (i as usize, j as usize);
-            let products = [d[i] * d[j], d[i] * v[j], d[i] * a[j], v[i] * v[j]];
-            for (sum, value) in sums.iter_mut().zip(values) {
-                for (s, p) in sum.iter_mut().zip(products) {
+    /// Each non-empty column's index with its rows and values.
+    fn by_column(&self) -> impl Iterator<Item = (usize, &[u32], &[[f64; K]])> {
+        let mut start = 0;
+        self.columns.iter().map(move |&(j, end)| {
+            let range = start..end as usize;
+            start = end as usize;
+            (j as usize, &self.rows[range.clone()], &self.values[range])
+        })
+    }
+
+    /// Aᵀx for each of the K matrices A, into the K consecutive length-n parts of `out`
+    /// (overwritten): the left factors of the forms xᵀA y = (Aᵀx)·y.
+    fn transposed_products(&self, x: &[f64], out: &mut [f64]) {
+        out.fill(0.0);
+        let n = out.len() / K;
+        for (j, rows, values) in self.by_column() {
+            let mut sums = [0.0; K];
+            for (&i, entry) in rows.iter().zip(values) {
+                let xi = x[i as usize];
+                for (s, value) in sums.iter_mut().zip(entry) {
+                    *s += value * xi;
+                }
+            }
+            for (l, s) in sums.into_iter().enumerate() {
+                out[l * n + j] = s;
+            }
+        }
+    }
+
+    /// xᵀA x for each of the K matrices A.
+    fn quadratic(&self, x: &[f64]) -> [f64; K] {
+        let mut sums = [0.0; K];
+        for (j, rows, values) in self.by_column() {
+            for (&i, entry) in rows.iter().zip(values) {
+                let p = x[i as usize] * x[j];
+                for (s, value) in sums.iter_mut().zip(entry) {
                     *s += value * p;
                 }
             }
@@ -111,8 +144,15 @@ pub struct Kinetics {
     /// h and dh/dt.
     pub relative_momentum: [f64; 3],
     pub relative_momentum_rate: [f64; 3],
-    /// ½ q̇ᵀ m q̇.
+    /// ½ q̇ᵀ m q̇ (0 unless asked for).
     pub relative_energy: f64,
+}
+
+/// Scratch of the forms' left factors M_ijᵀ q, Kd q and Kd q̇ (one allocation).
+#[derive(Clone, Debug)]
+pub struct Factors {
+    n: usize,
+    values: Vec<f64>,
 }
 
 pub fn mat_vec(a: &[[f64; 3]; 3], x: &[f64; 3]) -> [f64; 3] {
@@ -176,44 +216,72 @@ impl PlateInertia {
         }
     }
 
-    /// The kinetic quantities at (q, q̇, q̈) = (`d`, `v`, `a`); `moments` are the plate's load
-    /// vectors (`System::moments`).
-    pub fn kinetics(&self, sys: &System, d: &[f64], v: &[f64], a: &[f64]) -> Kinetics {
+    /// Scratch for [`PlateInertia::kinetics`] of a plate with `n` coordinates.
+    pub fn scratch(&self, n: usize) -> Factors {
+        Factors {
+            n,
+            values: vec![0.0; (9 + 12) * n],
+        }
+    }
+
+    /// The kinetic quantities at (q, q̇, q̈) = (`d`, `v`, `a`), with the scratch `f` from
+    /// [`PlateInertia::scratch`]; ½ q̇ᵀ m q̇ only `with_energy` (the loads do not need it).
+    /// `reuse`: `f` already holds the factors of this (q, q̇) (an input jump changes q̈ only),
+    /// so only the dot products are formed.
+    pub fn kinetics(
+        &self,
+        sys: &System,
+        f: &mut Factors,
+        [d, v, a]: [&[f64]; 3],
+        with_energy: bool,
+        reuse: bool,
+    ) -> Kinetics {
         let [[u, xu, yu], [ud, xud, yud], [udd, xudd, yudd]] = sys.moments.of([d, v, a]);
         let (mut u, mut xu, mut yu) = (u, xu, yu);
         let (mut ud, mut xud, mut yud) = (ud, xud, yud);
         let (mut udd, mut xudd, mut yudd) = (udd, xudd, yudd);
+        let n = f.n;
+        let (m_q, kd_part) = f.values.split_at_mut(9 * n);
         // Foreshortening: ∫ρ w G_c for the weight w ∈ {1, x, y} and c ∈ {1, 2}, with its first
-        // and second time derivatives (the Kd are symmetric).
-        // (The Kd are symmetric: q̇ᵀKd q = qᵀKd q̇.)
-        let kd_forms = self.kd.as_ref().map(|kd| kd.forms(d, v, a));
-        for (l, [qq, qv, qa, vv]) in kd_forms.into_iter().flatten().enumerate() {
-            let (g, g_rate, g_accel) = (0.5 * qq, qv, qa + vv);
-            let component = l / 3; // Kd1* act on u1, Kd2* on u2
-            let (m0, m1, m2) = match l % 3 {
-                0 => (&mut u, &mut ud, &mut udd),
-                1 => (&mut xu, &mut xud, &mut xudd),
-                _ => (&mut yu, &mut yud, &mut yudd),
-            };
-            m0[component] -= g;
-            m1[component] -= g_rate;
-            m2[component] -= g_accel;
+        // and second time derivatives, from the left factors Kd q and Kd q̇ (the Kd are
+        // symmetric: q̇ᵀKd q = qᵀKd q̇).
+        if let Some(kd) = &self.kd {
+            let (kd_q, kd_v) = kd_part.split_at_mut(6 * n);
+            if !reuse {
+                kd.transposed_products(d, kd_q);
+                kd.transposed_products(v, kd_v);
+            }
+            for l in 0..6 {
+                let (wq, wv) = (&kd_q[l * n..(l + 1) * n], &kd_v[l * n..(l + 1) * n]);
+                let (g, g_rate) = (0.5 * dot(wq, d), dot(wq, v));
+                let g_accel = dot(wq, a) + dot(wv, v);
+                let component = l / 3; // Kd1* act on u1, Kd2* on u2
+                let (m0, m1, m2) = match l % 3 {
+                    0 => (&mut u, &mut ud, &mut udd),
+                    1 => (&mut xu, &mut xud, &mut xudd),
+                    _ => (&mut yu, &mut yud, &mut yudd),
+                };
+                m0[component] -= g;
+                m1[component] -= g_rate;
+                m2[component] -= g_accel;
+            }
         }
-        // Π_ij = qᵀM_ij q, Π̇_ij = ∫ρ ũ_i ũ̇_j = qᵀ M_ij q̇, ∫ρ ũ_i ũ̈_j = qᵀ M_ij q̈, and
-        // ½ q̇ᵀ m q̇ = ½ Σ_i q̇ᵀ M_ii q̇.
-        let forms: [[f64; 4]; 9] = match &self.m {
-            MassBlocks::Merged(m) => m.forms(d, v, a),
-            MassBlocks::Separate(blocks) => std::array::from_fn(|k| blocks[k].forms(d, v, a)[0]),
-        };
+        // Π_ij = qᵀM_ij q, Π̇_ij = ∫ρ ũ_i ũ̇_j = qᵀ M_ij q̇ and ∫ρ ũ_i ũ̈_j = qᵀ M_ij q̈, from the
+        // left factors M_ijᵀ q.
+        match &self.m {
+            _ if reuse => {}
+            MassBlocks::Merged(m) => m.transposed_products(d, m_q),
+            MassBlocks::Separate(blocks) => {
+                for (block, out) in blocks.iter().zip(m_q.chunks_exact_mut(n)) {
+                    block.transposed_products(d, out);
+                }
+            }
+        }
         let (mut pi, mut pi_d, mut pi_dd) = ([[0.0; 3]; 3], [[0.0; 3]; 3], [[0.0; 3]; 3]);
-        let mut relative_energy = 0.0;
         for i in 0..3 {
             for j in 0..3 {
-                let [qq, qv, qa, vv] = forms[3 * i + j];
-                (pi[i][j], pi_d[i][j], pi_dd[i][j]) = (qq, qv, qa);
-                if i == j {
-                    relative_energy += 0.5 * vv;
-                }
+                let w = &m_q[(3 * i + j) * n..(3 * i + j + 1) * n];
+                (pi[i][j], pi_d[i][j], pi_dd[i][j]) = (dot(w, d), dot(w, v), dot(w, a));
             }
         }
         let pi_rate: [[f64; 3]; 3] =
@@ -236,8 +304,24 @@ impl PlateInertia {
             inertia_rate,
             relative_momentum: add3(p_cross(&xud, &yud), cross_moment(&pi_d)),
             relative_momentum_rate: add3(p_cross(&xudd, &yudd), cross_moment(&pi_dd)),
-            relative_energy,
+            relative_energy: if with_energy {
+                self.relative_energy(v)
+            } else {
+                0.0
+            },
         }
+    }
+
+    /// ½ q̇ᵀ m q̇ = ½ Σ_i q̇ᵀ M_ii q̇ at q̇ = `v`.
+    fn relative_energy(&self, v: &[f64]) -> f64 {
+        let diagonal = match &self.m {
+            MassBlocks::Merged(m) => {
+                let forms = m.quadratic(v);
+                [forms[0], forms[4], forms[8]]
+            }
+            MassBlocks::Separate(blocks) => std::array::from_fn(|i| blocks[4 * i].quadratic(v)[0]),
+        };
+        0.5 * diagonal.iter().sum::<f64>()
     }
 }
 
@@ -265,7 +349,8 @@ impl Kinetics {
         std::array::from_fn(|i| jw[i] + s_v[i] + self.relative_momentum[i])
     }
 
-    /// T = ½ m |v_p|² + v_p·(ω × (S + U)) + v_p·U̇ + ½ ωᵀJ'ω + ω·h + ½ q̇ᵀ m q̇.
+    /// T = ½ m |v_p|² + v_p·(ω × (S + U)) + v_p·U̇ + ½ ωᵀJ'ω + ω·h + ½ q̇ᵀ m q̇ (from
+    /// kinetics evaluated with the energy).
     pub fn kinetic_energy(&self, f: &FrameMotion) -> f64 {
         let v = &f.velocity;
         let w = &f.omega;
@@ -342,7 +427,8 @@ mod tests {
                 omega: [0.3, 1.1, -0.6],
                 ..Default::default()
             };
-            let kin = inertia.kinetics(&sys, &d, &v, &a);
+            let mut scratch = inertia.scratch(sys.n());
+            let kin = inertia.kinetics(&sys, &mut scratch, [&d, &v, &a], true, false);
             let t = |f: &FrameMotion| kin.kinetic_energy(f);
             let e = 1e-3;
             let gradient = |field: fn(&mut FrameMotion) -> &mut [f64; 3]| -> [f64; 3] {

@@ -33,10 +33,10 @@ use crate::hub::{HubMotion, cross};
 use crate::model::{DIVERGED_DEFLECTION, VALIDITY_DEFLECTION, build_system, internal_steps};
 use crate::mount::Mount;
 use crate::solver::linear::SparseLu;
-use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State};
+use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State, StepEnd};
 use crate::system::{Combination, System};
 use attitude::{Pose, RateSample, rotate};
-use kinetics::{FrameMotion, Kinetics, PlateInertia, mat_vec};
+use kinetics::{Factors, FrameMotion, Kinetics, PlateInertia, mat_vec};
 use nalgebra::{Matrix6, Vector6};
 pub use params::SpacecraftParams;
 use serde::{Deserialize, Serialize};
@@ -113,9 +113,17 @@ struct Wing {
     sys: System,
     solver: GeneralizedAlpha,
     inertia: PlateInertia,
+    /// Scratch of the kinetics' forms.
+    factors: Factors,
+    /// Whether `factors` hold those of `state`'s (q, q̇) (those of a jump's trial).
+    factors_of_state: bool,
     state: State,
     /// The state a trial of the current step reached.
     trial: State,
+    /// The step length whose end `trial` is, with what retargeting it needs (`None`: the
+    /// trial is not a step's end from `state`).
+    trial_step: Option<f64>,
+    end: StepEnd,
     backup: State,
 }
 
@@ -129,17 +137,65 @@ impl Wing {
         }
     }
 
-    fn kinetics_of(&self, trial: bool) -> Kinetics {
-        let st = if trial { &self.trial } else { &self.state };
-        self.inertia.kinetics(&self.sys, &st.d, &st.v, &st.a)
+    /// The kinetics of the current state, energy included.
+    fn kinetics_of(&self) -> Kinetics {
+        let st = &self.state;
+        let mut factors = self.factors.clone();
+        self.inertia
+            .kinetics(&self.sys, &mut factors, [&st.d, &st.v, &st.a], true, false)
     }
 
-    /// Loads on the hub (a components, about O) of the trial state at hub state `hub`.
-    fn trial_loads(&mut self, hub: &HubState) -> ([f64; 3], [f64; 3]) {
+    /// Loads on the hub (a components, about O) of the trial state at hub state `hub`; `jump`:
+    /// the trial has the state's q and q̇.
+    fn trial_loads(&mut self, hub: &HubState, jump: bool) -> ([f64; 3], [f64; 3]) {
         let motion_b = self.trial.hub;
         let frame = self.frame(hub, &motion_b);
-        let (f, m) = self.kinetics_of(true).loads(&frame);
+        let st = &self.trial;
+        let reuse = jump && self.factors_of_state;
+        let kinetics = self.inertia.kinetics(
+            &self.sys,
+            &mut self.factors,
+            [&st.d, &st.v, &st.a],
+            false,
+            reuse,
+        );
+        self.factors_of_state = jump;
+        let (f, m) = kinetics.loads(&frame);
         self.mount.wrench_to_hub(&f, &m)
+    }
+
+    /// The trial at the end of `trial` with the hub motion `motion_b` there: a step's end
+    /// moved there when the trial already is one, else a fresh step or jump from the state.
+    fn advance_trial(&mut self, trial: &Trial, motion_b: &HubMotion) -> Result<()> {
+        match trial {
+            Trial::Step { dt, .. } if self.trial_step == Some(*dt) => self.solver.retarget(
+                &self.sys,
+                &self.state,
+                &mut self.trial,
+                &mut self.end,
+                motion_b,
+            ),
+            Trial::Step { dt, .. } => {
+                self.trial.clone_from(&self.state);
+                self.trial_step = None;
+                self.solver
+                    .step(&self.sys, &mut self.trial, *dt, motion_b)?;
+                self.solver.keep_end(&mut self.end);
+                self.trial_step = Some(*dt);
+                Ok(())
+            }
+            Trial::Jump { .. } => {
+                self.trial.clone_from(&self.state);
+                self.trial_step = None;
+                self.solver.change_hub(&self.sys, &mut self.trial, motion_b)
+            }
+        }
+    }
+
+    /// The state changed (a step or jump taken, a restore): no trial is based on it.
+    fn state_changed(&mut self) {
+        self.trial_step = None;
+        self.factors_of_state = false;
     }
 }
 
@@ -167,6 +223,8 @@ pub struct Stats {
     pub steps: u64,
     pub newton_iterations: u64,
     pub jacobians: u64,
+    /// Evaluations of the hub's residual, of steps and of jumps.
+    pub residuals: [u64; 2],
 }
 
 /// Everything the spacecraft reports.
@@ -253,13 +311,18 @@ impl Spacecraft {
             let sys = build_system(&plate)?;
             let solver = GeneralizedAlpha::new(&sys, scheme)?;
             let inertia = PlateInertia::new(&sys);
+            let factors = inertia.scratch(sys.n());
             let state = State::at_rest(sys.n(), 0.0, HubMotion::default());
             wings.push(Wing {
                 mount: Mount::of_params(&plate),
                 sys,
                 solver,
                 inertia,
+                factors,
+                factors_of_state: false,
                 trial: state.clone(),
+                trial_step: None,
+                end: StepEnd::default(),
                 backup: state.clone(),
                 state,
             });
@@ -373,6 +436,7 @@ impl Spacecraft {
         for ((st, memo), wing) in snap.plates.iter().zip(&mut self.wings) {
             wing.solver.restore_memo(&wing.sys, memo)?;
             wing.state.clone_from(st);
+            wing.state_changed();
         }
         self.hub = snap.hub;
         self.loads = snap.loads;
@@ -411,6 +475,7 @@ impl Spacecraft {
             wing.solver.consistent_acceleration(&wing.sys, &mut st)?;
             wing.solver.forget_factors();
             wing.state = st;
+            wing.state_changed();
         }
         self.jacobian_inverse = [None; 2];
         self.previous_accelerations = None;
@@ -447,6 +512,7 @@ impl Spacecraft {
         self.set_accelerations(&y);
         for wing in &mut self.wings {
             std::mem::swap(&mut wing.state, &mut wing.trial);
+            wing.state_changed();
         }
         self.loads = *loads;
         Ok(())
@@ -490,23 +556,15 @@ impl Spacecraft {
     /// and the size of the terms it sums (for its round-off); every plate's trial state is
     /// left at that end.
     fn residual(&mut self, trial: &Trial, y: &Vector6<f64>) -> Result<(Vector6<f64>, f64)> {
+        self.stats.residuals[trial.kind()] += 1;
         let hub = self.trial_hub(trial, y);
         let motion = hub.motion();
         let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
+        let jump = matches!(trial, Trial::Jump { .. });
         for wing in &mut self.wings {
             let motion_b = wing.mount.to_plate(&motion);
-            wing.trial.clone_from(&wing.state);
-            match trial {
-                Trial::Step { dt, .. } => {
-                    wing.solver
-                        .step(&wing.sys, &mut wing.trial, *dt, &motion_b)?
-                }
-                Trial::Jump { .. } => {
-                    wing.solver
-                        .change_hub(&wing.sys, &mut wing.trial, &motion_b)?
-                }
-            }
-            let (f, m) = wing.trial_loads(&hub);
+            wing.advance_trial(trial, &motion_b)?;
+            let (f, m) = wing.trial_loads(&hub, jump);
             for i in 0..3 {
                 force[i] += f[i];
                 moment[i] += m[i];
@@ -624,6 +682,7 @@ impl Spacecraft {
                 self.hub = self.backup;
                 for w in &mut self.wings {
                     w.state.clone_from(&w.backup);
+                    w.state_changed();
                 }
                 return Err(e);
             }
@@ -650,6 +709,7 @@ impl Spacecraft {
         self.hub = next;
         for wing in &mut self.wings {
             std::mem::swap(&mut wing.state, &mut wing.trial);
+            wing.state_changed();
         }
         self.stats.steps += 1;
         Ok(())
@@ -715,7 +775,7 @@ impl Spacecraft {
         for (k, wing) in self.wings.iter().enumerate() {
             let motion_b = wing.mount.to_plate(&motion);
             let frame = wing.frame(&hub, &motion_b);
-            let kin = wing.kinetics_of(false);
+            let kin = wing.kinetics_of();
             let pk = kin.linear_momentum(&frame);
             let hk = kin.angular_momentum(&frame);
             // The momenta move to the hub as a wrench does: P_a = C P, H_O = C H + r × P_a.
