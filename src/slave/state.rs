@@ -233,8 +233,10 @@ pub mod blob {
     /// FlexPlate's magic.
     pub const MAGIC: &[u8; 8] = <Plate as Model>::MAGIC;
     /// 2: FactorMemo counts steps and sweeps; 3: and held sweeps; 4: the integrator's State
-    /// gains a field, and a state restores into an instance of other parameters.
-    pub const VERSION: u32 = 5;
+    /// gains a field, and a state restores into an instance of other parameters; 5: the
+    /// gyroscopic velocity's d₋ and h₋; 6: FlexSpacecraft's Newton keeps its predictor's
+    /// last change and the residual it left.
+    pub const VERSION: u32 = 6;
 
     /// Bytes before the payload of a FlexPlate state.
     pub const HEADER_LEN: usize = 8 + 4 + 4 + <Plate as Model>::GUID.len() + 8;

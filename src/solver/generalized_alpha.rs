@@ -781,7 +781,7 @@ mod tests {
         Scheme::new(crate::variables::SPECTRAL_RADIUS_DEFAULT)
     }
 
-    fn system() -> System {
+    pub(super) fn system() -> System {
         let p = Params {
             n_elements_length: 4,
             n_elements_width: 2,
@@ -791,7 +791,11 @@ mod tests {
     }
 
     /// A deformed, moving state whose acceleration is consistent at `hub`.
-    fn moving_state(sys: &System, solver: &mut GeneralizedAlpha, hub: HubMotion) -> State {
+    pub(super) fn moving_state(
+        sys: &System,
+        solver: &mut GeneralizedAlpha,
+        hub: HubMotion,
+    ) -> State {
         let n = sys.n();
         let mut st = State::at_rest(n, 0.0, hub);
         for i in 0..n {

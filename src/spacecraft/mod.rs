@@ -13,15 +13,27 @@
 //!
 //! Time stepping: each internal step is one implicit step of the whole system. The plates take
 //! their generalized-α step (FlexPlate's [`GeneralizedAlpha`], its factor reuse and the
-//! Coriolis-exact damping weight) towards the hub motion at the step's end; the hub's
-//! velocities take the same generalized-α step (Newmark updates of its own acceleration
-//! variable, balance (1 − α_m) ã₊ + α_m ã = (1 − α_f) ξ̇₊ + α_f ξ̇ with ξ = (v, ω)), and the
-//! hub's accelerations at the step's end ξ̇₊ are found by Newton's method such that the hub
-//! equations hold there with the plates' consistent accelerations. The Jacobian (6 × 6) is
-//! made by differences, kept and Broyden-updated while it converges fast; a jump of the
-//! inputs (the accelerations of hub and plates jump together, the same balance at the
-//! instant) has its own, since there the plates respond through m⁻¹, not S⁻¹. The attitude and
-//! position follow by kinematics ([`attitude`]).
+//! gyroscopic velocity on displacement differences) towards the hub motion at the step's end;
+//! the hub's velocities take the same generalized-α step (Newmark updates of its own
+//! acceleration variable, balance (1 − α_m) ã₊ + α_m ã = (1 − α_f) ξ̇₊ + α_f ξ̇ with
+//! ξ = (v, ω)), and the hub's accelerations at the step's end ξ̇₊ are found by Newton's method
+//! such that the hub equations hold there with the plates' consistent accelerations.
+//!
+//! What makes the iteration cheap:
+//! - Only its first evaluation takes the plates' step; the others move that step's end to the
+//!   new hub motion ([`GeneralizedAlpha::retarget`]: one pass over the hub terms and a solve
+//!   on the kept factors, refined to the step's own tolerance).
+//! - The predictor is the last step's change of the accelerations (an input jump at the
+//!   step's start is not extrapolated), and an iterate is kept once the correction it asks
+//!   for is below [`NEWTON_TOL`] of the step's change, so no evaluation only confirms.
+//! - The Jacobian (6 × 6) is made by differences, kept and Broyden-updated while it converges
+//!   fast; an input jump (the accelerations of hub and plates jump together, the same balance
+//!   at the instant) has its own, since there the plates respond through m⁻¹, not S⁻¹. A
+//!   jump's first residual is the one left less the loads' change: no evaluation.
+//! - The kinetics' quadratic forms come from left factors (M_ijᵀq, Kd q, Kd q̇) and dot
+//!   products; over a jump, which changes q̈ only, the factors are kept.
+//!
+//! The attitude and position follow by kinematics ([`attitude`]).
 
 pub mod attitude;
 pub mod kinetics;
@@ -192,11 +204,35 @@ impl Wing {
         }
     }
 
+    fn trial_copy(&self) -> TrialCopy {
+        TrialCopy {
+            trial: self.trial.clone(),
+            step: self.trial_step,
+            end: self.end.clone(),
+            factors_of_state: self.factors_of_state,
+        }
+    }
+
+    fn restore_trial(&mut self, copy: &TrialCopy) {
+        self.trial.clone_from(&copy.trial);
+        self.trial_step = copy.step;
+        self.end.clone_from(&copy.end);
+        self.factors_of_state = copy.factors_of_state;
+    }
+
     /// The state changed (a step or jump taken, a restore): no trial is based on it.
     fn state_changed(&mut self) {
         self.trial_step = None;
         self.factors_of_state = false;
     }
+}
+
+/// A wing's trial and what it rests on, kept over a Jacobian's evaluations.
+struct TrialCopy {
+    trial: State,
+    step: Option<f64>,
+    end: StepEnd,
+    factors_of_state: bool,
 }
 
 /// What a Newton evaluation advances: a step of length `dt` to the loads `loads` at its end,
@@ -260,15 +296,22 @@ pub struct SpacecraftSnapshot {
     /// The Newton Jacobians' inverses (steps, jumps; column-major), kept so that a restored
     /// run replays bit for bit.
     pub jacobian_inverse: [Option<Vec<f64>>; 2],
-    /// The predictor's last accelerations and step.
-    pub previous_accelerations: Option<([f64; 6], f64)>,
+    /// The predictor's slope: the accelerations' change over the last internal step and
+    /// its length.
+    pub previous_change: Option<([f64; 6], f64)>,
+    /// The hub residual left at the accepted state and the size of its terms.
+    pub residual_left: Option<([f64; 6], f64)>,
     pub warned_deflection: bool,
 }
 
-/// Newton's tolerance on the hub accelerations, relative to their size: the residual left
-/// is then about 1e-4 of it (the iteration contracts by about 1e-4), far below what would
-/// show in the momenta.
-const NEWTON_TOL: f64 = 1e-9;
+/// Newton's tolerance on the hub accelerations, relative to their change over the step (or
+/// the input jump): an error δ of the accelerations moves the velocities by γhδ, a small
+/// fraction of the step's truncation error. 1e-6 (the plates' SOLVE_TOL) left an error floor
+/// in the free system's energy at 5 ms (the drift's order 1.60 from 10 to 5 ms instead of
+/// 2.3); 1e-7 keeps the second order down to 1 ms at 25 % more evaluations than 1e-6. Never
+/// below `NEWTON_FLOOR` of the accelerations (a held steady motion does not change them).
+const NEWTON_TOL: f64 = 1e-7;
+const NEWTON_FLOOR: f64 = 1e-12;
 /// Broyden updates only from residual changes above this fraction of the residual's terms
 /// (below it the plates' refinement tolerance, 1e-6 of a step's change, is what changed).
 const BROYDEN_FLOOR: f64 = 1e-9;
@@ -291,9 +334,13 @@ pub struct Spacecraft {
     /// the plates respond to the hub over a step through S⁻¹, at a jump through m⁻¹), kept
     /// between calls.
     jacobian_inverse: [Option<Matrix6<f64>>; 2],
-    /// The accelerations at the start of the last internal step and its length (the
-    /// predictor's slope; `None` before the first step).
-    previous_accelerations: Option<(Vector6<f64>, f64)>,
+    /// The accelerations' change over the last internal step (input jumps excluded) and its
+    /// length: the predictor's slope (`None` before the first step).
+    previous_change: Option<(Vector6<f64>, f64)>,
+    /// The hub residual at the accepted state, within Newton's tolerance of zero, and the
+    /// size of its terms: an input jump's residual before anything moves is this less the
+    /// change of the loads, so it costs no evaluation (`None` after a start).
+    residual_left: Option<(Vector6<f64>, f64)>,
     warned_deflection: bool,
     warnings: Vec<String>,
     pub stats: Stats,
@@ -336,7 +383,8 @@ impl Spacecraft {
             loads: ExternalLoads::default(),
             rates: ExternalLoads::default(),
             jacobian_inverse: [None; 2],
-            previous_accelerations: None,
+            previous_change: None,
+            residual_left: None,
             warned_deflection: false,
             warnings: Vec::new(),
             stats: Stats::default(),
@@ -389,9 +437,12 @@ impl Spacecraft {
             jacobian_inverse: self
                 .jacobian_inverse
                 .map(|j| j.map(|j| j.as_slice().to_vec())),
-            previous_accelerations: self
-                .previous_accelerations
+            previous_change: self
+                .previous_change
                 .map(|(y, h)| (std::array::from_fn(|i| y[i]), h)),
+            residual_left: self
+                .residual_left
+                .map(|(r, scale)| (std::array::from_fn(|i| r[i]), scale)),
             warned_deflection: self.warned_deflection,
         }
     }
@@ -442,9 +493,12 @@ impl Spacecraft {
         self.loads = snap.loads;
         self.rates = snap.rates;
         self.jacobian_inverse = jacobian;
-        self.previous_accelerations = snap
-            .previous_accelerations
+        self.previous_change = snap
+            .previous_change
             .map(|(y, h)| (Vector6::from_column_slice(&y), h));
+        self.residual_left = snap
+            .residual_left
+            .map(|(r, scale)| (Vector6::from_column_slice(&r), scale));
         self.warned_deflection = snap.warned_deflection;
         Ok(())
     }
@@ -478,7 +532,8 @@ impl Spacecraft {
             wing.state_changed();
         }
         self.jacobian_inverse = [None; 2];
-        self.previous_accelerations = None;
+        self.previous_change = None;
+        self.residual_left = None;
         self.warned_deflection = false;
         self.rates = ExternalLoads::default();
         self.loads = ExternalLoads::default();
@@ -504,7 +559,21 @@ impl Spacecraft {
 
     fn jump_to(&mut self, loads: &ExternalLoads) -> Result<()> {
         let before = self.hub.accelerations();
-        let y = self.newton(Trial::Jump { loads: *loads }, before)?;
+        // Before anything moves the residual is the one left less the loads' change.
+        let start = self.residual_left.map(|(r, scale)| {
+            let change = Vector6::from_iterator(
+                (0..3)
+                    .map(|i| loads.force[i] - self.loads.force[i])
+                    .chain((0..3).map(|i| loads.torque[i] - self.loads.torque[i])),
+            );
+            let size = change.iter().map(|c| c.abs()).sum::<f64>();
+            (r - change, scale + size)
+        });
+        let (y, moved) = self.newton(Trial::Jump { loads: *loads }, before, before, start)?;
+        if !moved {
+            self.loads = *loads; // the change is below the tolerance
+            return Ok(());
+        }
         let jump = y - before;
         for i in 0..6 {
             self.hub.alpha_variable[i] += jump[i];
@@ -593,7 +662,8 @@ impl Spacecraft {
         Ok((r, scale))
     }
 
-    /// The Jacobian ∂R/∂y at `y` by forward differences, inverted.
+    /// The Jacobian ∂R/∂y at `y` by forward differences, inverted. The plates' trials are
+    /// left as they were (the state at `y`, if they held it).
     fn jacobian_at(
         &mut self,
         trial: &Trial,
@@ -601,28 +671,57 @@ impl Spacecraft {
         r: &Vector6<f64>,
     ) -> Result<Matrix6<f64>> {
         self.stats.jacobians += 1;
+        let kept: Vec<_> = self.wings.iter().map(Wing::trial_copy).collect();
         let mut jac = Matrix6::zeros();
         let scale = 1e-3 * (1.0 + y.amax());
-        for k in 0..6 {
-            let mut yk = *y;
-            yk[k] += scale;
-            let (rk, _) = self.residual(trial, &yk)?;
-            jac.set_column(k, &((rk - r) / scale));
-        }
+        let mut columns = || -> Result<()> {
+            for k in 0..6 {
+                let mut yk = *y;
+                yk[k] += scale;
+                let (rk, _) = self.residual(trial, &yk)?;
+                jac.set_column(k, &((rk - r) / scale));
+                // Each column from the same trial, so that no solve error accumulates.
+                for (wing, copy) in self.wings.iter_mut().zip(&kept) {
+                    wing.restore_trial(copy);
+                }
+            }
+            Ok(())
+        };
+        columns()?;
         jac.try_inverse()
             .ok_or_else(|| Error::Singular("the hub's Newton Jacobian is singular".into()))
     }
 
-    /// Solves the hub's equations at the end of `trial` for its accelerations, from `y0`.
-    fn newton(&mut self, trial: Trial, y0: Vector6<f64>) -> Result<Vector6<f64>> {
+    /// Solves the hub's equations at the end of `trial` for its accelerations, from `y0`, to
+    /// [`NEWTON_TOL`] of their change from `reference` (the accelerations before the jump or
+    /// at the start of the step). The last state evaluated is kept once the correction it
+    /// asks for is below the tolerance, so that no evaluation only confirms convergence.
+    /// `start`: the residual at `y0` and its size when known without an evaluation. Returns
+    /// the accelerations and whether the plates' trials hold their state (false: `y0` was
+    /// accepted as it was, without an evaluation).
+    fn newton(
+        &mut self,
+        trial: Trial,
+        y0: Vector6<f64>,
+        reference: Vector6<f64>,
+        start: Option<(Vector6<f64>, f64)>,
+    ) -> Result<(Vector6<f64>, bool)> {
         let mut y = y0;
-        let (mut r, mut scale) = self.residual(&trial, &y)?;
-        if r.amax() <= ROUND_OFF * scale {
-            return Ok(y); // already consistent (a jump to the same loads, a start at rest)
-        }
+        let mut moved = start.is_none();
+        let (mut r, mut scale) = match start {
+            Some(known) => known,
+            None => self.residual(&trial, &y)?,
+        };
+        let accept = |sc: &mut Self, y, r, scale, moved| {
+            sc.residual_left = Some((r, scale));
+            Ok((y, moved))
+        };
         let mut last_correction = f64::INFINITY;
         let mut renewed = false;
         for iteration in 0..MAX_ITERATIONS {
+            if r.amax() <= ROUND_OFF * scale {
+                return accept(self, y, r, scale, moved); // consistent to round-off
+            }
             let kind = trial.kind();
             if self.jacobian_inverse[kind].is_none() {
                 self.jacobian_inverse[kind] = Some(self.jacobian_at(&trial, &y, &r)?);
@@ -630,9 +729,24 @@ impl Spacecraft {
             }
             let inverse = self.jacobian_inverse[kind].expect("set above");
             let correction = -(inverse * r);
+            let size = correction.amax();
+            if !size.is_finite() {
+                break;
+            }
+            let tolerance = (NEWTON_TOL * (y - reference).amax()).max(NEWTON_FLOOR * y.amax());
+            if size <= tolerance {
+                return accept(self, y, r, scale, moved);
+            }
+            if size > SLOW_CONTRACTION * last_correction && !renewed && iteration > 0 {
+                // The kept Jacobian has drifted: renew it here instead of stepping on it.
+                self.jacobian_inverse[kind] = None;
+                renewed = true;
+                continue;
+            }
             y += correction;
             let before = r;
             (r, scale) = self.residual(&trial, &y)?;
+            moved = true;
             self.stats.newton_iterations += 1;
             // Broyden's update of the inverse (the "good" one): the secant condition on this
             // iteration's step, so the kept Jacobian follows the slowly changing system and
@@ -645,17 +759,6 @@ impl Spacecraft {
                 let update =
                     (correction - h_change) * (correction.transpose() * inverse) / denominator;
                 self.jacobian_inverse[kind] = Some(inverse + update);
-            }
-            let size = correction.amax();
-            if !size.is_finite() {
-                break;
-            }
-            if size <= NEWTON_TOL * y.amax() || r.amax() <= ROUND_OFF * scale {
-                return Ok(y);
-            }
-            let slow = size > SLOW_CONTRACTION * last_correction;
-            if slow && !renewed && iteration > 0 {
-                self.jacobian_inverse[kind] = None;
             }
             last_correction = size;
         }
@@ -694,15 +797,15 @@ impl Spacecraft {
 
     fn internal_step(&mut self, dt: f64, loads: ExternalLoads) -> Result<()> {
         let trial = Trial::Step { dt, loads };
-        // Predictor: the accelerations extrapolated linearly from the start of the last step
-        // (after any jump there) to the start of this one (after its jump).
+        // Predictor: the last step's change of the accelerations, scaled to this step (not
+        // the change between the steps' starts: the input jump there does not go on).
         let now = self.hub.accelerations();
-        let predicted = match self.previous_accelerations {
-            Some((before, h_before)) if h_before > 0.0 => now + (now - before) * (dt / h_before),
+        let predicted = match self.previous_change {
+            Some((change, h_before)) if h_before > 0.0 => now + change * (dt / h_before),
             _ => now,
         };
-        let y = self.newton(trial, predicted)?;
-        self.previous_accelerations = Some((now, dt));
+        let (y, _) = self.newton(trial, predicted, now, None)?;
+        self.previous_change = Some((y - now, dt));
         let start = self.hub.rates();
         let mut next = self.trial_hub(&trial, &y);
         next.pose = self.hub.pose.advanced(dt, &start, &next.rates());

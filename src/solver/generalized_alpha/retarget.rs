@@ -181,3 +181,94 @@ impl GeneralizedAlpha {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::tests::{moving_state, system};
+    use super::*;
+    use crate::discrete::dot;
+
+    fn norm_inf(x: &[f64]) -> f64 {
+        x.iter().fold(0.0, |m, v| m.max(v.abs()))
+    }
+
+    /// The largest difference of (d, v, a) between `a` and `b`, relative to each field's size.
+    fn worst(a: &State, b: &State) -> f64 {
+        [
+            (&a.d, &b.d),
+            (&a.v, &b.v),
+            (&a.a, &b.a),
+            (&a.a_alpha, &b.a_alpha),
+        ]
+        .iter()
+        .map(|(x, y)| {
+            let diff: Vec<f64> = x.iter().zip(y.iter()).map(|(p, q)| p - q).collect();
+            norm_inf(&diff) / norm_inf(y)
+        })
+        .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn a_retargeted_step_is_the_step_taken_to_its_new_end() {
+        // From a moving state, a step to u₀ moved to u₁ against a fresh solver's step to u₁,
+        // for ρ∞ = 0.7 (gyroscopic excess) and 1, from a spinning end and from one without
+        // spin (where the excess is formed afterwards), twice in a row. Agreement to the
+        // solve tolerance, far below the change the move makes.
+        let sys = system();
+        let start_hub = HubMotion {
+            omega: [0.2, 3.0, -0.4],
+            domega: [0.1, 2.0, 0.3],
+            accel: [0.5, -0.1, 0.2],
+        };
+        let spinning = HubMotion {
+            omega: [0.25, 3.02, -0.41],
+            domega: [0.12, 1.9, 0.31],
+            accel: [0.52, -0.1, 0.19],
+        };
+        let still = HubMotion {
+            omega: [0.0; 3],
+            ..spinning
+        };
+        let targets = [
+            HubMotion {
+                omega: [0.26, 3.05, -0.40],
+                domega: [0.15, 2.2, 0.28],
+                accel: [0.5, -0.08, 0.22],
+            },
+            HubMotion {
+                omega: [0.24, 3.04, -0.42],
+                domega: [0.11, 2.1, 0.33],
+                accel: [0.49, -0.11, 0.2],
+            },
+        ];
+        for rho in [0.7, 1.0] {
+            for first in [spinning, still] {
+                let mut solver = GeneralizedAlpha::new(&sys, Scheme::new(rho)).unwrap();
+                let mut start = moving_state(&sys, &mut solver, start_hub);
+                start.h_prev = 0.01;
+                start.d_prev = start.d.iter().map(|d| 0.99 * d).collect();
+                let mut end = StepEnd::default();
+                let mut moved = start.clone();
+                solver.step(&sys, &mut moved, 0.01, &first).unwrap();
+                solver.keep_end(&mut end);
+                for target in &targets {
+                    let before = moved.clone();
+                    solver
+                        .retarget(&sys, &start, &mut moved, &mut end, target)
+                        .unwrap();
+                    let mut fresh_solver = GeneralizedAlpha::new(&sys, Scheme::new(rho)).unwrap();
+                    let mut fresh = start.clone();
+                    fresh_solver.step(&sys, &mut fresh, 0.01, target).unwrap();
+                    let (error, change) = (worst(&moved, &fresh), worst(&before, &fresh));
+                    assert!(
+                        error < 1e-6 && error < 1e-3 * change,
+                        "rho {rho}, from {:?}: error {error:e}, change {change:e}",
+                        first.omega
+                    );
+                    assert_eq!(moved.hub, *target);
+                    assert!(dot(&moved.d, &moved.d) > 0.0);
+                }
+            }
+        }
+    }
+}
