@@ -25,6 +25,7 @@
 
 pub mod attitude;
 pub mod kinetics;
+pub mod linear;
 pub mod params;
 
 use crate::discrete::dot;
