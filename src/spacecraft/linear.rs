@@ -215,7 +215,8 @@ impl Equations {
         let mut rows = vec![0.0; n];
         w.sys.load_into(&motion_b, &mut rows);
         rows.iter_mut().for_each(|r| *r = -*r);
-        w.sys.mul_add_into(&motion_b, Combination::MASS, qdd, &mut rows);
+        w.sys
+            .mul_add_into(&motion_b, Combination::MASS, qdd, &mut rows);
         w.sys
             .mul_add_into(&motion_b, Combination::DAMPING, qd, &mut rows);
         w.sys
@@ -248,10 +249,13 @@ impl Equations {
         let hub = HubPoint::of(z, zd);
         let ws = self.params.omega_start;
         let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
+        // The terms' size includes each plate's loads: they may cancel in the sum.
+        let mut scale: f64 = 0.0;
         for t in terms {
             for i in 0..3 {
                 force[i] += t.force[i];
                 moment[i] += t.moment[i];
+                scale = scale.max(t.force[i].abs()).max(t.moment[i].abs());
             }
         }
         let j = &self.params.hub_inertia;
@@ -259,7 +263,6 @@ impl Equations {
         let w_jw = cross(&hub.omega, &mat_vec(j, &hub.omega));
         let ws_theta = cross(&ws, &hub.theta);
         let mut out = vec![0.0; self.size() + self.n_outputs()];
-        let mut scale: f64 = 0.0;
         for i in 0..3 {
             out[i] = hub.dtheta[i] - (hub.omega[i] - ws[i]) + ws_theta[i];
             let forces = [self.params.hub_mass * a0[i], u.force[i], force[i]];
@@ -392,9 +395,7 @@ impl SpacecraftLinearModel {
         let no_loads = ExternalLoads::default();
         let base = eq.all_terms(&z_s, &zd_s);
         let (at_steady, scale) = eq.combine(&z_s, &zd_s, &no_loads, &base);
-        let steady_residual = at_steady[3..HUB]
-            .iter()
-            .fold(0.0f64, |m, r| m.max(r.abs()))
+        let steady_residual = at_steady[3..HUB].iter().fold(0.0f64, |m, r| m.max(r.abs()))
             / scale.max(f64::MIN_POSITIVE);
         if steady_residual > STEADY_TOLERANCE {
             return Err(Error::Singular(format!(
@@ -404,7 +405,10 @@ impl SpacecraftLinearModel {
                 params.omega_start
             )));
         }
-        let ws_size = params.omega_start.iter().fold(1.0f64, |m, w| m.max(w.abs()));
+        let ws_size = params
+            .omega_start
+            .iter()
+            .fold(1.0f64, |m, w| m.max(w.abs()));
         let h = STEP * step_scale;
         // Jacobians of [R; y] by columns.
         let column = |j: usize, rates: bool| {
@@ -443,9 +447,14 @@ impl SpacecraftLinearModel {
         }
         let e = jzd.rows(0, size).into_owned();
         let lu = e.lu();
-        let singular = || Error::Singular("linear model: the system's mass matrix is singular".into());
-        let a = -lu.solve(&jz.rows(0, size).into_owned()).ok_or_else(singular)?;
-        let b = -lu.solve(&ju.rows(0, size).into_owned()).ok_or_else(singular)?;
+        let singular =
+            || Error::Singular("linear model: the system's mass matrix is singular".into());
+        let a = -lu
+            .solve(&jz.rows(0, size).into_owned())
+            .ok_or_else(singular)?;
+        let b = -lu
+            .solve(&ju.rows(0, size).into_owned())
+            .ok_or_else(singular)?;
         let y_zd = jzd.rows(size, p).into_owned();
         let c = jz.rows(size, p) + &y_zd * &a;
         let d = ju.rows(size, p) + &y_zd * &b;
