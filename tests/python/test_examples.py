@@ -175,3 +175,26 @@ def test_flex_spacecraft_quick(spacecraft_fmu_path, tmp_path):
         s = read_csv(tmp_path / f"flex_spacecraft_slew_{ms}ms.csv")
         errs[ms] = np.max(np.abs(s["attitude_error"]))
     assert abs(errs["10"] / errs["5"] - 1.0) < 0.2, errs
+
+
+def test_spacecraft_linear_quick(spacecraft_fmu_path, tmp_path):
+    out = run_example("spacecraft_linear.py", "--fmu", spacecraft_fmu_path, "--out", str(tmp_path))
+    d = read_csv(tmp_path / "spacecraft_linear_bode.csv")
+    w = d["w"]
+    # Far below the wings' first pair the rest curve is the rigid body's 1/(J s), J = 5 + two
+    # wings of rho W L^3 / 3 (7.5 kg m^2).
+    low = w < 1.0
+    assert np.max(np.abs(d["abs_rest"][low] * w[low] * 7.5 - 1.0)) < 1e-3
+    # The first zero at rest is the plate's clamped frequency (SPEC §4, lambda = 3.4392).
+    rest = [line for line in out.splitlines() if line.startswith("rest:")][0]
+    first_zero = float(rest.split("zeros of torque_2->omega_2 [")[1].split(",")[0])
+    assert abs(first_zero / first_frequency() - 1.0) < 2e-3, rest
+    # The poles against the FMU's free response at the spin: nutation (few periods in the
+    # quick run, zero crossings) and the wings' antisymmetric bending (generalized-alpha's
+    # period error at 1 ms internal steps, ~2e-5).
+    for line in out.splitlines():
+        if line.startswith("FMU at"):
+            e = abs(float(line.rsplit("(", 1)[1].rstrip(")")))
+            assert e < (2e-3 if "nutation" in line else 2e-4), line
+    assert sum(line.startswith("FMU at") for line in out.splitlines()) == 2
+    assert (tmp_path / "spacecraft_linear.png").stat().st_size > 10_000
