@@ -13,8 +13,9 @@ the paper's plates as wings along ±a1 on FlexSpacecraft's default hub (50 kg, 5
   present model has, and turns the rigid body's 1/(J s) into the nutation pole pair
   s/(J (s² + ω_n²)). At Ω = 3 rad/s (Ω/ω_1 = 0.24) the first pair moves up by 3 %.
 - The poles against a time response: the FlexSpacecraft FMU (fmpy) at the same spin after a
-  short torque_2 pulse; the frequencies of omega_1 (nutation) and of tip_u3_1 − tip_u3_2 (the
-  wings' antisymmetric bending) from zero crossings, beside the nearest poles.
+  short torque_2 pulse; the frequencies of omega_1 (nutation, a least-squares sine fit) and of
+  tip_u3_1 − tip_u3_2 (the wings' antisymmetric bending, the windowed spectral peak), beside
+  the nearest poles.
 
 Writes spacecraft_linear_bode.csv, spacecraft_linear_check.txt and spacecraft_linear.png to
 --out (default results/); `--quick` uses 4×2 plates and a shorter run (smoke tests).
@@ -135,6 +136,17 @@ def spectral_peak(t, x, guess, span):
     return res.x
 
 
+def fitted_frequency(t, x, guess):
+    """The frequency [rad/s] of the least-squares fit c + a sin(w t) + b cos(w t) (for a
+    record of a few periods, where zero crossings feel every faster wiggle)."""
+    from scipy.optimize import curve_fit
+    def model(t, w, a, b, c):
+        return c + a * np.sin(w * t) + b * np.cos(w * t)
+    amp = np.max(np.abs(x))
+    (w, *_), _ = curve_fit(model, t, x, p0=[guess, amp, amp, 0.0])
+    return w
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--fmu", default=DEFAULT_FMU)
@@ -166,16 +178,21 @@ def main(argv=None):
     t_end = 25.0 if args.quick else 45.0
     r = fmu_pulse_response(args.fmu, SPIN, mesh, t_end)
     t, after = r[:, 0], r[:, 0] > PULSE[1] + 0.5
-    nutation = zero_crossing_frequency(t[after], r[after, 1])
+    nutation = fitted_frequency(t[after], r[after, 1],
+                                zero_crossing_frequency(t[after], r[after, 1]))
     tips = r[after, 3] - r[after, 4]
     flap = spectral_peak(t[after], tips, zero_crossing_frequency(t[after], tips), 0.5)
     p = poles(models["present"])
     checks = {}
-    for name, measured in (("nutation (zero crossings)", nutation),
+    for name, measured in (("nutation (sine fit)", nutation),
                            ("antisymmetric bending (spectral peak)", flap)):
         pole = p[np.argmin(np.abs(p - measured))]
         checks[name] = (measured, pole)
         lines.append(f"FMU at {SPIN} rad/s about a3, {name}: {measured:.5f} rad/s, nearest pole {pole:.5f} ({measured / pole - 1:+.2e})")
+    with open(os.path.join(args.out, "spacecraft_linear_fmu.csv"), "w", newline="") as f:
+        wr = csv.writer(f)
+        wr.writerow(["time", "omega_1", "omega_2", "tip_u3_1", "tip_u3_2"])
+        wr.writerows(r.tolist())
     with open(os.path.join(args.out, "spacecraft_linear_check.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
@@ -201,7 +218,7 @@ def main(argv=None):
     ax[2].plot(t, 1e3 * (r[:, 3] - r[:, 4]), lw=0.6, label="tip_u3_1 − tip_u3_2 [mm]")
     ax[2].plot(t, 1e4 * r[:, 1], label="omega_1 [1e-4 rad/s]")
     ax[2].set(xlabel="t [s]", title=f"FMU after a torque_2 pulse at Ω = {SPIN:g} rad/s\n"
-              f"nutation {nutation:.4f} (pole {checks['nutation (zero crossings)'][1]:.4f}), "
+              f"nutation {nutation:.4f} (pole {checks['nutation (sine fit)'][1]:.4f}), "
               f"bending {flap:.3f} (pole {checks['antisymmetric bending (spectral peak)'][1]:.3f}) rad/s")
     ax[2].legend(fontsize=8)
     ax[2].grid(True, alpha=0.3)

@@ -227,7 +227,12 @@ impl Equations {
             domega: motion_b.domega,
             accel: motion_b.accel,
         };
-        let (f, m) = w.inertia.kinetics(&w.sys, q, qd, qdd).loads(&frame);
+        // (Fresh scratch: the kinetics' factors are of this (q, q̇).)
+        let mut scratch = w.inertia.scratch(n);
+        let kinetics = w
+            .inertia
+            .kinetics(&w.sys, &mut scratch, [q, qd, qdd], false, false);
+        let (f, m) = kinetics.loads(&frame);
         let (force, moment) = w.mount.wrench_to_hub(&f, &m);
         WingTerms {
             rows,

@@ -189,12 +189,12 @@ def test_spacecraft_linear_quick(spacecraft_fmu_path, tmp_path):
     rest = [line for line in out.splitlines() if line.startswith("rest:")][0]
     first_zero = float(rest.split("zeros of torque_2->omega_2 [")[1].split(",")[0])
     assert abs(first_zero / first_frequency() - 1.0) < 2e-3, rest
-    # The poles against the FMU's free response at the spin: nutation (few periods in the
-    # quick run, zero crossings) and the wings' antisymmetric bending (generalized-alpha's
-    # period error at 1 ms internal steps, ~2e-5).
+    # The poles against the FMU's free response at the spin: nutation (a sine fit) and the
+    # wings' antisymmetric bending (spectral peak); generalized-alpha's period error at 1 ms
+    # internal steps is ~2e-5 at the bending (measured 2.3e-5 and 2.3e-5).
     for line in out.splitlines():
         if line.startswith("FMU at"):
             e = abs(float(line.rsplit("(", 1)[1].rstrip(")")))
-            assert e < (2e-3 if "nutation" in line else 2e-4), line
+            assert e < 2e-4, line
     assert sum(line.startswith("FMU at") for line in out.splitlines()) == 2
     assert (tmp_path / "spacecraft_linear.png").stat().st_size > 10_000
