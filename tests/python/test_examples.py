@@ -182,9 +182,9 @@ def test_spacecraft_linear_quick(spacecraft_fmu_path, tmp_path):
     d = read_csv(tmp_path / "spacecraft_linear_bode.csv")
     w = d["w"]
     # Far below the wings' first pair the rest curve is the rigid body's 1/(J s), J = 5 + two
-    # wings of rho W L^3 / 3 (7.5 kg m^2).
-    low = w < 1.0
-    assert np.max(np.abs(d["abs_rest"][low] * w[low] * 7.5 - 1.0)) < 1e-3
+    # wings of rho W L^3 / 3 (7.5 kg m^2); the wings add ~2e-3 (w / 1 rad/s)^2 (1.7e-4 here).
+    low = w < 0.3
+    assert np.max(np.abs(d["abs_rest"][low] * w[low] * 7.5 - 1.0)) < 5e-4
     # The first zero at rest is the plate's clamped frequency (SPEC §4, lambda = 3.4392).
     rest = [line for line in out.splitlines() if line.startswith("rest:")][0]
     first_zero = float(rest.split("zeros of torque_2->omega_2 [")[1].split(",")[0])
