@@ -675,20 +675,16 @@ impl Spacecraft {
         let kept: Vec<_> = self.wings.iter().map(Wing::trial_copy).collect();
         let mut jac = Matrix6::zeros();
         let scale = 1e-3 * (1.0 + y.amax());
-        let mut columns = || -> Result<()> {
-            for k in 0..6 {
-                let mut yk = *y;
-                yk[k] += scale;
-                let (rk, _) = self.residual(trial, &yk)?;
-                jac.set_column(k, &((rk - r) / scale));
-                // Each column from the same trial, so that no solve error accumulates.
-                for (wing, copy) in self.wings.iter_mut().zip(&kept) {
-                    wing.restore_trial(copy);
-                }
+        for k in 0..6 {
+            let mut yk = *y;
+            yk[k] += scale;
+            let (rk, _) = self.residual(trial, &yk)?;
+            jac.set_column(k, &((rk - r) / scale));
+            // Each column from the same trial, so that no solve error accumulates.
+            for (wing, copy) in self.wings.iter_mut().zip(&kept) {
+                wing.restore_trial(copy);
             }
-            Ok(())
-        };
-        columns()?;
+        }
         jac.try_inverse()
             .ok_or_else(|| Error::Singular("the hub's Newton Jacobian is singular".into()))
     }
