@@ -3,7 +3,8 @@
 # scripts/leakcheck.c (FMI 2.0, GUID from modelDescription/modelDescription.xml) and
 # scripts/leakcheck3.c (FMI 3.0 Co-Simulation, instantiationToken from
 # modelDescription/fmi3/modelDescription.xml), and runs each under valgrind memcheck: any leak
-# or invalid access fails. leakcheck.c runs FlexSpacecraft's cycles too (its description's GUID).
+# or invalid access fails. Both run FlexSpacecraft's cycles too (its descriptions' GUID and
+# instantiationToken). Not part of scripts/test.sh (CI): valgrind takes minutes.
 #   scripts/leakcheck.sh [cycles]    (default 3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,11 +15,13 @@ out="$target/leakcheck"
 mkdir -p "$out"
 so="$target/release/libflexplate.so"
 status=0
-for v in 2 3 2-spacecraft; do
+for v in 2 3 2-spacecraft 3-spacecraft; do
   if [ "$v" = 2 ]; then
     driver=leakcheck; md=modelDescription/modelDescription.xml
   elif [ "$v" = 2-spacecraft ]; then
     driver=leakcheck; md=modelDescription/flexspacecraft/modelDescription.xml
+  elif [ "$v" = 3-spacecraft ]; then
+    driver=leakcheck3; md=modelDescription/flexspacecraft/fmi3/modelDescription.xml
   else
     driver=leakcheck3; md=modelDescription/fmi3/modelDescription.xml
   fi

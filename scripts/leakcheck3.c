@@ -9,7 +9,8 @@
  * types and counts, NULL arguments, a discarded step, corrupt and truncated blobs, a handle
  * of another instance, a serialized state of other parameters into another instance, freeing
  * with states still allocated. Value references and the instantiationToken are read from the
- * FMI 3 modelDescription.xml.
+ * FMI 3 modelDescription.xml. With FlexSpacecraft's (modelDescription/flexspacecraft/fmi3/) the
+ * cycles are FlexSpacecraft's instead (spacecraft_cycle).
  *   leakcheck3 <path/to/libflexplate.so> <path/to/fmi3/modelDescription.xml> [cycles]
  * Exit 0 when every call returned what it should. */
 #include "library.h"
@@ -356,6 +357,117 @@ static void cycle(int k) {
     fmi3FreeInstance(NULL);
 }
 
+/* FlexSpacecraft (its instantiationToken, modelDescription/flexspacecraft/fmi3/): no array and no
+ * structural parameter, so the mesh is Int32 and set in Instantiated; bad parameters, torque and
+ * force steps, Int32/Int64/Boolean, dependencies, the refused derivatives, states into a fresh
+ * instance and back, corrupt blobs, a discarded step, freeing with states allocated. */
+static void small_spacecraft(I c) {
+    VR v[2] = {vr("n_elements_length"), vr("n_elements_width")};
+    int32_t n[2] = {2, 2};
+    uint64_t u[2] = {2, 2};
+    EXPECT(fmi3SetInt32(c, v, 2, n, 2), 0);
+    CHECK(fmi3SetUInt64(c, v, 2, u, 2) == 3); /* not UInt64: fmi3Error, enters Terminated */
+    EXPECT(fmi3Reset(c), 0);
+    EXPECT(fmi3SetInt32(c, v, 2, n, 2), 0);
+}
+
+static void spacecraft_cycle(int k) {
+    if (instantiate("{00000000-0000-0000-0000-000000000000}", false) != NULL) failures++;
+    if (instantiate(token, true) != NULL) failures++; /* eventModeUsed */
+    I c = instantiate(token, false);
+    if (!c) { failures++; return; }
+    /* Configuration Mode is allowed (nothing to configure), then bad parameters */
+    EXPECT(fmi3EnterConfigurationMode(c), 0);
+    EXPECT(fmi3ExitConfigurationMode(c), 0);
+    small_spacecraft(c);
+    set(c, "hub_inertia_12", 6.0, 0);
+    EXPECT(fmi3EnterInitializationMode(c, false, 0, 0, false, 0), 0);
+    EXPECT(fmi3ExitInitializationMode(c), 3);
+    EXPECT(fmi3Reset(c), 0);
+    small_spacecraft(c);
+    VR np = vr("n_plates");
+    int32_t five = 5;
+    EXPECT(fmi3SetInt32(c, &np, 1, &five, 1), 0);
+    EXPECT(fmi3EnterInitializationMode(c, false, 0, 0, false, 0), 0);
+    EXPECT(fmi3ExitInitializationMode(c), 3);
+    EXPECT(fmi3Reset(c), 0);
+    set(c, "torque_1", NAN, 3);
+    EXPECT(fmi3Reset(c), 0);
+    /* torque and force steps from a start spin, three plates */
+    small_spacecraft(c);
+    int32_t three = 3;
+    EXPECT(fmi3SetInt32(c, &np, 1, &three, 1), 0);
+    set(c, "omega_start_3", 0.1 * k, 0);
+    EXPECT(fmi3EnterInitializationMode(c, false, 0, 0, false, 0), 0);
+    EXPECT(fmi3ExitInitializationMode(c), 0);
+    double t = 0, h = 0.01, out[4];
+    VR ov[4] = {vr("omega_2"), vr("domega_2"), vr("total_energy"), 1000000 /* time */};
+    for (int i = 0; i < 10; i++, t += h) {
+        set(c, "torque_2", i < 5 ? 1.0 : -1.0, 0);
+        set(c, "force_1", i < 5 ? 10.0 : 0.0, 0);
+        EXPECT_OK_OR_WARN(step(c, t, h));
+        EXPECT(fmi3GetFloat64(c, ov, 4, out, 4), 0);
+        CHECK(isfinite(out[0]) && isfinite(out[1]) && isfinite(out[2]) && fabs(out[3] - (t + h)) < 1e-12);
+    }
+    int32_t ni = 0;
+    int64_t disc = 0;
+    bool stiff = false;
+    VR nl = vr("n_elements_length"), dv = vr("discretization"), sv = vr("dynamic_stiffening");
+    EXPECT(fmi3GetInt32(c, &nl, 1, &ni, 1), 0);
+    CHECK(ni == 2);
+    EXPECT(fmi3GetInt64(c, &dv, 1, &disc, 1), 0);
+    EXPECT(fmi3GetBoolean(c, &sv, 1, &stiff, 1), 0);
+    /* dependencies of a feedthrough output: the six inputs */
+    size_t nd = 99;
+    EXPECT(fmi3GetNumberOfVariableDependencies(c, vr("domega_2"), &nd), 0);
+    if (nd <= 16) {
+        size_t e[16], ei[16];
+        VR ind[16];
+        int kinds[16];
+        EXPECT(fmi3GetVariableDependencies(c, vr("domega_2"), e, ind, ei, kinds, nd), 0);
+    } else {
+        failures++;
+    }
+    /* states: got, serialized, restored into a fresh instance; corrupt blobs refused */
+    S s1 = NULL, s2 = NULL, leftover = NULL;
+    EXPECT(fmi3GetFMUState(c, &s1), 0);
+    size_t size = 0;
+    EXPECT(fmi3SerializedFMUStateSize(c, s1, &size), 0);
+    uint8_t *buf = malloc(size);
+    EXPECT(fmi3SerializeFMUState(c, s1, buf, size), 0);
+    I other = instantiate(token, false);
+    EXPECT(fmi3SetFMUState(other, s1), 3); /* another instance's handle */
+    EXPECT(fmi3Reset(other), 0);
+    EXPECT(fmi3DeserializeFMUState(other, buf, size, &s2), 0);
+    EXPECT(fmi3SetFMUState(other, s2), 0);
+    double a[4] = {0}, b[4] = {0};
+    EXPECT_OK_OR_WARN(step(other, t, h));
+    EXPECT(fmi3GetFloat64(other, ov, 4, a, 4), 0);
+    buf[size / 2] ^= 0x55;
+    S bad = NULL;
+    EXPECT(fmi3DeserializeFMUState(other, buf, size, &bad), 3);
+    EXPECT(fmi3Reset(other), 0);
+    EXPECT(fmi3DeserializeFMUState(other, buf, 7, &bad), 3);
+    free(buf);
+    fmi3FreeInstance(other); /* with s2 allocated */
+    /* the refused derivatives (providesDirectionalDerivatives="false") leave Terminated: back by the state */
+    VR du = vr("domega_2"), dk = vr("torque_2");
+    double seed = 1.0, sens = 0.0;
+    EXPECT(fmi3GetDirectionalDerivative(c, &du, 1, &dk, 1, &seed, 1, &sens, 1), 3);
+    EXPECT(fmi3SetFMUState(c, s1), 0);
+    /* a step too long for the internal steps: fmi3Discard, then back to the state */
+    EXPECT(step(c, t, 1e8), 2);
+    EXPECT(fmi3SetFMUState(c, s1), 0);
+    EXPECT_OK_OR_WARN(step(c, t, h));
+    EXPECT(fmi3GetFloat64(c, ov, 4, b, 4), 0);
+    CHECK(memcmp(a, b, sizeof a) == 0); /* the fresh instance continued bit for bit */
+    EXPECT(fmi3FreeFMUState(c, &s1), 0);
+    EXPECT(fmi3GetFMUState(c, &leftover), 0); /* freed with the instance */
+    EXPECT(fmi3Terminate(c), 0);
+    EXPECT(fmi3Reset(c), 0);
+    fmi3FreeInstance(c);
+}
+
 int main(int argc, char **argv) {
     if (argc < 3) { fprintf(stderr, "usage: %s lib.so fmi3/modelDescription.xml [cycles]\n", argv[0]); return 2; }
     int cycles = argc > 3 ? atoi(argv[3]) : 3;
@@ -386,7 +498,11 @@ int main(int argc, char **argv) {
     L(fmi3SerializedFMUStateSize) L(fmi3SerializeFMUState) L(fmi3DeserializeFMUState)
     L(fmi3GetDirectionalDerivative) L(fmi3GetAdjointDerivative) L(fmi3GetOutputDerivatives)
     L(fmi3DoStep) L(fmi3EnterEventMode) L(fmi3UpdateDiscreteStates) L(fmi3GetIntervalDecimal)
-    for (int k = 0; k < cycles; k++) cycle(k);
+    if (strstr(xml, "modelName=\"FlexSpacecraft\"")) {
+        for (int k = 0; k < cycles; k++) spacecraft_cycle(k);
+    } else {
+        for (int k = 0; k < cycles; k++) cycle(k);
+    }
     close_library();
     free(xml);
     if (env_mismatch) { fprintf(stderr, "%d messages with another instanceEnvironment\n", env_mismatch); failures++; }

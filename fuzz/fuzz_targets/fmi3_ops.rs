@@ -6,15 +6,20 @@
 //! little-endian).
 #![allow(dead_code)]
 
+use super::model;
 use arbitrary::Arbitrary;
-use flexplate::variables::{VARIABLES, array_value_reference, index_of};
+use flexplate::variables::Variable;
+
+const VARIABLES: &[Variable] = model::TABLE.variables;
 
 pub const TIME: u32 = flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
-/// The array output deflection_u3 (FMI 3.0 only), after the table's rows.
-pub const ARRAY: u32 = array_value_reference(0);
-/// The structural parameters (UInt64 in FMI 3.0), which size ARRAY.
-pub const N_LENGTH: u32 = index_of("n_elements_length").unwrap() as u32;
-pub const N_WIDTH: u32 = index_of("n_elements_width").unwrap() as u32;
+/// The array output deflection_u3 (FMI 3.0 only), after the table's rows (FlexPlate); for a
+/// model without arrays (FlexSpacecraft) the first value reference past the rows.
+pub const ARRAY: u32 = model::TABLE.array_value_reference(0);
+/// The structural parameters (UInt64 in FMI 3.0), which size ARRAY (FlexPlate); in
+/// FlexSpacecraft the same-named Int32 plate parameters.
+pub const N_LENGTH: u32 = model::TABLE.index_of("n_elements_length").unwrap() as u32;
+pub const N_WIDTH: u32 = model::TABLE.index_of("n_elements_width").unwrap() as u32;
 
 /// Up to four value references (`n` % 5 of them).
 #[derive(Arbitrary, Debug, Clone, Copy)]

@@ -1,10 +1,11 @@
 //! Shared by the fuzz targets: a logger for the C API, helpers to drive an instance, and the
-//! instances deserialize_state keeps for the whole process.
+//! instances deserialize_state keeps for the whole process; of the model the crate root names
+//! `model` (models.rs).
 #![allow(dead_code)]
 
-use flexplate::Params;
+use super::model;
 use flexplate::fmi2::ffi::*;
-use flexplate::variables::{Causality, VARIABLES, VarType};
+use flexplate::variables::{Causality, VarType};
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
 
@@ -71,7 +72,7 @@ pub fn instantiate(guid: &str, fmu_type: c_int, logging: bool) -> fmi2Component 
 }
 
 pub fn vr(name: &str) -> u32 {
-    flexplate::variables::index_of(name).expect(name) as u32
+    model::TABLE.index_of(name).expect(name) as u32
 }
 
 /// A small mesh (elements along the length and the width), so that a plate builds and steps
@@ -83,15 +84,16 @@ pub fn small_mesh(c: fmi2Component) {
     unsafe { fmi2SetInteger(c, vrs.as_ptr(), 2, SMALL_MESH.as_ptr()) };
 }
 
-/// Instantiated, small mesh, spinning, initialized and stepped once.
+/// Instantiated, small mesh, moving (`model::RUN_REALS`), initialized and stepped once.
 pub fn running() -> fmi2Component {
-    let c = instantiate(flexplate::fmi2::GUID, 1, false);
+    let c = instantiate(model::GUID, 1, false);
     assert!(!c.is_null());
     unsafe {
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
         small_mesh(c);
-        let w = 3.0;
-        assert_eq!(fmi2SetReal(c, &vr("omega_2"), 1, &w), 0);
+        for &(name, v) in model::RUN_REALS {
+            assert_eq!(fmi2SetReal(c, &vr(name), 1, &v), 0, "{name}");
+        }
         assert_eq!(fmi2EnterInitializationMode(c), 0);
         assert_eq!(fmi2ExitInitializationMode(c), 0);
         assert_eq!(fmi2DoStep(c, 0.0, 0.01, 1), 0);
@@ -134,7 +136,7 @@ pub fn variables() -> Vrs {
         ints: Vec::new(),
         outputs: Vec::new(),
     };
-    for (vr, v) in VARIABLES.iter().enumerate() {
+    for (vr, v) in model::TABLE.variables.iter().enumerate() {
         let list = match v.ty {
             _ if v.causality == Causality::Output => &mut vrs.outputs,
             VarType::Real => &mut vrs.reals,
@@ -166,8 +168,8 @@ thread_local! {
     static INSTANCES: Instances = {
         let live = running();
         let base = get_state(live);
-        let other = instantiate(flexplate::fmi2::GUID, 1, false);
-        let fresh = instantiate(flexplate::fmi2::GUID, 1, false);
+        let other = instantiate(model::GUID, 1, false);
+        let fresh = instantiate(model::GUID, 1, false);
         assert!(!other.is_null() && !fresh.is_null());
         small_mesh(other);
         Instances { live, base, other, fresh }
@@ -193,27 +195,23 @@ pub fn rewind(i: Instances) {
 }
 
 /// The parameters of the small plate (`small_mesh` on the defaults).
-pub fn small_params() -> Params {
-    Params {
-        n_elements_length: SMALL_MESH[0],
-        n_elements_width: SMALL_MESH[1],
-        ..Params::default()
-    }
+pub fn small_params() -> model::Params {
+    model::with_mesh(SMALL_MESH)
 }
 
 /// The parameters a serialized FMU state carries, if it decodes.
-pub fn params_of(blob: &[u8]) -> Option<Params> {
-    let state = flexplate::slave::state::blob::decode(blob).ok()?;
+pub fn params_of(blob: &[u8]) -> Option<model::Params> {
+    let state = flexplate::slave::state::blob::decode_as::<model::Model>(blob).ok()?;
     Some(state.params().clone())
 }
 
 /// A well-framed blob (magic, version, GUID, length, checksum) around `payload`, so that the
 /// fuzzer reaches the payload decoder and the state checks.
 pub fn frame(payload: &[u8]) -> Vec<u8> {
-    flexplate::slave::state::blob::frame(payload)
+    flexplate::slave::state::blob::frame_as::<model::Model>(payload)
 }
 
 /// Header length of a framed blob (before the payload).
 pub fn header_len() -> usize {
-    flexplate::slave::state::blob::HEADER_LEN
+    8 + 4 + 4 + model::GUID.len() + 8
 }
