@@ -4,13 +4,16 @@
 # flags it passes are allowed with RUSTC_BOOTSTRAP=1. The seeds are real FMU states: after a
 # change of the state's format, regenerate them with the make_seeds this builds
 # (fuzz/target/x86_64-unknown-linux-gnu/release/make_seeds) and commit fuzz/corpus/.
+# FlexSpacecraft's targets (spacecraft_*) are FlexPlate's bodies with its GUID/token and table
+# (fuzz/fuzz_targets/models.rs). Not part of scripts/test.sh (CI).
 #   scripts/fuzz.sh [seconds] [target...]
 set -euo pipefail
 cd "$(dirname "$0")/../fuzz"
 secs=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(deserialize_state call_sequence fmi3_call_sequence)
+[ ${#targets[@]} -eq 0 ] && targets=(deserialize_state call_sequence fmi3_call_sequence
+  spacecraft_deserialize_state spacecraft_call_sequence spacecraft_fmi3_call_sequence)
 export RUSTC_BOOTSTRAP=1
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz
 target_dir=${FUZZ_TARGET_DIR:-target}

@@ -33,13 +33,14 @@ for v in 2 3 2-spacecraft 3-spacecraft; do
   valgrind --leak-check=full --show-leak-kinds=definite,indirect,possible \
     --errors-for-leak-kinds=definite,indirect,possible --error-exitcode=1 --track-origins=yes \
     "$out/$driver" "$so" "$md" "$cycles" > "$out/valgrind$v.log" 2>&1 || s=$?
-  echo "== FMI $v.0 ($driver, $cycles cycles):"
+  label="FMI ${v%%-*}.0${v#[23]}"   # "FMI 3.0", "FMI 3.0-spacecraft"
+  echo "== $label ($driver, $cycles cycles):"
   grep -E "leakcheck3?:|ERROR SUMMARY|definitely|indirectly|possibly|still reachable|in use at exit|All heap" \
     "$out/valgrind$v.log" || true
   if [ "$s" -eq 0 ]; then
-    echo "leakcheck: FMI $v.0 valgrind clean"
+    echo "leakcheck: $label valgrind clean"
   else
-    echo "leakcheck: FMI $v.0 FAILED (see $out/valgrind$v.log)"
+    echo "leakcheck: $label FAILED (see $out/valgrind$v.log)"
     status=1
   fi
 done

@@ -6,9 +6,9 @@ mod harness;
 #[path = "models.rs"]
 mod models;
 use models::flexplate as model;
-#[path = "fmi3_ops.rs"]
-mod ops;
 #[path = "fmi3_sequence.rs"]
 mod body;
+#[path = "fmi3_ops.rs"]
+mod ops;
 
 libfuzzer_sys::fuzz_target!(|ops: Vec<ops::Op>| body::run(ops));

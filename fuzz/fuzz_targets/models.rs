@@ -4,7 +4,7 @@
 //! fmi2_sequence.rs, fmi3_sequence.rs, fmi3_ops.rs, deserialize.rs) read everything
 //! model-specific from `super::model`: the variable table, the identity, the parameters a state
 //! carries, and how a "running" instance is driven.
-#![allow(dead_code)]
+#![allow(dead_code, unused_imports)]
 
 pub mod flexplate {
     pub use flexplate::Params;

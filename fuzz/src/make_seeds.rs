@@ -9,25 +9,27 @@
 #[path = "../fuzz_targets/models.rs"]
 mod models;
 
-/// FlexPlate's seeds.
+/// FlexPlate's seeds (the path: the directory of the files below).
+#[path = "../fuzz_targets"]
 mod plate {
     pub use super::models::flexplate as model;
-    #[path = "../../fuzz_targets/fmi3_ops.rs"]
+    #[path = "fmi3_ops.rs"]
     pub mod fmi3_ops;
-    #[path = "../../fuzz_targets/harness.rs"]
+    #[path = "harness.rs"]
     pub mod harness;
-    #[path = "../seeds.rs"]
+    #[path = "../src/seeds.rs"]
     pub mod seeds;
 }
 
 /// FlexSpacecraft's seeds.
+#[path = "../fuzz_targets"]
 mod spacecraft {
     pub use super::models::flexspacecraft as model;
-    #[path = "../../fuzz_targets/fmi3_ops.rs"]
+    #[path = "fmi3_ops.rs"]
     pub mod fmi3_ops;
-    #[path = "../../fuzz_targets/harness.rs"]
+    #[path = "harness.rs"]
     pub mod harness;
-    #[path = "../seeds.rs"]
+    #[path = "../src/seeds.rs"]
     pub mod seeds;
 }
 
