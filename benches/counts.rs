@@ -5,7 +5,9 @@
 //! `constant_step` the internal steps of 0.01 s of the step bench (the spin-up from the plate's
 //! state at t = 2.5 s, restored every 100 steps; a held spin about a2), `floor` one product
 //! with the effective matrix plus one pair of triangular solves, `refactor` one numeric
-//! factorization. `RUNS` repetitions after the set-up, so that two counts give one repetition.
+//! factorization, `paper_step` the work of `cargo bench --bench hil -- --paper-step` (the
+//! spin-up's first 10 s at the paper's 10 ms steps, inputs held over each step as a master
+//! without input derivatives holds them, outputs read). `RUNS` repetitions after the set-up, so that two counts give one repetition.
 
 use flexplate::solver::Scheme;
 use flexplate::solver::linear::SparseLu;
@@ -69,6 +71,32 @@ fn main() {
                 per_run(s.refactorizations)
             );
         }
+        "paper_step" => {
+            let h = 0.01;
+            let mut plate = plate(nx, h);
+            for _ in 0..runs {
+                plate
+                    .start_at(0.0, HubMotion::paper_spin_up(0.0, 5.0, 20.0))
+                    .unwrap();
+                for k in 0..1000 {
+                    let t = k as f64 * h;
+                    plate
+                        .set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0))
+                        .unwrap();
+                    plate.do_step(h).unwrap();
+                    black_box(plate.outputs());
+                }
+            }
+            let s = plate.solver_stats();
+            let per_run = |v: u64| v as f64 / runs.max(1) as f64;
+            println!(
+                "paper step {nx}x{}: {} steps, {} sweeps, {} refactorizations per run",
+                nx / 2,
+                per_run(s.steps),
+                per_run(s.refinement_iterations),
+                per_run(s.refactorizations)
+            );
+        }
         "spin_step" => {
             let h = 0.01;
             let mut plate = plate(nx, h);
@@ -121,6 +149,6 @@ fn main() {
                 black_box(&y);
             }
         }
-        other => panic!("unknown workload {other}: whole, floor or refactor"),
+        other => panic!("unknown workload {other}: whole, paper_step, spin_step, constant_step, floor or refactor"),
     }
 }
