@@ -149,6 +149,8 @@ fn main() {
                 black_box(&y);
             }
         }
-        other => panic!("unknown workload {other}: whole, paper_step, spin_step, constant_step, floor or refactor"),
+        other => panic!(
+            "unknown workload {other}: whole, paper_step, spin_step, constant_step, floor or refactor"
+        ),
     }
 }
