@@ -1,7 +1,9 @@
 //! Sparse LU on the fixed pattern of the plate (faer): the symbolic analysis (COLAMD ordering,
 //! elimination structure) is done once; numeric refactorizations and solves reuse it and work
 //! in buffers owned here, so neither allocates after construction. The constant, symmetric
-//! positive definite mass matrix gets a sparse Cholesky factorization instead ([`SparseLlt`]).
+//! positive definite mass matrix gets a Cholesky factorization instead: by envelope up to
+//! [`BANDED_MAX`] unknowns ([`EnvelopeLlt`]), sparse beyond ([`SparseLlt`]). The band and
+//! envelope solves are also compiled for AVX2, used when the CPU has it.
 //! Small systems (the reduced-order variant, the coarsest meshes) are factored dense
 //! ([`DenseLu`]): below [`DENSE_MAX`] unknowns a dense solve costs less than the sparse
 //! solver's bookkeeping; up to [`BANDED_MAX`] banded ([`BandedLu`]); [`EffectiveLu`] picks.
