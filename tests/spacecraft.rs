@@ -377,3 +377,43 @@ fn the_traditional_model_diverges_under_a_spin_up_past_its_first_frequency() {
         "the state of the step's start is kept"
     );
 }
+
+#[test]
+fn a_steady_spin_with_pitched_plates_starts_quiet() {
+    // Three plates pitched out of the hub's plane, spinning about a3 from the start: the
+    // hub accelerations are zero there and the residual is round-off, which Newton must
+    // accept (it once asked for corrections of 1e-18 for ever). The spin is about the axis of
+    // symmetry, so it stays steady: ω and the tips hold to the integrator's round-off.
+    let p = SpacecraftParams {
+        plate: Params {
+            discretization: Discretization::FeModes,
+            mount_pitch: 0.2,
+            ..Default::default()
+        },
+        n_plates: 3,
+        omega_start: [0.0, 0.0, 1.5],
+        ..Default::default()
+    };
+    let mut sc = Spacecraft::try_new(&p).unwrap();
+    let start = sc.outputs();
+    for _ in 0..100 {
+        sc.do_step(0.01).unwrap();
+    }
+    let end = sc.outputs();
+    assert!(
+        (end.omega[2] - 1.5).abs() < 1e-9,
+        "omega_3 {}",
+        end.omega[2]
+    );
+    assert!(
+        start.tip_u3[0].abs() > 1e-6,
+        "the plates deflect under the spin"
+    );
+    for k in 0..3 {
+        let drift = (end.tip_u3[k] - start.tip_u3[k]).abs();
+        assert!(
+            drift < 1e-6 * start.tip_u3[0].abs(),
+            "tip {k} moved by {drift:e}"
+        );
+    }
+}

@@ -310,7 +310,8 @@ pub struct SpacecraftSnapshot {
 /// fraction of the step's truncation error. 1e-6 (the plates' SOLVE_TOL) left an error floor
 /// in the free system's energy at 5 ms (the drift's order 1.60 from 10 to 5 ms instead of
 /// 2.3); 1e-7 keeps the second order down to 1 ms at 25 % more evaluations than 1e-6. Never
-/// below `NEWTON_FLOOR` of the accelerations (a held steady motion does not change them).
+/// below `NEWTON_FLOOR` of the accelerations, or of those the residual's terms would drive
+/// where the accelerations are zero (a held steady motion does not change them).
 const NEWTON_TOL: f64 = 1e-7;
 const NEWTON_FLOOR: f64 = 1e-12;
 /// Broyden updates only from residual changes above this fraction of the residual's terms
@@ -630,6 +631,9 @@ impl Spacecraft {
         let hub = self.trial_hub(trial, y);
         let motion = hub.motion();
         let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
+        // The plates' loads one by one: their sum may cancel (symmetric plates), their sizes
+        // set the round-off.
+        let mut plates_size: f64 = 0.0;
         let jump = matches!(trial, Trial::Jump { .. });
         for wing in &mut self.wings {
             let motion_b = wing.mount.to_plate(&motion);
@@ -638,6 +642,7 @@ impl Spacecraft {
             for i in 0..3 {
                 force[i] += f[i];
                 moment[i] += m[i];
+                plates_size = plates_size.max(f[i].abs()).max(m[i].abs());
             }
         }
         let ext = match trial {
@@ -658,7 +663,7 @@ impl Spacecraft {
             let moments = [j_dw[i], w_jw[i], ext.torque[i], moment[i]];
             r[i + 3] = moments[0] + moments[1] - moments[2] - moments[3];
             let size = |t: &[f64]| t.iter().map(|v| v.abs()).sum::<f64>();
-            scale = scale.max(size(&terms)).max(size(&moments));
+            scale = scale.max(size(&terms)).max(size(&moments)).max(plates_size);
         }
         Ok((r, scale))
     }
@@ -730,7 +735,11 @@ impl Spacecraft {
             if !size.is_finite() {
                 break;
             }
-            let tolerance = (NEWTON_TOL * (y - reference).amax()).max(NEWTON_FLOOR * y.amax());
+            // The floor's scale: the accelerations, or those the residual's terms would
+            // drive (at rest and balanced both are zero, and only round-off is left).
+            let driven = (inverse.abs() * Vector6::repeat(scale)).amax();
+            let tolerance =
+                (NEWTON_TOL * (y - reference).amax()).max(NEWTON_FLOOR * y.amax().max(driven));
             if size <= tolerance {
                 return accept(self, y, r, scale, moved);
             }
