@@ -1,11 +1,13 @@
 //! Hardware-in-the-loop speed through the C API, as a rig drives the FMU: 10 s of the paper's
 //! Ω = 20 spin-up at 1 ms steps, each step fmi2SetReal of the two changing inputs (omega_2,
-//! domega_2), fmi2DoStep and fmi2GetReal of every output; the reduced-order variant (fe_modes)
-//! beside the full finite elements on the same mesh, measured in the same minutes (best of
-//! five interleaved rounds). Then the set-up of fe_modes (fmi2ExitInitializationMode with the
-//! modal analysis) by mesh, against the full model's.
+//! domega_2), fmi2DoStep and fmi2GetReal of every output, or of the four a rig reads (tip_u3,
+//! root_moment_1..3); the reduced-order variant (fe_modes) beside the full finite elements on
+//! the same mesh, measured in the same minutes (best of five interleaved rounds). Then the
+//! set-up of fe_modes (fmi2ExitInitializationMode with the modal analysis) by mesh, against the
+//! full model's.
 //!
-//! `cargo bench --bench hil` prints the table.
+//! `cargo bench --bench hil` prints the table; `hil --profile all|four [runs]` runs only
+//! fe_modes 8×4 `runs` times (default 1) for valgrind (scripts/count_instructions.sh --hil).
 
 #[path = "../tests/capi/mod.rs"]
 mod capi;
@@ -21,6 +23,47 @@ const STEP: f64 = 0.001;
 const PAPER_STEP: f64 = 0.01;
 /// The spin-up's length [s].
 const DURATION: f64 = 10.0;
+
+/// What the rig reads after each step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Reading {
+    /// Every output, in one fmi2GetReal.
+    All,
+    /// tip_u3 and root_moment_1..3, in one fmi2GetReal.
+    Four,
+}
+
+impl Reading {
+    fn parse(s: &str) -> Reading {
+        match s {
+            "all" => Reading::All,
+            "four" => Reading::Four,
+            other => panic!("reading {other}: all or four"),
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Reading::All => "all 19",
+            Reading::Four => "tip+moments",
+        }
+    }
+
+    /// The value references read, tip_u3 first.
+    fn outputs(self) -> Vec<u32> {
+        let tip = vr("tip_u3");
+        let mut vrs = vec![tip];
+        match self {
+            Reading::All => vrs.extend(
+                (0..VARIABLES.len() as u32)
+                    .filter(|&v| VARIABLES[v as usize].causality == Causality::Output)
+                    .filter(|&v| v != tip),
+            ),
+            Reading::Four => vrs.extend(["root_moment_1", "root_moment_2", "root_moment_3"].map(vr)),
+        }
+        vrs
+    }
+}
 
 /// (reals, integers) of a plate on an `nx × ny` mesh, reduced to `n_modes` if given.
 fn setup(nx: i32, ny: i32, n_modes: Option<i32>) -> Vec<(&'static str, i32)> {
@@ -49,15 +92,14 @@ fn initialized(ints: &[(&str, i32)], step: f64) -> (Fmu, f64) {
 }
 
 /// The 10 s spin-up at steps of `step` through the C API from a fresh state (fmi2SetFMUstate
-/// of the initial state); seconds and the peak tip deflection.
-fn spin_up(f: &Fmu, start: fmi2FMUstate, step: f64) -> (f64, f64) {
+/// of the initial state), reading `reading` after each step; seconds and the peak tip
+/// deflection.
+fn spin_up(f: &Fmu, start: fmi2FMUstate, step: f64, reading: Reading) -> (f64, f64) {
     assert_eq!(f.set_state(start), OK);
     let inputs = [vr("omega_2"), vr("domega_2")];
-    let outputs: Vec<u32> = (0..VARIABLES.len() as u32)
-        .filter(|&v| VARIABLES[v as usize].causality == Causality::Output)
-        .collect();
+    let outputs = reading.outputs();
     let mut values = vec![0.0; outputs.len()];
-    let tip = outputs.iter().position(|&v| v == vr("tip_u3")).unwrap();
+    let tip = 0;
     let mut peak: f64 = 0.0;
     let t0 = Instant::now();
     for k in 0..(DURATION / step).round() as usize {
@@ -84,11 +126,16 @@ fn main() {
         return; // cargo bench's discovery
     }
     let default_modes = VARIABLES[flexplate::variables::index_of("n_modes").unwrap()].start as i32;
-    if std::env::args().any(|a| a == "--profile") {
-        // One reduced run only, for callgrind.
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(k) = args.iter().position(|a| a == "--profile") {
+        // Reduced runs only, for callgrind.
+        let reading = Reading::parse(args.get(k + 1).map_or("all", String::as_str));
+        let runs: usize = args.get(k + 2).map_or(1, |r| r.parse().unwrap());
         let (f, _) = initialized(&setup(8, 4, Some(default_modes)), STEP);
         let start = f.get_state();
-        spin_up(&f, start, STEP);
+        for _ in 0..runs {
+            spin_up(&f, start, STEP, reading);
+        }
         return;
     }
     if std::env::args().any(|a| a == "--paper-step") {
@@ -96,12 +143,13 @@ fn main() {
         return;
     }
     println!(
-        "HIL: 10 s of the Ω = 20 spin-up at 1 ms (10 000 × fmi2SetReal + fmi2DoStep + fmi2GetReal of all outputs), best of 5"
+        "HIL: 10 s of the Ω = 20 spin-up at 1 ms (10 000 × fmi2SetReal + fmi2DoStep + fmi2GetReal of all outputs or of tip_u3 + root_moment_1..3), best of 5"
     );
     println!(
-        "{:>6} {:>16} {:>12} {:>12} {:>10} {:>14} {:>12}",
-        "mesh", "variant", "10 s run", "per step", "× real", "peak tip", "set-up"
+        "{:>6} {:>16} {:>12} {:>12} {:>12} {:>10} {:>14} {:>12}",
+        "mesh", "variant", "read", "10 s run", "per step", "× real", "peak tip", "set-up"
     );
+    let readings = [Reading::All, Reading::Four];
     for (nx, ny) in [(8, 4), (16, 8)] {
         let variants = [("fe", None), ("fe_modes", Some(default_modes))];
         let instances: Vec<_> = variants
@@ -112,35 +160,42 @@ fn main() {
                 (name, f, start, setup_time)
             })
             .collect();
-        let mut best = vec![(f64::INFINITY, 0.0); instances.len()];
+        // best[instance][reading]
+        let mut best = vec![[(f64::INFINITY, 0.0); 2]; instances.len()];
         for _ in 0..5 {
             for (b, (_, f, start, _)) in best.iter_mut().zip(&instances) {
-                let (t, peak) = spin_up(f, *start, STEP);
-                if t < b.0 {
-                    *b = (t, peak);
+                for (b, &reading) in b.iter_mut().zip(&readings) {
+                    let (t, peak) = spin_up(f, *start, STEP, reading);
+                    if t < b.0 {
+                        *b = (t, peak);
+                    }
                 }
             }
         }
-        for ((name, _, _, setup_time), (t, peak)) in instances.iter().zip(&best) {
-            println!(
-                "{:>6} {:>16} {:>9.2} ms {:>9.2} µs {:>9.0}× {:>11.5} cm {:>9.2} ms",
-                format!("{nx}x{ny}"),
-                if *name == "fe" {
-                    "fe".to_string()
-                } else {
-                    format!("fe_modes({default_modes})")
-                },
-                1e3 * t,
-                1e6 * t * STEP / DURATION,
-                DURATION / t,
-                100.0 * peak,
-                1e3 * setup_time
-            );
+        for ((name, _, _, setup_time), b) in instances.iter().zip(&best) {
+            for (&(t, peak), reading) in b.iter().zip(readings) {
+                println!(
+                    "{:>6} {:>16} {:>12} {:>9.2} ms {:>9.2} µs {:>9.0}× {:>11.5} cm {:>9.2} ms",
+                    format!("{nx}x{ny}"),
+                    if *name == "fe" {
+                        "fe".to_string()
+                    } else {
+                        format!("fe_modes({default_modes})")
+                    },
+                    reading.name(),
+                    1e3 * t,
+                    1e6 * t * STEP / DURATION,
+                    DURATION / t,
+                    100.0 * peak,
+                    1e3 * setup_time
+                );
+            }
         }
         println!(
-            "{:>6} fe_modes / fe: {:.3}× the time",
+            "{:>6} fe_modes / fe: {:.3}× the time (all outputs), {:.3}× (tip+moments)",
             "",
-            best[1].0 / best[0].0
+            best[1][0].0 / best[0][0].0,
+            best[1][1].0 / best[0][1].0
         );
     }
     println!("\nfe_modes({default_modes}) set-up (fmi2ExitInitializationMode) by mesh, best of 3");
@@ -177,7 +232,7 @@ fn paper_step() {
         let (f, _) = initialized(&setup(nx, ny, None), PAPER_STEP);
         let start = f.get_state();
         let (t, peak) = (0..5)
-            .map(|_| spin_up(&f, start, PAPER_STEP))
+            .map(|_| spin_up(&f, start, PAPER_STEP, Reading::All))
             .fold((f64::INFINITY, 0.0), |b, r| if r.0 < b.0 { r } else { b });
         println!(
             "{:>6} fe {:>9.2} ms {:>9.2} µs per step {:>7.0}× real time, peak tip {:.5} cm",

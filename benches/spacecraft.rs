@@ -3,9 +3,21 @@
 //! hub motion, and fe_modes (two plates) at 1 ms steps as real-time factor. The spacecraft is
 //! driven by a torque that spins it up like the paper's Ω = 20 case; FlexPlate by that motion.
 //!
-//! `cargo bench --bench spacecraft` prints the table.
+//! Then fe_modes (two plates, 1 ms) through the FMI 2 C API as a rig drives it: each step
+//! fmi2SetReal of torque_2, fmi2DoStep and fmi2GetReal of every output or of the few a
+//! controller reads (attitude_q0..3, omega_1..3, tip_u3_1..2).
+//!
+//! `cargo bench --bench spacecraft` prints the table; `spacecraft --profile all|few [runs]`
+//! runs only `runs` (default 1) seconds of the C-API loop for valgrind
+//! (scripts/count_instructions.sh --hil).
 
+#[path = "../tests/capi/mod.rs"]
+mod capi;
+
+use capi::{Fmu, OK};
+use flexplate::fmi2::ffi::*;
 use flexplate::spacecraft::{ExternalLoads, Spacecraft, SpacecraftParams};
+use flexplate::variables::{Causality, flexspacecraft};
 use flexplate::{Discretization, HubMotion, Params, Plate};
 use std::time::Instant;
 
@@ -61,7 +73,107 @@ fn time_plate(plate: &Params, h: f64) -> f64 {
     start.elapsed().as_secs_f64() / steps as f64
 }
 
+/// What the controller reads after each step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Reading {
+    /// Every output, in one fmi2GetReal.
+    All,
+    /// attitude_q0..3, omega_1..3, tip_u3_1..2, in one fmi2GetReal.
+    Few,
+}
+
+impl Reading {
+    fn parse(s: &str) -> Reading {
+        match s {
+            "all" => Reading::All,
+            "few" => Reading::Few,
+            other => panic!("reading {other}: all or few"),
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Reading::All => "all 38 outputs",
+            Reading::Few => "attitude, rates, two tips",
+        }
+    }
+
+    fn outputs(self, f: &Fmu) -> Vec<u32> {
+        const FEW: [&str; 9] = [
+            "attitude_q0",
+            "attitude_q1",
+            "attitude_q2",
+            "attitude_q3",
+            "omega_1",
+            "omega_2",
+            "omega_3",
+            "tip_u3_1",
+            "tip_u3_2",
+        ];
+        match self {
+            Reading::All => (0..flexspacecraft::VARIABLES.len() as u32)
+                .filter(|&v| flexspacecraft::VARIABLES[v as usize].causality == Causality::Output)
+                .collect(),
+            Reading::Few => FEW.map(|n| f.vr(n)).to_vec(),
+        }
+    }
+}
+
+/// A FlexSpacecraft instance of two fe_modes plates, internal step 1 ms, initialized.
+fn modes_instance() -> Fmu {
+    let f = Fmu::spacecraft(false);
+    let status = f.init(
+        &[("max_internal_step", 0.001)],
+        &[("discretization", 3)],
+        &[],
+    );
+    assert_eq!(status, OK, "{:?}", f.messages());
+    f
+}
+
+/// `duration` seconds of the spin-up torque at 1 ms steps through the C API from `start`,
+/// reading `reading` after each step; seconds per step.
+fn capi_run(f: &Fmu, start: fmi2FMUstate, duration: f64, reading: Reading) -> f64 {
+    const H: f64 = 0.001;
+    assert_eq!(f.set_state(start), OK);
+    let torque = f.vr("torque_2");
+    let outputs = reading.outputs(f);
+    let mut values = vec![0.0; outputs.len()];
+    let steps = (duration / H).round() as usize;
+    let t0 = Instant::now();
+    for k in 0..steps {
+        let t = k as f64 * H;
+        let u = HUB_INERTIA * HubMotion::paper_spin_up(t, 5.0, 20.0).domega[1];
+        // SAFETY: arrays of the lengths passed, alive for the calls.
+        unsafe {
+            assert_eq!(fmi2SetReal(f.c, &torque, 1, &u), OK);
+            assert_eq!(fmi2DoStep(f.c, t, H, 1), OK);
+            let n = outputs.len();
+            assert_eq!(
+                fmi2GetReal(f.c, outputs.as_ptr(), n, values.as_mut_ptr()),
+                OK
+            );
+        }
+        std::hint::black_box(&values);
+    }
+    t0.elapsed().as_secs_f64() / steps as f64
+}
+
 fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if args.iter().any(|a| a == "--list") {
+        return; // cargo bench's discovery
+    }
+    if let Some(k) = args.iter().position(|a| a == "--profile") {
+        let reading = Reading::parse(args.get(k + 1).map_or("few", String::as_str));
+        let runs: usize = args.get(k + 2).map_or(1, |r| r.parse().unwrap());
+        let f = modes_instance();
+        let start = f.get_state();
+        for _ in 0..runs {
+            capi_run(&f, start, 1.0, reading);
+        }
+        return;
+    }
     let fe = Params::default();
     let modes = Params {
         discretization: Discretization::FeModes,
@@ -97,4 +209,21 @@ fn main() {
         sc_modes * 1e6,
         0.001 / sc_modes
     );
+    let f = modes_instance();
+    let start = f.get_state();
+    let readings = [Reading::All, Reading::Few];
+    let mut best = [f64::INFINITY; 2];
+    for _ in 0..5 {
+        for (b, &reading) in best.iter_mut().zip(&readings) {
+            *b = b.min(capi_run(&f, start, DURATION, reading));
+        }
+    }
+    for (t, reading) in best.iter().zip(readings) {
+        println!(
+            "FlexSpacecraft fe_modes(6), two plates, 1 ms, C API reading {}: {:.1} us a step, {:.0}x real time",
+            reading.name(),
+            t * 1e6,
+            0.001 / t
+        );
+    }
 }

@@ -4,22 +4,51 @@
 # effective matrix + one pair of triangular solves) and of one refactorization, in floors: the cost measure to compare code changes by on a machine whose
 # timings drift. Each count is the difference of two runs of benches/counts.rs (set-up
 # excluded). Needs valgrind. Usage: scripts/count_instructions.sh [nx]   (ny = nx/2, default 8)
+#
+# scripts/count_instructions.sh --hil: instructions per 1 ms step of the C-API loops of
+# benches/hil.rs (fe_modes(6) 8×4, the 10 s spin-up, reading all 19 outputs or tip_u3 +
+# root_moment_1..3) and benches/spacecraft.rs (fe_modes, two plates, the first second of the
+# spin-up torque, reading all 38 outputs or attitude, rates and two tips), each the difference
+# of two runs (set-up excluded).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-nx="${1:-8}"
 command -v valgrind >/dev/null || { echo "needs valgrind" >&2; exit 1; }
-bin="$(cargo bench --bench counts --no-run --message-format=json 2>/dev/null |
-  python3 -c 'import json,sys
+executable() { # bench name
+  cargo bench --bench "$1" --no-run --message-format=json 2>/dev/null |
+    python3 -c 'import json,sys
 for l in sys.stdin:
     m = json.loads(l)
-    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == "counts" and m.get("executable"):
-        print(m["executable"])')"
+    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == sys.argv[1] and m.get("executable"):
+        print(m["executable"])' "$1"
+}
 out="$(mktemp)"
 trap 'rm -f "$out"' EXIT
-count() { # workload runs
-  NX="$nx" RUNS="$2" valgrind --tool=callgrind --callgrind-out-file="$out" "$bin" "$1" >/dev/null 2>&1
+total() { # command...: its instructions under callgrind
+  valgrind --tool=callgrind --callgrind-out-file="$out" "$@" >/dev/null 2>&1
   callgrind_annotate "$out" | awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1 }'
+}
+if [[ "${1:-}" == --hil ]]; then
+  hil="${HIL_BIN:-$(executable hil)}"
+  spacecraft="${SPACECRAFT_BIN:-$(executable spacecraft)}"
+  per_step() { # bin reading runs_a runs_b steps_per_run
+    local a b
+    a="$(total "$1" --profile "$2" "$3")"
+    b="$(total "$1" --profile "$2" "$4")"
+    echo $(((b - a) / (($4 - $3) * $5)))
+  }
+  for reading in all four; do
+    echo "FlexPlate fe_modes(6) 8x4, 1 ms, reading $reading: $(per_step "$hil" "$reading" 1 2 10000) instructions a step"
+  done
+  for reading in all few; do
+    echo "FlexSpacecraft fe_modes(6) two plates, 1 ms, reading $reading: $(per_step "$spacecraft" "$reading" 1 3 1000) instructions a step"
+  done
+  exit 0
+fi
+nx="${1:-8}"
+bin="$(executable counts)"
+count() { # workload runs
+  NX="$nx" RUNS="$2" total "$bin" "$1"
 }
 per() { # workload runs_a runs_b: instructions per repetition
   local a b
