@@ -20,6 +20,7 @@
 //! - [`mount`]: the plate's pose on the hub: inputs to the plate frame, loads back to the hub
 //! - [`model`]: `Plate`, the co-simulation slave without FFI types; its exact output-by-input
 //!   derivatives (`Plate::output_derivative`, fmi2GetDirectionalDerivative)
+//! - [`groups`]: the groups of outputs a model computes together, computed only when read
 //! - [`linear_model`]: A, B, C, D about a steady hub motion and the parts (LPV form) they are
 //!   built from (`linearize` binary)
 //! - [`reference`]: published values (SPEC §4) the checks compare with
@@ -44,6 +45,7 @@ pub mod error;
 pub mod fem;
 pub mod fmi2;
 pub mod fmi3;
+pub mod groups;
 pub mod hub;
 pub mod linear_model;
 pub mod loads;

@@ -9,6 +9,7 @@
 //! through the same [`Mount`]; the tip deflections stay along the plate normal b3.
 
 use crate::error::{Error, Result};
+use crate::groups::Groups;
 use crate::hub::HubMotion;
 use crate::loads::{self, RootLoads};
 use crate::mount::Mount;
@@ -36,6 +37,19 @@ pub struct Outputs {
     pub root: RootLoads,
     /// Strain energy ½ qᵀ K q [J].
     pub strain_energy: f64,
+}
+
+/// The groups of outputs [`Plate::outputs_into`] computes: each one pass over the state.
+impl Outputs {
+    /// tip_u3, tip_u3_corner_pos, tip_u3_corner_neg: three products with q.
+    pub const TIPS: Groups = Groups::one(0);
+    /// tip_position: the tip's in-plane displacement and deflection, to the hub frame.
+    pub const TIP_POSITION: Groups = Groups::one(1);
+    /// root (total and rigid loads): the moments of q, q̇ and q̈; q̈ jumps with the inputs.
+    pub const ROOT_LOADS: Groups = Groups::one(2);
+    /// strain_energy: ½ qᵀ K q.
+    pub const STRAIN_ENERGY: Groups = Groups::one(3);
+    pub const ALL: Groups = Groups::first(4);
 }
 
 /// Everything needed to continue a run exactly: it round-trips through serde.
@@ -390,22 +404,48 @@ impl Plate {
         self.outputs_of(&self.state)
     }
 
+    /// The outputs of `groups` ([`Outputs::TIPS`], ...) at the current state into their fields
+    /// of `out`; the other fields are left as they are. Each field is what [`Plate::outputs`]
+    /// reports, bit for bit.
+    pub fn outputs_into(&self, groups: Groups, out: &mut Outputs) {
+        self.outputs_of_into(&self.state, groups, out);
+    }
+
     /// The outputs of this plate in the state `st` (its hub motion in the plate frame), any
     /// state: what [`Plate::outputs`] reports for its own.
     pub fn outputs_of(&self, st: &State) -> Outputs {
+        let mut out = Outputs::default();
+        self.outputs_of_into(st, Outputs::ALL, &mut out);
+        out
+    }
+
+    fn outputs_of_into(&self, st: &State, groups: Groups, out: &mut Outputs) {
+        if groups.meets(Outputs::TIPS) {
+            [out.tip_u3, out.tip_u3_corner_pos, out.tip_u3_corner_neg] = self.tip_deflections(st);
+        }
+        if groups.meets(Outputs::TIP_POSITION) {
+            out.tip_position = self.tip_position(st);
+        }
+        if groups.meets(Outputs::ROOT_LOADS) {
+            out.root = self.mount.loads_to_hub(&loads::inertial(&self.sys, st));
+        }
+        if groups.meets(Outputs::STRAIN_ENERGY) {
+            out.strain_energy = self.sys.strain_energy(&st.d);
+        }
+    }
+
+    /// u3 at the tip's midpoint and its two corners.
+    fn tip_deflections(&self, st: &State) -> [f64; 3] {
+        self.sys.disc.tip_rows.each_ref().map(|r| dot(r, &st.d))
+    }
+
+    /// The deformed free-edge midpoint relative to O, hub components.
+    fn tip_position(&self, st: &State) -> [f64; 3] {
         let disc = &self.sys.disc;
-        let [tip_u3, tip_u3_corner_pos, tip_u3_corner_neg] =
-            disc.tip_rows.each_ref().map(|r| dot(r, &st.d));
+        let tip_u3 = dot(&disc.tip_rows[0], &st.d);
         let [tip_s, tip_r] = disc.tip_in_plane_rows.each_ref().map(|r| dot(r, &st.d));
         let tip_b = [self.params.tip_x() + tip_s, tip_r, tip_u3];
-        Outputs {
-            tip_u3,
-            tip_u3_corner_pos,
-            tip_u3_corner_neg,
-            tip_position: self.mount.point_to_hub(&tip_b),
-            root: self.mount.loads_to_hub(&loads::inertial(&self.sys, st)),
-            strain_energy: self.sys.strain_energy(&st.d),
-        }
+        self.mount.point_to_hub(&tip_b)
     }
 
     /// The derivative of the outputs along the change `direction` of the input (hub

@@ -6,6 +6,7 @@ use super::Fault;
 use super::models::Model;
 use super::values::{self, build_slots, start_values};
 use crate::error::Error;
+use crate::groups::Groups;
 use crate::hub::HubMotion;
 use crate::model::{Outputs, Plate, Snapshot};
 use crate::params::{Discretization, Params};
@@ -190,6 +191,19 @@ pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fau
     Ok(())
 }
 
+/// The group of outputs `which` is computed in.
+pub fn group(which: Output) -> Groups {
+    match which {
+        Output::TipU3 | Output::TipU3CornerPos | Output::TipU3CornerNeg => Outputs::TIPS,
+        Output::TipPosition(_) => Outputs::TIP_POSITION,
+        Output::RootForce(_)
+        | Output::RootMoment(_)
+        | Output::RootForceElastic(_)
+        | Output::RootMomentElastic(_) => Outputs::ROOT_LOADS,
+        Output::StrainEnergy => Outputs::STRAIN_ENERGY,
+    }
+}
+
 /// One output of `o` (the plate's outputs, or their derivatives along a direction).
 #[inline]
 pub fn output(o: &Outputs, which: Output) -> f64 {
@@ -244,6 +258,10 @@ impl Model for Plate {
         output(outputs, which)
     }
 
+    fn group(which: Output) -> Groups {
+        group(which)
+    }
+
     fn start_at(&mut self, t0: f64, inputs: &[f64; 9]) -> Result<(), Error> {
         Plate::start_at(self, t0, HubMotion::from_array(inputs))
     }
@@ -264,8 +282,8 @@ impl Model for Plate {
         Plate::do_step(self, h)
     }
 
-    fn outputs(&mut self) -> Outputs {
-        Plate::outputs(self)
+    fn outputs_into(&self, groups: Groups, out: &mut Outputs) {
+        Plate::outputs_into(self, groups, out)
     }
 
     fn take_warnings(&mut self) -> Vec<String> {

@@ -8,6 +8,7 @@ use super::flexplate as plate;
 use super::models::Model;
 use super::values::{self, build_slots, start_values};
 use crate::error::Error;
+use crate::groups::Groups;
 use crate::model::Plate;
 use crate::spacecraft::{
     ExternalLoads, Spacecraft, SpacecraftOutputs, SpacecraftParams, SpacecraftSnapshot,
@@ -219,6 +220,25 @@ impl Model for Spacecraft {
         }
     }
 
+    fn group(which: Output) -> Groups {
+        type O = SpacecraftOutputs;
+        match which {
+            Output::Omega(_)
+            | Output::Domega(_)
+            | Output::Accel(_)
+            | Output::Attitude(_)
+            | Output::Position(_)
+            | Output::Velocity(_) => O::MOTION,
+            Output::TipU3(_) => O::TIPS,
+            Output::PlatesForce(_) | Output::PlatesMoment(_) => O::PLATE_LOADS,
+            Output::AngularMomentum(_)
+            | Output::LinearMomentum(_)
+            | Output::KineticEnergy
+            | Output::StrainEnergy
+            | Output::TotalEnergy => O::MOMENTA,
+        }
+    }
+
     fn start_at(&mut self, t0: f64, inputs: &[f64; 6]) -> Result<(), Error> {
         Spacecraft::start_at(self, t0, loads_of(inputs))
     }
@@ -239,8 +259,8 @@ impl Model for Spacecraft {
         Spacecraft::do_step(self, h)
     }
 
-    fn outputs(&mut self) -> SpacecraftOutputs {
-        Spacecraft::outputs(self)
+    fn outputs_into(&self, groups: Groups, out: &mut SpacecraftOutputs) {
+        Spacecraft::outputs_into(self, groups, out)
     }
 
     fn take_warnings(&mut self) -> Vec<String> {

@@ -20,6 +20,11 @@
 //!   which is where the plate's hub motion is.
 //! - The plate is built from the parameters when first needed while initializing (an output
 //!   is read) and at the end of initialization; outputs are valid from then on.
+//! - Outputs are computed when read, by group ([`crate::groups`], [`Model::group`]): a get
+//!   computes the groups of the outputs it asks for that are not cached, and the cache lasts
+//!   until the slave changes its model ([`Slave::sync`] applying parameters, inputs or rates,
+//!   [`Slave::do_step`], [`Slave::restore_plate`]), so reading a few outputs costs what they
+//!   cost and reading them again costs nothing.
 //! - A step that a smaller step could complete (singular effective matrix, too many internal
 //!   steps) is a discard [`Fault`] and moves to StepFailed; a blown-up solution is an error.
 //!   Either way the plate keeps the state at the start of the step, readable and retrievable
@@ -42,6 +47,7 @@ pub mod values;
 
 use crate::Plate;
 use crate::error::Error;
+use crate::groups::Groups;
 use crate::spacecraft::Spacecraft;
 use crate::variables::{ModelTable, Variable};
 use log::{Logger, Severity};
@@ -257,6 +263,10 @@ pub struct Slave<M: Model = Plate> {
     stop_time: Option<f64>,
     time: f64,
     plate: Option<M>,
+    /// The outputs of the plate as it is, for the groups `cached_groups`; emptied wherever
+    /// the slave changes the plate.
+    cached: M::Outputs,
+    cached_groups: Groups,
     states: States<M>,
 }
 
@@ -269,6 +279,19 @@ fn start_inputs<M: Model>() -> M::Inputs {
         }
     }
     inputs
+}
+
+/// `value`, the output `vr` of `M`, unless it is not finite: finite inputs and parameters can
+/// still overflow (ω = 1e190 squares to inf), and a silent NaN or inf is never handed out.
+fn finite_output<M: Model>(vr: u32, value: f64) -> CallResult<f64> {
+    if value.is_finite() {
+        return Ok(value);
+    }
+    fail(format!(
+        "output {} = {value} is not finite: the inputs or parameters are too large for the \
+         model (they overflow double precision)",
+        M::TABLE.variables[vr as usize].name
+    ))
 }
 
 impl<M: Model> Slave<M> {
@@ -304,6 +327,8 @@ impl<M: Model> Slave<M> {
             stop_time: None,
             time: 0.0,
             plate: None,
+            cached: M::Outputs::default(),
+            cached_groups: Groups::NONE,
             states: States::default(),
         }
     }
@@ -430,6 +455,11 @@ impl<M: Model> Slave<M> {
 
     // ---- the plate --------------------------------------------------------------------
 
+    /// Drops the cached outputs: the plate is about to change.
+    fn forget_outputs(&mut self) {
+        self.cached_groups = Groups::NONE;
+    }
+
     /// Brings the plate up to date with the parameters, inputs and rates: before and during
     /// initialization it is (re)built when the parameters changed and put at rest at the
     /// start time; afterwards the new inputs are applied (consistent acceleration).
@@ -442,17 +472,20 @@ impl<M: Model> Slave<M> {
                 .is_none_or(|p| p.params() != &self.params)
         {
             M::validate(&self.params)?;
+            self.forget_outputs();
             self.plate = None;
             self.plate = Some(M::try_new(&self.params)?);
             self.dirty = true;
         }
-        let Some(plate) = self.plate.as_mut() else {
+        if self.plate.is_none() {
             return fail(format!(
                 "the {} has not been built (internal error)",
                 M::NOUN
             ));
-        };
+        }
         if self.dirty {
+            self.forget_outputs(); // before the plate changes: applying may fail half-way
+            let plate = self.plate.as_mut().expect("checked above");
             if initializing {
                 plate.start_at(self.start_time, &self.inputs)?;
             } else {
@@ -461,7 +494,7 @@ impl<M: Model> Slave<M> {
             plate.set_rates(&self.rates)?;
             self.dirty = false;
         }
-        Ok(plate)
+        Ok(self.plate.as_mut().expect("checked above"))
     }
 
     /// The plate to read: brought up to date, or when frozen as it is (`what` names what
@@ -501,7 +534,9 @@ impl<M: Model> Slave<M> {
                 "a step from {current} s by {h} s ends at {t_end} s, past stopTime = {stop} s"
             ));
         }
-        let result = self.sync()?.do_step(h);
+        let plate = self.sync()?;
+        let result = plate.do_step(h);
+        self.forget_outputs(); // also after a failure: the plate's state was rewound
         // Validity warnings raised by the new inputs are passed on even when the step fails.
         let warned = self.forward_warnings(self.names.do_step);
         if let Err(e) = result {
@@ -553,46 +588,60 @@ impl<M: Model> Slave<M> {
     // ---- get and set ------------------------------------------------------------------
 
     /// Values of `vrs` as f64 (Boolean 0/1, Enumeration 1-based), each variable first passed
-    /// to `check` (the ABI layer's type rule). `put(k, value)` receives the k-th value. The
-    /// outputs are computed once for the whole call.
+    /// to `check` (the ABI layer's type rule); a refused call reads nothing. `put(k, value)`
+    /// receives the k-th value. The outputs' groups not cached are computed once for the call.
     pub fn get_values(
         &mut self,
         vrs: &[u32],
         check: impl Fn(&Variable) -> CallResult<()>,
         mut put: impl FnMut(usize, f64),
     ) -> CallResult {
-        let mut outputs: Option<M::Outputs> = None;
+        let wanted = Self::groups_to_read(vrs, check)?;
+        if !wanted.is_empty() {
+            self.compute_outputs(wanted)?;
+        }
         for (k, &vr) in vrs.iter().enumerate() {
-            let (v, slot) = lookup_in::<M>(vr)?;
-            check(v)?;
-            let value = match slot {
+            let value = match M::SLOTS[vr as usize] {
                 Slot::Input(i) => self.inputs.as_ref()[i],
                 Slot::Parameter(which) => M::parameter(&self.params, which),
-                Slot::Output(which) => {
-                    let o = match &outputs {
-                        Some(o) => o,
-                        None => outputs.insert(self.current_outputs()?),
-                    };
-                    let value = M::output(o, which);
-                    // Finite inputs and parameters can still overflow (ω = 1e190 squares to
-                    // inf): never hand out a silent NaN or inf.
-                    if !value.is_finite() {
-                        return fail(format!(
-                            "output {} = {value} is not finite: the inputs or parameters are \
-                             too large for the model (they overflow double precision)",
-                            v.name
-                        ));
-                    }
-                    value
-                }
+                Slot::Output(which) => finite_output::<M>(vr, M::output(&self.cached, which))?,
             };
             put(k, value);
         }
         Ok(Outcome::Ok)
     }
 
-    /// The outputs now. When frozen they are the plate's as it is (nothing is recomputed for
-    /// inputs set before the error).
+    /// Checks the value references of a get (known, and of a type `check` accepts); the groups
+    /// of the outputs among them.
+    fn groups_to_read(
+        vrs: &[u32],
+        check: impl Fn(&Variable) -> CallResult<()>,
+    ) -> CallResult<Groups> {
+        let mut wanted = Groups::NONE;
+        for &vr in vrs {
+            let (v, slot) = lookup_in::<M>(vr)?;
+            check(v)?;
+            if let Slot::Output(which) = slot {
+                wanted = wanted | M::group(which);
+            }
+        }
+        Ok(wanted)
+    }
+
+    /// Caches the outputs of `wanted` for the plate brought up to date (when frozen: as it
+    /// is): those groups not cached since the plate last changed.
+    fn compute_outputs(&mut self, wanted: Groups) -> CallResult<()> {
+        self.plate_to_read("outputs")?; // forgets the cached outputs if the plate changes
+        let missing = wanted.without(self.cached_groups);
+        if let Some(plate) = &self.plate
+            && !missing.is_empty()
+        {
+            plate.outputs_into(missing, &mut self.cached);
+            self.cached_groups = self.cached_groups | missing;
+        }
+        Ok(())
+    }
+
     /// The number of values of the array output `ARRAYS[index]` with the current parameters.
     pub fn array_len(&self, index: usize) -> usize {
         values::array_dimensions::<M>(&self.params, &M::TABLE.arrays[index])
@@ -619,10 +668,6 @@ impl<M: Model> Slave<M> {
             ));
         }
         Ok(Outcome::Ok)
-    }
-
-    fn current_outputs(&mut self) -> CallResult<M::Outputs> {
-        Ok(self.plate_to_read("outputs")?.outputs())
     }
 
     /// Sets `vrs` to `values` (as f64, Boolean 0/1), each variable first passed to `check`.
@@ -829,6 +874,7 @@ impl<M: Model> Slave<M> {
             self.plate = None; // the old model's memory is freed before the new one is built
             self.plate = Some(M::try_new(params)?);
         }
+        self.forget_outputs();
         let plate = self.plate.as_mut().expect("built above");
         plate.restore(snap)?;
         Ok(plate)

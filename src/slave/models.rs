@@ -3,12 +3,13 @@
 //! [`crate::spacecraft::Spacecraft`] ([`super::flexspacecraft`]). Phases, value references,
 //! FMU states and their blob, logging and the guard are the slave's, written once; a model
 //! brings its variable table and the slot of every row, its parameters and inputs, its step,
-//! its outputs, its snapshot (the FMU state's payload) and its warnings, and optionally
+//! its outputs by group (computed when read, [`crate::groups`]), its snapshot (the FMU state's payload) and its warnings, and optionally
 //! directional derivatives and array outputs. A model knows nothing of FMI.
 
 use super::Fault;
 use super::values::Slot;
 use crate::error::Error;
+use crate::groups::Groups;
 use crate::variables::ModelTable;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
@@ -28,8 +29,9 @@ pub trait Model: Sized + 'static {
         + AsMut<[f64]>;
     /// Everything needed to continue a run exactly (it round-trips through serde).
     type Snapshot: Clone + PartialEq + Debug + Serialize + DeserializeOwned;
-    /// The outputs at one instant (or their derivatives along a direction).
-    type Outputs;
+    /// The outputs at one instant (or their derivatives along a direction), filled group by
+    /// group ([`Model::outputs_into`]).
+    type Outputs: Default;
     /// A field of [`Model::Params`].
     type Param: Copy + Debug + PartialEq + Eq + 'static;
     /// A value of [`Model::Outputs`].
@@ -60,6 +62,8 @@ pub trait Model: Sized + 'static {
         value: f64,
     ) -> Result<(), Fault>;
     fn output(outputs: &Self::Outputs, which: Self::Output) -> f64;
+    /// The group `which` is computed in: the outputs one pass over the state gives together.
+    fn group(which: Self::Output) -> Groups;
 
     /// Back to the initial conditions at `t0` under the inputs `inputs`; what follows is the
     /// run of a new model, bit for bit.
@@ -72,7 +76,9 @@ pub trait Model: Sized + 'static {
     fn inputs(&self) -> Self::Inputs;
     /// Advances by `h`; on failure the state of the start of the step is kept.
     fn do_step(&mut self, h: f64) -> Result<(), Error>;
-    fn outputs(&mut self) -> Self::Outputs;
+    /// The outputs of `groups` at the current state into their fields of `out` (the other
+    /// fields are left as they are), each as an evaluation of all of them would give it.
+    fn outputs_into(&self, groups: Groups, out: &mut Self::Outputs);
     /// The validity warnings raised since the last call.
     fn take_warnings(&mut self) -> Vec<String>;
     /// The end of the "ready" event message: "plate ready at t = 0 s, 120 generalized coordinates".

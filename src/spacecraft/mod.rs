@@ -26,6 +26,7 @@
 pub mod attitude;
 pub mod kinetics;
 pub mod params;
+mod outputs;
 
 use crate::discrete::dot;
 use crate::error::{Error, Result};
@@ -35,7 +36,7 @@ use crate::mount::Mount;
 use crate::solver::linear::SparseLu;
 use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State};
 use crate::system::{Combination, System};
-use attitude::{Pose, RateSample, rotate};
+use attitude::{Pose, RateSample};
 use kinetics::{FrameMotion, Kinetics, PlateInertia, mat_vec};
 use nalgebra::{Matrix6, Vector6};
 pub use params::SpacecraftParams;
@@ -696,62 +697,6 @@ impl Spacecraft {
 
     pub fn take_warnings(&mut self) -> Vec<String> {
         std::mem::take(&mut self.warnings)
-    }
-
-    /// Every output at the current state.
-    pub fn outputs(&self) -> SpacecraftOutputs {
-        let hub = self.hub;
-        let motion = hub.motion();
-        let p = &self.params;
-        let jw = mat_vec(&p.hub_inertia, &hub.omega);
-        // Momenta about O and kinetic energy, a components.
-        let mut momentum: [f64; 3] = std::array::from_fn(|i| p.hub_mass * hub.velocity[i]);
-        let mut angular = jw;
-        let mut kinetic =
-            0.5 * p.hub_mass * dot(&hub.velocity, &hub.velocity) + 0.5 * dot(&hub.omega, &jw);
-        let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
-        let mut strain = 0.0;
-        let mut tip_u3 = [0.0; 4];
-        for (k, wing) in self.wings.iter().enumerate() {
-            let motion_b = wing.mount.to_plate(&motion);
-            let frame = wing.frame(&hub, &motion_b);
-            let kin = wing.kinetics_of(false);
-            let pk = kin.linear_momentum(&frame);
-            let hk = kin.angular_momentum(&frame);
-            // The momenta move to the hub as a wrench does: P_a = C P, H_O = C H + r × P_a.
-            let (pa, ha) = wing.mount.wrench_to_hub(&pk, &hk);
-            let (f, m) = kin.loads(&frame);
-            let (fa, ma) = wing.mount.wrench_to_hub(&f, &m);
-            for i in 0..3 {
-                momentum[i] += pa[i];
-                angular[i] += ha[i];
-                force[i] += fa[i];
-                moment[i] += ma[i];
-            }
-            kinetic += kin.kinetic_energy(&frame);
-            strain += wing.sys.strain_energy(&wing.state.d);
-            tip_u3[k] = dot(&wing.sys.disc.tip_rows[0], &wing.state.d);
-        }
-        let q = &hub.pose.quaternion;
-        let linear_momentum = rotate(q, &momentum);
-        let h_e = rotate(q, &angular);
-        let x_p = cross(&hub.pose.position, &linear_momentum);
-        SpacecraftOutputs {
-            omega: hub.omega,
-            domega: hub.domega,
-            accel: motion.accel,
-            quaternion: *q,
-            position: hub.pose.position,
-            velocity: rotate(q, &hub.velocity),
-            tip_u3,
-            plates_force: force,
-            plates_moment: moment,
-            angular_momentum: std::array::from_fn(|i| h_e[i] + x_p[i]),
-            linear_momentum,
-            kinetic_energy: kinetic,
-            strain_energy: strain,
-            total_energy: kinetic + strain,
-        }
     }
 }
 

@@ -1,0 +1,134 @@
+//! FlexSpacecraft's outputs by group ([`crate::groups`]): the hub's state (copies), the plates'
+//! tip deflections, the plates' loads on the hub, and the momenta and energies. The last two
+//! are made of each plate's second-order kinetics, computed once when both are asked for.
+
+use super::attitude::rotate;
+use super::kinetics::{FrameMotion, Kinetics, mat_vec};
+use super::params::MAX_PLATES;
+use super::{Spacecraft, SpacecraftOutputs};
+use crate::discrete::dot;
+use crate::groups::Groups;
+use crate::hub::cross;
+
+/// The groups of outputs [`Spacecraft::outputs_into`] computes.
+impl SpacecraftOutputs {
+    /// omega, domega, accel, quaternion, position, velocity: the hub's state.
+    pub const MOTION: Groups = Groups::one(0);
+    /// tip_u3: one product with q a plate.
+    pub const TIPS: Groups = Groups::one(1);
+    /// plates_force, plates_moment: the plates' kinetics; they jump with the inputs.
+    pub const PLATE_LOADS: Groups = Groups::one(2);
+    /// angular_momentum, linear_momentum, kinetic_energy, strain_energy, total_energy.
+    pub const MOMENTA: Groups = Groups::one(3);
+    pub const ALL: Groups = Groups::first(4);
+}
+
+/// Each plate's frame motion and kinetics at the current state (the first `n_plates`).
+type WingKinetics = [(FrameMotion, Kinetics); MAX_PLATES as usize];
+
+impl Spacecraft {
+    /// Every output at the current state.
+    pub fn outputs(&self) -> SpacecraftOutputs {
+        let mut out = SpacecraftOutputs::default();
+        self.outputs_into(SpacecraftOutputs::ALL, &mut out);
+        out
+    }
+
+    /// The outputs of `groups` ([`SpacecraftOutputs::MOTION`], ...) at the current state into
+    /// their fields of `out`; the other fields are left as they are. Each field is what
+    /// [`Spacecraft::outputs`] reports, bit for bit.
+    pub fn outputs_into(&self, groups: Groups, out: &mut SpacecraftOutputs) {
+        if groups.meets(SpacecraftOutputs::MOTION) {
+            self.motion_into(out);
+        }
+        if groups.meets(SpacecraftOutputs::TIPS) {
+            self.tips_into(out);
+        }
+        if groups.meets(SpacecraftOutputs::PLATE_LOADS | SpacecraftOutputs::MOMENTA) {
+            let all = self.wing_kinetics();
+            let kinetics = &all[..self.wings.len()];
+            if groups.meets(SpacecraftOutputs::PLATE_LOADS) {
+                self.plate_loads_into(kinetics, out);
+            }
+            if groups.meets(SpacecraftOutputs::MOMENTA) {
+                self.momenta_into(kinetics, out);
+            }
+        }
+    }
+
+    fn motion_into(&self, out: &mut SpacecraftOutputs) {
+        let hub = &self.hub;
+        let q = &hub.pose.quaternion;
+        out.omega = hub.omega;
+        out.domega = hub.domega;
+        out.accel = hub.motion().accel;
+        out.quaternion = *q;
+        out.position = hub.pose.position;
+        out.velocity = rotate(q, &hub.velocity);
+    }
+
+    /// The plates beyond `n_plates` read 0.
+    fn tips_into(&self, out: &mut SpacecraftOutputs) {
+        out.tip_u3 = [0.0; MAX_PLATES as usize];
+        for (tip, wing) in out.tip_u3.iter_mut().zip(&self.wings) {
+            *tip = dot(&wing.sys.disc.tip_rows[0], &wing.state.d);
+        }
+    }
+
+    fn wing_kinetics(&self) -> WingKinetics {
+        let motion = self.hub.motion();
+        let mut all = WingKinetics::default();
+        for (k, wing) in all.iter_mut().zip(&self.wings) {
+            let motion_b = wing.mount.to_plate(&motion);
+            *k = (wing.frame(&self.hub, &motion_b), wing.kinetics_of(false));
+        }
+        all
+    }
+
+    fn plate_loads_into(&self, kinetics: &[(FrameMotion, Kinetics)], out: &mut SpacecraftOutputs) {
+        let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
+        for (wing, (frame, kin)) in self.wings.iter().zip(kinetics) {
+            let (f, m) = kin.loads(frame);
+            let (fa, ma) = wing.mount.wrench_to_hub(&f, &m);
+            for i in 0..3 {
+                force[i] += fa[i];
+                moment[i] += ma[i];
+            }
+        }
+        out.plates_force = force;
+        out.plates_moment = moment;
+    }
+
+    /// Momenta about the inertial origin (e components) and energies.
+    fn momenta_into(&self, kinetics: &[(FrameMotion, Kinetics)], out: &mut SpacecraftOutputs) {
+        let (hub, p) = (&self.hub, &self.params);
+        let jw = mat_vec(&p.hub_inertia, &hub.omega);
+        // Momenta about O and kinetic energy, a components.
+        let mut momentum: [f64; 3] = std::array::from_fn(|i| p.hub_mass * hub.velocity[i]);
+        let mut angular = jw;
+        let mut kinetic =
+            0.5 * p.hub_mass * dot(&hub.velocity, &hub.velocity) + 0.5 * dot(&hub.omega, &jw);
+        let mut strain = 0.0;
+        for (wing, (frame, kin)) in self.wings.iter().zip(kinetics) {
+            let pk = kin.linear_momentum(frame);
+            let hk = kin.angular_momentum(frame);
+            // The momenta move to the hub as a wrench does: P_a = C P, H_O = C H + r × P_a.
+            let (pa, ha) = wing.mount.wrench_to_hub(&pk, &hk);
+            for i in 0..3 {
+                momentum[i] += pa[i];
+                angular[i] += ha[i];
+            }
+            kinetic += kin.kinetic_energy(frame);
+            strain += wing.sys.strain_energy(&wing.state.d);
+        }
+        let q = &hub.pose.quaternion;
+        let linear_momentum = rotate(q, &momentum);
+        let h_e = rotate(q, &angular);
+        let x_p = cross(&hub.pose.position, &linear_momentum);
+        out.angular_momentum = std::array::from_fn(|i| h_e[i] + x_p[i]);
+        out.linear_momentum = linear_momentum;
+        out.kinetic_energy = kinetic;
+        out.strain_energy = strain;
+        out.total_energy = kinetic + strain;
+    }
+}
