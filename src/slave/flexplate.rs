@@ -192,6 +192,7 @@ pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fau
 }
 
 /// The group of outputs `which` is computed in.
+#[inline]
 pub fn group(which: Output) -> Groups {
     match which {
         Output::TipU3 | Output::TipU3CornerPos | Output::TipU3CornerNeg => Outputs::TIPS,
@@ -254,10 +255,12 @@ impl Model for Plate {
         set_parameter(params, which, value)
     }
 
+    #[inline]
     fn output(outputs: &Outputs, which: Output) -> f64 {
         output(outputs, which)
     }
 
+    #[inline]
     fn group(which: Output) -> Groups {
         group(which)
     }

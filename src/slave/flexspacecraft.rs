@@ -201,6 +201,7 @@ impl Model for Spacecraft {
         Ok(())
     }
 
+    #[inline]
     fn output(o: &SpacecraftOutputs, which: Output) -> f64 {
         match which {
             Output::Omega(i) => o.omega[i],
@@ -220,6 +221,7 @@ impl Model for Spacecraft {
         }
     }
 
+    #[inline]
     fn group(which: Output) -> Groups {
         type O = SpacecraftOutputs;
         match which {

@@ -472,10 +472,9 @@ impl<M: Model> Slave<M> {
                 .is_none_or(|p| p.params() != &self.params)
         {
             M::validate(&self.params)?;
-            self.forget_outputs();
             self.plate = None;
             self.plate = Some(M::try_new(&self.params)?);
-            self.dirty = true;
+            self.dirty = true; // started below, which forgets the old plate's outputs
         }
         if self.plate.is_none() {
             return fail(format!(
