@@ -59,7 +59,9 @@ impl Reading {
                     .filter(|&v| VARIABLES[v as usize].causality == Causality::Output)
                     .filter(|&v| v != tip),
             ),
-            Reading::Four => vrs.extend(["root_moment_1", "root_moment_2", "root_moment_3"].map(vr)),
+            Reading::Four => {
+                vrs.extend(["root_moment_1", "root_moment_2", "root_moment_3"].map(vr))
+            }
         }
         vrs
     }

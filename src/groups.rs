@@ -64,8 +64,14 @@ mod tests {
         assert!(both.meets(a) && both.meets(b) && !a.meets(b));
         assert_eq!(both.without(a), b);
         assert!(both.without(both).is_empty() && !both.is_empty());
-        assert_eq!(Groups::first(4), Groups::one(0) | Groups::one(1) | Groups::one(2) | b);
-        assert_eq!(Groups::first(32).without(Groups::first(31)), Groups::one(31));
+        assert_eq!(
+            Groups::first(4),
+            Groups::one(0) | Groups::one(1) | Groups::one(2) | b
+        );
+        assert_eq!(
+            Groups::first(32).without(Groups::first(31)),
+            Groups::one(31)
+        );
         assert!(Groups::NONE.is_empty());
     }
 }

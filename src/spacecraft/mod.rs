@@ -25,8 +25,8 @@
 
 pub mod attitude;
 pub mod kinetics;
-pub mod params;
 mod outputs;
+pub mod params;
 
 use crate::discrete::dot;
 use crate::error::{Error, Result};
