@@ -80,7 +80,7 @@ impl Spacecraft {
         let mut all = WingKinetics::default();
         for (k, wing) in all.iter_mut().zip(&self.wings) {
             let motion_b = wing.mount.to_plate(&motion);
-            *k = (wing.frame(&self.hub, &motion_b), wing.kinetics_of(false));
+            *k = (wing.frame(&self.hub, &motion_b), wing.kinetics_of());
         }
         all
     }
