@@ -433,6 +433,38 @@ mod tests {
         assert_eq!(checked, OUTPUTS.len());
     }
 
+    /// Each output's group alone fills it, as the whole evaluation does (into outputs that
+    /// are NaN everywhere else): a group missing a field, or an output put in a group that
+    /// does not compute it, fails.
+    #[test]
+    fn each_output_is_computed_by_its_group() {
+        let mut plate = Plate::try_new(&Params::default()).unwrap();
+        plate.start_at(0.0, HubMotion::spin(1, 3.0)).unwrap();
+        plate.set_rates(HubMotion::spin(1, 2.0)).unwrap();
+        plate.do_step(0.05).unwrap();
+        let all = plate.outputs();
+        let nan = Outputs {
+            tip_u3: f64::NAN,
+            tip_u3_corner_pos: f64::NAN,
+            tip_u3_corner_neg: f64::NAN,
+            tip_position: [f64::NAN; 3],
+            root: crate::loads::RootLoads {
+                force: [f64::NAN; 3],
+                moment: [f64::NAN; 3],
+                force_rigid: [f64::NAN; 3],
+                moment_rigid: [f64::NAN; 3],
+            },
+            strain_energy: f64::NAN,
+        };
+        for (name, which) in OUTPUTS {
+            let mut o = nan;
+            plate.outputs_into(group(which), &mut o);
+            let (got, want) = (output(&o, which), output(&all, which));
+            assert!(want != 0.0, "{name}: the state should make it non-zero");
+            assert_eq!(got.to_bits(), want.to_bits(), "{name}");
+        }
+    }
+
     /// Every Dimension names a parameter (so `array_dimensions` never fails), and the corner
     /// array has 4 values per element.
     #[test]

@@ -346,6 +346,51 @@ mod tests {
         Spacecraft::set_parameter(&mut q, Param::HubInertia(0, 2), 0.5).unwrap();
         assert_eq!((q.hub_inertia[0][2], q.hub_inertia[2][0]), (0.5, 0.5));
     }
+    /// Each output's group alone fills it, as the whole evaluation does (into outputs that
+    /// are NaN everywhere else).
+    #[test]
+    fn each_output_is_computed_by_its_group() {
+        let p = SpacecraftParams {
+            plate: crate::params::Params {
+                n_elements_length: 4,
+                n_elements_width: 2,
+                ..Default::default()
+            },
+            omega_start: [0.0, 0.0, 1.0],
+            ..Default::default()
+        };
+        let mut sc = Spacecraft::try_new(&p).unwrap();
+        sc.set_loads(loads_of(&[0.1, 2.0, 0.0, 1.0, 0.0, 0.5]))
+            .unwrap();
+        sc.do_step(0.05).unwrap();
+        let all = sc.outputs();
+        let nan = SpacecraftOutputs {
+            omega: [f64::NAN; 3],
+            domega: [f64::NAN; 3],
+            accel: [f64::NAN; 3],
+            quaternion: [f64::NAN; 4],
+            position: [f64::NAN; 3],
+            velocity: [f64::NAN; 3],
+            tip_u3: [f64::NAN; 4],
+            plates_force: [f64::NAN; 3],
+            plates_moment: [f64::NAN; 3],
+            angular_momentum: [f64::NAN; 3],
+            linear_momentum: [f64::NAN; 3],
+            kinetic_energy: f64::NAN,
+            strain_energy: f64::NAN,
+            total_energy: f64::NAN,
+        };
+        for (name, which) in OUTPUTS {
+            let mut o = nan;
+            sc.outputs_into(Spacecraft::group(which), &mut o);
+            let (got, want) = (
+                Spacecraft::output(&o, which),
+                Spacecraft::output(&all, which),
+            );
+            assert_eq!(got.to_bits(), want.to_bits(), "{name}");
+        }
+    }
+
     /// Every output slot reads the field its name says (distinct values in every field, the
     /// expected one found from the name alone), so two swapped slots or a component off by
     /// one fail.
