@@ -6,6 +6,7 @@ use super::Fault;
 use super::models::Model;
 use super::values::{self, build_slots, start_values};
 use crate::error::Error;
+use crate::groups::Groups;
 use crate::hub::HubMotion;
 use crate::model::{Outputs, Plate, Snapshot};
 use crate::params::{Discretization, Params};
@@ -190,6 +191,20 @@ pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fau
     Ok(())
 }
 
+/// The group of outputs `which` is computed in.
+#[inline]
+pub fn group(which: Output) -> Groups {
+    match which {
+        Output::TipU3 | Output::TipU3CornerPos | Output::TipU3CornerNeg => Outputs::TIPS,
+        Output::TipPosition(_) => Outputs::TIP_POSITION,
+        Output::RootForce(_)
+        | Output::RootMoment(_)
+        | Output::RootForceElastic(_)
+        | Output::RootMomentElastic(_) => Outputs::ROOT_LOADS,
+        Output::StrainEnergy => Outputs::STRAIN_ENERGY,
+    }
+}
+
 /// One output of `o` (the plate's outputs, or their derivatives along a direction).
 #[inline]
 pub fn output(o: &Outputs, which: Output) -> f64 {
@@ -240,8 +255,14 @@ impl Model for Plate {
         set_parameter(params, which, value)
     }
 
+    #[inline]
     fn output(outputs: &Outputs, which: Output) -> f64 {
         output(outputs, which)
+    }
+
+    #[inline]
+    fn group(which: Output) -> Groups {
+        group(which)
     }
 
     fn start_at(&mut self, t0: f64, inputs: &[f64; 9]) -> Result<(), Error> {
@@ -264,8 +285,8 @@ impl Model for Plate {
         Plate::do_step(self, h)
     }
 
-    fn outputs(&mut self) -> Outputs {
-        Plate::outputs(self)
+    fn outputs_into(&self, groups: Groups, out: &mut Outputs) {
+        Plate::outputs_into(self, groups, out)
     }
 
     fn take_warnings(&mut self) -> Vec<String> {
@@ -410,6 +431,38 @@ mod tests {
             checked += 1;
         }
         assert_eq!(checked, OUTPUTS.len());
+    }
+
+    /// Each output's group alone fills it, as the whole evaluation does (into outputs that
+    /// are NaN everywhere else): a group missing a field, or an output put in a group that
+    /// does not compute it, fails.
+    #[test]
+    fn each_output_is_computed_by_its_group() {
+        let mut plate = Plate::try_new(&Params::default()).unwrap();
+        plate.start_at(0.0, HubMotion::spin(1, 3.0)).unwrap();
+        plate.set_rates(HubMotion::spin(1, 2.0)).unwrap();
+        plate.do_step(0.05).unwrap();
+        let all = plate.outputs();
+        let nan = Outputs {
+            tip_u3: f64::NAN,
+            tip_u3_corner_pos: f64::NAN,
+            tip_u3_corner_neg: f64::NAN,
+            tip_position: [f64::NAN; 3],
+            root: crate::loads::RootLoads {
+                force: [f64::NAN; 3],
+                moment: [f64::NAN; 3],
+                force_rigid: [f64::NAN; 3],
+                moment_rigid: [f64::NAN; 3],
+            },
+            strain_energy: f64::NAN,
+        };
+        for (name, which) in OUTPUTS {
+            let mut o = nan;
+            plate.outputs_into(group(which), &mut o);
+            let (got, want) = (output(&o, which), output(&all, which));
+            assert!(want != 0.0, "{name}: the state should make it non-zero");
+            assert_eq!(got.to_bits(), want.to_bits(), "{name}");
+        }
     }
 
     /// Every Dimension names a parameter (so `array_dimensions` never fails), and the corner
