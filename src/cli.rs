@@ -1,5 +1,6 @@
-//! Command-line options of the binaries (`campbell`, `spinup`): `--name value…` read in order,
-//! each bad option reported with its name and the form it expects; `--help` prints the usage.
+//! Command-line options of the binaries (`campbell`, `spinup`, `linearize`, ...): `--name
+//! value…` read in order, each bad option reported with its name and the form it expects;
+//! `--help` prints the usage. And the linearize tools' common output ([`write_linear_model`]).
 
 use std::process::ExitCode;
 use std::str::FromStr;
@@ -171,4 +172,35 @@ mod tests {
             assert_eq!(parsed, Ok(Parsed::Help), "{line}");
         }
     }
+}
+
+/// Writes a linear model's JSON `value` to `out` (stdout without it) for the binary `tool`,
+/// reporting its size `(states, inputs, outputs)`; the exit code says whether it worked.
+pub fn write_linear_model(
+    tool: &str,
+    value: &impl serde::Serialize,
+    out: Option<&str>,
+    (states, inputs, outputs): (usize, usize, usize),
+) -> ExitCode {
+    let text = match serde_json::to_string(value) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("{tool}: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    match out {
+        Some(path) => {
+            if let Err(e) = std::fs::write(path, text) {
+                eprintln!("{tool}: cannot write {path}: {e}");
+                return ExitCode::from(1);
+            }
+            eprintln!("{tool}: {states} states, {inputs} inputs, {outputs} outputs -> {path}");
+        }
+        None => {
+            use std::io::Write;
+            let _ = std::io::stdout().write_all(text.as_bytes());
+        }
+    }
+    ExitCode::SUCCESS
 }

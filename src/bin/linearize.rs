@@ -14,7 +14,6 @@
 
 use flexplate::linear_model::{Parts, to_json};
 use flexplate::{Discretization, Params, Plate, cli};
-use std::io::Write;
 use std::process::ExitCode;
 
 fn three(args: &mut cli::Args, option: &str) -> Result<[f64; 3], String> {
@@ -88,29 +87,10 @@ fn main() -> ExitCode {
         }
     };
     let about = serde_json::to_value(&p).unwrap_or(serde_json::Value::Null);
-    let text = match serde_json::to_string(&to_json(&parts, &model, about)) {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("linearize: {e}");
-            return ExitCode::from(1);
-        }
-    };
-    match out {
-        Some(path) => {
-            if let Err(e) = std::fs::write(&path, text) {
-                eprintln!("linearize: cannot write {path}: {e}");
-                return ExitCode::from(1);
-            }
-            eprintln!(
-                "linearize: {} states, {} inputs, {} outputs -> {path}",
-                model.a.nrows(),
-                model.b.ncols(),
-                model.c.nrows()
-            );
-        }
-        None => {
-            let _ = std::io::stdout().write_all(text.as_bytes());
-        }
-    }
-    ExitCode::SUCCESS
+    cli::write_linear_model(
+        "linearize",
+        &to_json(&parts, &model, about),
+        out.as_deref(),
+        (model.a.nrows(), model.b.ncols(), model.c.nrows()),
+    )
 }

@@ -18,7 +18,6 @@
 use flexplate::spacecraft::SpacecraftParams;
 use flexplate::spacecraft::linear::{SpacecraftLinearModel, to_json};
 use flexplate::{Discretization, cli};
-use std::io::Write;
 use std::process::ExitCode;
 
 const USAGE: &str = "usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.json] \
@@ -106,29 +105,10 @@ fn main() -> ExitCode {
             return ExitCode::from(1);
         }
     };
-    let text = match serde_json::to_string(&to_json(&model, &params)) {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("linearize_spacecraft: {e}");
-            return ExitCode::from(1);
-        }
-    };
-    match out {
-        Some(path) => {
-            if let Err(e) = std::fs::write(&path, text) {
-                eprintln!("linearize_spacecraft: cannot write {path}: {e}");
-                return ExitCode::from(1);
-            }
-            eprintln!(
-                "linearize_spacecraft: {} states, {} inputs, {} outputs -> {path}",
-                model.a.nrows(),
-                model.b.ncols(),
-                model.c.nrows()
-            );
-        }
-        None => {
-            let _ = std::io::stdout().write_all(text.as_bytes());
-        }
-    }
-    ExitCode::SUCCESS
+    cli::write_linear_model(
+        "linearize_spacecraft",
+        &to_json(&model, &params),
+        out.as_deref(),
+        (model.a.nrows(), model.b.ncols(), model.c.nrows()),
+    )
 }
