@@ -107,6 +107,37 @@ pub fn options(
     }
 }
 
+/// Writes a linear model's JSON `value` to `out` (stdout without it) for the binary `tool`,
+/// reporting its size `(states, inputs, outputs)`; the exit code says whether it worked.
+pub fn write_linear_model(
+    tool: &str,
+    value: &impl serde::Serialize,
+    out: Option<&str>,
+    (states, inputs, outputs): (usize, usize, usize),
+) -> ExitCode {
+    let text = match serde_json::to_string(value) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("{tool}: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    match out {
+        Some(path) => {
+            if let Err(e) = std::fs::write(path, text) {
+                eprintln!("{tool}: cannot write {path}: {e}");
+                return ExitCode::from(1);
+            }
+            eprintln!("{tool}: {states} states, {inputs} inputs, {outputs} outputs -> {path}");
+        }
+        None => {
+            use std::io::Write;
+            let _ = std::io::stdout().write_all(text.as_bytes());
+        }
+    }
+    ExitCode::SUCCESS
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -172,35 +203,4 @@ mod tests {
             assert_eq!(parsed, Ok(Parsed::Help), "{line}");
         }
     }
-}
-
-/// Writes a linear model's JSON `value` to `out` (stdout without it) for the binary `tool`,
-/// reporting its size `(states, inputs, outputs)`; the exit code says whether it worked.
-pub fn write_linear_model(
-    tool: &str,
-    value: &impl serde::Serialize,
-    out: Option<&str>,
-    (states, inputs, outputs): (usize, usize, usize),
-) -> ExitCode {
-    let text = match serde_json::to_string(value) {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("{tool}: {e}");
-            return ExitCode::from(1);
-        }
-    };
-    match out {
-        Some(path) => {
-            if let Err(e) = std::fs::write(path, text) {
-                eprintln!("{tool}: cannot write {path}: {e}");
-                return ExitCode::from(1);
-            }
-            eprintln!("{tool}: {states} states, {inputs} inputs, {outputs} outputs -> {path}");
-        }
-        None => {
-            use std::io::Write;
-            let _ = std::io::stdout().write_all(text.as_bytes());
-        }
-    }
-    ExitCode::SUCCESS
 }
