@@ -47,15 +47,18 @@ def run_masters(system, tmp_path, masters=("libcosim", "fmpy", "script")):
     return out
 
 
-def assert_masters_agree(runs):
-    """Every column of every master equals libcosim's to round-off (same FMUs, same Jacobi
-    order; fmpy's rows relabelled to the end of their step)."""
+def assert_masters_agree(runs, rel=1e-9):
+    """Every column of every master equals libcosim's within `rel` of its size (same FMUs,
+    same Jacobi order; fmpy's rows relabelled to the end of their step): round-off, or for
+    FlexSpacecraft its Newton tolerance (1e-7 of the accelerations' change over a step), since
+    libcosim's step sizes are whole nanoseconds and differ from the script's in the last bits,
+    which can move an iteration's stop by one."""
     ref = runs["libcosim"]
     for m, d in runs.items():
         assert len(d["time"]) == len(ref["time"]) == 200, m
         for k in ref:
             scale = max(1e-12, np.max(np.abs(ref[k])))
-            assert np.max(np.abs(d[k] - ref[k])) < 1e-9 * scale, (m, k)
+            assert np.max(np.abs(d[k] - ref[k])) < rel * scale, (m, k)
 
 
 def test_committed_ssd_is_what_the_builder_writes():
@@ -96,7 +99,7 @@ def test_spacecraft_package_in_libcosim(tmp_path):
         pytest.fail(f"{SPACECRAFT_FMU} is missing: FlexSpacecraft is not built yet "
                     "(packaging/build_fmu.sh builds it once the model exists)", pytrace=False)
     runs = run_masters("spacecraft", tmp_path, masters=("libcosim", "script"))
-    assert_masters_agree(runs)
+    assert_masters_agree(runs, rel=1e-7)
     d = runs["libcosim"]
     assert np.max(np.abs(d["tip_u3_pos"] + d["tip_u3_neg"])) < 1e-6 * np.max(np.abs(d["tip_u3_pos"]))
     # The same spacecraft closed implicitly from FlexPlate instances (the study's reference
