@@ -2,6 +2,7 @@
 //! value…` read in order, each bad option reported with its name and the form it expects;
 //! `--help` prints the usage. And the linearize tools' common output ([`write_linear_model`]).
 
+use crate::{Discretization, Params};
 use std::process::ExitCode;
 use std::str::FromStr;
 
@@ -48,6 +49,15 @@ impl Args {
     }
 
     /// `NX NY`: the elements along the length and the width.
+    /// Three numbers after `option` (a vector).
+    pub fn three(&mut self, option: &str) -> Result<[f64; 3], String> {
+        Ok([
+            self.number(option)?,
+            self.number(option)?,
+            self.number(option)?,
+        ])
+    }
+
     pub fn mesh(&mut self, option: &str) -> Result<(i32, i32), String> {
         let form = "NX NY (two integers, the elements along the length and the width)";
         Ok((self.value(option, form)?, self.value(option, form)?))
@@ -105,6 +115,43 @@ pub fn options(
             Some(ExitCode::from(1))
         }
     }
+}
+
+/// The plate's options shared by the linearize tools (the FMU parameters of the same names):
+/// applies `option` to `p` and says whether it was one of them.
+pub fn plate_option(p: &mut Params, option: &str, args: &mut Args) -> Result<bool, String> {
+    match option {
+        "--mesh" => (p.n_elements_length, p.n_elements_width) = args.mesh(option)?,
+        "--discretization" => {
+            p.discretization = args.choice(
+                option,
+                &[
+                    ("fe", Discretization::FiniteElements),
+                    ("am", Discretization::AssumedModes),
+                    ("fe_modes", Discretization::FeModes),
+                ],
+            )?
+        }
+        "--n-modes" => p.n_modes = args.value(option, "an integer")?,
+        "--no-stiffening" => p.dynamic_stiffening = false,
+        "--rayleigh" => {
+            p.rayleigh_alpha = args.number(option)?;
+            p.rayleigh_beta = args.number(option)?;
+        }
+        "--length" => p.length = args.number(option)?,
+        "--width" => p.width = args.number(option)?,
+        "--thickness" => p.thickness = args.number(option)?,
+        "--youngs-modulus" => p.youngs_modulus = args.number(option)?,
+        "--poisson-ratio" => p.poisson_ratio = args.number(option)?,
+        "--areal-density" => p.areal_density = args.number(option)?,
+        "--hub-radius" => p.hub_radius = args.number(option)?,
+        "--mount-position" => {
+            [p.mount_position_1, p.mount_position_2, p.mount_position_3] = args.three(option)?
+        }
+        "--mount-angles" => [p.mount_yaw, p.mount_pitch, p.mount_roll] = args.three(option)?,
+        _ => return Ok(false),
+    }
+    Ok(true)
 }
 
 /// Writes a linear model's JSON `value` to `out` (stdout without it) for the binary `tool`,

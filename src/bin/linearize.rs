@@ -13,16 +13,8 @@
 //! default). Without --out the JSON goes to stdout.
 
 use flexplate::linear_model::{Parts, to_json};
-use flexplate::{Discretization, Params, Plate, cli};
+use flexplate::{Params, Plate, cli};
 use std::process::ExitCode;
-
-fn three(args: &mut cli::Args, option: &str) -> Result<[f64; 3], String> {
-    Ok([
-        args.number(option)?,
-        args.number(option)?,
-        args.number(option)?,
-    ])
-}
 
 fn main() -> ExitCode {
     let mut omega = [0.0; 3];
@@ -31,42 +23,14 @@ fn main() -> ExitCode {
     let mut p = Params::default();
     let parsed = cli::parse(std::env::args().skip(1), |option, args| {
         match option {
-            "--omega" => omega = three(args, option)?,
-            "--accel" => accel = three(args, option)?,
+            "--omega" => omega = args.three(option)?,
+            "--accel" => accel = args.three(option)?,
             "--out" => out = Some(args.value(option, "FILE")?),
-            "--mesh" => (p.n_elements_length, p.n_elements_width) = args.mesh(option)?,
-            "--discretization" => {
-                p.discretization = args.choice(
-                    option,
-                    &[
-                        ("fe", Discretization::FiniteElements),
-                        ("am", Discretization::AssumedModes),
-                        ("fe_modes", Discretization::FeModes),
-                    ],
-                )?
-            }
-            "--n-modes" => p.n_modes = args.value(option, "an integer")?,
             "--am-modes" => {
                 p.n_modes_length = args.value(option, "NL NW (two integers)")?;
                 p.n_modes_width = args.value(option, "NL NW (two integers)")?;
             }
-            "--no-stiffening" => p.dynamic_stiffening = false,
-            "--rayleigh" => {
-                p.rayleigh_alpha = args.number(option)?;
-                p.rayleigh_beta = args.number(option)?;
-            }
-            "--length" => p.length = args.number(option)?,
-            "--width" => p.width = args.number(option)?,
-            "--thickness" => p.thickness = args.number(option)?,
-            "--youngs-modulus" => p.youngs_modulus = args.number(option)?,
-            "--poisson-ratio" => p.poisson_ratio = args.number(option)?,
-            "--areal-density" => p.areal_density = args.number(option)?,
-            "--hub-radius" => p.hub_radius = args.number(option)?,
-            "--mount-position" => {
-                [p.mount_position_1, p.mount_position_2, p.mount_position_3] = three(args, option)?
-            }
-            "--mount-angles" => [p.mount_yaw, p.mount_pitch, p.mount_roll] = three(args, option)?,
-            _ => return Ok(false),
+            _ => return cli::plate_option(&mut p, option, args),
         }
         Ok(true)
     });

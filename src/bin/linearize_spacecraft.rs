@@ -15,9 +15,9 @@
 //! two paper plates as wings along ±a1 on a 50 kg, 5 kg·m² hub). Without --out the JSON goes
 //! to stdout.
 
+use flexplate::cli;
 use flexplate::spacecraft::SpacecraftParams;
 use flexplate::spacecraft::linear::{SpacecraftLinearModel, to_json};
-use flexplate::{Discretization, cli};
 use std::process::ExitCode;
 
 const USAGE: &str = "usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.json] \
@@ -27,63 +27,27 @@ const USAGE: &str = "usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.
 [--poisson-ratio NU] [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z] \
 [--mount-angles YAW PITCH ROLL]";
 
-fn three(args: &mut cli::Args, option: &str) -> Result<[f64; 3], String> {
-    Ok([
-        args.number(option)?,
-        args.number(option)?,
-        args.number(option)?,
-    ])
-}
-
 fn parse() -> Result<(SpacecraftParams, Option<String>), ExitCode> {
     let mut sc = SpacecraftParams::default();
     let mut out = None;
     let exit = cli::options("linearize_spacecraft", USAGE, |option, args| {
         let p = &mut sc.plate;
         match option {
-            "--omega" => sc.omega_start = three(args, option)?,
+            "--omega" => sc.omega_start = args.three(option)?,
             "--out" => out = Some(args.value(option, "FILE")?),
             "--n-plates" => sc.n_plates = args.value(option, "an integer in [1, 4]")?,
             "--hub-mass" => sc.hub_mass = args.number(option)?,
             "--hub-inertia" => {
-                let d = three(args, option)?;
+                let d = args.three(option)?;
                 (0..3).for_each(|i| sc.hub_inertia[i][i] = d[i]);
             }
             "--hub-products" => {
-                let [j12, j13, j23] = three(args, option)?;
+                let [j12, j13, j23] = args.three(option)?;
                 let j = &mut sc.hub_inertia;
                 (j[0][1], j[1][0], j[0][2], j[2][0], j[1][2], j[2][1]) =
                     (j12, j12, j13, j13, j23, j23);
             }
-            "--mesh" => (p.n_elements_length, p.n_elements_width) = args.mesh(option)?,
-            "--discretization" => {
-                p.discretization = args.choice(
-                    option,
-                    &[
-                        ("fe", Discretization::FiniteElements),
-                        ("am", Discretization::AssumedModes),
-                        ("fe_modes", Discretization::FeModes),
-                    ],
-                )?
-            }
-            "--n-modes" => p.n_modes = args.value(option, "an integer")?,
-            "--no-stiffening" => p.dynamic_stiffening = false,
-            "--rayleigh" => {
-                p.rayleigh_alpha = args.number(option)?;
-                p.rayleigh_beta = args.number(option)?;
-            }
-            "--length" => p.length = args.number(option)?,
-            "--width" => p.width = args.number(option)?,
-            "--thickness" => p.thickness = args.number(option)?,
-            "--youngs-modulus" => p.youngs_modulus = args.number(option)?,
-            "--poisson-ratio" => p.poisson_ratio = args.number(option)?,
-            "--areal-density" => p.areal_density = args.number(option)?,
-            "--hub-radius" => p.hub_radius = args.number(option)?,
-            "--mount-position" => {
-                [p.mount_position_1, p.mount_position_2, p.mount_position_3] = three(args, option)?
-            }
-            "--mount-angles" => [p.mount_yaw, p.mount_pitch, p.mount_roll] = three(args, option)?,
-            _ => return Ok(false),
+            _ => return cli::plate_option(p, option, args),
         }
         Ok(true)
     });
