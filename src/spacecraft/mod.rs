@@ -154,7 +154,8 @@ impl Wing {
     /// The kinetics of the current state, energy included.
     fn kinetics_of(&self) -> Kinetics {
         let st = &self.state;
-        let mut factors = self.factors.clone();
+        // A scratch of its own (outputs take &self; `factors` stays the Newton iteration's).
+        let mut factors = self.inertia.scratch(self.sys.n());
         self.inertia
             .kinetics(&self.sys, &mut factors, [&st.d, &st.v, &st.a], true, false)
     }

@@ -13,7 +13,7 @@
 //! on the kept factors and refined to [`SOLVE_TOL`] of Δ (not of δ): the accuracy a full step
 //! would have, at the cost of one or two solves instead of a step.
 
-use super::{GeneralizedAlpha, SOLVE_TOL, Scheme, State};
+use super::{GeneralizedAlpha, SOLVE_TOL, Scheme, State, norm_inf};
 use crate::error::{Error, Result};
 use crate::hub::HubMotion;
 use crate::system::{Combination, System};
@@ -88,6 +88,7 @@ impl GeneralizedAlpha {
             sys.coefficient_change(&back, Combination::DAMPING),
             sys.coefficient_change(&back, Combination::STIFFNESS),
         );
+        // v₊ + ê in the predictor's buffer (free once the step is taken).
         self.v_pred.clone_from(&st.v);
         if gyroscopic {
             for (v, e) in self.v_pred.iter_mut().zip(&end.excess) {
@@ -103,7 +104,7 @@ impl GeneralizedAlpha {
         );
         let mut delta = std::mem::take(&mut self.correction_total);
         delta.resize(st.d.len(), 0.0);
-        let solved = self.solve_change(sys, hub, end, &mut delta, st);
+        let solved = self.solve_change(sys, hub, end, &mut delta, norm_inf(&st.a));
         self.correction_total = delta;
         solved?;
         let delta = &self.correction_total;
@@ -126,7 +127,7 @@ impl GeneralizedAlpha {
                 sys.gyroscopic_coefficients(hub),
                 sys.gyroscopic_coefficients(&st.hub).map(|c| -c),
             );
-            self.d_pred.clone_from(&end.excess);
+            self.d_pred.clone_from(&end.excess); // ê₀, in the other predictor's buffer
             for (e, d) in end.excess.iter_mut().zip(delta) {
                 *e += end.weight * d;
             }
@@ -152,14 +153,15 @@ impl GeneralizedAlpha {
         }
     }
 
-    /// δ = S(hub, h)⁻¹ rhs on the kept factors, refined to the tolerance of the whole Δ.
+    /// δ = S(hub, h)⁻¹ rhs on the kept factors, refined to the tolerance of the whole Δ
+    /// (`floor_scale`: |q̈|, for the round-off floor).
     fn solve_change(
         &mut self,
         sys: &System,
         hub: &HubMotion,
         end: &StepEnd,
         x: &mut [f64],
-        st: &State,
+        floor_scale: f64,
     ) -> Result<()> {
         let current = self.target(hub, end.h, end.weight);
         if self.memo.reference.is_none() {
@@ -168,10 +170,9 @@ impl GeneralizedAlpha {
         x.copy_from_slice(&self.rhs);
         self.effective.solve_in_place(x);
         let reference = self.memo.reference.expect("factored above");
-        let scale = end.delta.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        let floor = st.a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let absolute = SOLVE_TOL * norm_inf(&end.delta);
         if self
-            .refine_to(sys, &reference, &current, x, floor, SOLVE_TOL * scale)
+            .refine_to(sys, &reference, &current, x, floor_scale, absolute)
             .is_none()
         {
             self.factor_at(sys, current)?;
@@ -187,10 +188,6 @@ mod tests {
     use super::super::tests::{moving_state, system};
     use super::*;
     use crate::discrete::dot;
-
-    fn norm_inf(x: &[f64]) -> f64 {
-        x.iter().fold(0.0, |m, v| m.max(v.abs()))
-    }
 
     /// The largest difference of (d, v, a) between `a` and `b`, relative to each field's size.
     fn worst(a: &State, b: &State) -> f64 {
