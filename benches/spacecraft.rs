@@ -9,7 +9,9 @@
 //!
 //! `cargo bench --bench spacecraft` prints the table; `spacecraft --profile all|few [runs]`
 //! runs only `runs` (default 1) seconds of the C-API loop for valgrind
-//! (scripts/count_instructions.sh --hil).
+//! (scripts/count_instructions.sh --hil); `spacecraft --profile fe|plate|same` only the 10 s
+//! of the FE spacecraft, of the FE plate, or of both with the plate under the spacecraft's
+//! motion.
 
 #[path = "../tests/capi/mod.rs"]
 mod capi;
@@ -39,10 +41,12 @@ fn spacecraft(plate: &Params) -> Spacecraft {
     Spacecraft::try_new(&p).unwrap()
 }
 
-/// Seconds per step of the spacecraft under the spin-up torque.
-fn time_spacecraft(plate: &Params, h: f64) -> (f64, flexplate::spacecraft::Stats) {
+/// Seconds per step of the spacecraft under the spin-up torque, and the hub motion plate 1
+/// sees at each step's start (plate frame, after the input jump).
+fn time_spacecraft(plate: &Params, h: f64) -> (f64, flexplate::spacecraft::Stats, Vec<HubMotion>) {
     let mut sc = spacecraft(plate);
     let steps = (DURATION / h).round() as usize;
+    let mut motions = Vec::with_capacity(steps);
     let start = Instant::now();
     for k in 0..steps {
         let t = k as f64 * h;
@@ -52,21 +56,28 @@ fn time_spacecraft(plate: &Params, h: f64) -> (f64, flexplate::spacecraft::Stats
             force: [0.0; 3],
         })
         .unwrap();
+        motions.push(sc.plate_state(0).hub);
         sc.do_step(h).unwrap();
         std::hint::black_box(sc.outputs());
     }
-    (start.elapsed().as_secs_f64() / steps as f64, sc.stats)
+    (
+        start.elapsed().as_secs_f64() / steps as f64,
+        sc.stats,
+        motions,
+    )
 }
 
-/// Seconds per step of one FlexPlate plate under the paper's spin-up.
-fn time_plate(plate: &Params, h: f64) -> f64 {
+/// Seconds per step of one FlexPlate plate under the paper's spin-up (`motions` None) or
+/// under the hub motions given for each step (held over it).
+fn time_plate(plate: &Params, h: f64, motions: Option<&[HubMotion]>) -> f64 {
     let mut p = Plate::try_new(plate).unwrap();
     p.start_at(0.0, HubMotion::default()).unwrap();
     let steps = (DURATION / h).round() as usize;
     let start = Instant::now();
     for k in 0..steps {
         let t = k as f64 * h;
-        p.set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0)).unwrap();
+        let hub = motions.map_or_else(|| HubMotion::paper_spin_up(t, 5.0, 20.0), |m| m[k]);
+        p.set_hub(hub).unwrap();
         p.do_step(h).unwrap();
         std::hint::black_box(p.outputs());
     }
@@ -165,6 +176,18 @@ fn main() {
         return; // cargo bench's discovery
     }
     if let Some(k) = args.iter().position(|a| a == "--profile") {
+        if let Some(which @ ("fe" | "plate" | "same")) = args.get(k + 1).map(String::as_str) {
+            // The FE comparison's parts alone, for callgrind (10 s of 10 ms steps): the
+            // spacecraft; the plate under the paper's spin-up; the spacecraft and then the
+            // plate under its motion (less the first: the plate's count).
+            let fe = Params::default();
+            match which {
+                "fe" => drop(time_spacecraft(&fe, 0.01)),
+                "plate" => drop(time_plate(&fe, 0.01, None)),
+                _ => drop(time_plate(&fe, 0.01, Some(&time_spacecraft(&fe, 0.01).2))),
+            }
+            return;
+        }
         let reading = Reading::parse(args.get(k + 1).map_or("few", String::as_str));
         let runs: usize = args.get(k + 2).map_or(1, |r| r.parse().unwrap());
         let f = modes_instance();
@@ -180,15 +203,22 @@ fn main() {
         max_internal_step: 0.001,
         ..Default::default()
     };
-    let (mut sc_fe, mut plate_fe, mut sc_modes) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let mut best = [f64::INFINITY; 4];
     let mut stats = None;
     for _ in 0..5 {
-        let (t, s) = time_spacecraft(&fe, 0.01);
-        sc_fe = sc_fe.min(t);
+        let (t, s, motions) = time_spacecraft(&fe, 0.01);
         stats = Some(s);
-        plate_fe = plate_fe.min(time_plate(&fe, 0.01));
-        sc_modes = sc_modes.min(time_spacecraft(&modes, 0.001).0);
+        let times = [
+            t,
+            time_plate(&fe, 0.01, None),
+            time_plate(&fe, 0.01, Some(&motions)),
+            time_spacecraft(&modes, 0.001).0,
+        ];
+        for (b, t) in best.iter_mut().zip(times) {
+            *b = b.min(t);
+        }
     }
+    let [sc_fe, plate_fe, plate_same, sc_modes] = best;
     let s = stats.unwrap();
     println!(
         "FlexSpacecraft, two 8x4 FE plates, 10 ms: {:.1} us a step",
@@ -198,10 +228,19 @@ fn main() {
         "FlexPlate, one 8x4 FE plate, 10 ms:      {:.1} us a step",
         plate_fe * 1e6
     );
+    // The spin about a2 is the intermediate axis: round-off grows into ω1, ω3 (1e-13 rad/s
+    // by 3 s), so the plates see a three-axis motion and every hub term of their equations is
+    // active, where the paper's spin-up excites a few.
     println!(
-        "ratio {:.2} (target <= 2.5); hub residuals a step: {:.2} of the step, {:.2} of the \
-         input jump; {} Jacobians",
+        "FlexPlate, one 8x4 FE plate, 10 ms, under plate 1's motion in the spacecraft: {:.1} us \
+         a step",
+        plate_same * 1e6
+    );
+    println!(
+        "ratio {:.2} to the paper's spin-up, {:.2} to the same motion (target <= 2.5); hub \
+         residuals a step: {:.2} of the step, {:.2} of the input jump; {} Jacobians",
         sc_fe / plate_fe,
+        sc_fe / plate_same,
         s.residuals[0] as f64 / s.steps as f64,
         s.residuals[1] as f64 / s.steps as f64,
         s.jacobians

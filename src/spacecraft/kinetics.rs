@@ -313,7 +313,7 @@ impl PlateInertia {
     }
 
     /// ½ q̇ᵀ m q̇ = ½ Σ_i q̇ᵀ M_ii q̇ at q̇ = `v`.
-    fn relative_energy(&self, v: &[f64]) -> f64 {
+    pub fn relative_energy(&self, v: &[f64]) -> f64 {
         let diagonal = match &self.m {
             MassBlocks::Merged(m) => {
                 let forms = m.quadratic(v);

@@ -131,9 +131,15 @@ struct Wing {
     factors: Factors,
     /// Whether `factors` hold those of `state`'s (q, q̇) (those of a jump's trial).
     factors_of_state: bool,
+    /// Whether `factors` hold those of `trial`'s (q, q̇): the state's once it is accepted.
+    factors_of_trial: bool,
     state: State,
-    /// The state a trial of the current step reached.
+    /// The kinetics (energy left out) of `state`, when known: the last Newton evaluation's,
+    /// which the outputs reuse.
+    kinetics: Option<Kinetics>,
+    /// The state a trial of the current step reached, and its kinetics once evaluated.
     trial: State,
+    trial_kinetics: Option<Kinetics>,
     /// The step length whose end `trial` is, with what retargeting it needs (`None`: the
     /// trial is not a step's end from `state`).
     trial_step: Option<f64>,
@@ -151,13 +157,18 @@ impl Wing {
         }
     }
 
-    /// The kinetics of the current state, energy included.
+    /// The kinetics of the current state, energy included: the last evaluation's when it is
+    /// the state's (bit for bit what a fresh evaluation gives), else evaluated.
     fn kinetics_of(&self) -> Kinetics {
         let st = &self.state;
-        // A scratch of its own (outputs take &self; `factors` stays the Newton iteration's).
-        let mut factors = self.inertia.scratch(self.sys.n());
-        self.inertia
-            .kinetics(&self.sys, &mut factors, [&st.d, &st.v, &st.a], true, false)
+        let mut kinetics = self.kinetics.unwrap_or_else(|| {
+            // A scratch of its own (outputs take &self; `factors` stays the iteration's).
+            let mut factors = self.inertia.scratch(self.sys.n());
+            self.inertia
+                .kinetics(&self.sys, &mut factors, [&st.d, &st.v, &st.a], false, false)
+        });
+        kinetics.relative_energy = self.inertia.relative_energy(&st.v);
+        kinetics
     }
 
     /// Loads on the hub (a components, about O) of the trial state at hub state `hub`; `jump`:
@@ -174,7 +185,10 @@ impl Wing {
             false,
             reuse,
         );
+        // A jump's trial has the state's (q, q̇): the factors are the state's too.
         self.factors_of_state = jump;
+        self.factors_of_trial = true;
+        self.trial_kinetics = Some(kinetics);
         let (f, m) = kinetics.loads(&frame);
         self.mount.wrench_to_hub(&f, &m)
     }
@@ -182,6 +196,8 @@ impl Wing {
     /// The trial at the end of `trial` with the hub motion `motion_b` there: a step's end
     /// moved there when the trial already is one, else a fresh step or jump from the state.
     fn advance_trial(&mut self, trial: &Trial, motion_b: &HubMotion) -> Result<()> {
+        self.trial_kinetics = None;
+        self.factors_of_trial = false;
         match trial {
             Trial::Step { dt, .. } if self.trial_step == Some(*dt) => self.solver.retarget(
                 &self.sys,
@@ -210,29 +226,47 @@ impl Wing {
     fn trial_copy(&self) -> TrialCopy {
         TrialCopy {
             trial: self.trial.clone(),
+            kinetics: self.trial_kinetics,
             step: self.trial_step,
             end: self.end.clone(),
             factors_of_state: self.factors_of_state,
         }
     }
 
+    /// Back to `copy`'s trial; the factors are the last evaluation's (or the state's).
     fn restore_trial(&mut self, copy: &TrialCopy) {
         self.trial.clone_from(&copy.trial);
+        self.trial_kinetics = copy.kinetics;
         self.trial_step = copy.step;
         self.end.clone_from(&copy.end);
         self.factors_of_state = copy.factors_of_state;
+        self.factors_of_trial = false;
     }
 
-    /// The state changed (a step or jump taken, a restore): no trial is based on it.
+    /// The trial becomes the state, with its kinetics and factors.
+    fn accept_trial(&mut self) {
+        std::mem::swap(&mut self.state, &mut self.trial);
+        self.trial_step = None;
+        self.kinetics = self.trial_kinetics.take();
+        self.factors_of_state = self.factors_of_trial;
+        self.factors_of_trial = false;
+    }
+
+    /// The state changed otherwise (a restore, a start, a failed step undone): nothing known
+    /// of it is kept.
     fn state_changed(&mut self) {
         self.trial_step = None;
+        self.kinetics = None;
+        self.trial_kinetics = None;
         self.factors_of_state = false;
+        self.factors_of_trial = false;
     }
 }
 
 /// A wing's trial and what it rests on, kept over a Jacobian's evaluations.
 struct TrialCopy {
     trial: State,
+    kinetics: Option<Kinetics>,
     step: Option<f64>,
     end: StepEnd,
     factors_of_state: bool,
@@ -371,7 +405,10 @@ impl Spacecraft {
                 inertia,
                 factors,
                 factors_of_state: false,
+                factors_of_trial: false,
+                kinetics: None,
                 trial: state.clone(),
+                trial_kinetics: None,
                 trial_step: None,
                 end: StepEnd::default(),
                 backup: state.clone(),
@@ -584,8 +621,7 @@ impl Spacecraft {
         }
         self.set_accelerations(&y);
         for wing in &mut self.wings {
-            std::mem::swap(&mut wing.state, &mut wing.trial);
-            wing.state_changed();
+            wing.accept_trial();
         }
         self.loads = *loads;
         Ok(())
@@ -819,8 +855,7 @@ impl Spacecraft {
         next.pose = self.hub.pose.advanced(dt, &start, &next.rates());
         self.hub = next;
         for wing in &mut self.wings {
-            std::mem::swap(&mut wing.state, &mut wing.trial);
-            wing.state_changed();
+            wing.accept_trial();
         }
         self.stats.steps += 1;
         Ok(())
