@@ -203,22 +203,24 @@ fn main() {
         max_internal_step: 0.001,
         ..Default::default()
     };
-    let mut best = [f64::INFINITY; 4];
+    let mut best = [f64::INFINITY; 5];
     let mut stats = None;
     for _ in 0..5 {
         let (t, s, motions) = time_spacecraft(&fe, 0.01);
         stats = Some(s);
+        let (t_modes, _, motions_modes) = time_spacecraft(&modes, 0.001);
         let times = [
             t,
             time_plate(&fe, 0.01, None),
             time_plate(&fe, 0.01, Some(&motions)),
-            time_spacecraft(&modes, 0.001).0,
+            t_modes,
+            time_plate(&modes, 0.001, Some(&motions_modes)),
         ];
         for (b, t) in best.iter_mut().zip(times) {
             *b = b.min(t);
         }
     }
-    let [sc_fe, plate_fe, plate_same, sc_modes] = best;
+    let [sc_fe, plate_fe, plate_same, sc_modes, plate_modes] = best;
     let s = stats.unwrap();
     println!(
         "FlexSpacecraft, two 8x4 FE plates, 10 ms: {:.1} us a step",
@@ -249,6 +251,13 @@ fn main() {
         "FlexSpacecraft fe_modes(6), two plates, 1 ms: {:.1} us a step, {:.0}x real time (target >= 500)",
         sc_modes * 1e6,
         0.001 / sc_modes
+    );
+    println!(
+        "FlexPlate fe_modes(6), one plate, 1 ms, under plate 1's motion: {:.1} us a step, {:.0}x \
+         real time (the spacecraft: {:.2}x its step)",
+        plate_modes * 1e6,
+        0.001 / plate_modes,
+        sc_modes / plate_modes
     );
     let f = modes_instance();
     let start = f.get_state();
