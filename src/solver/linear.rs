@@ -738,7 +738,7 @@ impl MassFactor {
 /// in the same order (Rust does not contract to FMA), so the results are bit for bit those of
 /// the baseline code.
 #[cfg(target_arch = "x86_64")]
-fn has_avx2() -> bool {
+pub(crate) fn has_avx2() -> bool {
     std::arch::is_x86_feature_detected!("avx2")
 }
 

@@ -29,6 +29,8 @@
 
 use crate::discrete::{Pattern, dot};
 use crate::hub::cross;
+#[cfg(target_arch = "x86_64")]
+use crate::solver::linear::has_avx2;
 use crate::system::System;
 
 /// Several constant matrices on the union of their non-zeros, so that their products take one
@@ -79,18 +81,94 @@ impl<const K: usize> Merged<K> {
     /// Aᵀx for each of the K matrices A, into the K consecutive length-n parts of `out`
     /// (overwritten): the left factors of the forms xᵀA y = (Aᵀx)·y.
     fn transposed_products(&self, x: &[f64], out: &mut [f64]) {
-        out.fill(0.0);
-        let n = out.len() / K;
+        self.transposed_products_of([x], [out]);
+    }
+
+    /// [`Merged::transposed_products`] of each of the N vectors `xs` into `outs`, in one pass
+    /// over the entries. The K sums of an entry take four-wide operations where the CPU has
+    /// AVX2 (LLVM leaves them scalar): the same multiplications and additions in the same
+    /// order, so the same bits (see `solver::linear::has_avx2`).
+    fn transposed_products_of<const N: usize>(&self, xs: [&[f64]; N], outs: [&mut [f64]; N]) {
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2() {
+            // SAFETY: the CPU has AVX2.
+            #[allow(unsafe_code)]
+            return unsafe { self.products_avx2(xs, outs) };
+        }
+        self.products(xs, outs)
+    }
+
+    fn products<const N: usize>(&self, xs: [&[f64]; N], mut outs: [&mut [f64]; N]) {
+        let n = outs[0].len() / K;
+        for out in outs.iter_mut() {
+            out.fill(0.0);
+        }
         for (j, rows, values) in self.by_column() {
-            let mut sums = [0.0; K];
+            let mut sums = [[0.0; K]; N];
             for (&i, entry) in rows.iter().zip(values) {
-                let xi = x[i as usize];
-                for (s, value) in sums.iter_mut().zip(entry) {
-                    *s += value * xi;
+                for (sums, x) in sums.iter_mut().zip(&xs) {
+                    let xi = x[i as usize];
+                    for (s, value) in sums.iter_mut().zip(entry) {
+                        *s += value * xi;
+                    }
                 }
             }
-            for (l, s) in sums.into_iter().enumerate() {
-                out[l * n + j] = s;
+            for (out, sums) in outs.iter_mut().zip(&sums) {
+                for (l, s) in sums.iter().enumerate() {
+                    out[l * n + j] = *s;
+                }
+            }
+        }
+    }
+
+    /// [`Merged::products`] with the first 4⌊K/4⌋ sums of an entry in 256-bit registers.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn products_avx2<const N: usize>(&self, xs: [&[f64]; N], mut outs: [&mut [f64]; N]) {
+        use std::arch::x86_64::*;
+        const MAX_CHUNKS: usize = 3;
+        let chunks = K / 4;
+        assert!(
+            chunks <= MAX_CHUNKS,
+            "at most {MAX_CHUNKS} four-wide chunks"
+        );
+        let n = outs[0].len() / K;
+        for out in outs.iter_mut() {
+            out.fill(0.0);
+        }
+        for (j, rows, values) in self.by_column() {
+            let mut wide = [[_mm256_setzero_pd(); MAX_CHUNKS]; N];
+            let mut rest = [[0.0; 4]; N];
+            for (&i, entry) in rows.iter().zip(values) {
+                for ((wide, rest), x) in wide.iter_mut().zip(&mut rest).zip(&xs) {
+                    let xi = x[i as usize];
+                    let x4 = _mm256_set1_pd(xi);
+                    for (c, w) in wide.iter_mut().enumerate().take(chunks) {
+                        // SAFETY: 4c + 3 < K, the entry's length.
+                        #[allow(unsafe_code)]
+                        let v = unsafe { _mm256_loadu_pd(entry.as_ptr().add(4 * c)) };
+                        *w = _mm256_add_pd(*w, _mm256_mul_pd(v, x4));
+                    }
+                    for (s, value) in rest.iter_mut().zip(&entry[4 * chunks..]) {
+                        *s += value * xi;
+                    }
+                }
+            }
+            for ((out, wide), rest) in outs.iter_mut().zip(&wide).zip(&rest) {
+                for (c, w) in wide.iter().enumerate().take(chunks) {
+                    let mut lanes = [0.0; 4];
+                    // SAFETY: four f64 into a four-f64 array.
+                    #[allow(unsafe_code)]
+                    unsafe {
+                        _mm256_storeu_pd(lanes.as_mut_ptr(), *w)
+                    };
+                    for (k, lane) in lanes.into_iter().enumerate() {
+                        out[(4 * c + k) * n + j] = lane;
+                    }
+                }
+                for (k, s) in rest.iter().take(K - 4 * chunks).enumerate() {
+                    out[(4 * chunks + k) * n + j] = *s;
+                }
             }
         }
     }
@@ -248,8 +326,7 @@ impl PlateInertia {
         if let Some(kd) = &self.kd {
             let (kd_q, kd_v) = kd_part.split_at_mut(6 * n);
             if !reuse {
-                kd.transposed_products(d, kd_q);
-                kd.transposed_products(v, kd_v);
+                kd.transposed_products_of([d, v], [kd_q, kd_v]);
             }
             for l in 0..6 {
                 let (wq, wv) = (&kd_q[l * n..(l + 1) * n], &kd_v[l * n..(l + 1) * n]);
@@ -403,6 +480,55 @@ mod tests {
             (0..n).map(|k| f(k, 7, 11)).collect(),
             (0..n).map(|k| f(k, 5, 13) * 10.0).collect(),
         )
+    }
+
+    #[test]
+    fn the_wide_products_are_the_scalar_ones_bit_for_bit() {
+        // The six Kd and the nine M_ij of a 4×2 plate (K = 6: one four-wide chunk and two
+        // scalar sums; K = 9: two chunks and one), against the scalar pass and a plain sum.
+        let p = Params {
+            n_elements_length: 4,
+            n_elements_width: 2,
+            ..Default::default()
+        };
+        let sys = System::new(crate::fem::assemble(&p), true, (0.0, 0.0));
+        let disc = &sys.disc;
+        let n = sys.n();
+        let (d, v) = state(n);
+        fn check<const K: usize>(
+            merged: &Merged<K>,
+            matrices: [&[f64]; K],
+            p: &Pattern,
+            x: [&[f64]; 2],
+        ) {
+            let n = p.n;
+            let (mut a, mut b) = (vec![0.0; K * n], vec![0.0; K * n]);
+            merged.products(x, [&mut a[..], &mut b[..]]);
+            let (mut wa, mut wb) = (vec![0.0; K * n], vec![0.0; K * n]);
+            merged.transposed_products_of(x, [&mut wa[..], &mut wb[..]]);
+            assert!(
+                a.iter()
+                    .chain(&b)
+                    .zip(wa.iter().chain(&wb))
+                    .all(|(s, w)| s.to_bits() == w.to_bits())
+            );
+            for (l, m) in matrices.iter().enumerate() {
+                for j in 0..n {
+                    let plain: f64 = (p.col_ptr[j]..p.col_ptr[j + 1])
+                        .map(|q| m[q] * x[0][p.row_idx[q]])
+                        .sum();
+                    let got = a[l * n + j];
+                    assert!(
+                        (got - plain).abs() <= 1e-12 * (1.0 + plain.abs()),
+                        "{got} {plain}"
+                    );
+                }
+            }
+        }
+        let kd: [&[f64]; 6] = std::array::from_fn(|l| disc.kd[l].as_slice());
+        check(&Merged::of(&disc.pattern, kd), kd, &disc.pattern, [&d, &v]);
+        let m: [&[f64]; 9] = std::array::from_fn(|k| disc.m[k / 3][k % 3].as_slice());
+        check(&Merged::of(&disc.pattern, m), m, &disc.pattern, [&d, &v]);
     }
 
     #[test]
