@@ -9,8 +9,9 @@
 //!
 //! `cargo bench --bench spacecraft` prints the table; `spacecraft --profile all|few [runs]`
 //! runs only `runs` (default 1) seconds of the C-API loop for valgrind
-//! (scripts/count_instructions.sh --hil); `spacecraft --profile fe|plate|same` only the 10 s
-//! of the FE spacecraft, of the FE plate, or of both with the plate under the spacecraft's
+//! (scripts/count_instructions.sh --hil); `spacecraft --profile fe|plate|same|modes|modes_same`
+//! only the 10 s of the FE spacecraft, of the FE plate, of both with the plate under the
+//! spacecraft's motion, of the fe_modes spacecraft, or of it and the fe_modes plate under its
 //! motion.
 
 #[path = "../tests/capi/mod.rs"]
@@ -170,21 +171,38 @@ fn capi_run(f: &Fmu, start: fmi2FMUstate, duration: f64, reading: Reading) -> f6
     t0.elapsed().as_secs_f64() / steps as f64
 }
 
+/// fe_modes(6) plates at 1 ms internal steps.
+fn modes_params() -> Params {
+    Params {
+        discretization: Discretization::FeModes,
+        max_internal_step: 0.001,
+        ..Default::default()
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     if args.iter().any(|a| a == "--list") {
         return; // cargo bench's discovery
     }
     if let Some(k) = args.iter().position(|a| a == "--profile") {
-        if let Some(which @ ("fe" | "plate" | "same")) = args.get(k + 1).map(String::as_str) {
-            // The FE comparison's parts alone, for callgrind (10 s of 10 ms steps): the
-            // spacecraft; the plate under the paper's spin-up; the spacecraft and then the
-            // plate under its motion (less the first: the plate's count).
-            let fe = Params::default();
-            match which {
+        let comparison = ["fe", "plate", "same", "modes", "modes_same"];
+        if let Some(which) = args.get(k + 1).filter(|w| comparison.contains(&w.as_str())) {
+            // The comparison's parts alone, for callgrind (10 s): the FE spacecraft (10 ms
+            // steps); the FE plate under the paper's spin-up; the FE spacecraft and then the
+            // plate under its motion (less the first: the plate's count); the same two for
+            // fe_modes at 1 ms.
+            let (fe, modes) = (Params::default(), modes_params());
+            match which.as_str() {
                 "fe" => drop(time_spacecraft(&fe, 0.01)),
                 "plate" => drop(time_plate(&fe, 0.01, None)),
-                _ => drop(time_plate(&fe, 0.01, Some(&time_spacecraft(&fe, 0.01).2))),
+                "same" => drop(time_plate(&fe, 0.01, Some(&time_spacecraft(&fe, 0.01).2))),
+                "modes" => drop(time_spacecraft(&modes, 0.001)),
+                _ => drop(time_plate(
+                    &modes,
+                    0.001,
+                    Some(&time_spacecraft(&modes, 0.001).2),
+                )),
             }
             return;
         }
@@ -197,12 +215,7 @@ fn main() {
         }
         return;
     }
-    let fe = Params::default();
-    let modes = Params {
-        discretization: Discretization::FeModes,
-        max_internal_step: 0.001,
-        ..Default::default()
-    };
+    let (fe, modes) = (Params::default(), modes_params());
     let mut best = [f64::INFINITY; 5];
     let mut stats = None;
     for _ in 0..5 {
