@@ -90,7 +90,7 @@ impl<const K: usize> Merged<K> {
     /// order, so the same bits (see `solver::linear::has_avx2`).
     fn transposed_products_of<const N: usize>(&self, xs: [&[f64]; N], outs: [&mut [f64]; N]) {
         #[cfg(target_arch = "x86_64")]
-        if has_avx2() {
+        if K >= 2 && has_avx2() {
             // SAFETY: the CPU has AVX2.
             #[allow(unsafe_code)]
             return unsafe { self.products_avx2(xs, outs) };
@@ -121,13 +121,16 @@ impl<const K: usize> Merged<K> {
         }
     }
 
-    /// [`Merged::products`] with the first 4⌊K/4⌋ sums of an entry in 256-bit registers.
+    /// [`Merged::products`] with the K sums of an entry in 256-bit registers (four lanes),
+    /// then a 128-bit one (two), then a scalar.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn products_avx2<const N: usize>(&self, xs: [&[f64]; N], mut outs: [&mut [f64]; N]) {
         use std::arch::x86_64::*;
         const MAX_CHUNKS: usize = 3;
         let chunks = K / 4;
+        let pair = K % 4 >= 2;
+        let single = K % 2 == 1;
         assert!(
             chunks <= MAX_CHUNKS,
             "at most {MAX_CHUNKS} four-wide chunks"
@@ -138,36 +141,50 @@ impl<const K: usize> Merged<K> {
         }
         for (j, rows, values) in self.by_column() {
             let mut wide = [[_mm256_setzero_pd(); MAX_CHUNKS]; N];
-            let mut rest = [[0.0; 4]; N];
+            let mut two = [_mm_setzero_pd(); N];
+            let mut one = [0.0; N];
             for (&i, entry) in rows.iter().zip(values) {
-                for ((wide, rest), x) in wide.iter_mut().zip(&mut rest).zip(&xs) {
+                for (k, x) in xs.iter().enumerate() {
                     let xi = x[i as usize];
                     let x4 = _mm256_set1_pd(xi);
-                    for (c, w) in wide.iter_mut().enumerate().take(chunks) {
+                    for (c, w) in wide[k].iter_mut().enumerate().take(chunks) {
                         // SAFETY: 4c + 3 < K, the entry's length.
                         #[allow(unsafe_code)]
                         let v = unsafe { _mm256_loadu_pd(entry.as_ptr().add(4 * c)) };
                         *w = _mm256_add_pd(*w, _mm256_mul_pd(v, x4));
                     }
-                    for (s, value) in rest.iter_mut().zip(&entry[4 * chunks..]) {
-                        *s += value * xi;
+                    if pair {
+                        // SAFETY: 4 chunks + 1 < K.
+                        #[allow(unsafe_code)]
+                        let v = unsafe { _mm_loadu_pd(entry.as_ptr().add(4 * chunks)) };
+                        two[k] = _mm_add_pd(two[k], _mm_mul_pd(v, _mm_set1_pd(xi)));
+                    }
+                    if single {
+                        one[k] += entry[K - 1] * xi;
                     }
                 }
             }
-            for ((out, wide), rest) in outs.iter_mut().zip(&wide).zip(&rest) {
-                for (c, w) in wide.iter().enumerate().take(chunks) {
-                    let mut lanes = [0.0; 4];
-                    // SAFETY: four f64 into a four-f64 array.
+            for (k, out) in outs.iter_mut().enumerate() {
+                let mut lanes = [0.0; K];
+                for (c, w) in wide[k].iter().enumerate().take(chunks) {
+                    // SAFETY: four f64 into lanes 4c..4c + 4 of K.
                     #[allow(unsafe_code)]
                     unsafe {
-                        _mm256_storeu_pd(lanes.as_mut_ptr(), *w)
+                        _mm256_storeu_pd(lanes.as_mut_ptr().add(4 * c), *w)
                     };
-                    for (k, lane) in lanes.into_iter().enumerate() {
-                        out[(4 * c + k) * n + j] = lane;
-                    }
                 }
-                for (k, s) in rest.iter().take(K - 4 * chunks).enumerate() {
-                    out[(4 * chunks + k) * n + j] = *s;
+                if pair {
+                    // SAFETY: two f64 into lanes 4 chunks, + 1 of K.
+                    #[allow(unsafe_code)]
+                    unsafe {
+                        _mm_storeu_pd(lanes.as_mut_ptr().add(4 * chunks), two[k])
+                    };
+                }
+                if single {
+                    lanes[K - 1] = one[k];
+                }
+                for (l, lane) in lanes.into_iter().enumerate() {
+                    out[l * n + j] = lane;
                 }
             }
         }
