@@ -501,8 +501,9 @@ mod tests {
 
     #[test]
     fn the_wide_products_are_the_scalar_ones_bit_for_bit() {
-        // The six Kd and the nine M_ij of a 4×2 plate (K = 6: one four-wide chunk and two
-        // scalar sums; K = 9: two chunks and one), against the scalar pass and a plain sum.
+        // The six Kd and the nine M_ij of a 4×2 plate (K = 6: a four-wide chunk and a
+        // two-wide one; K = 9: two four-wide chunks and a scalar), against the scalar pass and
+        // a plain sum.
         let p = Params {
             n_elements_length: 4,
             n_elements_width: 2,
