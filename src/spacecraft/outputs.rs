@@ -1,6 +1,7 @@
 //! FlexSpacecraft's outputs by group ([`crate::groups`]): the hub's state (copies), the plates'
 //! tip deflections, the plates' loads on the hub, and the momenta and energies. The last two
-//! are made of each plate's second-order kinetics, computed once when both are asked for.
+//! are made of each plate's second-order kinetics: the last Newton evaluation's, which the
+//! accepted state keeps, or (after a start or a restore) computed once when both are asked for.
 
 use super::attitude::rotate;
 use super::kinetics::{FrameMotion, Kinetics, mat_vec};
