@@ -646,7 +646,7 @@ impl GeneralizedAlpha {
         x.copy_from_slice(&self.rhs);
         self.effective.solve_in_place(x);
         let reference = self.memo.reference.expect("factored above");
-        let sweeps = self.refine(sys, &reference, &current, x, floor_scale);
+        let sweeps = self.refine_to(sys, &reference, &current, x, floor_scale, 0.0);
         let m = &mut self.memo;
         match sweeps {
             Some(k) => {
@@ -678,21 +678,10 @@ impl GeneralizedAlpha {
         }
     }
 
-    /// Refines x = S_ref⁻¹ b towards S⁻¹ b; the number of sweeps, or `None` when the sweeps
-    /// do not contract fast enough.
-    fn refine(
-        &mut self,
-        sys: &System,
-        reference: &Reference,
-        current: &Reference,
-        x: &mut [f64],
-        floor_scale: f64,
-    ) -> Option<u32> {
-        self.refine_to(sys, reference, current, x, floor_scale, 0.0)
-    }
-
-    /// [`GeneralizedAlpha::refine`] to the error SOLVE_TOL |x|, or `absolute` where that is
-    /// larger (a correction of a solution refined to SOLVE_TOL of its own size).
+    /// Refines x = S_ref⁻¹ b towards S⁻¹ b to the error SOLVE_TOL |x|, or `absolute` where
+    /// that is larger (a correction of a solution refined to SOLVE_TOL of its own size: 0 for
+    /// a whole step); the number of sweeps, or `None` when the sweeps do not contract fast
+    /// enough.
     fn refine_to(
         &mut self,
         sys: &System,
