@@ -239,7 +239,8 @@ pub struct Kinetics {
     /// h and dh/dt.
     pub relative_momentum: [f64; 3],
     pub relative_momentum_rate: [f64; 3],
-    /// ½ q̇ᵀ m q̇ (0 unless asked for).
+    /// ½ q̇ᵀ m q̇: left 0 by [`PlateInertia::kinetics`] (the loads do not need it), set from
+    /// [`PlateInertia::relative_energy`] where the energy is wanted.
     pub relative_energy: f64,
 }
 
@@ -320,7 +321,7 @@ impl PlateInertia {
     }
 
     /// The kinetic quantities at (q, q̇, q̈) = (`d`, `v`, `a`), with the scratch `f` from
-    /// [`PlateInertia::scratch`]; ½ q̇ᵀ m q̇ only `with_energy` (the loads do not need it).
+    /// [`PlateInertia::scratch`], ½ q̇ᵀ m q̇ left 0.
     /// `reuse`: `f` already holds the factors of this (q, q̇) (an input jump changes q̈ only),
     /// so only the dot products are formed.
     pub fn kinetics(
@@ -328,7 +329,6 @@ impl PlateInertia {
         sys: &System,
         f: &mut Factors,
         [d, v, a]: [&[f64]; 3],
-        with_energy: bool,
         reuse: bool,
     ) -> Kinetics {
         let [[u, xu, yu], [ud, xud, yud], [udd, xudd, yudd]] = sys.moments.of([d, v, a]);
@@ -398,11 +398,7 @@ impl PlateInertia {
             inertia_rate,
             relative_momentum: add3(p_cross(&xud, &yud), cross_moment(&pi_d)),
             relative_momentum_rate: add3(p_cross(&xudd, &yudd), cross_moment(&pi_dd)),
-            relative_energy: if with_energy {
-                self.relative_energy(v)
-            } else {
-                0.0
-            },
+            relative_energy: 0.0,
         }
     }
 
@@ -572,7 +568,8 @@ mod tests {
                 ..Default::default()
             };
             let mut scratch = inertia.scratch(sys.n());
-            let kin = inertia.kinetics(&sys, &mut scratch, [&d, &v, &a], true, false);
+            let mut kin = inertia.kinetics(&sys, &mut scratch, [&d, &v, &a], false);
+            kin.relative_energy = inertia.relative_energy(&v);
             let t = |f: &FrameMotion| kin.kinetic_energy(f);
             let e = 1e-3;
             let gradient = |field: fn(&mut FrameMotion) -> &mut [f64; 3]| -> [f64; 3] {

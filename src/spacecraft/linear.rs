@@ -231,7 +231,7 @@ impl Equations {
         let mut scratch = w.inertia.scratch(n);
         let kinetics = w
             .inertia
-            .kinetics(&w.sys, &mut scratch, [q, qd, qdd], false, false);
+            .kinetics(&w.sys, &mut scratch, [q, qd, qdd], false);
         let (f, m) = kinetics.loads(&frame);
         let (force, moment) = w.mount.wrench_to_hub(&f, &m);
         WingTerms {

@@ -165,7 +165,7 @@ impl Wing {
             // A scratch of its own (outputs take &self; `factors` stays the iteration's).
             let mut factors = self.inertia.scratch(self.sys.n());
             self.inertia
-                .kinetics(&self.sys, &mut factors, [&st.d, &st.v, &st.a], false, false)
+                .kinetics(&self.sys, &mut factors, [&st.d, &st.v, &st.a], false)
         });
         kinetics.relative_energy = self.inertia.relative_energy(&st.v);
         kinetics
@@ -178,13 +178,9 @@ impl Wing {
         let frame = self.frame(hub, &motion_b);
         let st = &self.trial;
         let reuse = jump && self.factors_of_state;
-        let kinetics = self.inertia.kinetics(
-            &self.sys,
-            &mut self.factors,
-            [&st.d, &st.v, &st.a],
-            false,
-            reuse,
-        );
+        let kinetics =
+            self.inertia
+                .kinetics(&self.sys, &mut self.factors, [&st.d, &st.v, &st.a], reuse);
         // A jump's trial has the state's (q, q̇): the factors are the state's too.
         self.factors_of_state = jump;
         self.factors_of_trial = true;
