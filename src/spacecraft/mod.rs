@@ -157,9 +157,9 @@ impl Wing {
         }
     }
 
-    /// The kinetics of the current state, energy included: the last evaluation's when it is
-    /// the state's (bit for bit what a fresh evaluation gives), else evaluated.
-    fn kinetics_of(&self) -> Kinetics {
+    /// The kinetics of the current state, ½ q̇ᵀ m q̇ only `with_energy`: the last evaluation's
+    /// when it is the state's (bit for bit what a fresh evaluation gives), else evaluated.
+    fn kinetics_of(&self, with_energy: bool) -> Kinetics {
         let st = &self.state;
         let mut kinetics = self.kinetics.unwrap_or_else(|| {
             // A scratch of its own (outputs take &self; `factors` stays the iteration's).
@@ -167,7 +167,9 @@ impl Wing {
             self.inertia
                 .kinetics(&self.sys, &mut factors, [&st.d, &st.v, &st.a], false)
         });
-        kinetics.relative_energy = self.inertia.relative_energy(&st.v);
+        if with_energy {
+            kinetics.relative_energy = self.inertia.relative_energy(&st.v);
+        }
         kinetics
     }
 

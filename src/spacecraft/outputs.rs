@@ -46,7 +46,7 @@ impl Spacecraft {
             self.tips_into(out);
         }
         if groups.meets(SpacecraftOutputs::PLATE_LOADS | SpacecraftOutputs::MOMENTA) {
-            let all = self.wing_kinetics();
+            let all = self.wing_kinetics(groups.meets(SpacecraftOutputs::MOMENTA));
             let kinetics = &all[..self.wings.len()];
             if groups.meets(SpacecraftOutputs::PLATE_LOADS) {
                 self.plate_loads_into(kinetics, out);
@@ -76,12 +76,17 @@ impl Spacecraft {
         }
     }
 
-    fn wing_kinetics(&self) -> WingKinetics {
+    /// `with_energy`: with the plates' relative kinetic energy (only the momenta group
+    /// reports it).
+    fn wing_kinetics(&self, with_energy: bool) -> WingKinetics {
         let motion = self.hub.motion();
         let mut all = WingKinetics::default();
         for (k, wing) in all.iter_mut().zip(&self.wings) {
             let motion_b = wing.mount.to_plate(&motion);
-            *k = (wing.frame(&self.hub, &motion_b), wing.kinetics_of());
+            *k = (
+                wing.frame(&self.hub, &motion_b),
+                wing.kinetics_of(with_energy),
+            );
         }
         all
     }
