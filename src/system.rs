@@ -38,6 +38,8 @@ struct Block {
 
 /// Largest block column count (the gathered input lives on the stack).
 const BLOCK_MAX_COLS: usize = 64;
+/// Blocks up to this many columns gather into a smaller buffer.
+const BLOCK_SMALL_COLS: usize = 16;
 /// A term is stored as a block when its entries fill at least this fraction of it.
 const BLOCK_MIN_FILL: f64 = 0.5;
 
@@ -68,9 +70,24 @@ impl Block {
     }
 
     #[inline(always)]
-    fn row_dots(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
+    fn row_dots(&self, g: impl Fn(usize) -> f64, f: impl FnMut(usize, f64)) {
+        // The gathered input no longer than needed: zeroing 64 entries is a memset call, a
+        // third of a product for the 15 columns of a reduced plate.
+        if self.cols.len() <= BLOCK_SMALL_COLS {
+            self.row_dots_in::<BLOCK_SMALL_COLS>(g, f)
+        } else {
+            self.row_dots_in::<BLOCK_MAX_COLS>(g, f)
+        }
+    }
+
+    #[inline(always)]
+    fn row_dots_in<const N: usize>(
+        &self,
+        g: impl Fn(usize) -> f64,
+        mut f: impl FnMut(usize, f64),
+    ) {
         let n = self.cols.len();
-        let mut x = [0.0; BLOCK_MAX_COLS];
+        let mut x = [0.0; N];
         for (xj, &c) in x.iter_mut().zip(&self.cols) {
             *xj = g(c as usize);
         }
