@@ -81,11 +81,7 @@ impl Block {
     }
 
     #[inline(always)]
-    fn row_dots_in<const N: usize>(
-        &self,
-        g: impl Fn(usize) -> f64,
-        mut f: impl FnMut(usize, f64),
-    ) {
+    fn row_dots_in<const N: usize>(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
         let n = self.cols.len();
         let mut x = [0.0; N];
         for (xj, &c) in x.iter_mut().zip(&self.cols) {

@@ -251,6 +251,24 @@ pub struct Factors {
     values: Vec<f64>,
 }
 
+/// wₗ · (q, q̇, q̈) for each of the K factors wₗ (the K consecutive parts of `w`, of q's length):
+/// the three sums of a factor side by side in one pass, where three dot products would each be
+/// a chain of dependent additions (the same additions in the same order, so the same bits).
+fn forms<const K: usize>(w: &[f64], [d, v, a]: [&[f64]; 3]) -> [[f64; K]; 3] {
+    let n = d.len();
+    let mut sums = [[0.0; K]; 3];
+    for (l, wl) in w.chunks_exact(n).take(K).enumerate() {
+        let mut s = [0.0; 3];
+        for (((w, d), v), a) in wl.iter().zip(d).zip(v).zip(a) {
+            s[0] += w * d;
+            s[1] += w * v;
+            s[2] += w * a;
+        }
+        (sums[0][l], sums[1][l], sums[2][l]) = (s[0], s[1], s[2]);
+    }
+    sums
+}
+
 pub fn mat_vec(a: &[[f64; 3]; 3], x: &[f64; 3]) -> [f64; 3] {
     std::array::from_fn(|i| (0..3).map(|j| a[i][j] * x[j]).sum())
 }
@@ -345,10 +363,10 @@ impl PlateInertia {
             if !reuse {
                 kd.transposed_products_of([d, v], [kd_q, kd_v]);
             }
+            let [q_d, q_v, q_a] = forms::<6>(kd_q, [d, v, a]);
             for l in 0..6 {
-                let (wq, wv) = (&kd_q[l * n..(l + 1) * n], &kd_v[l * n..(l + 1) * n]);
-                let (g, g_rate) = (0.5 * dot(wq, d), dot(wq, v));
-                let g_accel = dot(wq, a) + dot(wv, v);
+                let (g, g_rate) = (0.5 * q_d[l], q_v[l]);
+                let g_accel = q_a[l] + dot(&kd_v[l * n..(l + 1) * n], v);
                 let component = l / 3; // Kd1* act on u1, Kd2* on u2
                 let (m0, m1, m2) = match l % 3 {
                     0 => (&mut u, &mut ud, &mut udd),
@@ -371,13 +389,10 @@ impl PlateInertia {
                 }
             }
         }
-        let (mut pi, mut pi_d, mut pi_dd) = ([[0.0; 3]; 3], [[0.0; 3]; 3], [[0.0; 3]; 3]);
-        for i in 0..3 {
-            for j in 0..3 {
-                let w = &m_q[(3 * i + j) * n..(3 * i + j + 1) * n];
-                (pi[i][j], pi_d[i][j], pi_dd[i][j]) = (dot(w, d), dot(w, v), dot(w, a));
-            }
-        }
+        let by_pair = |forms: [f64; 9]| -> [[f64; 3]; 3] {
+            std::array::from_fn(|i| std::array::from_fn(|j| forms[3 * i + j]))
+        };
+        let [pi, pi_d, pi_dd] = forms::<9>(m_q, [d, v, a]).map(by_pair);
         let pi_rate: [[f64; 3]; 3] =
             std::array::from_fn(|i| std::array::from_fn(|j| pi_d[i][j] + pi_d[j][i]));
 
