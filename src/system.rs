@@ -583,15 +583,26 @@ mod tests {
         for rayleigh in [(0.0, 0.0), (0.3, 2e-3)] {
             fused_products_equal_separate_ones_with(damped_system(rayleigh));
         }
-        // The reduced variant's projected matrices: most of its terms are dense blocks.
-        let reduced = reduced_system();
-        assert!(reduced.kd.iter().all(|t| t.block.is_some()));
-        fused_products_equal_separate_ones_with(reduced);
+        // The reduced variant's projected matrices: most of its terms are dense blocks, of at
+        // most 16 columns with 6 modes (the small gather buffer) and more with 12.
+        for (modes, small) in [(6, true), (12, false)] {
+            let reduced = reduced_system_of(modes);
+            assert!(reduced.kd.iter().all(|t| {
+                t.block
+                    .as_ref()
+                    .is_some_and(|b| (b.cols.len() <= BLOCK_SMALL_COLS) == small)
+            }));
+            fused_products_equal_separate_ones_with(reduced);
+        }
     }
 
     fn reduced_system() -> System {
+        reduced_system_of(6)
+    }
+
+    fn reduced_system_of(n_modes: usize) -> System {
         let p = Params::default();
-        let (disc, _) = crate::reduced::project(&crate::fem::assemble(&p), 6).unwrap();
+        let (disc, _) = crate::reduced::project(&crate::fem::assemble(&p), n_modes).unwrap();
         System::new(disc, true, (0.0, 0.0))
     }
 
