@@ -253,7 +253,7 @@ pub struct Factors {
 
 /// wₗ · (q, q̇, q̈) for each of the K factors wₗ (the K consecutive parts of `w`, of q's length):
 /// the three sums of a factor side by side in one pass, where three dot products would each be
-/// a chain of dependent additions (the same additions in the same order, so the same bits).
+/// a chain of dependent additions (the same additions in the same order as those).
 fn forms<const K: usize>(w: &[f64], [d, v, a]: [&[f64]; 3]) -> [[f64; K]; 3] {
     let n = d.len();
     let mut sums = [[0.0; K]; 3];
