@@ -31,7 +31,8 @@
 //!   (`abi`) hold the only unsafe code, but for the calls of the AVX2 builds of the banded and
 //!   envelope solves in `solver::linear` and of the kinetics' merged products in
 //!   `spacecraft::kinetics` (after run-time detection; the latter also load and store four
-//!   lanes)
+//!   lanes) and the unchecked gather of the sparse term products in `system` (each column
+//!   below the term's bound, checked once a product)
 //! - [`cli`]: command-line options of the binaries (`campbell`, `spinup`)
 
 #![deny(unsafe_code)]

@@ -21,6 +21,8 @@ pub struct Term {
     col: Vec<u32>,
     val: Vec<f64>,
     pos: Vec<u32>,
+    /// One more than the largest column: the length an input must have.
+    cols_bound: usize,
     /// The same entries as a dense block, when they nearly fill one (the projected matrices
     /// of the reduced-order variant): products then run over contiguous rows with no index
     /// per entry, where the short sparse rows cost more in loop overhead than in arithmetic.
@@ -123,6 +125,7 @@ impl Term {
             col: Vec::with_capacity(entries.len()),
             val: Vec::with_capacity(entries.len()),
             pos: Vec::with_capacity(entries.len()),
+            cols_bound: entries.iter().map(|e| e.1 as usize + 1).max().unwrap_or(0),
             block: None,
         };
         for (k, &(r, c, p)) in entries.iter().enumerate() {
@@ -150,13 +153,18 @@ impl Term {
         }
     }
 
-    /// For each row r: f(r, Σ value · g(col)), where `g` reads the input at a column. Four
-    /// partial sums per row, so the additions do not wait on each other.
+    /// For each row r: f(r, Σ value · x[col]). Four partial sums per row, so the additions
+    /// do not wait on each other.
     #[inline(always)]
-    fn row_dots(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
+    fn row_dots(&self, x: &[f64], mut f: impl FnMut(usize, f64)) {
         if let Some(block) = &self.block {
-            return block.row_dots(g, f);
+            return block.row_dots(|c| x[c], f);
         }
+        assert!(x.len() >= self.cols_bound, "a product's input is too short");
+        // The gather without a bounds check an entry (one in three of a product's
+        // instructions): every column is below `cols_bound`, so within x (asserted above).
+        #[allow(unsafe_code)]
+        let g = |c: u32| unsafe { *x.get_unchecked(c as usize) };
         let (mut col, mut val) = (&self.col[..], &self.val[..]);
         for (w, &r) in self.start.windows(2).zip(&self.rows) {
             let len = (w[1] - w[0]) as usize;
@@ -169,11 +177,11 @@ impl Term {
             let (cr, vr) = (c4.remainder(), v4.remainder());
             for (c, v) in c4.zip(v4) {
                 for l in 0..4 {
-                    acc[l] += v[l] * g(c[l] as usize);
+                    acc[l] += v[l] * g(c[l]);
                 }
             }
             for (l, (&c, &v)) in cr.iter().zip(vr).enumerate() {
-                acc[l] += v * g(c as usize);
+                acc[l] += v * g(c);
             }
             f(r as usize, (acc[0] + acc[1]) + (acc[2] + acc[3]));
         }
@@ -182,13 +190,13 @@ impl Term {
     /// xᵀ A x.
     fn quadratic_form(&self, x: &[f64]) -> f64 {
         let mut sum = 0.0;
-        self.row_dots(|c| x[c], |r, ax| sum += x[r] * ax);
+        self.row_dots(x, |r, ax| sum += x[r] * ax);
         sum
     }
 
     /// y += s · A x.
     fn mul_add_into(&self, s: f64, x: &[f64], y: &mut [f64]) {
-        self.row_dots(|c| x[c], |r, ax| y[r] += s * ax);
+        self.row_dots(x, |r, ax| y[r] += s * ax);
     }
 
     /// y += A (Σₖ sₖ xₖ): the combination z = Σₖ sₖ xₖ first (K n products, into `z`), then
@@ -209,7 +217,7 @@ impl Term {
         for (c, zc) in z.iter_mut().enumerate() {
             *zc = combined(c);
         }
-        self.row_dots(|c| z[c], |r, ax| y[r] += ax);
+        self.row_dots(z, |r, ax| y[r] += ax);
     }
 }
 
