@@ -73,8 +73,8 @@ impl Block {
 
     #[inline(always)]
     fn row_dots(&self, g: impl Fn(usize) -> f64, f: impl FnMut(usize, f64)) {
-        // The gathered input no longer than needed: zeroing 64 entries is a memset call, a
-        // third of a product for the 15 columns of a reduced plate.
+        // The gathered input no longer than needed: zeroing 64 entries is a memset call, about
+        // a tenth of a product for the 15 columns of a reduced plate.
         if self.cols.len() <= BLOCK_SMALL_COLS {
             self.row_dots_in::<BLOCK_SMALL_COLS>(g, f)
         } else {
@@ -162,7 +162,8 @@ impl Term {
         }
         assert!(x.len() >= self.cols_bound, "a product's input is too short");
         // The gather without a bounds check an entry (one in three of a product's
-        // instructions): every column is below `cols_bound`, so within x (asserted above).
+        // instructions).
+        // SAFETY: every column is below `cols_bound`, so within x (asserted above).
         #[allow(unsafe_code)]
         let g = |c: u32| unsafe { *x.get_unchecked(c as usize) };
         let (mut col, mut val) = (&self.col[..], &self.val[..]);
