@@ -29,10 +29,11 @@
 //! - [`fmi2`], [`fmi3`]: the FMI 2.0 and FMI 3.0 Co-Simulation layers over it (state machine,
 //!   types, statuses, wording); `fmi2::ffi`, `fmi3::ffi` and the C-ABI helpers they share
 //!   (`abi`) hold the only unsafe code, but for the calls of the AVX2 builds of the banded and
-//!   envelope solves in `solver::linear` and of the kinetics' merged products in
-//!   `spacecraft::kinetics` (after run-time detection; the latter also load and store four
-//!   lanes) and the unchecked gather of the sparse term products in `system` (each column
-//!   below the term's bound, checked once a product)
+//!   envelope solves in `solver::linear`, of the kinetics' merged products in
+//!   `spacecraft::kinetics` and of the small blocks' column products in `system` (after
+//!   run-time detection; the kinetics also load and store four lanes) and the unchecked
+//!   gather of the sparse term products in `system` (each column below the term's bound,
+//!   checked once a product)
 //! - [`cli`]: command-line options of the binaries (`campbell`, `spinup`)
 
 #![deny(unsafe_code)]

@@ -10,6 +10,8 @@
 
 use crate::discrete::{Discrete, Moments, Pattern};
 use crate::hub::{HubMotion, HubTerms};
+#[cfg(target_arch = "x86_64")]
+use crate::solver::linear::has_avx2;
 
 /// One constant matrix: its non-zero entries by rows (products gather along a row and write
 /// each output once), with their positions in the shared pattern (for combining values).
@@ -36,6 +38,11 @@ struct Block {
     rows: Vec<u32>,
     cols: Vec<u32>,
     val: Vec<f64>,
+    /// The same values column by column, each padded with zeros to [`COLUMN_ROWS`], when
+    /// the block has no more rows and columns than that (the projected matrices of a basis
+    /// of the default size, 15): a product then adds whole columns into sixteen running
+    /// sums held in registers, with no sum across a row. Empty for larger blocks.
+    columns: Vec<[f64; COLUMN_ROWS]>,
 }
 
 /// Largest block column count (the gathered input lives on the stack).
@@ -44,6 +51,8 @@ const BLOCK_MAX_COLS: usize = 64;
 const BLOCK_SMALL_COLS: usize = 16;
 /// A term is stored as a block when its entries fill at least this fraction of it.
 const BLOCK_MIN_FILL: f64 = 0.5;
+/// Blocks up to this many rows and columns are also kept by columns.
+const COLUMN_ROWS: usize = 16;
 
 impl Block {
     /// The block of the entries (row, col, value), if they fill enough of it.
@@ -52,9 +61,12 @@ impl Block {
         cols.sort_unstable();
         cols.dedup();
         let size = rows.len() * cols.len();
+        // A block that fits the column form is taken however sparse: its products cost
+        // less than the sparse rows' loop overhead.
+        let by_columns = rows.len() <= COLUMN_ROWS && cols.len() <= COLUMN_ROWS;
         if cols.is_empty()
             || cols.len() > BLOCK_MAX_COLS
-            || (entries.len() as f64) < BLOCK_MIN_FILL * size as f64
+            || (!by_columns && (entries.len() as f64) < BLOCK_MIN_FILL * size as f64)
         {
             return None;
         }
@@ -64,15 +76,42 @@ impl Block {
             let j = cols.binary_search(&c).expect("a column of the term");
             val[i * cols.len() + j] = v;
         }
+        let columns = if by_columns {
+            (0..cols.len())
+                .map(|j| {
+                    std::array::from_fn(|i| {
+                        if i < rows.len() {
+                            val[i * cols.len() + j]
+                        } else {
+                            0.0
+                        }
+                    })
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
         Some(Block {
             rows: rows.to_vec(),
             cols,
             val,
+            columns,
         })
     }
 
     #[inline(always)]
-    fn row_dots(&self, g: impl Fn(usize) -> f64, f: impl FnMut(usize, f64)) {
+    fn row_dots(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
+        if !self.columns.is_empty() {
+            let mut x = [0.0; COLUMN_ROWS];
+            for (xj, &c) in x.iter_mut().zip(&self.cols) {
+                *xj = g(c as usize);
+            }
+            let sums = columns_times(&self.columns, &x);
+            for (&r, s) in self.rows.iter().zip(sums) {
+                f(r as usize, s);
+            }
+            return;
+        }
         // The gathered input no longer than needed: zeroing 64 entries is a memset call, about
         // a tenth of a product for the 15 columns of a reduced plate.
         if self.cols.len() <= BLOCK_SMALL_COLS {
@@ -106,6 +145,40 @@ impl Block {
             f(r as usize, acc[0] + acc[1] + tail);
         }
     }
+}
+
+/// Σⱼ xⱼ columnⱼ over the columns given (x's further entries unused).
+fn columns_times(columns: &[[f64; COLUMN_ROWS]], x: &[f64; COLUMN_ROWS]) -> [f64; COLUMN_ROWS] {
+    #[cfg(target_arch = "x86_64")]
+    if has_avx2() {
+        // SAFETY: the CPU has AVX2.
+        #[allow(unsafe_code)]
+        return unsafe { columns_times_avx2(columns, x) };
+    }
+    columns_times_in(columns, x)
+}
+
+/// [`columns_times`] compiled for AVX2: four lanes an operation instead of two, the same
+/// multiplications and additions in the same order, so the same bits (see
+/// `solver::linear::has_avx2`).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn columns_times_avx2(
+    columns: &[[f64; COLUMN_ROWS]],
+    x: &[f64; COLUMN_ROWS],
+) -> [f64; COLUMN_ROWS] {
+    columns_times_in(columns, x)
+}
+
+#[inline(always)]
+fn columns_times_in(columns: &[[f64; COLUMN_ROWS]], x: &[f64; COLUMN_ROWS]) -> [f64; COLUMN_ROWS] {
+    let mut sums = [0.0; COLUMN_ROWS];
+    for (column, &xj) in columns.iter().zip(x) {
+        for (s, a) in sums.iter_mut().zip(column) {
+            *s += a * xj;
+        }
+    }
+    sums
 }
 
 impl Term {
@@ -592,16 +665,42 @@ mod tests {
         for rayleigh in [(0.0, 0.0), (0.3, 2e-3)] {
             fused_products_equal_separate_ones_with(damped_system(rayleigh));
         }
-        // The reduced variant's projected matrices: most of its terms are dense blocks, of at
-        // most 16 columns with 6 modes (the small gather buffer) and more with 12.
-        for (modes, small) in [(6, true), (12, false)] {
+        // The reduced variant's projected matrices are dense blocks (the bending and the
+        // in-plane functions apart): with 6 modes every one fits the column form; with 40
+        // (the in-plane modes come in) the others take the other paths: more than 16 rows
+        // and at most 16 columns (the small gather buffer), more columns (the large one),
+        // or too sparse for a block.
+        let mut paths = std::collections::BTreeSet::new();
+        for modes in [6, 40] {
             let reduced = reduced_system_of(modes);
-            assert!(reduced.kd.iter().all(|t| {
-                t.block
-                    .as_ref()
-                    .is_some_and(|b| (b.cols.len() <= BLOCK_SMALL_COLS) == small)
-            }));
+            let terms = std::iter::once(&reduced.stiffness)
+                .chain(reduced.blocks.iter().flatten())
+                .chain(&reduced.kd);
+            let used: Vec<_> = terms.map(product_path).collect();
+            assert!(
+                modes != 6 || used.iter().all(|&p| p == "columns"),
+                "{used:?}"
+            );
+            paths.extend(used);
             fused_products_equal_separate_ones_with(reduced);
+        }
+        for path in [
+            "columns",
+            "rows, small buffer",
+            "rows, large buffer",
+            "sparse rows",
+        ] {
+            assert!(paths.contains(path), "no term takes {path}: {paths:?}");
+        }
+    }
+
+    /// Which of the block products `t` takes.
+    fn product_path(t: &Term) -> &'static str {
+        match &t.block {
+            None => "sparse rows",
+            Some(b) if !b.columns.is_empty() => "columns",
+            Some(b) if b.cols.len() <= BLOCK_SMALL_COLS => "rows, small buffer",
+            Some(_) => "rows, large buffer",
         }
     }
 
