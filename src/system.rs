@@ -25,24 +25,29 @@ pub struct Term {
     pos: Vec<u32>,
     /// One more than the largest column: the length an input must have.
     cols_bound: usize,
-    /// The same entries as a dense block, when they nearly fill one (the projected matrices
-    /// of the reduced-order variant): products then run over contiguous rows with no index
-    /// per entry, where the short sparse rows cost more in loop overhead than in arithmetic.
+    /// The same entries as a dense block, when they nearly fill one or it is small (the
+    /// projected matrices of the reduced-order variant): products then run with no index per
+    /// entry, where the short sparse rows cost more in loop overhead than in arithmetic.
     block: Option<Block>,
 }
 
-/// A dense block of a matrix: `val` (row-major, `rows.len()` × `cols.len()`) at the rows
-/// `rows` and the columns `cols`.
+/// A dense block of a matrix: its values at the rows `rows` and the columns `cols`.
 #[derive(Clone, Debug)]
 struct Block {
     rows: Vec<u32>,
     cols: Vec<u32>,
-    val: Vec<f64>,
-    /// The same values column by column, each padded with zeros to [`COLUMN_ROWS`], when
-    /// the block has no more rows and columns than that (the projected matrices of a basis
-    /// of the default size, 15): a product then adds whole columns into sixteen running
-    /// sums held in registers, with no sum across a row. Empty for larger blocks.
-    columns: Vec<[f64; COLUMN_ROWS]>,
+    values: BlockValues,
+}
+
+#[derive(Clone, Debug)]
+enum BlockValues {
+    /// Row-major, `rows.len()` × `cols.len()`: a product is a dot product a row.
+    Rows(Vec<f64>),
+    /// Column by column, each padded with zeros to [`COLUMN_ROWS`], for a block of at most
+    /// that many rows and columns (the projected matrices of a basis of the default size,
+    /// 15): a product adds whole columns into sixteen running sums held in registers, with no
+    /// sum across a row.
+    Columns(Vec<[f64; COLUMN_ROWS]>),
 }
 
 /// Largest block column count (the gathered input lives on the stack).
@@ -76,60 +81,60 @@ impl Block {
             let j = cols.binary_search(&c).expect("a column of the term");
             val[i * cols.len() + j] = v;
         }
-        let columns = if by_columns {
-            (0..cols.len())
-                .map(|j| {
-                    std::array::from_fn(|i| {
-                        if i < rows.len() {
-                            val[i * cols.len() + j]
-                        } else {
-                            0.0
-                        }
-                    })
-                })
-                .collect()
+        let values = if by_columns {
+            let n = cols.len();
+            let column =
+                |j| std::array::from_fn(|i| if i < rows.len() { val[i * n + j] } else { 0.0 });
+            BlockValues::Columns((0..n).map(column).collect())
         } else {
-            Vec::new()
+            BlockValues::Rows(val)
         };
         Some(Block {
             rows: rows.to_vec(),
             cols,
-            val,
-            columns,
+            values,
         })
     }
 
     #[inline(always)]
     fn row_dots(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
-        if !self.columns.is_empty() {
-            let mut x = [0.0; COLUMN_ROWS];
-            for (xj, &c) in x.iter_mut().zip(&self.cols) {
-                *xj = g(c as usize);
+        let val = match &self.values {
+            BlockValues::Columns(columns) => {
+                let mut x = [0.0; COLUMN_ROWS];
+                for (xj, &c) in x.iter_mut().zip(&self.cols) {
+                    *xj = g(c as usize);
+                }
+                for (&r, s) in self.rows.iter().zip(columns_times(columns, &x)) {
+                    f(r as usize, s);
+                }
+                return;
             }
-            let sums = columns_times(&self.columns, &x);
-            for (&r, s) in self.rows.iter().zip(sums) {
-                f(r as usize, s);
-            }
-            return;
-        }
+            BlockValues::Rows(val) => val,
+        };
         // The gathered input no longer than needed: zeroing 64 entries is a memset call, about
-        // a tenth of a product for the 15 columns of a reduced plate.
+        // a tenth of the product of a block of 15 columns (the rows of more than 16 of a
+        // reduced plate's larger basis).
         if self.cols.len() <= BLOCK_SMALL_COLS {
-            self.row_dots_in::<BLOCK_SMALL_COLS>(g, f)
+            self.row_dots_in::<BLOCK_SMALL_COLS>(val, g, f)
         } else {
-            self.row_dots_in::<BLOCK_MAX_COLS>(g, f)
+            self.row_dots_in::<BLOCK_MAX_COLS>(val, g, f)
         }
     }
 
     #[inline(always)]
-    fn row_dots_in<const N: usize>(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
+    fn row_dots_in<const N: usize>(
+        &self,
+        val: &[f64],
+        g: impl Fn(usize) -> f64,
+        mut f: impl FnMut(usize, f64),
+    ) {
         let n = self.cols.len();
         let mut x = [0.0; N];
         for (xj, &c) in x.iter_mut().zip(&self.cols) {
             *xj = g(c as usize);
         }
         let x = &x[..n];
-        for (row, &r) in self.val.chunks_exact(n).zip(&self.rows) {
+        for (row, &r) in val.chunks_exact(n).zip(&self.rows) {
             let mut acc = [0.0; 2];
             let (v2, x2) = (row.chunks_exact(2), x.chunks_exact(2));
             let tail = v2
@@ -698,7 +703,7 @@ mod tests {
     fn product_path(t: &Term) -> &'static str {
         match &t.block {
             None => "sparse rows",
-            Some(b) if !b.columns.is_empty() => "columns",
+            Some(b) if matches!(b.values, BlockValues::Columns(_)) => "columns",
             Some(b) if b.cols.len() <= BLOCK_SMALL_COLS => "rows, small buffer",
             Some(_) => "rows, large buffer",
         }
