@@ -56,11 +56,12 @@ const BLOCK_MAX_COLS: usize = 64;
 const BLOCK_SMALL_COLS: usize = 16;
 /// A term is stored as a block when its entries fill at least this fraction of it.
 const BLOCK_MIN_FILL: f64 = 0.5;
-/// Blocks up to this many rows and columns are also kept by columns.
+/// Blocks of at most this many rows and columns are kept by columns.
 const COLUMN_ROWS: usize = 16;
 
 impl Block {
-    /// The block of the entries (row, col, value), if they fill enough of it.
+    /// The block of the entries (row, col, value), if they fill enough of it or it fits the
+    /// column form.
     fn of(rows: &[u32], entries: &[(u32, u32, f64)]) -> Option<Block> {
         let mut cols: Vec<u32> = entries.iter().map(|e| e.1).collect();
         cols.sort_unstable();
@@ -100,6 +101,8 @@ impl Block {
     fn row_dots(&self, g: impl Fn(usize) -> f64, mut f: impl FnMut(usize, f64)) {
         let val = match &self.values {
             BlockValues::Columns(columns) => {
+                // The same gather as row_dots_in's, written out: a helper returning the
+                // array cost 1.7 % more instructions on the reduced step (its copy stayed).
                 let mut x = [0.0; COLUMN_ROWS];
                 for (xj, &c) in x.iter_mut().zip(&self.cols) {
                     *xj = g(c as usize);
@@ -112,8 +115,8 @@ impl Block {
             BlockValues::Rows(val) => val,
         };
         // The gathered input no longer than needed: zeroing 64 entries is a memset call, about
-        // a tenth of the product of a block of 15 columns (the rows of more than 16 of a
-        // reduced plate's larger basis).
+        // a tenth of the product of a block of 15 columns (blocks of more than 16 rows, from
+        // a larger reduced basis).
         if self.cols.len() <= BLOCK_SMALL_COLS {
             self.row_dots_in::<BLOCK_SMALL_COLS>(val, g, f)
         } else {
