@@ -60,6 +60,9 @@ struct Pair {
     shuffle: Shuffle,
     /// Where the last check was, for the messages.
     point: String,
+    /// The values of the last check: each change must change some output (else the
+    /// comparisons could pass on values that are stale everywhere).
+    last: Option<Vec<f64>>,
 }
 
 impl Pair {
@@ -71,6 +74,7 @@ impl Pair {
             outputs: outputs_of(table),
             shuffle: Shuffle(0x9E37_79B9_7F4A_7C15),
             point: String::new(),
+            last: None,
         }
     }
 
@@ -95,6 +99,17 @@ impl Pair {
     /// everything shuffled, each value checked against a fresh evaluation and against the
     /// twin; then it has every output cached for the next change.
     fn check(&mut self, point: &str) {
+        self.check_values(point, true);
+    }
+
+    /// [`Pair::check`] after a change that changes no output at the instant (the exit of
+    /// initialization at the parameters read while initializing; input derivatives, which
+    /// act over the next step only): every value must be the last check's.
+    fn check_unchanged(&mut self, point: &str) {
+        self.check_values(point, false);
+    }
+
+    fn check_values(&mut self, point: &str, changes: bool) {
         self.point = point.to_string();
         let mut reads: Vec<Vec<&str>> = (1..=3)
             .map(|k| self.shuffle.pick(&self.outputs, k))
@@ -110,6 +125,20 @@ impl Pair {
         let expected = self.fresh_values();
         let eager = self.eager.get_reals(&self.outputs);
         assert_eq!(bits(&eager), bits(&expected), "{point}: the eager twin");
+        if let Some(last) = self.last.replace(expected.clone()) {
+            let changed: Vec<&str> = self
+                .outputs
+                .iter()
+                .zip(last.iter().zip(&expected))
+                .filter(|(_, (a, b))| a.to_bits() != b.to_bits())
+                .map(|(name, _)| *name)
+                .collect();
+            if changes {
+                assert!(!changed.is_empty(), "{point}: no output changed");
+            } else {
+                assert!(changed.is_empty(), "{point}: {changed:?} changed");
+            }
+        }
         for (names, values) in &read {
             for (name, value) in names.iter().zip(values) {
                 let want = expected[self.outputs.iter().position(|o| o == name).unwrap()];
@@ -153,7 +182,7 @@ fn every_change(pair: &mut Pair, input: &str, second: &str, parameter: (&str, f6
     pair.set(name, other);
     pair.check("a parameter set while initializing");
     assert_eq!(pair.both(exit), OK);
-    pair.check("exit initialization");
+    pair.check_unchanged("exit initialization");
 
     let mut t = 0.0;
     for k in 0..3 {
@@ -171,7 +200,7 @@ fn every_change(pair: &mut Pair, input: &str, second: &str, parameter: (&str, f6
     pair.check("a step after the inputs");
     let derivative = |f: &Fmu| f.set_input_derivatives(&[(input, 1, 40.0)]);
     assert_eq!(pair.both(derivative), OK);
-    pair.check("input derivatives set");
+    pair.check_unchanged("input derivatives set");
     pair.step(t, 0.02);
     t += 0.02;
     pair.check("a step with input derivatives");
@@ -255,7 +284,7 @@ fn flexspacecraft_tips_of_plates_taken_away_read_zero() {
         unsafe { flexplate::fmi2::ffi::fmi2EnterInitializationMode(f.c) }
     };
     assert_eq!(pair.both(enter), OK);
-    // Pitched plates spinning about a3 start in a steady deflection.
+    // Pitched plates spinning about a1 (omega_start_1) start deflected.
     pair.set("mount_pitch", 0.3);
     pair.set("omega_start_1", 1.0);
     assert_eq!(pair.both(|f| f.set_integer("n_plates", 3)), OK);

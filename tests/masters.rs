@@ -315,9 +315,14 @@ fn step_sizes_that_vary_slightly_are_refined_not_refactored() {
         varied.1
     );
     // The samples fall at other times (the varied run ends 10 ms earlier): the peaks agree
-    // within the accuracy SPEC §4 asks of the default mesh and step.
+    // within the accuracy SPEC §4 asks of the default mesh and step (the acceptance), and
+    // near what they measure: -8.0e-6 (bound 3e-5). Refactorizations measured 29 against 11.
     assert!(
         (peak_varied / peak - 1.0).abs() <= 2e-3,
+        "acceptance: {peak_varied} vs {peak}"
+    );
+    assert!(
+        (peak_varied / peak - 1.0).abs() <= 3e-5,
         "{peak_varied} vs {peak}"
     );
 }

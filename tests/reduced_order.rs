@@ -161,6 +161,8 @@ fn the_default_n_modes_meets_the_accuracy_bounds() {
         a.to_20
     );
     assert!(a.motion < 8e-3, "measured, 3-axis motion: {}", a.motion);
+    // Up to 30 rad/s: measured 2.5e-5 / 1.9e-5 (bound 1e-4, 4x).
+    assert!(a.to_30.iter().all(|e| *e < 1e-4), "measured: {:?}", a.to_30);
 }
 
 #[test]
@@ -193,6 +195,7 @@ fn the_static_correction_carries_the_centrifugal_stretch() {
         settled_elastic_force(&reduced(2)),
     );
     println!("settled elastic root_force_1 at 15 rad/s: full {f:e} N, fe_modes(2) {r:e} N");
+    // Measured: 1.66e-3 N both, bit for bit (the static correction spans the stretch).
     assert!(f.abs() > 1e-3, "{f}");
-    assert!((r / f - 1.0).abs() < 1e-3, "{r} vs {f}");
+    assert!((r / f - 1.0).abs() < 1e-12, "{r} vs {f}");
 }

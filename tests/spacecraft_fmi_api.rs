@@ -246,9 +246,19 @@ fn divergence_is_an_error_that_keeps_the_data() {
         msg.contains("is kept (fmi2GetFMUstate retrieves it)"),
         "{msg}"
     );
+    // The hub stalls: measured 14.08 rad/s at the refusal at 0.68 s, past the first
+    // frequency (12.57 rad/s: below it the traditional plate is stable) but far below the
+    // rigid system's line (100 N m / 3.5 kg m² · t = 19.4 rad/s there).
+    println!("refused at t = {t:.4} s, omega_2 = {:.4} rad/s", last[1]);
+    let rigid = DIVERGENCE_TORQUE / (1.0 + 2.0 * 7.5 * 0.5 / 3.0) * t;
     assert!(
-        last[1] > 12.0 && last[1] < 16.0,
-        "the hub stalls: omega_2 = {}",
+        last[1] > 12.57 && last[1] < 0.8 * rigid,
+        "the hub stalls: omega_2 = {}, rigid {rigid}",
+        last[1]
+    );
+    assert!(
+        (last[1] / 14.08 - 1.0).abs() < 0.05 && (t / 0.68 - 1.0).abs() < 0.1,
+        "measured 14.08 rad/s at 0.68 s: {} at {t}",
         last[1]
     );
     // The data of the last good step are kept, readable in the error state.
@@ -285,4 +295,102 @@ fn no_directional_derivatives_and_no_model_exchange() {
         "{}",
         f.last_message()
     );
+}
+
+/// The hub's own equations with the outputs: J_h·domega + ω × (J_h ω) − torque −
+/// plates_moment and m_h·accel − force − plates_force, each relative to its largest term.
+fn hub_residuals(
+    f: &Fmu,
+    j: &[[f64; 3]; 3],
+    mass: f64,
+    torque: &[f64; 3],
+    force: &[f64; 3],
+) -> [f64; 2] {
+    let names: Vec<String> = ["omega", "domega", "accel", "plates_moment", "plates_force"]
+        .iter()
+        .flat_map(|g| (1..=3).map(move |i| format!("{g}_{i}")))
+        .collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let v = f.get_reals(&names);
+    let three = |k: usize| -> [f64; 3] { [v[k], v[k + 1], v[k + 2]] };
+    let (w, dw, a0, moment, pforce) = (three(0), three(3), three(6), three(9), three(12));
+    let jv = |x: &[f64; 3]| -> [f64; 3] {
+        std::array::from_fn(|i| (0..3).map(|k| j[i][k] * x[k]).sum())
+    };
+    let jw = jv(&w);
+    let gyro = [
+        w[1] * jw[2] - w[2] * jw[1],
+        w[2] * jw[0] - w[0] * jw[2],
+        w[0] * jw[1] - w[1] * jw[0],
+    ];
+    let jdw = jv(&dw);
+    let largest = |terms: &[[f64; 3]]| terms.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    let rot = (0..3).fold(0.0f64, |m, i| {
+        m.max((jdw[i] + gyro[i] - torque[i] - moment[i]).abs())
+    }) / largest(&[jdw, gyro, *torque, moment]);
+    let lin = (0..3).fold(0.0f64, |m, i| {
+        m.max((mass * a0[i] - force[i] - pforce[i]).abs())
+    }) / largest(&[a0.map(|x| mass * x), *force, pforce]);
+    [rot, lin]
+}
+
+#[test]
+fn the_hub_s_euler_equation_closes_with_the_reported_plate_loads() {
+    // SPEC §6: the hub is a rigid body under the external loads and the plates' loads, so
+    // J_h·domega + ω × (J_h ω) = torque + plates_moment and m_h·accel = force + plates_force,
+    // from the outputs alone: at the start, right after inputs jump (feedthrough: the hub
+    // accelerations and the plates' loads jump together) and after steps of a tumbling,
+    // accelerating hub with a non-diagonal inertia, pitched plates off O and a hub radius.
+    let j = [[5.0, -0.3, 0.2], [-0.3, 4.0, 0.1], [0.2, 0.1, 6.0]];
+    let mass = 40.0;
+    let reals = [
+        ("hub_inertia_11", j[0][0]),
+        ("hub_inertia_22", j[1][1]),
+        ("hub_inertia_33", j[2][2]),
+        ("hub_inertia_12", j[0][1]),
+        ("hub_inertia_13", j[0][2]),
+        ("hub_inertia_23", j[1][2]),
+        ("hub_mass", mass),
+        ("omega_start_1", 0.3),
+        ("omega_start_2", -0.5),
+        ("omega_start_3", 1.2),
+        ("hub_radius", 0.2),
+        ("mount_position_1", 0.4),
+        ("mount_pitch", 0.2),
+    ];
+    let f = spacecraft(&reals, SMALL, &[]);
+    // The largest residuals at the start, at the inputs' jumps and at the steps' ends.
+    let mut worst = [[0.0f64; 2]; 3];
+    let mut record = |at: usize, r: [f64; 2]| {
+        worst[at] = [worst[at][0].max(r[0]), worst[at][1].max(r[1])];
+    };
+    record(0, hub_residuals(&f, &j, mass, &[0.0; 3], &[0.0; 3]));
+    let mut t = 0.0;
+    for k in 0..30 {
+        let s = k as f64 * 0.2;
+        let torque = [0.5 * s.cos(), -1.0 + s, 2.0 * s.sin()];
+        let force = [3.0 - s, 1.0, -2.0 * s.cos()];
+        for (i, name) in ["torque_1", "torque_2", "torque_3"].iter().enumerate() {
+            assert_eq!(f.set_real(name, torque[i]), OK);
+        }
+        for (i, name) in ["force_1", "force_2", "force_3"].iter().enumerate() {
+            assert_eq!(f.set_real(name, force[i]), OK);
+        }
+        record(1, hub_residuals(&f, &j, mass, &torque, &force));
+        assert_eq!(f.step(t, 0.01), OK, "{:?}", f.messages());
+        t += 0.01;
+        record(2, hub_residuals(&f, &j, mass, &torque, &force));
+    }
+    println!(
+        "hub equations (rotation, translation), of their largest terms: start {:.1e} {:.1e}, \
+         jumps {:.1e} {:.1e}, steps {:.1e} {:.1e}",
+        worst[0][0], worst[0][1], worst[1][0], worst[1][1], worst[2][0], worst[2][1]
+    );
+    // Measured: 3.5e-14 and 4.1e-12 at the start (round-off; the start's accelerations are
+    // solved exactly), 4.3e-9 and 1.9e-8 at the jumps, 8.2e-8 and 5.0e-8 at the steps' ends
+    // (Newton's tolerance, 1e-7 of the accelerations' change over the step). Bounds 3-10x.
+    let bounds = [1e-10, 1e-7, 3e-7];
+    for (w, bound) in worst.iter().zip(bounds) {
+        assert!(w[0] < bound && w[1] < bound, "{worst:?}");
+    }
 }

@@ -5,8 +5,7 @@
 mod common;
 
 use common::*;
-use flexplate::basis::{Basis, Material, ShapeValues};
-use flexplate::fem::element::AcmElement;
+use flexplate::basis::Material;
 use flexplate::fem::mesh::Mesh;
 use flexplate::hub::HubMotion;
 use flexplate::solver::generalized_alpha::{jacobi_energy, kinetic_energy};
@@ -26,8 +25,17 @@ fn paper_plate_first_frequency_on_the_default_mesh() {
     // λ = ω L² sqrt(ρ/D) ⇒ ω = λ sqrt(D/(ρ L⁴)).
     let expected = PAPER_LAMBDA * beam_unit(&p);
     let f = first_frequencies(&p, [0.0; 3], 1)[0];
-    assert!(rel(f, expected) < 0.002, "f1 = {f}, expected {expected}");
-    assert!(rel(f, 12.57) < 0.002);
+    println!(
+        "f1 = {f:.6} rad/s, λ-reference {expected:.6} ({:.2e})",
+        rel(f, expected)
+    );
+    // SPEC §4's acceptance 0.2 %; measured 1.35e-4 (8×4, ACM), bound 5e-4.
+    assert!(
+        rel(f, expected) < 0.002,
+        "acceptance: f1 = {f}, expected {expected}"
+    );
+    assert!(rel(f, 12.57) < 0.002, "acceptance: {f}");
+    assert!(rel(f, expected) < 5e-4, "f1 = {f}, expected {expected}");
 }
 
 #[test]
@@ -121,48 +129,6 @@ fn spin_about_a2_present_model_stiffens_traditional_model_diverges() {
     assert!(rising.windows(2).all(|w| w[1] > w[0]), "{rising:?}");
 }
 
-/// Global N3,x and N3,y rows of the assembled plate at (x, y): the element's local rows
-/// scattered to the free DOFs.
-fn global_slopes(p: &Params, mesh: &Mesh, x: f64, y: f64) -> (Vec<f64>, Vec<f64>) {
-    let ex = (((x - p.hub_radius) / p.length * mesh.nx as f64) as usize).min(mesh.nx - 1);
-    let ey = (((y + p.width / 2.0) / p.width * mesh.ny as f64) as usize).min(mesh.ny - 1);
-    let el = AcmElement::new([mesh.x[ex], mesh.x[ex + 1]], [mesh.y[ey], mesh.y[ey + 1]]);
-    let mut s = ShapeValues::zeros(el.len());
-    el.eval(x, y, &mut s);
-    let n = mesh.n_free();
-    let (mut gx, mut gy) = (vec![0.0; n], vec![0.0; n]);
-    for (a, &(i, j)) in mesh.element_nodes(ex, ey).iter().enumerate() {
-        for k in 0..5 {
-            if let Some(g) = mesh.free_dof(i, j, k) {
-                gx[g] += s.n3x[5 * a + k];
-                gy[g] += s.n3y[5 * a + k];
-            }
-        }
-    }
-    (gx, gy)
-}
-
-/// Gauss points of [a, b] split at the mesh lines `cuts` (exact for the piecewise polynomials).
-fn gauss_points(a: f64, b: f64, cuts: &[f64]) -> Vec<(f64, f64)> {
-    let mut edges = vec![a];
-    edges.extend(
-        cuts.iter()
-            .copied()
-            .filter(|&c| c > a.min(b) && c < a.max(b)),
-    );
-    edges.push(b);
-    edges.sort_by(f64::total_cmp);
-    let sign = if b < a { -1.0 } else { 1.0 };
-    let mut pts = Vec::new();
-    for w in edges.windows(2) {
-        let (h, c) = (0.5 * (w[1] - w[0]), 0.5 * (w[1] + w[0]));
-        for (g, wg) in flexplate::basis::GAUSS_5 {
-            pts.push((c + h * g, sign * wg * h));
-        }
-    }
-    pts
-}
-
 #[test]
 fn dynamic_stiffness_matrices_equal_the_literal_h_integrals() {
     // The paper's Kd1 = ∫ρ H1, Kd1X = ∫ρ x H1, Kd1Y = ∫ρ y H1 with H1 = ∫_R^x N3,ξᵀ N3,ξ dξ
@@ -174,32 +140,28 @@ fn dynamic_stiffness_matrices_equal_the_literal_h_integrals() {
     };
     let plate = Plate::try_new(&p).unwrap();
     let disc = &plate.system().disc;
-    let mesh = Mesh::new(&p);
-    let n = mesh.n_free();
+    let field = common::field::Field::of(&p, (0, 0));
+    let n = field.n;
     let rho = p.areal_density;
     let mut literal = vec![nalgebra::DMatrix::<f64>::zeros(n, n); 6];
-    for (x, wx) in gauss_points(p.hub_radius, p.tip_x(), &mesh.x) {
-        for (y, wy) in gauss_points(-p.width / 2.0, p.width / 2.0, &mesh.y) {
-            let mut h1 = nalgebra::DMatrix::<f64>::zeros(n, n);
-            for (xi, w) in gauss_points(p.hub_radius, x, &mesh.x) {
-                let (gx, _) = global_slopes(&p, &mesh, xi, y);
-                let g = nalgebra::DVector::from_vec(gx);
-                h1 += w * &g * g.transpose();
-            }
-            let mut h2 = nalgebra::DMatrix::<f64>::zeros(n, n);
-            for (eta, w) in gauss_points(0.0, y, &mesh.y) {
-                let (_, gy) = global_slopes(&p, &mesh, x, eta);
-                let g = nalgebra::DVector::from_vec(gy);
-                h2 += w * &g * g.transpose();
-            }
-            let w = wx * wy * rho;
-            literal[0] += w * &h1;
-            literal[1] += w * x * &h1;
-            literal[2] += w * y * &h1;
-            literal[3] += w * &h2;
-            literal[4] += w * x * &h2;
-            literal[5] += w * y * &h2;
+    for (x, y, wa) in field.area_points() {
+        let mut h1 = nalgebra::DMatrix::<f64>::zeros(n, n);
+        for (xi, w) in field.along_from_root(x) {
+            let g = nalgebra::DVector::from_vec(field.rows(xi, y).n3x);
+            h1 += w * &g * g.transpose();
         }
+        let mut h2 = nalgebra::DMatrix::<f64>::zeros(n, n);
+        for (eta, w) in field.across_from_centreline(y) {
+            let g = nalgebra::DVector::from_vec(field.rows(x, eta).n3y);
+            h2 += w * &g * g.transpose();
+        }
+        let w = wa * rho;
+        literal[0] += w * &h1;
+        literal[1] += w * x * &h1;
+        literal[2] += w * y * &h1;
+        literal[3] += w * &h2;
+        literal[4] += w * x * &h2;
+        literal[5] += w * y * &h2;
     }
     for l in 0..6 {
         let assembled = disc.pattern.to_dense(&disc.kd[l]);
@@ -618,6 +580,18 @@ fn convergence_in_dt(rho: f64) -> ([f64; 3], [f64; 2]) {
     ([e1, e2, e3], [(e1 / e2).log2(), (e2 / e3).log2()])
 }
 
+/// The largest quasi-static tip_u3 of the paper's spin-up, k(ω(t), dω(t)) q = f(ω(t), dω(t))
+/// on a 50 ms grid over the 5 s spin-up: the deflection the plate would have with its
+/// inertia in the deformation left out.
+fn quasi_static_peak(p: &Params, omega: f64) -> f64 {
+    (1..100)
+        .map(|k| {
+            let (plate, q) = quasi_static(p, &spin_up(0.05 * k as f64, 5.0, omega));
+            flexplate::discrete::dot(&plate.system().disc.tip_rows[0], &q)
+        })
+        .fold(0.0, f64::max)
+}
+
 fn peak_tip(p: &Params, omega: f64) -> (f64, f64) {
     let mut plate = Plate::try_new(p).unwrap();
     let history = run(&mut plate, 0.01, 10.0, |t| spin_up(t, 5.0, omega)).unwrap();
@@ -641,12 +615,23 @@ fn paper_spin_up_present_model_bounded_positive_and_converging() {
         println!(
             "Ω = {omega}: peak tip u3 4x2 {coarse:.6e}, 8x4 {default:.6e}, 16x8 {fine:.6e}, 8x4 dt/4 {fine_dt:.6e}"
         );
-        // Tip lags during the spin-up (u3 > 0), stays small.
+        // Tip lags during the spin-up (u3 > 0), near the largest quasi-static lag k(t) q = f(t)
+        // (the spin-up's 5 s is ten periods of the first mode).
         assert!(
             min_during > 0.0,
             "u3 went negative during the spin-up: {min_during}"
         );
-        assert!(default < 0.1 * 1.0);
+        let lag = quasi_static_peak(&paper(8, 4, 0.01), omega);
+        println!(
+            "Ω = {omega}: quasi-static peak {lag:.6e} ({:+.2e})",
+            default / lag - 1.0
+        );
+        // Measured +0.97 % (Ω = 10) and +0.43 % (Ω = 20): the dynamic overshoot.
+        assert!(default < 0.1 * 1.0, "acceptance: small");
+        assert!(
+            (default / lag - 1.0).abs() < 0.03,
+            "{default} against {lag}"
+        );
         // Mesh convergence: the change shrinks with refinement and the default mesh is within
         // 0.2 % of the fine one; time-step convergence likewise.
         assert!((fine - default).abs() < (default - coarse).abs());
@@ -666,14 +651,22 @@ fn paper_spin_up_traditional_model_bounded_at_10_divergent_at_20() {
     let peak = history
         .iter()
         .fold(0.0f64, |m, (_, o)| m.max(o.tip_u3.abs()));
+    let lag = quasi_static_peak(&trad, 10.0);
+    println!("traditional Ω = 10: peak {peak:.6e}, quasi-static {lag:.6e}");
     assert!(peak < 0.1, "Ω = 10: traditional model peak {peak}");
+    // Measured +1.07 %.
+    assert!((peak / lag - 1.0).abs() < 0.03, "{peak} against {lag}");
     // Ω = 20 exceeds the first natural frequency: the traditional model blows up.
     let mut plate = Plate::try_new(&trad).unwrap();
     match run(&mut plate, 0.01, 10.0, |t| spin_up(t, 5.0, 20.0)) {
         Err(Error::Diverged { time, .. }) => {
             // It can only diverge once ω2 has passed the first natural frequency (12.57 rad/s).
             let w_at = spin_up(time, 5.0, 20.0).omega[1];
-            assert!(w_at > 12.5, "diverged at ω2 = {w_at}");
+            // Measured: at t = 3.04 s, ω2 = 14.16 rad/s (the deflection takes that long to
+            // grow past the plate length once the spin has passed 12.57).
+            println!("traditional Ω = 20: diverged at t = {time:.3} s, ω2 = {w_at:.4}");
+            assert!(w_at > 12.57, "diverged at ω2 = {w_at}");
+            assert!((w_at / 14.16 - 1.0).abs() < 0.05, "diverged at ω2 = {w_at}");
             // The failed step left the last good state in place.
             assert!(plate.state().d.iter().all(|v| v.is_finite()));
         }
@@ -685,20 +678,6 @@ fn paper_spin_up_traditional_model_bounded_at_10_divergent_at_20() {
 fn rigidity_at_zero_poisson(p: &Params) -> f64 {
     assert_eq!(p.poisson_ratio, 0.0);
     p.youngs_modulus * p.thickness.powi(3) / 12.0
-}
-
-/// The quasi-static deflection at the hub motion `hub`: k(hub) q = f(hub), by a dense LU.
-fn quasi_static(p: &Params, hub: &HubMotion) -> (Plate, Vec<f64>) {
-    let plate = Plate::try_new(p).unwrap();
-    let sys = plate.system();
-    let mut kv = vec![0.0; sys.pattern().nnz()];
-    sys.assemble_into(hub, Combination::STIFFNESS, &mut kv);
-    let k = sys.pattern().to_dense(&kv);
-    let mut f = vec![0.0; sys.n()];
-    sys.load_into(hub, &mut f);
-    let q = k.lu().solve(&nalgebra::DVector::from_vec(f)).unwrap();
-    let q = q.as_slice().to_vec();
-    (plate, q)
 }
 
 #[test]

@@ -174,4 +174,99 @@ mod tests {
             );
         }
     }
+
+    /// A rotation R = Rz(φ(t)) Rx(β(t)) about two axes at changing rates, in closed form:
+    /// ω = (β̇, φ̇ sin β, φ̇ cos β) in a components (Ṙ = R skew ω) and its derivative; O moves
+    /// with the inertial velocity V(t) = (cos t, t/2, −0.3 sin 2t), x = (sin t, t²/4,
+    /// 0.15 (cos 2t − 1)), so v = RᵀV and v̇ = −ω × v + Rᵀ V̇ in a components.
+    fn coning(t: f64) -> ([[f64; 3]; 3], [f64; 3], RateSample) {
+        let (phi, dphi, ddphi) = (
+            0.8 * t + 0.5 * (1.3 * t).sin(),
+            0.8 + 0.65 * (1.3 * t).cos(),
+            -0.845 * (1.3 * t).sin(),
+        );
+        let (beta, dbeta, ddbeta) = (
+            0.3 + 0.4 * (0.9 * t).sin(),
+            0.36 * (0.9 * t).cos(),
+            -0.324 * (0.9 * t).sin(),
+        );
+        let (sp, cp, sb, cb) = (phi.sin(), phi.cos(), beta.sin(), beta.cos());
+        let rz = [[cp, -sp, 0.0], [sp, cp, 0.0], [0.0, 0.0, 1.0]];
+        let rx = [[1.0, 0.0, 0.0], [0.0, cb, -sb], [0.0, sb, cb]];
+        let r: [[f64; 3]; 3] = std::array::from_fn(|i| {
+            std::array::from_fn(|j| (0..3).map(|k| rz[i][k] * rx[k][j]).sum())
+        });
+        let omega = [dbeta, dphi * sb, dphi * cb];
+        let domega = [
+            ddbeta,
+            ddphi * sb + dphi * dbeta * cb,
+            ddphi * cb - dphi * dbeta * sb,
+        ];
+        let big_v = [t.cos(), 0.5 * t, -0.3 * (2.0 * t).sin()];
+        let big_dv = [-t.sin(), 0.5, -0.6 * (2.0 * t).cos()];
+        let transposed = |x: &[f64; 3]| -> [f64; 3] {
+            std::array::from_fn(|i| (0..3).map(|k| r[k][i] * x[k]).sum())
+        };
+        let velocity = transposed(&big_v);
+        let rdv = transposed(&big_dv);
+        let w_v = [
+            omega[1] * velocity[2] - omega[2] * velocity[1],
+            omega[2] * velocity[0] - omega[0] * velocity[2],
+            omega[0] * velocity[1] - omega[1] * velocity[0],
+        ];
+        let position = [t.sin(), 0.25 * t * t, 0.15 * ((2.0 * t).cos() - 1.0)];
+        (
+            r,
+            position,
+            RateSample {
+                omega,
+                domega,
+                velocity,
+                dvelocity: std::array::from_fn(|i| rdv[i] - w_v[i]),
+            },
+        )
+    }
+
+    /// The largest error of R and of x over 2 s of the coning motion in steps of `h`.
+    fn coning_error(h: f64) -> (f64, f64) {
+        // R(0) = Rx(0.3): q = (cos 0.15, sin 0.15, 0, 0).
+        let (r0, x0, _) = coning(0.0);
+        let start = Pose {
+            quaternion: [0.15f64.cos(), 0.15f64.sin(), 0.0, 0.0],
+            position: x0,
+        };
+        let q0 = rotation_matrix(&start.quaternion);
+        assert!((0..9).all(|k| (q0[k / 3][k % 3] - r0[k / 3][k % 3]).abs() < 1e-15));
+        let (mut pose, mut errors) = (start, (0.0f64, 0.0f64));
+        for k in 0..(2.0 / h).round() as usize {
+            let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
+            pose = pose.advanced(h, &coning(t0).2, &coning(t1).2);
+            let (r, x, _) = coning(t1);
+            let got = rotation_matrix(&pose.quaternion);
+            for i in 0..3 {
+                for j in 0..3 {
+                    errors.0 = errors.0.max((got[i][j] - r[i][j]).abs());
+                }
+                errors.1 = errors.1.max((pose.position[i] - x[i]).abs());
+            }
+        }
+        errors
+    }
+
+    #[test]
+    fn changing_rates_about_changing_axes_turn_the_hub_to_fourth_order() {
+        // The cubic Hermite interpolants of ω and v between the steps' ends (values and
+        // derivatives) against the closed-form coning motion (the rotation about a turning
+        // axis at a changing rate, the velocity turning and changing with it). Measured at
+        // 0.1 s steps: 3.9e-7 in R and 1.3e-6 m in x, 16x smaller at 0.05 s (orders 4.00;
+        // linear interpolants of the rates give second order). Bounds 3x.
+        let (coarse, fine) = (coning_error(0.1), coning_error(0.05));
+        let rates = ((coarse.0 / fine.0).log2(), (coarse.1 / fine.1).log2());
+        println!(
+            "coning: R {:.2e} and x {:.2e} at 0.1 s, {:.2e} and {:.2e} at 0.05 s, orders {rates:.2?}",
+            coarse.0, coarse.1, fine.0, fine.1
+        );
+        assert!(coarse.0 < 1.2e-6 && coarse.1 < 4e-6, "{coarse:?}");
+        assert!(rates.0 > 3.7 && rates.1 > 3.7, "orders {rates:?}");
+    }
 }

@@ -1,7 +1,10 @@
 //! Shared helpers of the integration tests: the paper's spin-up and a driver loop.
 #![allow(dead_code)]
 
+pub mod field;
+
 use flexplate::solver::generalized_alpha::jacobi_energy;
+use flexplate::system::Combination;
 use flexplate::{HubMotion, Outputs, Params, Plate};
 
 /// The paper's spin-up about a2 (see [`HubMotion::paper_spin_up`]).
@@ -78,4 +81,19 @@ pub fn root_loads(o: &Outputs) -> [f64; 6] {
         r.moment[1],
         r.moment[2],
     ]
+}
+
+/// The quasi-static deflection at the hub motion `hub` (plate frame, at O_p): k(hub) q =
+/// f(hub), by a dense LU.
+pub fn quasi_static(p: &Params, hub: &HubMotion) -> (Plate, Vec<f64>) {
+    let plate = Plate::try_new(p).unwrap();
+    let sys = plate.system();
+    let mut kv = vec![0.0; sys.pattern().nnz()];
+    sys.assemble_into(hub, Combination::STIFFNESS, &mut kv);
+    let k = sys.pattern().to_dense(&kv);
+    let mut f = vec![0.0; sys.n()];
+    sys.load_into(hub, &mut f);
+    let q = k.lu().solve(&nalgebra::DVector::from_vec(f)).unwrap();
+    let q = q.as_slice().to_vec();
+    (plate, q)
 }
