@@ -256,8 +256,10 @@ fn divergence_is_an_error_that_keeps_the_data() {
         "the hub stalls: omega_2 = {}, rigid {rigid}",
         last[1]
     );
+    // Near the measurement: 1 % and 3 % (two steps). A 20 % stiffer plate moves it by +2.4 %,
+    // the deflection's inertia left out of the hub's (tr Π I − Π) by −2.2 % and −9 % in time.
     assert!(
-        (last[1] / 14.08 - 1.0).abs() < 0.05 && (t / 0.68 - 1.0).abs() < 0.1,
+        (last[1] / 14.08 - 1.0).abs() < 0.01 && (t / 0.68 - 1.0).abs() < 0.03,
         "measured 14.08 rad/s at 0.68 s: {} at {t}",
         last[1]
     );

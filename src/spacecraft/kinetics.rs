@@ -564,7 +564,10 @@ mod tests {
     fn the_momenta_are_the_gradients_of_the_kinetic_energy() {
         // P = ∂T/∂v_p and H = ∂T/∂ω by central differences of T (T is quadratic in the
         // velocities, so the differences are exact to round-off), for the present and the
-        // traditional model. (Flipping the sign of (S + U) × v_p in H fails it.)
+        // traditional model. (Flipping the sign of (S + U) × v_p in H fails it.) A
+        // consistency check: T, P and H are built from the same fields here, so a wrong
+        // inertia, first moment or relative momentum passes; tests/spacecraft.rs compares
+        // them with the quadrature of the displacement field.
         for stiffening in [true, false] {
             let p = Params {
                 n_elements_length: 4,

@@ -140,7 +140,8 @@ def held(times, **columns):
 
 
 def test_the_communication_grid_jitters():
-    # The premise of the tests below: fmpy's step sizes on this grid are not all 0.01.
+    # The premise of the tests below: fmpy's step sizes on this grid are not all 0.01. (It
+    # checks the grid's floating-point arithmetic, not the FMU.)
     points = [k * 0.01 for k in range(38)]
     assert len({b - a for a, b in zip(points, points[1:])}) > 3
 
@@ -190,9 +191,10 @@ def test_free_after_a_pulse_the_momenta_are_constant(spacecraft_fmu_path):
                  torque_3=[-0.7, -0.7, 0, 0], force_1=[3.0, 3.0, 0, 0],
                  force_2=[-2.0, -2.0, 0, 0], force_3=[1.0, 1.0, 0, 0])
     out = [f"{g}_{i}" for g in ("angular_momentum", "linear_momentum") for i in (1, 2, 3)]
+    attitude = [f"attitude_q{i}" for i in range(4)]
     r = simulate_fmu(spacecraft_fmu_path, start_time=0.0, stop_time=stop, output_interval=0.01,
                      input=pulse, start_values={**SMALL, "spectral_radius": 1.0},
-                     output=out + ["total_energy", "tip_u3_1", "omega_2"])
+                     output=out + attitude + ["total_energy", "tip_u3_1", "omega_2"])
     free = r["time"] >= on + 1e-9
     assert free.sum() >= 85
     assert np.ptp(r["tip_u3_1"][free]) > 1e-4    # the plates do vibrate
@@ -204,12 +206,38 @@ def test_free_after_a_pulse_the_momenta_are_constant(spacecraft_fmu_path):
         assert drift < 1e-5, (g, drift)
     e = r["total_energy"][free]
     assert np.ptp(e) / e[0] < 1e-5, np.ptp(e) / e[0]
-    # The linear momentum is the force's impulse turned by the attitude: its norm is the
-    # impulse's, whatever the rotation (|R f| = |f| at every instant, and the force does not
-    # change direction in the hub frame while it acts on a hub that turns by < 1e-3 rad).
-    impulse = on * np.linalg.norm([3.0, -2.0, 1.0])
-    p = np.linalg.norm([r[f"linear_momentum_{i}"][-1] for i in (1, 2, 3)])
-    assert abs(p - impulse) < 2e-3 * impulse
+    # The linear momentum is the force's inertial impulse, integral of R(q(t)) f dt over the
+    # pulse (f held in hub components), here by the trapezoidal rule on the recorded attitude
+    # (its error a few 1e-6 of the impulse): per component, measured 4.4e-6 of |impulse|. The
+    # hub turns by about 1e-3 rad meanwhile, which moves the components by some 2e-4 of it
+    # (f t in hub components, the rotation left out, is that far off).
+    force = np.array([3.0, -2.0, 1.0])
+    pulse_on = r["time"] <= on + 1e-9
+    t_on = r["time"][pulse_on]
+    turned = np.array([rotation(q) @ force for q in
+                       np.stack([r[name][pulse_on] for name in attitude], axis=1)])
+    inertial = 0.5 * np.sum((turned[1:] + turned[:-1]) * np.diff(t_on)[:, None], axis=0)
+    p = np.array([r[f"linear_momentum_{i}"][-1] for i in (1, 2, 3)])
+    impulse = on * np.linalg.norm(force)
+    error = np.max(np.abs(p - inertial)) / impulse
+    unturned = np.max(np.abs(p - on * force)) / impulse
+    norm = abs(np.linalg.norm(p) - impulse) / impulse
+    print(f"linear momentum against the inertial impulse {error:.1e}, against f t {unturned:.1e}, "
+          f"its norm {norm:.1e}")
+    assert t_on[-1] == pytest.approx(on, abs=1e-9)
+    assert norm < 2e-3                           # the norm, the earlier check (acceptance)
+    assert norm < 1e-7, norm                     # measured 3.1e-8
+    assert error < 1.5e-5, error
+    assert unturned > 1e-4, unturned             # the rotation is seen
+
+
+def rotation(q):
+    """R(q) of the unit quaternion q = (q0, q1, q2, q3), scalar first: a to e components."""
+    w, x, y, z = q
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
 def _instantiate(path):

@@ -137,7 +137,13 @@ def test_coupling_study_quick(fmu_path, tmp_path):
     # FlexSpacecraft's rows: run once the FMU exists, else named as missing (exit code 1).
     if os.path.isfile(SPACECRAFT_FMU):
         assert p.returncode == 0, p.stderr[-3000:]
-        assert abs(float(e[("flexspacecraft", 0.001)]["tip_peak_error_pct"])) < 5.0
+        # Against the study's reference (the rollback closure of FlexPlate instances at
+        # 0.5 ms): measured -0.010 % (the second-order terms the closure's first-order root
+        # loads lack, and the step); bound 0.05 %, the earlier 5 % separately.
+        tip = float(e[("flexspacecraft", 0.001)]["tip_peak_error_pct"])
+        print(f"FlexSpacecraft's tip peak against the rollback reference: {tip:+.3f} %")
+        assert abs(tip) < 5.0
+        assert abs(tip) < 0.05, tip
     else:
         assert p.returncode == 1 and "FlexSpacecraft.fmu is missing" in p.stderr
 
