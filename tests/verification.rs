@@ -584,9 +584,10 @@ fn convergence_in_dt(rho: f64) -> ([f64; 3], [f64; 2]) {
 /// on a 50 ms grid over the 5 s spin-up: the deflection the plate would have with its
 /// inertia in the deformation left out.
 fn quasi_static_peak(p: &Params, omega: f64) -> f64 {
+    let plate = Plate::try_new(p).unwrap();
     (1..100)
         .map(|k| {
-            let (plate, q) = quasi_static(p, &spin_up(0.05 * k as f64, 5.0, omega));
+            let q = quasi_static_of(&plate, &spin_up(0.05 * k as f64, 5.0, omega));
             flexplate::discrete::dot(&plate.system().disc.tip_rows[0], &q)
         })
         .fold(0.0, f64::max)

@@ -87,6 +87,12 @@ pub fn root_loads(o: &Outputs) -> [f64; 6] {
 /// f(hub), by a dense LU.
 pub fn quasi_static(p: &Params, hub: &HubMotion) -> (Plate, Vec<f64>) {
     let plate = Plate::try_new(p).unwrap();
+    let q = quasi_static_of(&plate, hub);
+    (plate, q)
+}
+
+/// [`quasi_static`] of an existing plate.
+pub fn quasi_static_of(plate: &Plate, hub: &HubMotion) -> Vec<f64> {
     let sys = plate.system();
     let mut kv = vec![0.0; sys.pattern().nnz()];
     sys.assemble_into(hub, Combination::STIFFNESS, &mut kv);
@@ -94,6 +100,5 @@ pub fn quasi_static(p: &Params, hub: &HubMotion) -> (Plate, Vec<f64>) {
     let mut f = vec![0.0; sys.n()];
     sys.load_into(hub, &mut f);
     let q = k.lu().solve(&nalgebra::DVector::from_vec(f)).unwrap();
-    let q = q.as_slice().to_vec();
-    (plate, q)
+    q.as_slice().to_vec()
 }
