@@ -9,8 +9,8 @@
 //! spin-up's first 10 s at the paper's 10 ms steps, inputs held over each step as a master
 //! without input derivatives holds them, outputs read). `RUNS` repetitions after the set-up, so that two counts give one repetition.
 
-use flexplate::solver::Scheme;
-use flexplate::solver::linear::SparseLu;
+use flexplate::linalg::SparseLu;
+use flexplate::plate::integrator::Scheme;
 use flexplate::{HubMotion, Params, Plate};
 use std::hint::black_box;
 

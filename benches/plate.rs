@@ -10,9 +10,10 @@
 //! criterion groups (no bench matches that filter) and prints the summary only.
 
 use criterion::{BenchmarkId, Criterion, criterion_group};
-use flexplate::solver::linear::{BandedLu, DenseLu, EffectiveLu, SparseLu};
-use flexplate::solver::{Scheme, generalized_alpha::Stats};
-use flexplate::{HubMotion, Params, Plate, Snapshot, fem};
+use flexplate::linalg::{BandedLu, DenseLu, EffectiveLu, SparseLu};
+use flexplate::plate::fem;
+use flexplate::plate::integrator::{Scheme, Stats};
+use flexplate::{HubMotion, Params, Plate, Snapshot};
 use std::hint::black_box;
 use std::time::Instant;
 

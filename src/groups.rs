@@ -2,7 +2,7 @@
 //! tip deflections, its root loads, ...). The co-simulation slave computes a group when one of
 //! its outputs is first read and keeps it until the model changes, so reading a few outputs
 //! costs what their groups cost ([`crate::slave`]). Each model names its groups
-//! ([`crate::model::Outputs::TIPS`], [`crate::spacecraft::SpacecraftOutputs::TIPS`], ...) and
+//! ([`crate::plate::model::Outputs::TIPS`], [`crate::spacecraft::SpacecraftOutputs::TIPS`], ...) and
 //! fills any set of them (`Plate::outputs_into`, `Spacecraft::outputs_into`).
 
 use std::ops::BitOr;

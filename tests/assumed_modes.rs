@@ -4,11 +4,11 @@
 //! The `am_study_*` tests are ignored: they print tables (run them with
 //! `cargo test --release --test assumed_modes -- --ignored --nocapture`).
 
-use flexplate::basis::{Basis, ShapeValues};
-use flexplate::modes::{self, AssumedModes};
-use flexplate::solver::{GeneralizedAlpha, Scheme, State};
-use flexplate::system::System;
-use flexplate::{HubMotion, Params, Plate, modal};
+use flexplate::plate::assumed_modes::{self, AssumedModes};
+use flexplate::plate::basis::{Basis, ShapeValues};
+use flexplate::plate::integrator::{GeneralizedAlpha, Scheme, State};
+use flexplate::plate::system::System;
+use flexplate::{HubMotion, Params, Plate, plate::modal};
 
 const T_SPIN: f64 = 5.0;
 const T_END: f64 = 10.0;
@@ -34,7 +34,7 @@ fn tip_history(p: &Params, omega: f64) -> Vec<f64> {
 
 /// The same run on a hand-made assumed-modes basis (other axial counts), same integrator.
 fn tip_history_of(p: &Params, basis: &AssumedModes, omega: f64) -> Vec<f64> {
-    let disc = modes::discretize(p, basis);
+    let disc = assumed_modes::discretize(p, basis);
     let tip = disc.tip_rows[0].clone();
     let sys = System::new(disc, p.dynamic_stiffening, (0.0, 0.0));
     let mut solver = GeneralizedAlpha::new(&sys, Scheme::new(p.spectral_radius)).unwrap();
@@ -148,7 +148,11 @@ fn centrifugal_stretch_matches_the_bar_solution() {
     let hub = HubMotion::spin(1, omega);
     let n = sys.n();
     let mut kq = vec![0.0; sys.pattern().nnz()];
-    sys.assemble_into(&hub, flexplate::system::Combination::STIFFNESS, &mut kq);
+    sys.assemble_into(
+        &hub,
+        flexplate::plate::system::Combination::STIFFNESS,
+        &mut kq,
+    );
     let k = sys.pattern().to_dense(&kq);
     let mut f = vec![0.0; n];
     sys.load_into(&hub, &mut f);
@@ -273,11 +277,15 @@ fn am_study_axial_stretch() {
             ..Params::assumed_modes(4, 3)
         };
         let basis = AssumedModes::with_axial(&p, n_axial);
-        let disc = modes::discretize(&p, &basis);
+        let disc = assumed_modes::discretize(&p, &basis);
         let sys = System::new(disc, true, (0.0, 0.0));
         let hub = HubMotion::spin(1, omega);
         let mut kq = vec![0.0; sys.pattern().nnz()];
-        sys.assemble_into(&hub, flexplate::system::Combination::STIFFNESS, &mut kq);
+        sys.assemble_into(
+            &hub,
+            flexplate::plate::system::Combination::STIFFNESS,
+            &mut kq,
+        );
         let k = sys.pattern().to_dense(&kq);
         let mut f = vec![0.0; sys.n()];
         sys.load_into(&hub, &mut f);

@@ -1,4 +1,4 @@
-//! The linear models of `flexplate::linear_model` against independent computations:
+//! The linear models of `flexplate::plate::linear_model` against independent computations:
 //! - the parts rebuild the plate's own operators and outputs at a random input and state
 //!   (System::assemble_into, System::load_into, Plate::outputs_of): the polynomial structure
 //!   the LPV form claims;
@@ -11,10 +11,10 @@
 
 #![allow(clippy::needless_range_loop)] // matrix entries by (row, column)
 
-use flexplate::linear_model::{LinearModel, OUTPUTS, Parts};
-use flexplate::solver::{FactorMemo, State};
-use flexplate::system::Combination;
-use flexplate::{HubMotion, Params, Plate, Snapshot, modal};
+use flexplate::plate::integrator::{FactorMemo, State};
+use flexplate::plate::linear_model::{LinearModel, OUTPUTS, Parts};
+use flexplate::plate::system::Combination;
+use flexplate::{HubMotion, Params, Plate, Snapshot, plate::modal};
 use nalgebra::DMatrix;
 
 fn mounted() -> Params {

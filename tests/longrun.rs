@@ -7,7 +7,7 @@ mod common;
 
 use common::released_in_three_axis_spin;
 use flexplate::Params;
-use flexplate::solver::generalized_alpha::{jacobi_energy, kinetic_energy};
+use flexplate::plate::integrator::{jacobi_energy, kinetic_energy};
 
 /// Resident set size in pages (/proc/self/statm, second field).
 fn resident_pages() -> u64 {

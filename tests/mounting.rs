@@ -7,7 +7,7 @@
 
 mod capi;
 
-use flexplate::{HubMotion, Outputs, Params, Plate, modal};
+use flexplate::{HubMotion, Outputs, Params, Plate, plate::modal};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::f64::consts::{FRAC_PI_2, PI};
 

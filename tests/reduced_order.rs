@@ -7,7 +7,7 @@
 mod common;
 
 use common::{root_loads, run, spin_up};
-use flexplate::{Discretization, HubMotion, Outputs, Params, Plate, modal};
+use flexplate::{Discretization, HubMotion, Outputs, Params, Plate, plate::modal};
 
 fn reduced(n_modes: i32) -> Params {
     Params {

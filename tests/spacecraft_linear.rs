@@ -1,4 +1,4 @@
-//! FlexSpacecraft's linear model (`flexplate::spacecraft::linear`) against independent numbers:
+//! FlexSpacecraft's linear model (`flexplate::spacecraft::linear_model`) against independent numbers:
 //! - at rest, the zeros of the collocated torque_2 → omega_2 transfer function are the
 //!   frequencies of the plate clamped to a fixed hub: FlexPlate's own linear model (its
 //!   `Parts`, a different code path) and SPEC §4's 12.57 rad/s;
@@ -9,8 +9,8 @@
 //!   generalized-α), at rest and at a spin, within 1 % of each output's peak;
 //! - the differences are exact: a tenfold step change leaves A, B, C, D at round-off.
 
-use flexplate::linear_model::Parts;
-use flexplate::spacecraft::linear::SpacecraftLinearModel;
+use flexplate::plate::linear_model::Parts;
+use flexplate::spacecraft::linear_model::SpacecraftLinearModel;
 use flexplate::spacecraft::{ExternalLoads, Spacecraft, SpacecraftParams};
 use flexplate::{Params, Plate};
 use nalgebra::{DMatrix, DVector};

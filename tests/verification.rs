@@ -5,13 +5,14 @@
 mod common;
 
 use common::*;
-use flexplate::basis::{Basis, Material, ShapeValues};
-use flexplate::fem::element::AcmElement;
-use flexplate::fem::mesh::Mesh;
-use flexplate::hub::HubMotion;
-use flexplate::solver::generalized_alpha::{jacobi_energy, kinetic_energy};
-use flexplate::system::Combination;
-use flexplate::{Error, Params, Plate, loads, modal};
+use flexplate::plate::basis::{Basis, Material, ShapeValues};
+use flexplate::plate::fem::element::AcmElement;
+use flexplate::plate::fem::mesh::Mesh;
+use flexplate::plate::hub::HubMotion;
+use flexplate::plate::integrator::{jacobi_energy, kinetic_energy};
+use flexplate::plate::system::Combination;
+use flexplate::plate::{loads, modal};
+use flexplate::{Error, Params, Plate};
 
 use flexplate::reference::{CANTILEVER_BETA1, PAPER_PLATE_LAMBDA as PAPER_LAMBDA, ROTATING_BEAM};
 
@@ -156,7 +157,7 @@ fn gauss_points(a: f64, b: f64, cuts: &[f64]) -> Vec<(f64, f64)> {
     let mut pts = Vec::new();
     for w in edges.windows(2) {
         let (h, c) = (0.5 * (w[1] - w[0]), 0.5 * (w[1] + w[0]));
-        for (g, wg) in flexplate::basis::GAUSS_5 {
+        for (g, wg) in flexplate::plate::basis::GAUSS_5 {
             pts.push((c + h * g, sign * wg * h));
         }
     }
@@ -207,12 +208,12 @@ fn dynamic_stiffness_matrices_equal_the_literal_h_integrals() {
         assert!(
             err < 1e-10,
             "{}: relative difference {err}",
-            flexplate::basis::KD_NAMES[l]
+            flexplate::plate::basis::KD_NAMES[l]
         );
     }
     // The weights themselves at a sample point (SPEC §1 table).
     let mat = Material::from_params(&p);
-    let w = flexplate::basis::kd_weights(&mat, 0.8, -0.1);
+    let w = flexplate::plate::basis::kd_weights(&mat, 0.8, -0.1);
     let (xt, c) = (1.3, 0.25);
     let expected = [
         rho * (xt - 0.8),
@@ -252,7 +253,7 @@ fn assembled_mass_and_first_moment_are_the_plate_s() {
                 t[mesh.free_dof(i, j, component).unwrap()] = 1.0;
             }
         }
-        let dot = flexplate::discrete::dot;
+        let dot = flexplate::linalg::dot;
         let mass = dot(&disc.z[component], &t) + cp.z[component][component];
         let moment = dot(&disc.x[component], &t) + cp.x[component][component];
         // Measured: round-off (1e-15); bound 1e-12.
@@ -469,8 +470,9 @@ fn integrator_is_second_order_in_dt_for_every_spectral_radius() {
 /// k = (ωh)²) as the integrator steps it: column j is the step from the unit state j of
 /// (q, q̇, a), a being Chung & Hulbert's acceleration variable, with q̈ = -k q consistent.
 fn integrator_amplification(rho: f64, omega_h: f64) -> nalgebra::Matrix3<f64> {
-    use flexplate::discrete::{Discrete, Pattern, RigidBody};
-    use flexplate::solver::{GeneralizedAlpha, Scheme, State};
+    use flexplate::linalg::Pattern;
+    use flexplate::plate::discrete::{Discrete, RigidBody};
+    use flexplate::plate::integrator::{GeneralizedAlpha, Scheme, State};
     let k = omega_h * omega_h;
     let mut disc = Discrete::zeros(
         Pattern::from_groups(1, &[vec![0]]),
@@ -478,7 +480,7 @@ fn integrator_amplification(rho: f64, omega_h: f64) -> nalgebra::Matrix3<f64> {
     );
     disc.m[2][2] = vec![1.0];
     disc.k = vec![k];
-    let sys = flexplate::system::System::new(disc, true, (0.0, 0.0));
+    let sys = flexplate::plate::system::System::new(disc, true, (0.0, 0.0));
     let mut solver = GeneralizedAlpha::new(&sys, Scheme::new(rho)).unwrap();
     let rest = HubMotion::default();
     nalgebra::Matrix3::from_fn(|i, j| {
@@ -746,7 +748,7 @@ fn uniform_load_bends_the_zero_poisson_plate_as_the_cantilever_beam() {
     // (Clapeyron), f from the load vector itself.
     let mut f = vec![0.0; plate.system().n()];
     plate.system().load_into(&hub, &mut f);
-    let work = 0.5 * flexplate::discrete::dot(&f, &plate.state().d);
+    let work = 0.5 * flexplate::linalg::dot(&f, &plate.state().d);
     assert!(
         rel(out.strain_energy, work) < 1e-6,
         "{} vs {work}",
@@ -765,8 +767,8 @@ fn centrifugal_stretch_of_the_finite_elements_matches_the_bar_solution() {
     let omega = 20.0;
     let (plate, q) = quasi_static(&p, &HubMotion::spin(1, omega));
     let disc = &plate.system().disc;
-    let s_tip = flexplate::discrete::dot(&disc.tip_in_plane_rows[0], &q);
-    let r_tip = flexplate::discrete::dot(&disc.tip_in_plane_rows[1], &q);
+    let s_tip = flexplate::linalg::dot(&disc.tip_in_plane_rows[0], &q);
+    let r_tip = flexplate::linalg::dot(&disc.tip_in_plane_rows[1], &q);
     let k = omega * (p.areal_density / (p.youngs_modulus * p.thickness)).sqrt();
     let exact = (k * p.length).tan() / k - p.length;
     let bar = k * k * p.length.powi(3) / 3.0;
@@ -781,7 +783,7 @@ fn centrifugal_stretch_of_the_finite_elements_matches_the_bar_solution() {
     assert!(rel(s_tip, exact) < 1e-7, "{s_tip} vs {exact}");
     // Nothing else moves: no lateral stretch (ν = 0) and no bending.
     assert!(r_tip.abs() < 1e-12 * exact, "r(L) = {r_tip}");
-    let u3 = flexplate::discrete::dot(&disc.tip_rows[0], &q);
+    let u3 = flexplate::linalg::dot(&disc.tip_rows[0], &q);
     assert!(u3.abs() < 1e-12 * exact, "u3(L) = {u3}");
 }
 
@@ -800,7 +802,7 @@ fn angular_acceleration_about_a2_bends_the_beam_by_the_triangular_load() {
     };
     let (plate, q) = quasi_static(&p, &hub);
     let disc = &plate.system().disc;
-    let tip = flexplate::discrete::dot(&disc.tip_rows[0], &q);
+    let tip = flexplate::linalg::dot(&disc.tip_rows[0], &q);
     let exact =
         11.0 * p.areal_density * dw2 * p.length.powi(5) / (120.0 * rigidity_at_zero_poisson(&p));
     println!(
@@ -812,7 +814,7 @@ fn angular_acceleration_about_a2_bends_the_beam_by_the_triangular_load() {
 }
 
 /// The lowest mode (M-normalized) of k(hub) x = λ m x, by inverse iteration on dense matrices.
-fn lowest_mode(sys: &flexplate::system::System, hub: &HubMotion) -> Vec<f64> {
+fn lowest_mode(sys: &flexplate::plate::system::System, hub: &HubMotion) -> Vec<f64> {
     let dense = |op: Combination| {
         let mut v = vec![0.0; sys.pattern().nnz()];
         sys.assemble_into(hub, op, &mut v);

@@ -1,14 +1,14 @@
 //! Campbell diagram data: the lowest natural frequencies of the plate at constant spin about a
 //! hub axis a1, a2 or a3, for the present model (with and without the gyroscopic coupling) and
 //! the traditional model (no dynamic stiffening, without the gyroscopic coupling), over
-//! `flexplate::modal::modes_at`.
+//! `flexplate::plate::modal::modes_at`.
 //!
 //! Usage: see [`USAGE`] (`campbell --help`).
 //! CSV columns: omega, present_gyro_1..k, present_1..k, traditional_1..k, in rad/s; a negative
 //! value is the growth rate of a divergent (statically unstable) mode. Without --out the CSV goes
 //! to stdout. The plate is the default paper plate (SPEC Table 1).
 
-use flexplate::{HubMotion, Params, Plate, cli, modal};
+use flexplate::{HubMotion, Params, Plate, cli, plate::modal};
 use std::io::Write;
 use std::process::ExitCode;
 

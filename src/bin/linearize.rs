@@ -1,5 +1,5 @@
 //! A linear model of the plate about a steady hub motion, for control design: A, B, C, D and
-//! the second-order parts they are built from, as JSON (`flexplate::linear_model`,
+//! the second-order parts they are built from, as JSON (`flexplate::plate::linear_model`,
 //! docs/LINEAR_MODELS.md).
 //!
 //! Usage: linearize [--omega W1 W2 W3] [--accel A1 A2 A3] [--out FILE.json]
@@ -12,7 +12,7 @@
 //! motion). The plate options are the FMU parameters of the same names (SPEC Table 1 by
 //! default). Without --out the JSON goes to stdout.
 
-use flexplate::linear_model::{Parts, to_json};
+use flexplate::plate::linear_model::{Parts, to_json};
 use flexplate::{Params, Plate, cli};
 use std::process::ExitCode;
 

@@ -1,5 +1,5 @@
 //! A linear model of FlexSpacecraft about a steady spin, for attitude control design: A, B, C,
-//! D as JSON with the keys of `linearize`'s files (`flexplate::spacecraft::linear`,
+//! D as JSON with the keys of `linearize`'s files (`flexplate::spacecraft::linear_model`,
 //! docs/LINEAR_MODELS.md).
 //!
 //! Usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.json] [--n-plates N]
@@ -17,7 +17,7 @@
 
 use flexplate::cli;
 use flexplate::spacecraft::SpacecraftParams;
-use flexplate::spacecraft::linear::{SpacecraftLinearModel, to_json};
+use flexplate::spacecraft::linear_model::{SpacecraftLinearModel, to_json};
 use std::process::ExitCode;
 
 const USAGE: &str = "usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.json] \

@@ -7,9 +7,9 @@ use super::models::Model;
 use super::values::{self, build_slots, start_values};
 use crate::error::Error;
 use crate::groups::Groups;
-use crate::hub::HubMotion;
-use crate::model::{Outputs, Plate, Snapshot};
-use crate::params::{Discretization, Params};
+use crate::plate::hub::HubMotion;
+use crate::plate::model::{Outputs, Plate, Snapshot};
+use crate::plate::params::{Discretization, Params};
 use crate::variables::{VARIABLES, flexplate};
 
 /// A slot of FlexPlate's table.
@@ -448,7 +448,7 @@ mod tests {
             tip_u3_corner_pos: f64::NAN,
             tip_u3_corner_neg: f64::NAN,
             tip_position: [f64::NAN; 3],
-            root: crate::loads::RootLoads {
+            root: crate::plate::loads::RootLoads {
                 force: [f64::NAN; 3],
                 moment: [f64::NAN; 3],
                 force_rigid: [f64::NAN; 3],

@@ -9,7 +9,7 @@ use super::models::Model;
 use super::values::{self, build_slots, start_values};
 use crate::error::Error;
 use crate::groups::Groups;
-use crate::model::Plate;
+use crate::plate::model::Plate;
 use crate::spacecraft::{
     ExternalLoads, Spacecraft, SpacecraftOutputs, SpacecraftParams, SpacecraftSnapshot,
 };
@@ -351,7 +351,7 @@ mod tests {
     #[test]
     fn each_output_is_computed_by_its_group() {
         let p = SpacecraftParams {
-            plate: crate::params::Params {
+            plate: crate::plate::params::Params {
                 n_elements_length: 4,
                 n_elements_width: 2,
                 ..Default::default()

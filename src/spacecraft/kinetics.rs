@@ -23,15 +23,15 @@
 //!   M = −[(S + U) × α + J̇' ω + J' dω + ω × (J' ω) + ḣ + ω × h]
 //!
 //! (v_p drops out of M by the Jacobi identity.) To first order these are FlexPlate's root
-//! loads ([`crate::loads::inertial`]); the second-order terms are what make the system's
+//! loads ([`crate::plate::loads::inertial`]); the second-order terms are what make the system's
 //! momenta exact invariants. The traditional model drops G from T altogether (its plate
 //! equations have no Kd terms), so the Kd forms are left out here too.
 
-use crate::discrete::{Pattern, dot};
-use crate::hub::cross;
+use crate::linalg::cross;
 #[cfg(target_arch = "x86_64")]
-use crate::solver::linear::has_avx2;
-use crate::system::System;
+use crate::linalg::has_avx2;
+use crate::linalg::{Pattern, dot};
+use crate::plate::system::System;
 
 /// Several constant matrices on the union of their non-zeros, so that their products take one
 /// pass, by columns (only the columns with entries: each M_ij block of a finite-element plate
@@ -499,7 +499,7 @@ impl Kinetics {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Params;
+    use crate::plate::params::Params;
 
     /// A deformed, moving plate state (q, q̇) of a 4×2 FE plate, reproducible.
     fn state(n: usize) -> (Vec<f64>, Vec<f64>) {
@@ -520,7 +520,7 @@ mod tests {
             n_elements_width: 2,
             ..Default::default()
         };
-        let sys = System::new(crate::fem::assemble(&p), true, (0.0, 0.0));
+        let sys = System::new(crate::plate::fem::assemble(&p), true, (0.0, 0.0));
         let disc = &sys.disc;
         let n = sys.n();
         let (d, v) = state(n);
@@ -573,7 +573,7 @@ mod tests {
                 dynamic_stiffening: stiffening,
                 ..Default::default()
             };
-            let sys = System::new(crate::fem::assemble(&p), stiffening, (0.0, 0.0));
+            let sys = System::new(crate::plate::fem::assemble(&p), stiffening, (0.0, 0.0));
             let inertia = PlateInertia::new(&sys);
             let (d, v) = state(sys.n());
             let a = vec![0.0; sys.n()];

@@ -7,9 +7,9 @@ use super::attitude::rotate;
 use super::kinetics::{FrameMotion, Kinetics, mat_vec};
 use super::params::MAX_PLATES;
 use super::{Spacecraft, SpacecraftOutputs};
-use crate::discrete::dot;
 use crate::groups::Groups;
-use crate::hub::cross;
+use crate::linalg::cross;
+use crate::linalg::dot;
 
 /// The groups of outputs [`Spacecraft::outputs_into`] computes.
 impl SpacecraftOutputs {
@@ -72,7 +72,7 @@ impl Spacecraft {
     fn tips_into(&self, out: &mut SpacecraftOutputs) {
         out.tip_u3 = [0.0; MAX_PLATES as usize];
         for (tip, wing) in out.tip_u3.iter_mut().zip(&self.wings) {
-            *tip = dot(&wing.sys.disc.tip_rows[0], &wing.state.d);
+            *tip = wing.core.tip_u3();
         }
     }
 
@@ -82,7 +82,7 @@ impl Spacecraft {
         let motion = self.hub.motion();
         let mut all = WingKinetics::default();
         for (k, wing) in all.iter_mut().zip(&self.wings) {
-            let motion_b = wing.mount.to_plate(&motion);
+            let motion_b = wing.core.mount().to_plate(&motion);
             *k = (
                 wing.frame(&self.hub, &motion_b),
                 wing.kinetics_of(with_energy),
@@ -95,7 +95,7 @@ impl Spacecraft {
         let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
         for (wing, (frame, kin)) in self.wings.iter().zip(kinetics) {
             let (f, m) = kin.loads(frame);
-            let (fa, ma) = wing.mount.wrench_to_hub(&f, &m);
+            let (fa, ma) = wing.core.mount().wrench_to_hub(&f, &m);
             for i in 0..3 {
                 force[i] += fa[i];
                 moment[i] += ma[i];
@@ -119,13 +119,13 @@ impl Spacecraft {
             let pk = kin.linear_momentum(frame);
             let hk = kin.angular_momentum(frame);
             // The momenta move to the hub as a wrench does: P_a = C P, H_O = C H + r × P_a.
-            let (pa, ha) = wing.mount.wrench_to_hub(&pk, &hk);
+            let (pa, ha) = wing.core.mount().wrench_to_hub(&pk, &hk);
             for i in 0..3 {
                 momentum[i] += pa[i];
                 angular[i] += ha[i];
             }
             kinetic += kin.kinetic_energy(frame);
-            strain += wing.sys.strain_energy(&wing.state.d);
+            strain += wing.core.system().strain_energy(&wing.core.state().d);
         }
         let q = &hub.pose.quaternion;
         let linear_momentum = rotate(q, &momentum);

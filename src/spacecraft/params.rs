@@ -2,7 +2,7 @@
 //! plus the hub's mass properties, the number of plates and the initial spin (SPEC §6).
 
 use crate::error::{Error, Result};
-use crate::params::Params;
+use crate::plate::params::Params;
 use serde::{Deserialize, Serialize};
 
 /// Largest number of plates on the hub.

@@ -1,7 +1,7 @@
 //! Shared helpers of the integration tests: the paper's spin-up and a driver loop.
 #![allow(dead_code)]
 
-use flexplate::solver::generalized_alpha::jacobi_energy;
+use flexplate::plate::integrator::jacobi_energy;
 use flexplate::{HubMotion, Outputs, Params, Plate};
 
 /// The paper's spin-up about a2 (see [`HubMotion::paper_spin_up`]).

@@ -1,5 +1,5 @@
 //! Finite-element discretization: mesh, element routines (pure functions of the element
-//! geometry) and the global assembly into a [`crate::discrete::Discrete`].
+//! geometry) and the global assembly into a [`crate::plate::discrete::Discrete`].
 
 pub mod assembly;
 pub mod element;

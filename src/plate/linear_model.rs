@@ -31,10 +31,10 @@
 //! state. [`Parts::linearize`] evaluates exactly these formulas from the parts.
 
 use crate::error::{Error, Result};
-use crate::hub::HubMotion;
-use crate::model::Plate;
-use crate::solver::State;
-use crate::system::Combination;
+use crate::plate::hub::HubMotion;
+use crate::plate::integrator::State;
+use crate::plate::model::Plate;
+use crate::plate::system::Combination;
 use nalgebra::DMatrix;
 
 /// The inputs, in the order of u and of the columns of B and D.

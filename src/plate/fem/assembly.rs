@@ -2,9 +2,10 @@
 
 use super::element::{AcmElement, ELEMENT_DOFS, NODE_DOFS};
 use super::mesh::Mesh;
-use crate::basis::{Integrals, Material};
-use crate::discrete::{ClampProjections, Discrete, Pattern, RigidBody};
-use crate::params::Params;
+use crate::linalg::Pattern;
+use crate::plate::basis::{Integrals, Material};
+use crate::plate::discrete::{ClampProjections, Discrete, RigidBody};
+use crate::plate::params::Params;
 
 /// Rigid motion k of a node at (x, y) as its five DOF values [s, r, u3, θx, θy]:
 /// translations e1, e2, e3, then rotations e_m × p about a1, a2, a3.

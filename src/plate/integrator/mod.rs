@@ -62,11 +62,11 @@ mod retarget;
 
 pub use retarget::StepEnd;
 
-use super::linear::{EffectiveLu, MassFactor};
-use crate::discrete::dot;
 use crate::error::{Error, Result};
-use crate::hub::HubMotion;
-use crate::system::{Coefficients, Combination, System};
+use crate::linalg::dot;
+use crate::linalg::{EffectiveLu, MassFactor};
+use crate::plate::hub::HubMotion;
+use crate::plate::system::{Coefficients, Combination, System};
 use serde::{Deserialize, Serialize};
 
 /// Integrator state: time, displacements, velocities and accelerations of the generalized
@@ -764,7 +764,7 @@ pub fn kinetic_energy(sys: &System, st: &State) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Params;
+    use crate::plate::params::Params;
 
     fn default_scheme() -> Scheme {
         Scheme::new(crate::variables::SPECTRAL_RADIUS_DEFAULT)
@@ -776,7 +776,7 @@ mod tests {
             n_elements_width: 2,
             ..Default::default()
         };
-        System::new(crate::fem::assemble(&p), true, (0.3, 1e-4))
+        System::new(crate::plate::fem::assemble(&p), true, (0.3, 1e-4))
     }
 
     /// A deformed, moving state whose acceleration is consistent at `hub`.
@@ -971,7 +971,11 @@ mod tests {
         // in-plane correction into bending, 1e-3 on one that carries it back), so the error
         // after a sweep is not its own contraction times its correction. Each step against a
         // direct solve from the same state: within SOLVE_TOL |Δ| at every step.
-        let sys = System::new(crate::fem::assemble(&Params::default()), true, (0.0, 0.0));
+        let sys = System::new(
+            crate::plate::fem::assemble(&Params::default()),
+            true,
+            (0.0, 0.0),
+        );
         let mut solver = GeneralizedAlpha::new(&sys, default_scheme()).unwrap();
         let (h, spin_up) = (1.0 / 30.0, |t| HubMotion::paper_spin_up(t, 5.0, 20.0));
         let mut st = State::at_rest(sys.n(), 0.0, spin_up(0.0));

@@ -19,9 +19,10 @@
 //! The projected matrices are dense (r ≤ a few dozen); they are stored on a full pattern so
 //! that `System` combines them as it combines the sparse ones.
 
-use crate::discrete::{Discrete, Pattern, dot, sparse_dot, sparse_row};
 use crate::error::{Error, Result};
-use crate::solver::linear::SparseLu;
+use crate::linalg::SparseLu;
+use crate::linalg::{Pattern, dot, sparse_dot, sparse_row};
+use crate::plate::discrete::Discrete;
 use faer::{Mat, Side};
 
 /// Largest n_modes (the variable table's bound).
@@ -267,10 +268,10 @@ fn project_on(d: &Discrete, basis: &[Vec<f64>]) -> Discrete {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Params;
+    use crate::plate::params::Params;
 
     fn paper_fe() -> Discrete {
-        crate::fem::assemble(&Params::default())
+        crate::plate::fem::assemble(&Params::default())
     }
 
     #[test]
@@ -301,8 +302,8 @@ mod tests {
         // of `modal` (12.57 rad/s itself is checked to 2e-4 in tests/verification.rs, which this
         // test used to repeat at 2e-3). It stops at 1e-10 relative change of the eigenvalues;
         // measured 5.9e-11 (the first six), bound 5e-10.
-        let sys = crate::system::System::new(full, true, (0.0, 0.0));
-        let dense = crate::modal::frequencies(&sys, [0.0; 3], false, 6).unwrap();
+        let sys = crate::plate::system::System::new(full, true, (0.0, 0.0));
+        let dense = crate::plate::modal::frequencies(&sys, [0.0; 3], false, 6).unwrap();
         let worst = frequencies
             .iter()
             .zip(&dense)

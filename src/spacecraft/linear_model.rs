@@ -34,12 +34,12 @@
 use super::ExternalLoads;
 use super::kinetics::{FrameMotion, PlateInertia, mat_vec};
 use super::params::SpacecraftParams;
-use crate::discrete::dot;
 use crate::error::{Error, Result};
-use crate::hub::{HubMotion, cross};
-use crate::model::build_system;
-use crate::mount::Mount;
-use crate::system::{Combination, System};
+use crate::linalg::cross;
+use crate::plate::hub::HubMotion;
+use crate::plate::integrator::Scheme;
+use crate::plate::plate_core::PlateCore;
+use crate::plate::system::Combination;
 use nalgebra::DMatrix;
 
 /// The inputs, in the order of u and of the columns of B and D.
@@ -104,8 +104,7 @@ pub struct SpacecraftLinearModel {
 }
 
 struct Wing {
-    mount: Mount,
-    sys: System,
+    core: PlateCore,
     inertia: PlateInertia,
 }
 
@@ -171,17 +170,15 @@ struct Equations {
 impl Equations {
     fn new(params: &SpacecraftParams) -> Result<Self> {
         params.validate()?;
+        // The integrator is not used: the core is the plate's equations and pose.
+        let scheme = Scheme::new(params.plate.spectral_radius);
         let mut wings = Vec::new();
         for k in 0..params.n_plates as usize {
-            let plate = params.plate_k(k);
-            let sys = build_system(&plate)?;
-            wings.push(Wing {
-                mount: Mount::of_params(&plate),
-                inertia: PlateInertia::new(&sys),
-                sys,
-            });
+            let core = PlateCore::new(&params.plate_k(k), scheme)?;
+            let inertia = PlateInertia::new(core.system());
+            wings.push(Wing { core, inertia });
         }
-        let n = wings[0].sys.n();
+        let n = wings[0].core.system().n();
         Ok(Equations {
             params: params.clone(),
             wings,
@@ -209,36 +206,32 @@ impl Equations {
 
     fn wing_terms(&self, k: usize, hub: &HubPoint, z: &[f64], zd: &[f64]) -> WingTerms {
         let (w, n, o) = (&self.wings[k], self.n, self.offset(k));
+        let sys = w.core.system();
         let (q, qd, qdd) = (&z[o..o + n], &z[o + n..o + 2 * n], &zd[o + n..o + 2 * n]);
-        let motion_b = w.mount.to_plate(&hub.motion());
+        let motion_b = w.core.mount().to_plate(&hub.motion());
         // M q̈ + c q̇ + k q − f
         let mut rows = vec![0.0; n];
-        w.sys.load_into(&motion_b, &mut rows);
+        sys.load_into(&motion_b, &mut rows);
         rows.iter_mut().for_each(|r| *r = -*r);
-        w.sys
-            .mul_add_into(&motion_b, Combination::MASS, qdd, &mut rows);
-        w.sys
-            .mul_add_into(&motion_b, Combination::DAMPING, qd, &mut rows);
-        w.sys
-            .mul_add_into(&motion_b, Combination::STIFFNESS, q, &mut rows);
+        sys.mul_add_into(&motion_b, Combination::MASS, qdd, &mut rows);
+        sys.mul_add_into(&motion_b, Combination::DAMPING, qd, &mut rows);
+        sys.mul_add_into(&motion_b, Combination::STIFFNESS, q, &mut rows);
         let frame = FrameMotion {
-            velocity: w.mount.velocity_to_plate(&hub.omega, &hub.velocity),
+            velocity: w.core.mount().velocity_to_plate(&hub.omega, &hub.velocity),
             omega: motion_b.omega,
             domega: motion_b.domega,
             accel: motion_b.accel,
         };
         // (Fresh scratch: the kinetics' factors are of this (q, q̇).)
         let mut scratch = w.inertia.scratch(n);
-        let kinetics = w
-            .inertia
-            .kinetics(&w.sys, &mut scratch, [q, qd, qdd], false);
+        let kinetics = w.inertia.kinetics(sys, &mut scratch, [q, qd, qdd], false);
         let (f, m) = kinetics.loads(&frame);
-        let (force, moment) = w.mount.wrench_to_hub(&f, &m);
+        let (force, moment) = w.core.mount().wrench_to_hub(&f, &m);
         WingTerms {
             rows,
             force,
             moment,
-            tip_u3: dot(&w.sys.disc.tip_rows[0], q),
+            tip_u3: w.core.tip_u3_of(q),
         }
     }
 
@@ -337,34 +330,15 @@ impl Equations {
         z[6..9].copy_from_slice(&ws);
         let mut q_steady = Vec::new();
         for (k, w) in self.wings.iter().enumerate() {
-            let q = steady_deflection(&w.sys, &w.mount.to_plate(&motion))?;
+            let mut q = vec![0.0; self.n];
+            w.core
+                .steady_deflection_into(&w.core.mount().to_plate(&motion), &mut q)?;
             let o = self.offset(k);
             z[o..o + self.n].copy_from_slice(&q);
             q_steady.push(q);
         }
         Ok((z, q_steady))
     }
-}
-
-/// k(u) q = f(u) for the constant hub motion `motion_b` (plate frame).
-fn steady_deflection(sys: &System, motion_b: &HubMotion) -> Result<Vec<f64>> {
-    let mut f = vec![0.0; sys.n()];
-    sys.load_into(motion_b, &mut f);
-    let mut values = vec![0.0; sys.pattern().nnz()];
-    sys.assemble_into(motion_b, Combination::STIFFNESS, &mut values);
-    let k = sys.pattern().to_dense(&values);
-    let q = k
-        .lu()
-        .solve(&DMatrix::from_column_slice(f.len(), 1, &f))
-        .filter(|q| q.iter().all(|v| v.is_finite()))
-        .ok_or_else(|| {
-            Error::Singular(format!(
-                "linear model: no steady deflection at the spin {:?} rad/s (the plate \
-                 diverges there)",
-                motion_b.omega
-            ))
-        })?;
-    Ok(q.iter().copied().collect())
 }
 
 /// The five-point central difference of `f` at 0 with step h: exact for polynomials of degree

@@ -10,16 +10,15 @@
 
 use crate::error::{Error, Result};
 use crate::groups::Groups;
-use crate::hub::HubMotion;
-use crate::loads::{self, RootLoads};
-use crate::mount::Mount;
-use crate::params::{Discretization, Params};
-use crate::solver::{FactorMemo, GeneralizedAlpha, Scheme, State};
-use crate::system::System;
-use crate::{
-    discrete::{dot, sparse_dot},
-    fem, modes, reduced,
-};
+use crate::linalg::{dot, sparse_dot};
+use crate::plate::fem;
+use crate::plate::hub::HubMotion;
+use crate::plate::integrator::{FactorMemo, Scheme, State};
+use crate::plate::loads::{self, RootLoads};
+use crate::plate::mount::Mount;
+use crate::plate::params::{Discretization, Params};
+use crate::plate::plate_core::{PlateCore, check_deflection, for_each_internal_step};
+use crate::plate::system::System;
 use serde::{Deserialize, Serialize};
 
 /// What the plate reports after each step.
@@ -67,20 +66,10 @@ pub struct Snapshot {
     pub warned_deflection: bool,
 }
 
-/// Deflection, relative to the length, past which first-order coupling is no longer accurate.
-pub const VALIDITY_DEFLECTION: f64 = 0.05;
-/// Deflection, relative to the length, past which the solution is treated as blown up.
-pub const DIVERGED_DEFLECTION: f64 = 1.0;
-
 pub struct Plate {
     params: Params,
-    mount: Mount,
-    sys: System,
-    solver: GeneralizedAlpha,
-    /// Its hub motion is the plate-frame one, `mount.to_plate(&hub)`.
-    state: State,
-    /// State at the start of the current step, restored when the step fails.
-    backup: State,
+    /// Its state's hub motion is the plate-frame one, `mount.to_plate(&hub)`.
+    core: PlateCore,
     /// The input, hub components at O, and its rates.
     hub: HubMotion,
     rates: HubMotion,
@@ -98,8 +87,12 @@ fn first_frequency_at_rest(sys: &System) -> f64 {
     let n = sys.n();
     let rest = HubMotion::default();
     let mut values = vec![0.0; sys.pattern().nnz()];
-    sys.assemble_into(&rest, crate::system::Combination::STIFFNESS, &mut values);
-    let Ok(mut lu) = crate::solver::linear::SparseLu::new(sys.pattern()) else {
+    sys.assemble_into(
+        &rest,
+        crate::plate::system::Combination::STIFFNESS,
+        &mut values,
+    );
+    let Ok(mut lu) = crate::linalg::SparseLu::new(sys.pattern()) else {
         return f64::NAN;
     };
     if lu.refactor(&values).is_err() || n == 0 {
@@ -113,10 +106,10 @@ fn first_frequency_at_rest(sys: &System) -> f64 {
     let mut x = vec![1.0; n];
     let mut lambda = f64::NAN;
     for _ in 0..30 {
-        let mut y = mul(crate::system::Combination::MASS, &x);
+        let mut y = mul(crate::plate::system::Combination::MASS, &x);
         lu.solve_in_place(&mut y);
-        let ky = mul(crate::system::Combination::STIFFNESS, &y);
-        let my = mul(crate::system::Combination::MASS, &y);
+        let ky = mul(crate::plate::system::Combination::STIFFNESS, &y);
+        let my = mul(crate::plate::system::Combination::MASS, &y);
         let (num, den) = (dot(&y, &ky), dot(&y, &my));
         if !(den > 0.0 && num.is_finite()) {
             return f64::NAN;
@@ -137,60 +130,20 @@ fn first_frequency_at_rest(sys: &System) -> f64 {
     }
 }
 
-/// A communication step `h` > 0 split into equal internal steps no longer than `max`: their
-/// number and length.
-pub fn internal_steps(h: f64, max: f64) -> Result<(u64, f64)> {
-    if !(h > 0.0 && h.is_finite()) {
-        return Err(Error::InvalidStep(format!(
-            "communication step {h} must be positive and finite"
-        )));
-    }
-    let substeps = (h / max * (1.0 - 1e-12)).ceil().max(1.0);
-    if substeps > 1e9 {
-        return Err(Error::InvalidStep(format!(
-            "communication step {h} needs {substeps} internal steps"
-        )));
-    }
-    Ok((substeps as u64, h / substeps))
-}
-
-/// The plate's discretization (`params.discretization`) and its equation of motion, assembled
-/// once; `params` validated by the caller.
-pub fn build_system(params: &Params) -> Result<System> {
-    let disc = match params.discretization {
-        Discretization::FiniteElements => fem::assemble(params),
-        Discretization::AssumedModes => modes::assemble(params),
-        Discretization::FeModes => {
-            reduced::project(&fem::assemble(params), params.n_modes as usize)?.0
-        }
-    };
-    Ok(System::new(
-        disc,
-        params.dynamic_stiffening,
-        (params.rayleigh_alpha, params.rayleigh_beta),
-    ))
-}
-
 impl Plate {
     /// Validates `params`, assembles the constant matrices once and starts at rest at t = 0
     /// with the hub at rest.
     pub fn try_new(params: &Params) -> Result<Self> {
         params.validate()?;
-        let sys = build_system(params)?;
-        let solver = GeneralizedAlpha::new(&sys, Scheme::new(params.spectral_radius))?;
+        let core = PlateCore::new(params, Scheme::new(params.spectral_radius))?;
         let omega1 = if params.dynamic_stiffening {
             f64::NAN // only the traditional model loses stability by spinning
         } else {
-            first_frequency_at_rest(&sys)
+            first_frequency_at_rest(core.system())
         };
-        let state = State::at_rest(sys.n(), 0.0, HubMotion::default());
         Ok(Plate {
             params: params.clone(),
-            mount: Mount::of_params(params),
-            backup: state.clone(),
-            state,
-            sys,
-            solver,
+            core,
             hub: HubMotion::default(),
             rates: HubMotion::default(),
             warned_deflection: false,
@@ -205,32 +158,32 @@ impl Plate {
     }
 
     pub fn system(&self) -> &System {
-        &self.sys
+        self.core.system()
     }
 
     /// The solver state (its hub motion in the plate frame).
     pub fn state(&self) -> &State {
-        &self.state
+        self.core.state()
     }
 
     pub fn mount(&self) -> &Mount {
-        &self.mount
+        self.core.mount()
     }
 
     /// The input (hub components) as the plate frame sees it, validated.
     fn plate_frame(&self, hub: &HubMotion) -> Result<HubMotion> {
         hub.validate()?;
-        let hub_b = self.mount.to_plate(hub);
+        let hub_b = self.core.mount().to_plate(hub);
         hub_b.validate()?; // finite inputs whose transform overflows
         Ok(hub_b)
     }
 
-    pub fn solver_stats(&self) -> crate::solver::generalized_alpha::Stats {
-        self.solver.stats
+    pub fn solver_stats(&self) -> crate::plate::integrator::Stats {
+        self.core.solver_stats()
     }
 
     pub fn time(&self) -> f64 {
-        self.state.t
+        self.core.state().t
     }
 
     /// Undeformed and at rest at time `t0` under hub motion `hub` (initial conditions). The run
@@ -240,11 +193,8 @@ impl Plate {
         if !t0.is_finite() {
             return Err(Error::InvalidStep(format!("start time {t0} is not finite")));
         }
-        let mut state = State::at_rest(self.sys.n(), t0, hub_b);
-        self.solver.consistent_acceleration(&self.sys, &mut state)?;
+        self.core.start_at(t0, hub_b, false)?;
         self.hub = hub;
-        self.state = state;
-        self.solver.forget_factors();
         self.rates = HubMotion::default();
         self.warned_deflection = false;
         self.warned_spin = false;
@@ -264,11 +214,11 @@ impl Plate {
         if self.warned_spin || !self.omega1.is_finite() {
             return;
         }
-        let [w1, w2, _] = self.state.hub.omega; // plate frame
+        let [w1, w2, _] = self.core.state().hub.omega; // plate frame
         let in_plane = w1.hypot(w2);
         if in_plane > self.omega1 {
             self.warned_spin = true;
-            let components = if self.mount.is_identity() {
+            let components = if self.core.mount().is_identity() {
                 "sqrt(omega_1^2 + omega_2^2)"
             } else {
                 "about the plate axes b1, b2 (mount_yaw/pitch/roll applied)"
@@ -278,7 +228,8 @@ impl Plate {
                  exceeds the first natural frequency at rest {:.4} rad/s; the traditional model \
                  (dynamic_stiffening = false) is unstable there and will diverge (set \
                  dynamic_stiffening = true)",
-                self.state.t, self.omega1
+                self.core.state().t,
+                self.omega1
             ));
         }
     }
@@ -287,8 +238,8 @@ impl Plate {
     /// through (root loads) reflect the new inputs at once.
     pub fn set_hub(&mut self, hub: HubMotion) -> Result<()> {
         let hub_b = self.plate_frame(&hub)?;
-        if hub_b != self.state.hub {
-            self.solver.change_hub(&self.sys, &mut self.state, &hub_b)?;
+        if hub_b != self.core.state().hub {
+            self.core.change_hub(&hub_b)?;
         }
         self.hub = hub;
         self.check_spin();
@@ -311,53 +262,28 @@ impl Plate {
     /// Advances by `h` > 0 in equal internal steps no longer than `max_internal_step`.
     /// On failure the state of the start of the step is restored and an error returned.
     pub fn do_step(&mut self, h: f64) -> Result<()> {
-        let (substeps, dt) = internal_steps(h, self.params.max_internal_step)?;
-        self.backup.clone_from(&self.state);
-        let (t0, hub0) = (self.state.t, self.hub);
-        for k in 1..=substeps {
-            let tau = if k == substeps { h } else { dt * k as f64 };
+        self.core.save();
+        let (t0, hub0) = (self.core.state().t, self.hub);
+        let result = for_each_internal_step(h, self.params.max_internal_step, |dt, tau| {
             // The end point transformed (a0_b is quadratic in ω: never transform a rate).
-            let result = self
-                .plate_frame(&hub0.advanced(&self.rates, tau))
-                .and_then(|hub_b| self.solver.step(&self.sys, &mut self.state, dt, &hub_b))
-                .and_then(|_| self.check());
-            if let Err(e) = result {
-                self.state.clone_from(&self.backup);
-                return Err(e);
-            }
+            let hub_b = self.plate_frame(&hub0.advanced(&self.rates, tau))?;
+            self.core.step(dt, &hub_b)?;
+            check_deflection(
+                self.core.largest_tip(),
+                self.core.length(),
+                self.core.state().t,
+                "generalized coordinates",
+                &mut self.warned_deflection,
+                &mut self.warnings,
+            )
+        });
+        if let Err(e) = result {
+            self.core.undo();
+            return Err(e);
         }
         self.hub = hub0.advanced(&self.rates, h);
-        self.state.t = t0 + h; // no accumulated round-off in the communication time
+        self.core.set_time(t0 + h); // no accumulated round-off in the communication time
         self.check_spin(); // the hub may have been ramped past the limit
-        Ok(())
-    }
-
-    /// Blow-up and validity checks after an internal step.
-    fn check(&mut self) -> Result<()> {
-        let length = self.params.length;
-        let st = &self.state;
-        let tips = self.sys.disc.tip_rows.each_ref().map(|r| dot(r, &st.d));
-        // x · 0 is 0 for a finite x and NaN otherwise: one sum without a branch per entry.
-        let zeros = |x: &[f64]| x.iter().map(|v| v * 0.0).sum::<f64>();
-        let finite = (zeros(&st.d) + zeros(&st.v) + zeros(&st.a) + zeros(&st.a_alpha)) == 0.0;
-        let max_tip = tips.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        if !finite || max_tip > DIVERGED_DEFLECTION * length {
-            let reason = if finite {
-                format!("tip deflection {max_tip:.3e} m exceeds the plate length {length} m")
-            } else {
-                "non-finite generalized coordinates".to_string()
-            };
-            return Err(Error::Diverged { time: st.t, reason });
-        }
-        if !self.warned_deflection && max_tip > VALIDITY_DEFLECTION * length {
-            self.warned_deflection = true;
-            self.warnings.push(format!(
-                "t = {:.6} s: tip deflection {max_tip:.4} m is {:.1} % of the length; the first-order \
-                 coupling model is accurate only for deflections of a few percent",
-                st.t,
-                100.0 * max_tip / length
-            ));
-        }
         Ok(())
     }
 
@@ -372,11 +298,11 @@ impl Plate {
     /// fe_modes) the nodes are points where their shapes are evaluated.
     pub fn nodal_deflection(&self) -> Vec<[f64; 3]> {
         let mesh = fem::mesh::Mesh::new(&self.params);
-        let rows = &self.sys.disc.node_rows;
+        let rows = &self.core.system().disc.node_rows;
         (0..=mesh.nx)
             .flat_map(|i| (0..=mesh.ny).map(move |j| (i, j)))
             .map(|(i, j)| {
-                let u3 = sparse_dot(&rows[mesh.node(i, j)], &self.state.d);
+                let u3 = sparse_dot(&rows[mesh.node(i, j)], &self.core.state().d);
                 [mesh.x[i], mesh.y[j], u3]
             })
             .collect()
@@ -390,8 +316,8 @@ impl Plate {
     /// parameters n_elements_length and n_elements_width (and 4).
     pub fn corner_deflections_into(&self, out: &mut Vec<f64>) {
         let mesh = fem::mesh::Mesh::new(&self.params);
-        let rows = &self.sys.disc.node_rows;
-        let u3 = |(i, j)| sparse_dot(&rows[mesh.node(i, j)], &self.state.d);
+        let rows = &self.core.system().disc.node_rows;
+        let u3 = |(i, j)| sparse_dot(&rows[mesh.node(i, j)], &self.core.state().d);
         out.clear();
         for ex in 0..mesh.nx {
             for ey in 0..mesh.ny {
@@ -401,14 +327,14 @@ impl Plate {
     }
 
     pub fn outputs(&self) -> Outputs {
-        self.outputs_of(&self.state)
+        self.outputs_of(self.core.state())
     }
 
     /// The outputs of `groups` ([`Outputs::TIPS`], ...) at the current state into their fields
     /// of `out`; the other fields are left as they are. Each field is what [`Plate::outputs`]
     /// reports, bit for bit.
     pub fn outputs_into(&self, groups: Groups, out: &mut Outputs) {
-        self.outputs_of_into(&self.state, groups, out);
+        self.outputs_of_into(self.core.state(), groups, out);
     }
 
     /// The outputs of this plate in the state `st` (its hub motion in the plate frame), any
@@ -421,31 +347,28 @@ impl Plate {
 
     fn outputs_of_into(&self, st: &State, groups: Groups, out: &mut Outputs) {
         if groups.meets(Outputs::TIPS) {
-            [out.tip_u3, out.tip_u3_corner_pos, out.tip_u3_corner_neg] = self.tip_deflections(st);
+            [out.tip_u3, out.tip_u3_corner_pos, out.tip_u3_corner_neg] =
+                self.core.tip_deflections(st);
         }
         if groups.meets(Outputs::TIP_POSITION) {
             out.tip_position = self.tip_position(st);
         }
         if groups.meets(Outputs::ROOT_LOADS) {
-            out.root = self.mount.loads_to_hub(&loads::inertial(&self.sys, st));
+            let sys = self.core.system();
+            out.root = self.core.mount().loads_to_hub(&loads::inertial(sys, st));
         }
         if groups.meets(Outputs::STRAIN_ENERGY) {
-            out.strain_energy = self.sys.strain_energy(&st.d);
+            out.strain_energy = self.core.system().strain_energy(&st.d);
         }
-    }
-
-    /// u3 at the tip's midpoint and its two corners.
-    fn tip_deflections(&self, st: &State) -> [f64; 3] {
-        self.sys.disc.tip_rows.each_ref().map(|r| dot(r, &st.d))
     }
 
     /// The deformed free-edge midpoint relative to O, hub components.
     fn tip_position(&self, st: &State) -> [f64; 3] {
-        let disc = &self.sys.disc;
+        let disc = &self.core.system().disc;
         let tip_u3 = dot(&disc.tip_rows[0], &st.d);
         let [tip_s, tip_r] = disc.tip_in_plane_rows.each_ref().map(|r| dot(r, &st.d));
         let tip_b = [self.params.tip_x() + tip_s, tip_r, tip_u3];
-        self.mount.point_to_hub(&tip_b)
+        self.core.mount().point_to_hub(&tip_b)
     }
 
     /// The derivative of the outputs along the change `direction` of the input (hub
@@ -458,17 +381,18 @@ impl Plate {
     /// linear in the loads).
     pub fn output_derivative(&mut self, direction: &HubMotion) -> Result<Outputs> {
         direction.validate()?;
-        let direction_b = self.mount.tangent_to_plate(&self.hub, direction);
-        let mut accel = vec![0.0; self.sys.n()];
-        self.solver
-            .acceleration_tangent_into(&self.sys, &self.state, &direction_b, &mut accel);
-        let loads = loads::inertial_tangent(&self.sys, &self.state, &direction_b, &accel);
+        let direction_b = self.core.mount().tangent_to_plate(&self.hub, direction);
+        let mut accel = vec![0.0; self.core.system().n()];
+        self.core
+            .acceleration_tangent_into(&direction_b, &mut accel);
+        let (sys, st) = (self.core.system(), self.core.state());
+        let loads = loads::inertial_tangent(sys, st, &direction_b, &accel);
         Ok(Outputs {
             tip_u3: 0.0,
             tip_u3_corner_pos: 0.0,
             tip_u3_corner_neg: 0.0,
             tip_position: [0.0; 3],
-            root: self.mount.loads_to_hub(&loads),
+            root: self.core.mount().loads_to_hub(&loads),
             strain_energy: 0.0,
         })
     }
@@ -488,10 +412,10 @@ impl Plate {
     pub fn snapshot(&self) -> Snapshot {
         Snapshot {
             params: self.params.clone(),
-            state: self.state.clone(),
+            state: self.core.state().clone(),
             hub: self.hub,
             rates: self.rates,
-            factor: self.solver.memo(),
+            factor: self.core.memo(),
             warned_deflection: self.warned_deflection,
         }
     }
@@ -522,47 +446,19 @@ impl Plate {
                 "the state was saved with other parameters".into(),
             ));
         }
-        let n = self.sys.n();
-        let st = &snap.state;
-        if [&st.d, &st.v, &st.a, &st.a_alpha, &st.d_prev]
+        self.core.check_saved(&snap.state, &snap.factor)?;
+        if [&snap.hub, &snap.rates]
             .iter()
-            .any(|x| x.len() != n)
+            .any(|h| h.validate().is_err())
         {
-            return Err(Error::BadState(format!(
-                "state has {} coordinates, the model {n}",
-                st.d.len()
-            )));
+            return Err(Error::BadState("state holds non-finite inputs".into()));
         }
-        let finite =
-            st.d.iter()
-                .chain(&st.v)
-                .chain(&st.a)
-                .chain(&st.a_alpha)
-                .chain(&st.d_prev)
-                .all(|v| v.is_finite())
-                && st.t.is_finite()
-                && st.h_prev.is_finite()
-                && st.h_prev >= 0.0;
-        let inputs_finite = [&st.hub, &snap.hub, &snap.rates]
-            .iter()
-            .all(|h| h.validate().is_ok());
-        if !finite || !inputs_finite {
-            return Err(Error::BadState("state holds non-finite values".into()));
-        }
-        if self.mount.to_plate(&snap.hub) != st.hub {
+        if self.core.mount().to_plate(&snap.hub) != snap.state.hub {
             return Err(Error::BadState(
                 "the state's plate-frame hub motion is not its input's".into(),
             ));
         }
-        if let Some(r) = snap.factor.reference
-            && (r.hub.validate().is_err() || !(r.h > 0.0 && r.h.is_finite()))
-        {
-            return Err(Error::BadState(
-                "state holds an unusable factorization reference".into(),
-            ));
-        }
-        self.solver.restore_memo(&self.sys, &snap.factor)?;
-        self.state.clone_from(&snap.state);
+        self.core.restore(&snap.state, &snap.factor)?;
         self.hub = snap.hub;
         self.rates = snap.rates;
         self.warned_deflection = snap.warned_deflection;

@@ -12,7 +12,7 @@ pub enum Discretization {
     /// Products of beam functions (Yoo & Chung 2001), `n_modes_length × n_modes_width` for u3.
     AssumedModes,
     /// The finite elements projected on their lowest `n_modes` modes at rest plus the static
-    /// correction (`crate::reduced`).
+    /// correction (`crate::plate::fe_modes`).
     FeModes,
 }
 

@@ -31,7 +31,7 @@ pub struct Material {
 }
 
 impl Material {
-    pub fn from_params(p: &crate::params::Params) -> Self {
+    pub fn from_params(p: &crate::plate::params::Params) -> Self {
         let (e, nu, h) = (p.youngs_modulus, p.poisson_ratio, p.thickness);
         Material {
             beta1: e * h / (1.0 - nu * nu),
@@ -126,7 +126,7 @@ pub trait Basis {
 }
 
 /// Index of each dynamic-stiffness matrix in [`Integrals::kd`] and in
-/// [`crate::hub::HubMotion::kd_coefficients`].
+/// [`crate::plate::hub::HubMotion::kd_coefficients`].
 pub const KD_NAMES: [&str; 6] = ["Kd1", "Kd1X", "Kd1Y", "Kd2", "Kd2X", "Kd2Y"];
 
 /// The six geometric-stiffness weights at (x, y): [Kd1, Kd1X, Kd1Y] multiply N3,xᵀN3,x and

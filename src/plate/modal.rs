@@ -16,8 +16,8 @@
 //! the frequency checks and Campbell diagrams use.
 
 use crate::error::{Error, Result};
-use crate::hub::HubMotion;
-use crate::system::{Combination, System};
+use crate::plate::hub::HubMotion;
+use crate::plate::system::{Combination, System};
 use faer::{Mat, Side};
 
 /// One mode: `frequency` [rad/s] (negative: a divergent mode, its value the growth rate) and,

@@ -11,10 +11,11 @@
 //! [`clamp_reactions`] computes the same loads a second, independent way: from the reactions
 //! of the clamped DOFs, projected onto the six rigid motions of the clamp.
 
-use crate::discrete::dot;
-use crate::hub::{HubMotion, cross};
-use crate::solver::State;
-use crate::system::System;
+use crate::linalg::cross;
+use crate::linalg::dot;
+use crate::plate::hub::HubMotion;
+use crate::plate::integrator::State;
+use crate::plate::system::System;
 
 /// Force [N] and moment about O [N·m] of the plate on the hub, and their rigid-plate parts.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

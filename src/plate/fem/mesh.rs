@@ -5,7 +5,7 @@
 //! 5 (ny + 2) - 1. The nodes on x = R are clamped, so free DOF numbering starts at i = 1.
 
 use super::element::NODE_DOFS;
-use crate::params::Params;
+use crate::plate::params::Params;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mesh {

@@ -12,6 +12,7 @@
 //! comes from W, Q and α, so no term is typed by hand.
 
 use crate::error::{Error, Result};
+use crate::linalg::skew;
 use serde::{Deserialize, Serialize};
 
 /// Prescribed hub motion at one instant, body components.
@@ -194,23 +195,10 @@ impl HubTerms {
     }
 }
 
-/// skew(v) x = v × x.
-pub fn skew(v: &[f64; 3]) -> [[f64; 3]; 3] {
-    [[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]]
-}
-
-/// a × b.
-pub fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::linalg::cross;
 
     #[test]
     fn q_is_the_rigid_acceleration_operator() {

@@ -27,9 +27,10 @@
 //! The identity mount (all six values zero, the default) returns its arguments untouched, so
 //! the default plate is the paper's plate bit for bit.
 
-use crate::hub::{HubMotion, cross};
-use crate::loads::RootLoads;
-use crate::params::Params;
+use crate::linalg::cross;
+use crate::plate::hub::HubMotion;
+use crate::plate::loads::RootLoads;
+use crate::plate::params::Params;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 /// A plate's pose on the hub: offset r = O_p − O and rotation C (hub components).

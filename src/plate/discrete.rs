@@ -3,76 +3,9 @@
 //! (`fem`, `modes`); everything downstream (combination, integration, loads, modal analysis)
 //! works on this type only.
 
-use crate::basis::Integrals;
-use crate::params::Params;
-
-/// Column-compressed sparsity pattern of an n × n matrix with sorted row indices per column.
-/// All constant matrices share it, so combining them is a sum of value arrays.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Pattern {
-    pub n: usize,
-    pub col_ptr: Vec<usize>,
-    pub row_idx: Vec<usize>,
-}
-
-impl Pattern {
-    /// The pattern of all couplings inside each group of DOFs (an element's free DOFs).
-    pub fn from_groups(n: usize, groups: &[Vec<usize>]) -> Self {
-        let mut cols: Vec<Vec<usize>> = vec![Vec::new(); n];
-        for g in groups {
-            for &c in g {
-                cols[c].extend_from_slice(g);
-            }
-        }
-        let mut col_ptr = Vec::with_capacity(n + 1);
-        let mut row_idx = Vec::new();
-        col_ptr.push(0);
-        for mut c in cols {
-            c.sort_unstable();
-            c.dedup();
-            row_idx.extend_from_slice(&c);
-            col_ptr.push(row_idx.len());
-        }
-        Pattern {
-            n,
-            col_ptr,
-            row_idx,
-        }
-    }
-
-    pub fn nnz(&self) -> usize {
-        self.row_idx.len()
-    }
-
-    /// Position of entry (row, col) in the value arrays; `None` outside the pattern.
-    pub fn position(&self, row: usize, col: usize) -> Option<usize> {
-        let (a, b) = (self.col_ptr[col], self.col_ptr[col + 1]);
-        self.row_idx[a..b].binary_search(&row).ok().map(|p| a + p)
-    }
-
-    /// y += A x for the matrix with values `val` on this pattern.
-    pub fn mul_add_into(&self, val: &[f64], x: &[f64], y: &mut [f64]) {
-        for (j, &xj) in x.iter().enumerate() {
-            if xj == 0.0 {
-                continue;
-            }
-            for p in self.col_ptr[j]..self.col_ptr[j + 1] {
-                y[self.row_idx[p]] += val[p] * xj;
-            }
-        }
-    }
-
-    /// Dense copy (tests, modal analysis).
-    pub fn to_dense(&self, val: &[f64]) -> nalgebra::DMatrix<f64> {
-        let mut a = nalgebra::DMatrix::zeros(self.n, self.n);
-        for j in 0..self.n {
-            for p in self.col_ptr[j]..self.col_ptr[j + 1] {
-                a[(self.row_idx[p], j)] = val[p];
-            }
-        }
-        a
-    }
-}
+use crate::linalg::{Pattern, SparseRow};
+use crate::plate::basis::Integrals;
+use crate::plate::params::Params;
 
 /// Rigid-plate mass properties about O (exact, from the geometry).
 #[derive(Clone, Debug, PartialEq)]
@@ -116,24 +49,6 @@ pub struct ClampProjections {
     pub y: [[f64; 6]; 3],
 }
 
-/// A row vector by its non-zeros (index, value).
-pub type SparseRow = Vec<(u32, f64)>;
-
-/// row · q.
-pub fn sparse_dot(row: &[(u32, f64)], q: &[f64]) -> f64 {
-    row.iter().map(|&(k, v)| v * q[k as usize]).sum()
-}
-
-/// The dense row of `values` by its non-zeros.
-pub fn sparse_row(values: &[f64]) -> SparseRow {
-    values
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| **v != 0.0)
-        .map(|(k, &v)| (k as u32, v))
-        .collect()
-}
-
 /// The discretized plate.
 #[derive(Clone, Debug)]
 pub struct Discrete {
@@ -142,7 +57,7 @@ pub struct Discrete {
     pub k: Vec<f64>,
     /// Mass blocks M_ij.
     pub m: [[Vec<f64>; 3]; 3],
-    /// Dynamic-stiffness matrices in the order of [`crate::basis::KD_NAMES`].
+    /// Dynamic-stiffness matrices in the order of [`crate::plate::basis::KD_NAMES`].
     pub kd: [Vec<f64>; 6],
     /// Load vectors.
     pub z: [Vec<f64>; 3],
@@ -153,7 +68,7 @@ pub struct Discrete {
     /// s and r (the in-plane displacements along b1, b2, to first order) at the tip midpoint.
     pub tip_in_plane_rows: [Vec<f64>; 2],
     /// u3 at every node (i, j) of the mesh of `n_elements_length × n_elements_width`, in the
-    /// order of [`crate::fem::mesh::Mesh::node`]: row · q, each row by its non-zeros (one
+    /// order of [`crate::plate::fem::mesh::Mesh::node`]: row · q, each row by its non-zeros (one
     /// entry for the finite elements, none on the clamped root; every coordinate for the
     /// modal discretizations).
     pub node_rows: Vec<SparseRow>,
@@ -259,8 +174,4 @@ impl Moments {
         }
         out
     }
-}
-
-pub fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }

@@ -9,7 +9,7 @@
 //! ξ = (x - x_c)/a, η = (y - y_c)/b (a, b the half sizes) and C the inverse of the nodal
 //! interpolation matrix; working in ξ, η keeps that matrix well conditioned for any size.
 
-use crate::basis::{Basis, Integrals, Material, ShapeValues};
+use crate::plate::basis::{Basis, Integrals, Material, ShapeValues};
 use nalgebra::{SMatrix, SVector};
 
 /// DOFs per node and per element.
@@ -200,7 +200,7 @@ impl Basis for AcmElement {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Params;
+    use crate::plate::params::Params;
 
     fn element() -> (AcmElement, Material) {
         (

@@ -15,8 +15,8 @@
 
 use super::{GeneralizedAlpha, SOLVE_TOL, Scheme, State, norm_inf};
 use crate::error::{Error, Result};
-use crate::hub::HubMotion;
-use crate::system::{Combination, System};
+use crate::plate::hub::HubMotion;
+use crate::plate::system::{Combination, System};
 
 /// What a step leaves for [`GeneralizedAlpha::retarget`]: its length, the gyroscopic weight
 /// g of its S, its Δ and the gyroscopic excess ê = e* + g Δ.
@@ -187,7 +187,7 @@ impl GeneralizedAlpha {
 mod tests {
     use super::super::tests::{moving_state, system};
     use super::*;
-    use crate::discrete::dot;
+    use crate::linalg::dot;
 
     /// The largest difference of (d, v, a) between `a` and `b`, relative to each field's size.
     fn worst(a: &State, b: &State) -> f64 {

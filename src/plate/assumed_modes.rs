@@ -1,6 +1,6 @@
 //! Assumed-modes discretization (the paper's comparison model, after Yoo & Chung 2001): global
 //! functions over the whole plate instead of finite elements, with the same integrands
-//! ([`crate::basis::Integrals`]) and therefore the same dynamic-stiffness terms.
+//! ([`crate::plate::basis::Integrals`]) and therefore the same dynamic-stiffness terms.
 //!
 //! Coordinates: ξ = (x - R)/L ∈ [0, 1] along the length (ξ = 0 the clamped root) and
 //! η = (y + W/2)/W ∈ [0, 1] across the width.
@@ -69,9 +69,10 @@
 //! full dense pattern, no clamped DOFs (the clamp is built into the functions, `clamp = None`)
 //! and the root loads come from the inertial integrals only.
 
-use crate::basis::{Basis, Integrals, Material, ShapeValues};
-use crate::discrete::{Discrete, Pattern, RigidBody};
-use crate::params::Params;
+use crate::linalg::Pattern;
+use crate::plate::basis::{Basis, Integrals, Material, ShapeValues};
+use crate::plate::discrete::{Discrete, RigidBody};
+use crate::plate::params::Params;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Axial functions a_k(ξ) along the length for each of s and r (times 1 and y across the width).
@@ -458,14 +459,14 @@ pub fn discretize(p: &Params, basis: &AssumedModes) -> Discrete {
     basis.eval(p.tip_x(), 0.0, &mut s);
     disc.tip_in_plane_rows[0].copy_from_slice(&s.n1);
     disc.tip_in_plane_rows[1].copy_from_slice(&s.n2);
-    let mesh = crate::fem::mesh::Mesh::new(p);
+    let mesh = crate::plate::fem::mesh::Mesh::new(p);
     disc.node_rows = mesh
         .x
         .iter()
         .flat_map(|&x| mesh.y.iter().map(move |&y| (x, y)))
         .map(|(x, y)| {
             basis.eval(x, y, &mut s);
-            crate::discrete::sparse_row(&s.n3)
+            crate::linalg::sparse_row(&s.n3)
         })
         .collect();
     disc.clamp = None;
@@ -475,10 +476,10 @@ pub fn discretize(p: &Params, basis: &AssumedModes) -> Discrete {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::basis::Basis;
-    use crate::basis::GAUSS_5;
-    use crate::modal;
-    use crate::model::Plate;
+    use crate::plate::basis::Basis;
+    use crate::plate::basis::GAUSS_5;
+    use crate::plate::modal;
+    use crate::plate::model::Plate;
 
     /// ∫₀¹ f g dξ by composite Gauss on `cells` cells (independent of the plate grid).
     fn integrate(f: impl Fn(f64) -> f64, cells: usize) -> f64 {
