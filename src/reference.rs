@@ -1,4 +1,4 @@
-//! Published reference values (SPEC §4) that the checks compare with. Independent of this
+//! Published reference values (docs/VERIFICATION.md) that the checks compare with. Independent of this
 //! crate's computations: closed forms and tables from the literature.
 
 /// First-mode eigenvalue λ = ω L² sqrt(ρ/D) of the paper's plate (ν = 0.3, W/L = 0.5), from

@@ -23,7 +23,7 @@
 //! their end conditions to 1e-12 of β³.
 //!
 //! Default counts (the variable table's 4 × 3). The paper's comparison model is beam functions
-//! with 3 × 3 to 4 × 3 terms (SPEC §4): 4 × 3 gives a first frequency of 12.716 rad/s at rest
+//! with 3 × 3 to 4 × 3 terms (docs/VERIFICATION.md): 4 × 3 gives a first frequency of 12.716 rad/s at rest
 //! (3 × 3: 12.724; the converged Kirchhoff plate 12.570), and 4 length functions keep the rotating
 //! beam within 0.06 % up to γ = 10 (3 give 0.17 %). Three width functions hold the first
 //! symmetric elastic one, the plate's anticlastic bending; the fourth is antisymmetric and is not
@@ -721,7 +721,7 @@ mod tests {
 
     #[test]
     fn paper_plate_first_frequency_is_the_beam_function_value() {
-        // SPEC §4: converged Kirchhoff 12.57 rad/s; beam-function assumed modes (3×3 to 4×3)
+        // Published: converged Kirchhoff 12.57 rad/s; beam-function assumed modes (3×3 to 4×3)
         // about 12.72, so the default 4 × 3 must be above 12.57 and within 1.5 % of it.
         // Measured: 12.7157 rad/s (+1.16 %); 3 × 3 gives 12.7244, 6 × 6 12.6642.
         let w = modal::frequencies(
@@ -770,7 +770,7 @@ mod tests {
 
     #[test]
     fn rotating_beam_about_a3_follows_the_published_table() {
-        // Rotating cantilever, hub radius 0 (SPEC §4; Wright et al. 1982, Yoo & Shin 1998).
+        // Rotating cantilever, hub radius 0 (Wright et al. 1982, Yoo & Shin 1998).
         // Measured largest errors (at γ = 10): 0.060 % with the default 4 × 3 functions,
         // 0.012 % with 6 × 3; below γ = 5 both are within 0.01 %.
         let table = crate::reference::ROTATING_BEAM;

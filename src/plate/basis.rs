@@ -8,7 +8,7 @@
 //! - K = ∫ β1 (s,x² + r,y² + 2ν s,x r,y) + β2 (s,y + r,x)² + D (bending, Kirchhoff) dA
 //! - M_ij = ∫ ρ N_iᵀ N_j,  Z_i = ∫ ρ N_iᵀ,  X_i = ∫ ρ x N_iᵀ,  Y_i = ∫ ρ y N_iᵀ
 //! - Kd = ∫ w(x, y) N3,xᵀ N3,x dA (Kd1, Kd1X, Kd1Y) or ∫ w N3,yᵀ N3,y dA (Kd2, Kd2X, Kd2Y),
-//!   with the weights of [`kd_weights`] (SPEC §1, DERIVATION.md).
+//!   with the weights of [`kd_weights`] (docs/DERIVATION.md).
 
 use nalgebra::{DMatrix, DVector};
 

@@ -36,7 +36,7 @@ impl RigidBody {
 /// The six rigid motions of the clamp, as (translation e_k) for k < 3 and (rotation e_{k-3} × p)
 /// for k ≥ 3, and the projections onto them of the clamped rows of every constant matrix:
 /// the reaction of the hub on the plate along rigid motion k is Tₖᵀ r_c with
-/// r_c = M_cf q̈ + C_cf q̇ + k_cf q - f_c (DERIVATION.md, root loads by clamp reactions).
+/// r_c = M_cf q̈ + C_cf q̇ + k_cf q - f_c (docs/DERIVATION.md, root loads by clamp reactions).
 #[derive(Clone, Debug, Default)]
 pub struct ClampProjections {
     /// Tₖᵀ K_cf, Tₖᵀ (M_ij)_cf, Tₖᵀ (Kd_l)_cf: [k][free dof].

@@ -1,6 +1,6 @@
 //! Hub motion and the coefficients it gives the constant matrices.
 //!
-//! With W = skew(ω) and Q = skew(dω/dt) + skew(ω)² (DERIVATION.md), the equation of motion is
+//! With W = skew(ω) and Q = skew(dω/dt) + skew(ω)² (docs/DERIVATION.md), the equation of motion is
 //!
 //!   m q̈ + c q̇ + k q = f,   m = M11 + M22 + M33,
 //!   c = 2 Σ_ij W_ij M_ij,
@@ -34,7 +34,7 @@ impl HubMotion {
         h
     }
 
-    /// The paper's spin-up about a2 (SPEC §1): ω2(t) = (Ω/T)(t - (T/2π) sin(2πt/T)) for
+    /// The paper's spin-up about a2: ω2(t) = (Ω/T)(t - (T/2π) sin(2πt/T)) for
     /// t ≤ T and Ω after, with dω2/dt its derivative.
     pub fn paper_spin_up(t: f64, period: f64, omega: f64) -> Self {
         use std::f64::consts::TAU;
@@ -221,7 +221,7 @@ mod tests {
         for i in 0..3 {
             assert!((qp[i] - expected[i]).abs() < 1e-14);
         }
-        // The printed coefficients of DERIVATION.md: Q12 = -dω3 + ω1ω2, Q21 = dω3 + ω1ω2.
+        // The coefficients as docs/DERIVATION.md gives them: Q12 = -dω3 + ω1ω2, Q21 = dω3 + ω1ω2.
         let (w, dw) = (h.omega, h.domega);
         assert!((q[0][1] - (-dw[2] + w[0] * w[1])).abs() < 1e-14);
         assert!((q[1][0] - (dw[2] + w[0] * w[1])).abs() < 1e-14);

@@ -1,4 +1,4 @@
-//! Linear models for control design about a steady hub motion (SPEC §5), and the second-order
+//! Linear models for control design about a steady hub motion (docs/LINEAR_MODELS.md), and the second-order
 //! parts they are built from, so that the model at any other steady motion follows without the
 //! plate (the LPV form LFTs are built from). docs/LINEAR_MODELS.md has the same formulas.
 //!

@@ -1,5 +1,5 @@
 //! The loads the plate exerts on the hub, about O, in body components, to first order in the
-//! deformation (SPEC §2, DERIVATION.md "Root loads"):
+//! deformation (docs/DERIVATION.md, "Root loads"):
 //!
 //!   F = -[m α + Q (S + U) + 2 ω × U' + U'']
 //!   M = -[(S + U) × α + J' dω + ω × (J' ω) + ∫ρ p × ü + 2 ∫ρ p × (ω × u̇)]

@@ -1,4 +1,4 @@
-//! Where the plate sits on the hub (SPEC §5 "Mounting"): the hub-frame ↔ plate-frame transforms
+//! Where the plate sits on the hub (docs/DERIVATION.md, "Mounting"): the hub-frame ↔ plate-frame transforms
 //! of the inputs, the loads and the tip position. Nothing else.
 //!
 //! The plate frame b1, b2, b3 (b1 along the length, b2 along the clamped edge, b3 the normal)
@@ -6,7 +6,7 @@
 //!
 //!   C = Rz(yaw) Ry(pitch) Rx(roll)     (intrinsic z-y'-x''),
 //!
-//! whose columns are b1, b2, b3 in hub components: v_a = C v_b. The model of SPEC §1 holds in
+//! whose columns are b1, b2, b3 in hub components: v_a = C v_b. The plate's equations hold in
 //! the b frame with O_p as its hub point, so the plate needs the motion of O_p in b components.
 //! The hub is rigid and C constant, so
 //!
@@ -173,7 +173,7 @@ mod tests {
 
     #[test]
     fn yaw_half_turn_points_the_plate_along_minus_a1() {
-        // SPEC §5: yaw = π puts the plate along −a1 (b1 = −a1, b2 = −a2, b3 = a3).
+        // yaw = π puts the plate along −a1 (b1 = −a1, b2 = −a2, b3 = a3).
         let c = Mount::new([0.0; 3], std::f64::consts::PI, 0.0, 0.0).rotation();
         let expected = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]];
         for i in 0..3 {

@@ -55,7 +55,7 @@ pub struct Params {
     pub areal_density: f64,
     /// Distance R from the plate-frame origin O_p to the clamped edge, along b1 [m].
     pub hub_radius: f64,
-    /// Plate-frame origin O_p − O in hub components [m] (SPEC §5 "Mounting"; 0: O_p = O).
+    /// Plate-frame origin O_p − O in hub components [m] (0: O_p = O).
     pub mount_position_1: f64,
     pub mount_position_2: f64,
     pub mount_position_3: f64,

@@ -1,5 +1,5 @@
 //! FlexSpacecraft: a free rigid hub carrying `n_plates` FlexPlate plates, driven by external
-//! torques and forces, hub and plates integrated together (SPEC §6, docs/SPACECRAFT.md).
+//! torques and forces, hub and plates integrated together (docs/SPACECRAFT.md).
 //!
 //! Unknowns: the hub's velocity v of O and angular velocity ω (a components), each plate's q.
 //! One kinetic energy, kept to second order in the deformation, gives both: the plates'

@@ -1,5 +1,5 @@
 //! FlexSpacecraft's parameters: every FlexPlate plate parameter, with its name and default,
-//! plus the hub's mass properties, the number of plates and the initial spin (SPEC §6).
+//! plus the hub's mass properties, the number of plates and the initial spin.
 
 use crate::error::{Error, Result};
 use crate::plate::params::Params;
