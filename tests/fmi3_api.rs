@@ -5,12 +5,13 @@ mod capi;
 mod capi3;
 use capi3::*;
 
-use flexplate::fmi3::INSTANTIATION_TOKEN;
 use flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
 use flexplate::fmi3::ffi::*;
 use flexplate::variables::VARIABLES;
 use std::ffi::{CStr, c_int};
 use std::ptr::{null, null_mut};
+
+const INSTANTIATION_TOKEN: &str = flexplate::slave::flexplate::IDENTITY.instantiation_token;
 
 const OUTPUTS: [&str; 5] = [
     "tip_u3",

@@ -5,7 +5,7 @@ use capi::*;
 
 use flexplate::fmi2::ffi::*;
 use flexplate::fmi2::{
-    FMI2_CO_SIMULATION, FMI2_LAST_SUCCESSFUL_TIME, FMI2_MODEL_EXCHANGE, FMI2_TERMINATED, GUID,
+    FMI2_CO_SIMULATION, FMI2_LAST_SUCCESSFUL_TIME, FMI2_MODEL_EXCHANGE, FMI2_TERMINATED,
 };
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::ptr::{null, null_mut};

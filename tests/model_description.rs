@@ -1,7 +1,6 @@
 //! The committed model descriptions (FMI 2.0 `modelDescription/modelDescription.xml`, FMI 3.0
 //! `modelDescription/fmi3/modelDescription.xml`) agree with the variable table and the runtime.
 
-use flexplate::fmi2::{GUID, MODEL_IDENTIFIER};
 use flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
 use flexplate::slave::log::{Category, LOG_ALL};
 use flexplate::variables::{
@@ -11,6 +10,9 @@ use flexplate::variables::{
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
 use std::collections::BTreeSet;
+
+const GUID: &str = flexplate::slave::flexplate::IDENTITY.guid;
+const MODEL_IDENTIFIER: &str = flexplate::slave::flexplate::IDENTITY.model_identifier;
 
 #[derive(Debug, Default)]
 struct Element {
@@ -606,8 +608,9 @@ fn fmi2_has_no_array_and_no_structural_parameter() {
 
 // ---- FlexSpacecraft ------------------------------------------------------------------------
 
-use flexplate::fmi2::SPACECRAFT_GUID;
-use flexplate::fmi3::SPACECRAFT_INSTANTIATION_TOKEN;
+const SPACECRAFT_GUID: &str = flexplate::slave::flexspacecraft::IDENTITY.guid;
+const SPACECRAFT_INSTANTIATION_TOKEN: &str =
+    flexplate::slave::flexspacecraft::IDENTITY.instantiation_token;
 use flexplate::variables::{flexplate as plate_table, flexspacecraft};
 
 /// SPEC §6's feedthrough, typed here independently of the table: the accelerations and the

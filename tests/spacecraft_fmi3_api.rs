@@ -8,7 +8,11 @@ mod capi3;
 
 use capi3::{DISCARD, ERROR, Fmu3, OK, WARNING};
 use flexplate::fmi3::ffi::*;
-use flexplate::fmi3::{INSTANTIATION_TOKEN, SPACECRAFT_INSTANTIATION_TOKEN};
+use flexplate::slave::flexplate::IDENTITY as PLATE;
+use flexplate::slave::flexspacecraft::IDENTITY as SPACECRAFT;
+
+const INSTANTIATION_TOKEN: &str = PLATE.instantiation_token;
+const SPACECRAFT_INSTANTIATION_TOKEN: &str = SPACECRAFT.instantiation_token;
 
 const OUTPUTS: &[&str] = &[
     "omega_2",

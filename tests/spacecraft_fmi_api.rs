@@ -6,8 +6,13 @@
 mod capi;
 
 use capi::{DISCARD, ERROR, Fmu, NAME, OK, WARNING};
+use flexplate::fmi2::FMI2_CO_SIMULATION;
 use flexplate::fmi2::ffi::*;
-use flexplate::fmi2::{FMI2_CO_SIMULATION, GUID, SPACECRAFT_GUID};
+use flexplate::slave::flexplate::IDENTITY as PLATE;
+use flexplate::slave::flexspacecraft::IDENTITY as SPACECRAFT;
+
+const GUID: &str = PLATE.guid;
+const SPACECRAFT_GUID: &str = SPACECRAFT.guid;
 
 /// A small, fast spacecraft: two 4x2 plates.
 const SMALL: &[(&str, i32)] = &[("n_elements_length", 4), ("n_elements_width", 2)];

@@ -12,8 +12,8 @@ pub mod flexplate {
     /// The slave's model (the serialized state's payload type).
     pub type Model = flexplate::Plate;
     pub const NAME: &str = "FlexPlate";
-    pub const GUID: &str = flexplate::fmi2::GUID;
-    pub const TOKEN: &str = flexplate::fmi3::INSTANTIATION_TOKEN;
+    pub const GUID: &str = flexplate::slave::flexplate::IDENTITY.guid;
+    pub const TOKEN: &str = flexplate::slave::flexplate::IDENTITY.instantiation_token;
     /// Whether the FMI 3 description has the array output deflection_u3 and its structural
     /// parameters n_elements_length and n_elements_width (UInt64).
     pub const HAS_ARRAY: bool = true;
@@ -43,8 +43,8 @@ pub mod flexspacecraft {
     pub use flexplate::variables::flexspacecraft::MODEL as TABLE;
     pub type Model = flexplate::spacecraft::Spacecraft;
     pub const NAME: &str = "FlexSpacecraft";
-    pub const GUID: &str = flexplate::fmi2::SPACECRAFT_GUID;
-    pub const TOKEN: &str = flexplate::fmi3::SPACECRAFT_INSTANTIATION_TOKEN;
+    pub const GUID: &str = flexplate::slave::flexspacecraft::IDENTITY.guid;
+    pub const TOKEN: &str = flexplate::slave::flexspacecraft::IDENTITY.instantiation_token;
     /// No array output, no structural parameter: the mesh is Int32 (FMI 3) like every other
     /// Integer parameter.
     pub const HAS_ARRAY: bool = false;

@@ -23,15 +23,8 @@
 pub mod ffi;
 
 use crate::slave::log::{Logger, Severity};
-use crate::slave::{self, AnySlave, CallResult, Failure, Fault, ModelKind, Names, Outcome};
+use crate::slave::{self, AnySlave, CallResult, Failure, Fault, Names, Outcome, registry};
 use crate::variables::{VarType, Variable};
-
-/// The GUID of FlexPlate in this build, rendered by build.rs into modelDescription.xml.
-pub const GUID: &str = env!("FLEXPLATE_GUID");
-/// FlexPlate's `modelIdentifier`: the name of the shared library and the prefix-free symbol set.
-pub const MODEL_IDENTIFIER: &str = "FlexPlate";
-/// The GUID of FlexSpacecraft in this build (modelDescription/flexspacecraft/modelDescription.xml).
-pub const SPACECRAFT_GUID: &str = env!("FLEXSPACECRAFT_GUID");
 
 /// fmi2Status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -227,8 +220,8 @@ pub struct Instance {
 }
 
 impl Instance {
-    /// fmi2Instantiate: checks the GUID, which picks the model (FlexPlate or FlexSpacecraft),
-    /// and the interface type. On refusal the reason is logged (always, as an error) and
+    /// fmi2Instantiate: checks the GUID, which picks the model ([`registry::by_guid`]), and
+    /// the interface type. On refusal the reason is logged (always, as an error) and
     /// returned.
     pub fn new(
         name: &str,
@@ -242,25 +235,19 @@ impl Instance {
             logger.log(Severity::Error, &msg);
             Err(msg)
         };
-        let kind = match guid {
-            GUID => ModelKind::FlexPlate,
-            SPACECRAFT_GUID => ModelKind::FlexSpacecraft,
-            _ => {
-                return refuse(format!(
-                    "wrong GUID {guid}: this binary belongs to the modelDescription.xml with guid \
-                     {GUID} (FlexPlate) or {SPACECRAFT_GUID} (FlexSpacecraft)"
-                ));
-            }
+        let model = match registry::by_guid(guid) {
+            Ok(model) => model,
+            Err(refusal) => return refuse(refusal),
         };
         if fmu_type != FMI2_CO_SIMULATION {
             return refuse(format!(
                 "fmuType {fmu_type} requested, but {} is a Co-Simulation FMU only \
                  (fmuType {FMI2_CO_SIMULATION})",
-                kind.identifier()
+                model.identity.model_identifier
             ));
         }
         Ok(Instance {
-            slave: AnySlave::new(kind, &NAMES, name, resource_location, logger),
+            slave: model.instantiate(&NAMES, name, resource_location, logger),
         })
     }
 
@@ -469,7 +456,8 @@ mod tests {
             Box::new(move |s, c, m| sink.borrow_mut().push(format!("{s:?} {c} {m}"))),
             false,
         );
-        let inst = Instance::new("t", FMI2_CO_SIMULATION, GUID, None, logger).unwrap();
+        let guid = crate::slave::flexplate::IDENTITY.guid;
+        let inst = Instance::new("t", FMI2_CO_SIMULATION, guid, None, logger).unwrap();
         (inst, log)
     }
 
@@ -598,7 +586,7 @@ mod tests {
     #[test]
     fn types_are_checked_with_fmi2_names() {
         let (mut inst, _) = instance();
-        let disc = crate::variables::index_of("discretization").unwrap() as u32;
+        let disc = crate::variables::flexplate::index_of("discretization").unwrap() as u32;
         let mut v = [0];
         inst.get_integer(&[disc], &mut v).unwrap();
         assert_eq!(v, [1]);

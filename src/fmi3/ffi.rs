@@ -16,7 +16,7 @@
 
 #![allow(non_camel_case_types, non_snake_case, clippy::missing_safety_doc)]
 
-use super::{Call, Instance, Refusal, Requests, Status, Type};
+use super::{Call, Instance, Refusal, Requests, Status, Type, co_simulation_only};
 use crate::abi::{
     self, c_string, escape_hashes, handle, input, out_ref, output, string, strings, token,
 };
@@ -177,26 +177,28 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     _instanceName: fmi3String,
-    _instantiationToken: fmi3String,
+    instantiationToken: fmi3String,
     _resourcePath: fmi3String,
     _visible: fmi3Boolean,
     _loggingOn: fmi3Boolean,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    log_refusal(
-        logMessage,
-        instanceEnvironment,
-        "fmi3InstantiateModelExchange: FlexPlate is a Co-Simulation FMU only (no <ModelExchange> \
-         element); use fmi3InstantiateCoSimulation",
+    // SAFETY: the token is NUL-terminated or NULL (FMI 3.0 §2.3.1).
+    let token = unsafe { string(instantiationToken) };
+    let message = co_simulation_only(
+        "fmi3InstantiateModelExchange",
+        token.as_deref(),
+        "ModelExchange",
     );
+    log_refusal(logMessage, instanceEnvironment, &message);
     std::ptr::null_mut()
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     _instanceName: fmi3String,
-    _instantiationToken: fmi3String,
+    instantiationToken: fmi3String,
     _resourcePath: fmi3String,
     _visible: fmi3Boolean,
     _loggingOn: fmi3Boolean,
@@ -206,12 +208,14 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     _lockPreemption: fmi3LockPreemptionCallback,
     _unlockPreemption: fmi3UnlockPreemptionCallback,
 ) -> fmi3Instance {
-    log_refusal(
-        logMessage,
-        instanceEnvironment,
-        "fmi3InstantiateScheduledExecution: FlexPlate is a Co-Simulation FMU only (no \
-         <ScheduledExecution> element); use fmi3InstantiateCoSimulation",
+    // SAFETY: the token is NUL-terminated or NULL (FMI 3.0 §2.3.1).
+    let token = unsafe { string(instantiationToken) };
+    let message = co_simulation_only(
+        "fmi3InstantiateScheduledExecution",
+        token.as_deref(),
+        "ScheduledExecution",
     );
+    log_refusal(logMessage, instanceEnvironment, &message);
     std::ptr::null_mut()
 }
 

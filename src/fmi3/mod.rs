@@ -39,16 +39,9 @@ pub mod ffi;
 pub mod capabilities;
 
 use crate::slave::log::{Logger, Severity};
-use crate::slave::{self, AnySlave, CallResult, Failure, Fault, ModelKind, Names, Outcome};
+use crate::slave::{self, AnySlave, CallResult, Failure, Fault, Names, Outcome, registry};
 use crate::variables::{ArrayVariable, Causality, Dependence, ModelTable, VarType, Variable};
 use capabilities::TIME_VALUE_REFERENCE;
-
-/// FlexPlate's instantiationToken in this build, rendered by build.rs into its FMI 3
-/// description.
-pub const INSTANTIATION_TOKEN: &str = env!("FLEXPLATE_FMI3_TOKEN");
-/// FlexSpacecraft's instantiationToken in this build
-/// (modelDescription/flexspacecraft/fmi3/modelDescription.xml).
-pub const SPACECRAFT_INSTANTIATION_TOKEN: &str = env!("FLEXSPACECRAFT_FMI3_TOKEN");
 
 /// fmi3Status. FMI 3 has no fmi2Pending.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -302,6 +295,18 @@ fn check_counts(n_vrs: usize, n_values: usize) -> CallResult<()> {
     Ok(())
 }
 
+/// The refusal of `function`, an instantiation of an interface type this FMU does not have
+/// (`element`: its element in the description), naming the model the token names.
+pub fn co_simulation_only(function: &str, token: Option<&str>, element: &str) -> String {
+    let model = token
+        .and_then(|t| registry::by_token(t).ok())
+        .map_or("this FMU", |e| e.identity.model_identifier);
+    format!(
+        "{function}: {model} is a Co-Simulation FMU only (no <{element}> element); use \
+         fmi3InstantiateCoSimulation"
+    )
+}
+
 /// One FMI 3 Co-Simulation instance: the slave (of the model its token names) and FMI 3's
 /// state machine over it.
 pub struct Instance {
@@ -336,18 +341,11 @@ impl Instance {
             return refuse("instanceName is NULL or blank (FMI 3.0 §2.3.1)".into());
         };
         let token = token.unwrap_or("(NULL)");
-        let kind = match token {
-            INSTANTIATION_TOKEN => ModelKind::FlexPlate,
-            SPACECRAFT_INSTANTIATION_TOKEN => ModelKind::FlexSpacecraft,
-            _ => {
-                return refuse(format!(
-                    "wrong instantiationToken {token}: this binary belongs to the FMI 3 \
-                     modelDescription.xml with instantiationToken {INSTANTIATION_TOKEN} \
-                     (FlexPlate) or {SPACECRAFT_INSTANTIATION_TOKEN} (FlexSpacecraft)"
-                ));
-            }
+        let entry = match registry::by_token(token) {
+            Ok(entry) => entry,
+            Err(refusal) => return refuse(refusal),
         };
-        let model = kind.identifier();
+        let model = entry.identity.model_identifier;
         if requests.event_mode_used {
             return refuse(format!(
                 "eventModeUsed = true, but {model} has no Event Mode (hasEventMode=\"false\")"
@@ -360,7 +358,7 @@ impl Instance {
                 requests.n_required_intermediate_variables
             ));
         }
-        let slave = AnySlave::new(kind, &NAMES, name, resource_path, logger);
+        let slave = entry.instantiate(&NAMES, name, resource_path, logger);
         slave.event(|| {
             format!(
                 "fmi3InstantiateCoSimulation: FMI 3.0 Co-Simulation, instantiationToken \
@@ -920,7 +918,7 @@ mod tests {
         );
         let inst = Instance::new(
             Some("t"),
-            Some(INSTANTIATION_TOKEN),
+            Some(crate::slave::flexplate::IDENTITY.instantiation_token),
             None,
             Requests::default(),
             logger,
@@ -951,7 +949,7 @@ mod tests {
         // More than 10^9 internal steps: discarded, still in Step Mode.
         let status = inst.call(Call::DoStep, |i| i.slave.do_step(0.0, 1e12));
         assert_eq!((status, inst.phase()), (Status::Discard, Phase::StepMode));
-        let length = crate::variables::index_of("length").unwrap() as u32;
+        let length = crate::variables::flexplate::index_of("length").unwrap() as u32;
         let status = inst.call(Call::Set("Float64"), |i| i.set_float64(&[length], &[2.0]));
         assert_eq!(status, Status::Error);
         assert_eq!(
@@ -1033,8 +1031,8 @@ mod tests {
     #[test]
     fn types_are_checked_with_fmi3_names() {
         let (mut inst, _) = instance();
-        let disc = crate::variables::index_of("discretization").unwrap() as u32;
-        let n = crate::variables::index_of("n_elements_length").unwrap() as u32;
+        let disc = crate::variables::flexplate::index_of("discretization").unwrap() as u32;
+        let n = crate::variables::flexplate::index_of("n_elements_length").unwrap() as u32;
         let err = inst.get_int32(&[disc], &mut [0]).unwrap_err();
         assert!(
             err.message.contains("Enumeration") && err.message.contains("fmi3GetInt64"),

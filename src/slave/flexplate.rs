@@ -3,14 +3,24 @@
 //! the plate) and its snapshot.
 
 use super::Fault;
-use super::models::Model;
+use super::access::{array_of_in, lookup_in};
+use super::models::{Identity, Model};
 use super::values::{self, build_slots, start_values};
 use crate::error::Error;
 use crate::groups::Groups;
 use crate::hub::HubMotion;
 use crate::model::{Outputs, Plate, Snapshot};
 use crate::params::{Discretization, Params};
-use crate::variables::{VARIABLES, flexplate};
+use crate::variables::flexplate::{self, VARIABLES};
+use crate::variables::{ArrayVariable, Variable};
+
+/// FlexPlate's identity in this build (build.rs renders the GUID and token into its
+/// descriptions).
+pub const IDENTITY: Identity = Identity {
+    model_identifier: flexplate::MODEL.model_identifier,
+    guid: env!("FLEXPLATE_GUID"),
+    instantiation_token: env!("FLEXPLATE_FMI3_TOKEN"),
+};
 
 /// A slot of FlexPlate's table.
 pub type Slot = values::Slot<Param, Output>;
@@ -221,6 +231,17 @@ pub fn output(o: &Outputs, which: Output) -> f64 {
     }
 }
 
+/// The variable and slot of a value reference of FlexPlate ([`lookup_in`]).
+#[inline]
+pub fn lookup(vr: u32) -> Result<(&'static Variable, Slot), Fault> {
+    lookup_in::<Plate>(vr)
+}
+
+/// FlexPlate's array output of a value reference ([`array_of_in`]).
+pub fn array_of(vr: u32) -> Option<(usize, &'static ArrayVariable)> {
+    array_of_in::<Plate>(vr)
+}
+
 impl Model for Plate {
     type Params = Params;
     type Inputs = [f64; 9];
@@ -231,7 +252,7 @@ impl Model for Plate {
 
     const TABLE: &'static crate::variables::ModelTable = &flexplate::MODEL;
     const SLOTS: &'static [Slot] = &SLOTS;
-    const GUID: &'static str = env!("FLEXPLATE_GUID");
+    const IDENTITY: Identity = IDENTITY;
     const MAGIC: &'static [u8; 8] = b"FLXPLATE";
     const NOUN: &'static str = "plate";
 
@@ -345,8 +366,9 @@ impl Model for Plate {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::slave::values::{array_dimensions, array_of, lookup};
-    use crate::variables::{ARRAYS, Dimension, array_value_reference, index_of};
+    use crate::slave::access::array_dimensions;
+    use crate::variables::Dimension;
+    use crate::variables::flexplate::{ARRAYS, array_value_reference, index_of};
 
     #[test]
     fn every_variable_is_wired() {

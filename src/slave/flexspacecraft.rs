@@ -5,7 +5,7 @@
 
 use super::Fault;
 use super::flexplate as plate;
-use super::models::Model;
+use super::models::{Identity, Model};
 use super::values::{self, build_slots, start_values};
 use crate::error::Error;
 use crate::groups::Groups;
@@ -14,6 +14,14 @@ use crate::spacecraft::{
     ExternalLoads, Spacecraft, SpacecraftOutputs, SpacecraftParams, SpacecraftSnapshot,
 };
 use crate::variables::flexspacecraft::{MODEL, VARIABLES};
+
+/// FlexSpacecraft's identity in this build (build.rs renders the GUID and token into its
+/// descriptions).
+pub const IDENTITY: Identity = Identity {
+    model_identifier: MODEL.model_identifier,
+    guid: env!("FLEXSPACECRAFT_GUID"),
+    instantiation_token: env!("FLEXSPACECRAFT_FMI3_TOKEN"),
+};
 
 /// A slot of FlexSpacecraft's table.
 pub type Slot = values::Slot<Param, Output>;
@@ -161,7 +169,7 @@ impl Model for Spacecraft {
 
     const TABLE: &'static crate::variables::ModelTable = &MODEL;
     const SLOTS: &'static [Slot] = &SLOTS;
-    const GUID: &'static str = env!("FLEXSPACECRAFT_GUID");
+    const IDENTITY: Identity = IDENTITY;
     const MAGIC: &'static [u8; 8] = b"FLXSPCFT";
     const NOUN: &'static str = "spacecraft";
 
@@ -317,7 +325,7 @@ impl Model for Spacecraft {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::slave::values::lookup_in;
+    use crate::slave::access::lookup_in;
 
     #[test]
     fn every_variable_is_wired() {

@@ -1,10 +1,10 @@
-//! What the version-neutral slave needs of a model: the [`Model`] trait, implemented by
-//! FlexPlate's [`crate::Plate`] ([`super::flexplate`]) and FlexSpacecraft's
-//! [`crate::spacecraft::Spacecraft`] ([`super::flexspacecraft`]). Phases, value references,
+//! What the version-neutral slave needs of a model: the [`Model`] trait, implemented by each
+//! model's adapter (the models exported: [`super::registry`]). Phases, value references,
 //! FMU states and their blob, logging and the guard are the slave's, written once; a model
-//! brings its variable table and the slot of every row, its parameters and inputs, its step,
-//! its outputs by group (computed when read, [`crate::groups`]), its snapshot (the FMU state's payload) and its warnings, and optionally
-//! directional derivatives and array outputs. A model knows nothing of FMI.
+//! brings its identity ([`Identity`]), its variable table and the slot of every row, its
+//! parameters and inputs, its step, its outputs by group (computed when read,
+//! [`crate::groups`]), its snapshot (the FMU state's payload) and its warnings, and optionally
+//! directional derivatives and array outputs. A model knows nothing of FMI's calls.
 
 use super::Fault;
 use super::values::Slot;
@@ -14,6 +14,18 @@ use crate::variables::ModelTable;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 use std::fmt::Debug;
+
+/// What names a model to an importer, and what its serialized states carry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Identity {
+    /// `modelIdentifier`: the shared library's name (the table's).
+    pub model_identifier: &'static str,
+    /// The `guid` of its FMI 2 description in this build (build.rs renders it; serialized
+    /// states carry it, in FMI 3 too, so a state moves between the two APIs of one build).
+    pub guid: &'static str,
+    /// The `instantiationToken` of its FMI 3 description in this build.
+    pub instantiation_token: &'static str,
+}
 
 pub trait Model: Sized + 'static {
     /// The parameters (all fixed: set before the end of initialization).
@@ -41,8 +53,7 @@ pub trait Model: Sized + 'static {
     const TABLE: &'static ModelTable;
     /// The slot of every row of the table, built at compile time ([`super::values::build_slots`]).
     const SLOTS: &'static [Slot<Self::Param, Self::Output>];
-    /// The GUID of its FMI 2 description: the identity serialized states carry.
-    const GUID: &'static str;
+    const IDENTITY: Identity;
     /// The first bytes of its serialized states.
     const MAGIC: &'static [u8; 8];
     /// What the messages call the model's state ("plate", "spacecraft").

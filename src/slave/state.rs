@@ -4,15 +4,9 @@
 
 use super::models::Model;
 use super::{Fault, Phase};
-use crate::Plate;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// The identity of this build written into every serialized FlexPlate state: the GUID of the
-/// FMI 2 description (FMI 3 states carry the same, so a state moves between the two APIs of
-/// one build). Each model writes its own ([`Model::GUID`]).
-pub const BUILD_GUID: &str = <Plate as Model>::GUID;
 
 /// The phase a state was saved in, as the blob stores it. Part of the serialized format
 /// (postcard writes the variant's position): the names and order are those of format
@@ -59,7 +53,7 @@ impl SavedPhase {
 /// once the model runs, its snapshot. The field order is the payload's (format version 4).
 #[derive(Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct FmuState<M: Model = Plate> {
+pub struct FmuState<M: Model> {
     pub(super) phase: SavedPhase,
     pub(super) params: M::Params,
     pub(super) inputs: M::Inputs,
@@ -67,13 +61,25 @@ pub struct FmuState<M: Model = Plate> {
     pub(super) start_time: f64,
     pub(super) stop_time: Option<f64>,
     pub(super) time: f64,
-    pub(super) plate: Option<M::Snapshot>,
+    pub(super) model: Option<M::Snapshot>,
 }
 
 impl<M: Model> FmuState<M> {
     /// The parameters the state carries (and restores).
     pub fn params(&self) -> &M::Params {
         &self.params
+    }
+
+    /// The model's snapshot, once the model runs.
+    pub fn model(&self) -> Option<&M::Snapshot> {
+        self.model.as_ref()
+    }
+
+    /// The model's snapshot to edit, for tools that repair saved states and the tests of what
+    /// a restore refuses: an edited state is checked again when it is restored
+    /// ([`check`], [`Model::restore`]).
+    pub fn model_mut(&mut self) -> Option<&mut M::Snapshot> {
+        self.model.as_mut()
     }
 }
 
@@ -88,7 +94,7 @@ impl<M: Model> Clone for FmuState<M> {
             start_time: self.start_time,
             stop_time: self.stop_time,
             time: self.time,
-            plate: self.plate.clone(),
+            model: self.model.clone(),
         }
     }
 }
@@ -98,7 +104,7 @@ impl<M: Model> PartialEq for FmuState<M> {
         (self.phase, &self.params, &self.inputs, &self.rates)
             == (o.phase, &o.params, &o.inputs, &o.rates)
             && (self.start_time, self.stop_time, self.time) == (o.start_time, o.stop_time, o.time)
-            && self.plate == o.plate
+            && self.model == o.model
     }
 }
 
@@ -112,7 +118,7 @@ impl<M: Model> std::fmt::Debug for FmuState<M> {
             .field("start_time", &self.start_time)
             .field("stop_time", &self.stop_time)
             .field("time", &self.time)
-            .field(M::NOUN, &self.plate)
+            .field(M::NOUN, &self.model)
             .finish()
     }
 }
@@ -133,7 +139,7 @@ pub fn check<M: Model>(s: &FmuState<M>) -> Result<Phase, Fault> {
     if !finite {
         return bad("it holds non-finite values".into());
     }
-    match &s.plate {
+    match &s.model {
         None if !matches!(phase, Phase::Instantiated | Phase::Initialization) => {
             bad(format!("phase {:?} without a {} state", s.phase, M::NOUN))
         }
@@ -159,7 +165,7 @@ fn new_state_handle() -> usize {
 
 /// An instance's FMU states by handle. `word` in the messages is the standard's spelling
 /// ("FMUstate" in FMI 2, "FMUState" in FMI 3).
-pub struct States<M: Model = Plate> {
+pub struct States<M: Model> {
     map: BTreeMap<usize, FmuState<M>>,
 }
 
@@ -208,7 +214,7 @@ impl<M: Model> States<M> {
 }
 
 /// The serialized FMU state: pointer-free, little-endian, versioned; the magic and GUID are
-/// the model's ([`Model::MAGIC`], [`Model::GUID`]), so a state of one model is refused by the
+/// the model's ([`Model::MAGIC`], [`Model::IDENTITY`]), so a state of one model is refused by the
 /// other with a message.
 ///
 /// ```text
@@ -222,7 +228,7 @@ impl<M: Model> States<M> {
 /// 24+g+p  8     FNV-1a 64 of all preceding bytes (u64 LE)
 /// ```
 pub mod blob {
-    use super::{Fault, FmuState, Model, Plate};
+    use super::{Fault, FmuState, Model};
 
     type Result<T> = std::result::Result<T, Fault>;
 
@@ -230,16 +236,16 @@ pub mod blob {
         Err(Fault::error(msg))
     }
 
-    /// FlexPlate's magic.
-    pub const MAGIC: &[u8; 8] = <Plate as Model>::MAGIC;
     /// 2: FactorMemo counts steps and sweeps; 3: and held sweeps; 4: the integrator's State
     /// gains a field, and a state restores into an instance of other parameters; 5: the
     /// gyroscopic velocity's d₋ and h₋; 6: FlexSpacecraft's Newton keeps its predictor's
     /// last change and the residual it left.
     pub const VERSION: u32 = 6;
 
-    /// Bytes before the payload of a FlexPlate state.
-    pub const HEADER_LEN: usize = 8 + 4 + 4 + <Plate as Model>::GUID.len() + 8;
+    /// Bytes before the payload of a state of `M`.
+    pub const fn header_len<M: Model>() -> usize {
+        8 + 4 + 4 + M::IDENTITY.guid.len() + 8
+    }
 
     fn fnv1a(bytes: &[u8]) -> u64 {
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -256,15 +262,10 @@ pub mod blob {
         Ok(frame_as::<M>(&payload))
     }
 
-    /// FlexPlate's [`frame_as`] (public for the fuzz harness, which frames arbitrary payloads
-    /// to reach the decoder).
-    pub fn frame(payload: &[u8]) -> Vec<u8> {
-        frame_as::<Plate>(payload)
-    }
-
-    /// Header, payload and checksum around a postcard payload, for the model `M`.
+    /// Header, payload and checksum around a postcard payload, for the model `M` (public for
+    /// the fuzz harness, which frames arbitrary payloads to reach the decoder).
     pub fn frame_as<M: Model>(payload: &[u8]) -> Vec<u8> {
-        let guid = M::GUID;
+        let guid = M::IDENTITY.guid;
         let mut out = Vec::with_capacity(payload.len() + guid.len() + 32);
         out.extend_from_slice(M::MAGIC);
         out.extend_from_slice(&VERSION.to_le_bytes());
@@ -303,14 +304,9 @@ pub mod blob {
         Ok(u64::from_le_bytes(a))
     }
 
-    /// FlexPlate's [`decode_as`].
-    pub fn decode(bytes: &[u8]) -> Result<FmuState> {
-        decode_as::<Plate>(bytes)
-    }
-
     /// A state of the model `M`. Never panics: every malformed input is an error with a message.
     pub fn decode_as<M: Model>(bytes: &[u8]) -> Result<FmuState<M>> {
-        let (name, guid) = (M::TABLE.model_identifier, M::GUID);
+        let (name, guid) = (M::TABLE.model_identifier, M::IDENTITY.guid);
         let mut at = 0;
         if take(bytes, &mut at, M::MAGIC.len(), "the magic")? != M::MAGIC {
             return fail(format!("not a serialized {name} FMU state (bad magic)"));
@@ -362,6 +358,7 @@ pub mod blob {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Plate;
     use crate::slave::tests::slave;
 
     #[test]
@@ -379,7 +376,7 @@ mod tests {
         for (phase, code) in codes {
             assert_eq!(postcard::to_allocvec(&phase).unwrap(), [code]);
         }
-        assert_eq!(blob::HEADER_LEN, 24 + BUILD_GUID.len());
+        assert_eq!(blob::header_len::<Plate>(), 24 + Plate::IDENTITY.guid.len());
     }
 
     #[test]
@@ -388,13 +385,13 @@ mod tests {
         let handle = s.get_state(0).unwrap();
         let stored = s.states.get("FMUstate", handle).unwrap().clone();
         let good = blob::encode(&stored).unwrap();
-        assert_eq!(blob::decode(&good).unwrap(), stored);
+        assert_eq!(blob::decode_as::<Plate>(&good).unwrap(), stored);
         // Every truncation, and every single-byte corruption, is an error.
         for n in 0..good.len() {
-            assert!(blob::decode(&good[..n]).is_err());
+            assert!(blob::decode_as::<Plate>(&good[..n]).is_err());
             let mut bad = good.clone();
             bad[n] ^= 0x5a;
-            assert!(blob::decode(&bad).is_err(), "byte {n}");
+            assert!(blob::decode_as::<Plate>(&bad).is_err(), "byte {n}");
         }
         // Pseudo-random bytes.
         let mut x: u64 = 0x1234_5678;
@@ -407,7 +404,7 @@ mod tests {
                     x as u8
                 })
                 .collect();
-            assert!(blob::decode(&bytes).is_err());
+            assert!(blob::decode_as::<Plate>(&bytes).is_err());
         }
     }
 
@@ -441,7 +438,7 @@ mod tests {
                 1 => p.truncate((next() as usize) % p.len()),
                 _ => p = (0..next() % 512).map(|_| next() as u8).collect(),
             }
-            if let Ok(decoded) = blob::decode(&blob::frame(&p)) {
+            if let Ok(decoded) = blob::decode_as::<Plate>(&blob::frame_as::<Plate>(&p)) {
                 // Decoded: the state checks decide; restoring must not panic either.
                 if check(&decoded).is_ok() {
                     let _ = s.restore(&decoded);

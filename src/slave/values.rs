@@ -1,20 +1,14 @@
 //! Value references → what they address, once for a whole table.
 //!
-//! A value reference is a row of a model's table ([`Model::TABLE`]). The model's
-//! [`Model::SLOTS`] map every row to a [`Slot`]: one of its inputs, a parameter field or an
+//! A value reference is a row of a model's table ([`super::Model::TABLE`]). The model's
+//! [`super::Model::SLOTS`] map every row to a [`Slot`]: one of its inputs, a parameter field or an
 //! output, so a get or set is an index and a `match`, never a comparison of names. The slots
 //! are built at compile time by [`build_slots`] from the names a model wires: a row left
 //! unwired, wired twice, or wired to a slot of another causality is a compile error, as is a
-//! name the table lacks. FlexPlate's wiring: [`super::flexplate`]; FlexSpacecraft's:
-//! [`super::flexspacecraft`].
+//! name the table lacks. Each model wires its own in its adapter; the lookups by value
+//! reference are [`super::access`]'s. No model is named here.
 
-use super::Fault;
-use super::models::Model;
-use crate::variables::{ArrayVariable, Causality, Dimension, Variable, index_in};
-
-pub use super::flexplate::{
-    INPUT_NAMES, Output, Param, SLOTS, START_INPUTS, output, parameter, set_parameter,
-};
+use crate::variables::{Causality, Variable, index_in};
 
 /// What a value reference addresses: an input (index into the model's inputs), a parameter
 /// `P` or an output `O` of the model.
@@ -114,56 +108,4 @@ pub const fn start_values<const N: usize>(variables: &[Variable], inputs: &[&str
         i += 1;
     }
     a
-}
-
-/// A slot of the model `M`.
-pub type SlotOf<M> = Slot<<M as Model>::Param, <M as Model>::Output>;
-
-/// The variable and slot of a value reference of the model `M`.
-#[inline]
-pub fn lookup_in<M: Model>(vr: u32) -> Result<(&'static Variable, SlotOf<M>), Fault> {
-    let variables = M::TABLE.variables;
-    match (variables.get(vr as usize), M::SLOTS.get(vr as usize)) {
-        (Some(v), Some(&slot)) => Ok((v, slot)),
-        _ => Err(Fault::error(format!(
-            "unknown value reference {vr} (this FMU has 0..{})",
-            variables.len() - 1
-        ))),
-    }
-}
-
-/// FlexPlate's [`lookup_in`].
-#[inline]
-pub fn lookup(vr: u32) -> Result<(&'static Variable, super::flexplate::Slot), Fault> {
-    lookup_in::<crate::Plate>(vr)
-}
-
-/// The array output of a value reference of `M` (FMI 3.0 only: the value references after
-/// the table's rows), with its index in the table's arrays.
-pub fn array_of_in<M: Model>(vr: u32) -> Option<(usize, &'static ArrayVariable)> {
-    let index = vr.checked_sub(M::TABLE.array_value_reference(0))? as usize;
-    M::TABLE.arrays.get(index).map(|a| (index, a))
-}
-
-/// FlexPlate's [`array_of_in`].
-pub fn array_of(vr: u32) -> Option<(usize, &'static ArrayVariable)> {
-    array_of_in::<crate::Plate>(vr)
-}
-
-/// The dimensions of `array` with the parameters `p` (its structural parameters' values).
-pub fn array_dimensions<M: Model>(p: &M::Params, array: &ArrayVariable) -> Vec<usize> {
-    array
-        .dimensions
-        .iter()
-        .map(|d| match *d {
-            Dimension::Fixed(n) => n as usize,
-            Dimension::Parameter(name) => {
-                let Some(Slot::Parameter(which)) = M::TABLE.index_of(name).map(|r| M::SLOTS[r])
-                else {
-                    unreachable!("a Dimension names a parameter of the table (tested)")
-                };
-                M::parameter(p, which) as usize
-            }
-        })
-        .collect()
 }

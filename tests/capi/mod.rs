@@ -4,12 +4,15 @@
 //! warnings) through `mod capi;`; not every test binary uses every helper.
 #![allow(dead_code)]
 
+use flexplate::fmi2::FMI2_CO_SIMULATION;
 use flexplate::fmi2::ffi::*;
-use flexplate::fmi2::{FMI2_CO_SIMULATION, GUID, SPACECRAFT_GUID};
 use flexplate::variables::{Causality, ModelTable, flexplate as plate, flexspacecraft, index_of};
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
+
+pub const GUID: &str = flexplate::slave::flexplate::IDENTITY.guid;
+pub const SPACECRAFT_GUID: &str = flexplate::slave::flexspacecraft::IDENTITY.guid;
 
 pub const OK: c_int = 0;
 pub const WARNING: c_int = 1;

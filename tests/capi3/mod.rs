@@ -3,7 +3,8 @@
 #![allow(dead_code)]
 
 use flexplate::fmi3::ffi::*;
-use flexplate::fmi3::{INSTANTIATION_TOKEN, SPACECRAFT_INSTANTIATION_TOKEN};
+use flexplate::slave::flexplate::IDENTITY as PLATE;
+use flexplate::slave::flexspacecraft::IDENTITY as SPACECRAFT;
 use flexplate::variables::{ModelTable, flexplate as plate, flexspacecraft, index_of};
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
@@ -72,14 +73,14 @@ impl Fmu3 {
     }
 
     pub fn new() -> Fmu3 {
-        Fmu3::of("plate#1", INSTANTIATION_TOKEN, &plate::MODEL)
+        Fmu3::of("plate#1", PLATE.instantiation_token, &plate::MODEL)
     }
 
     /// A FlexSpacecraft instance.
     pub fn spacecraft() -> Fmu3 {
         Fmu3::of(
             "spacecraft#1",
-            SPACECRAFT_INSTANTIATION_TOKEN,
+            SPACECRAFT.instantiation_token,
             &flexspacecraft::MODEL,
         )
     }
