@@ -1,9 +1,7 @@
 //! Renders the model descriptions of both models from their variable tables
 //! (`src/variables/flexplate.rs`, `src/variables/flexspacecraft.rs`, types in
-//! `src/variables/types.rs`): `modelDescription/modelDescription.xml` and
-//! `modelDescription/fmi3/modelDescription.xml` (FlexPlate),
-//! `modelDescription/flexspacecraft/modelDescription.xml` and its `fmi3/` sibling
-//! (FlexSpacecraft), and fails the build when a committed copy differs from the rendered one.
+//! `src/variables/types.rs`) into `modelDescription/<model>/{fmi2,fmi3}/modelDescription.xml`
+//! (`flexplate/`, `flexspacecraft/`), and fails the build when a committed copy differs from the rendered one.
 //! Set `FLEXPLATE_UPDATE_MODEL_DESCRIPTION=1` to rewrite them, then commit them.
 //!
 //! Each GUID is a 128-bit FNV-1a hash of its description rendered with an empty guid, so it
@@ -41,14 +39,14 @@ mod fmi3;
 const MODELS: &[(&ModelTable, &str, &str, &str, &str)] = &[
     (
         &table::flexplate::MODEL,
-        "modelDescription/modelDescription.xml",
-        "modelDescription/fmi3/modelDescription.xml",
+        "modelDescription/flexplate/fmi2/modelDescription.xml",
+        "modelDescription/flexplate/fmi3/modelDescription.xml",
         "FLEXPLATE_GUID",
         "FLEXPLATE_FMI3_TOKEN",
     ),
     (
         &table::flexspacecraft::MODEL,
-        "modelDescription/flexspacecraft/modelDescription.xml",
+        "modelDescription/flexspacecraft/fmi2/modelDescription.xml",
         "modelDescription/flexspacecraft/fmi3/modelDescription.xml",
         "FLEXSPACECRAFT_GUID",
         "FLEXSPACECRAFT_FMI3_TOKEN",

@@ -1,5 +1,5 @@
 //! The FMI 3.0 model description, rendered from the same variable table as the FMI 2.0 one
-//! (`modelDescription/fmi3/modelDescription.xml`). Same names and value references; the
+//! (`modelDescription/<model>/fmi3/modelDescription.xml`). Same names and value references; the
 //! differences are FMI 3's: typed elements (Float64, Int32, Boolean, Enumeration), an
 //! `<EnumerationType>`, the independent variable `time` (FMI 3 requires exactly one),
 //! `<ModelStructure>` entries addressed by value reference, and the `<CoSimulation>` attributes

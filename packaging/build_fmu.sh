@@ -33,10 +33,10 @@ for arg in "$@"; do
 done
 
 # Every packaged model: its modelIdentifier, the folder of its descriptions
-# (FOLDER/modelDescription.xml for FMI 2, FOLDER/fmi3/modelDescription.xml for FMI 3) and its
-# documentation folder. One library exports both; the GUID or instantiationToken picks one.
+# (FOLDER/fmi2/modelDescription.xml, FOLDER/fmi3/modelDescription.xml) and its documentation
+# folder. One library exports both; the GUID or instantiationToken picks one.
 models=(
-    "FlexPlate modelDescription packaging/documentation"
+    "FlexPlate modelDescription/flexplate packaging/documentation"
     "FlexSpacecraft modelDescription/flexspacecraft packaging/documentation-flexspacecraft"
 )
 
@@ -81,7 +81,7 @@ for model in "${models[@]}"; do
     read -r name folder docs <<<"$model"
     for version in 2 3; do
         if [ "$version" = 2 ]; then
-            md="$folder/modelDescription.xml" fmu="$out/$name.fmu" extra=()
+            md="$folder/fmi2/modelDescription.xml" fmu="$out/$name.fmu" extra=()
         else
             md="$folder/fmi3/modelDescription.xml" fmu="$out/$name-fmi3.fmu" extra=("${fmi3_only[@]}")
         fi

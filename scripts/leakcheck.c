@@ -10,7 +10,7 @@
  * it prints "value NAME X" lines (%.17g) that scripts/windows_test.sh compares between the
  * Linux and the Windows build. Value references and the GUID are read from modelDescription.xml.
  *   leakcheck <path/to/libflexplate.so|FlexPlate.dll> <path/to/modelDescription.xml> [cycles]
- * With FlexSpacecraft's description (modelDescription/flexspacecraft/) the cycles are
+ * With FlexSpacecraft's description (modelDescription/flexspacecraft/fmi2/) the cycles are
  * FlexSpacecraft's instead (spacecraft_cycle): bad parameters, torque steps, states into another
  * instance, a corrupt blob, a discarded step, reset, freeing with states allocated.
  * Exit 0 when every call returned what it should. */

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds the release library and two C lifecycle drivers (dlopen like an importer):
-# scripts/leakcheck.c (FMI 2.0, GUID from modelDescription/modelDescription.xml) and
-# scripts/leakcheck3.c (FMI 3.0 Co-Simulation, instantiationToken from
-# modelDescription/fmi3/modelDescription.xml), and runs each under valgrind memcheck: any leak
-# or invalid access fails. Both run FlexSpacecraft's cycles too (its descriptions' GUID and
+# scripts/leakcheck.c (FMI 2.0, GUID from modelDescription/flexplate/fmi2/modelDescription.xml)
+# and scripts/leakcheck3.c (FMI 3.0 Co-Simulation, instantiationToken from
+# modelDescription/flexplate/fmi3/modelDescription.xml), and runs each under valgrind memcheck:
+# any leak or invalid access fails. Both run FlexSpacecraft's cycles too (its descriptions' GUID and
 # instantiationToken). Not part of scripts/test.sh (CI): valgrind takes minutes.
 #   scripts/leakcheck.sh [cycles]    (default 3)
 set -euo pipefail
@@ -17,13 +17,13 @@ so="$target/release/libflexplate.so"
 status=0
 for v in 2 3 2-spacecraft 3-spacecraft; do
   if [ "$v" = 2 ]; then
-    driver=leakcheck; md=modelDescription/modelDescription.xml
+    driver=leakcheck; md=modelDescription/flexplate/fmi2/modelDescription.xml
   elif [ "$v" = 2-spacecraft ]; then
-    driver=leakcheck; md=modelDescription/flexspacecraft/modelDescription.xml
+    driver=leakcheck; md=modelDescription/flexspacecraft/fmi2/modelDescription.xml
   elif [ "$v" = 3-spacecraft ]; then
     driver=leakcheck3; md=modelDescription/flexspacecraft/fmi3/modelDescription.xml
   else
-    driver=leakcheck3; md=modelDescription/fmi3/modelDescription.xml
+    driver=leakcheck3; md=modelDescription/flexplate/fmi3/modelDescription.xml
   fi
   gcc -std=c11 -D_GNU_SOURCE -O1 -g -Wall -Wextra -Werror -o "$out/$driver" "scripts/$driver.c" -ldl -lm
   # A plain run first: a failed expectation shows without valgrind's noise.

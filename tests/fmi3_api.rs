@@ -333,7 +333,7 @@ fn serialized_state_continues_in_a_fresh_instance_and_in_the_fmi2_api() {
 fn variable_dependencies_match_the_model_structure() {
     let xml = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/fmi3/modelDescription.xml"
+        "/modelDescription/flexplate/fmi3/modelDescription.xml"
     ))
     .unwrap();
     // <Output valueReference="v" dependencies="..."/> and the same for <InitialUnknown>.

@@ -1,5 +1,6 @@
-//! The committed model descriptions (FMI 2.0 `modelDescription/modelDescription.xml`, FMI 3.0
-//! `modelDescription/fmi3/modelDescription.xml`) agree with the variable table and the runtime.
+//! The committed model descriptions (FMI 2.0 and 3.0,
+//! `modelDescription/<model>/{fmi2,fmi3}/modelDescription.xml`) agree with the variable table
+//! and the runtime.
 
 use flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
 use flexplate::slave::log::{Category, LOG_ALL};
@@ -62,12 +63,12 @@ fn element(e: &BytesStart) -> Element {
 
 /// The FMI 2.0 description.
 fn parse() -> Element {
-    parse_file("modelDescription/modelDescription.xml")
+    parse_file("modelDescription/flexplate/fmi2/modelDescription.xml")
 }
 
 /// The FMI 3.0 description.
 fn parse3() -> Element {
-    parse_file("modelDescription/fmi3/modelDescription.xml")
+    parse_file("modelDescription/flexplate/fmi3/modelDescription.xml")
 }
 
 /// The root element of the committed file at `path` (relative to the crate).
@@ -598,7 +599,7 @@ fn fmi2_has_no_array_and_no_structural_parameter() {
     }
     let xml = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/modelDescription.xml"
+        "/modelDescription/flexplate/fmi2/modelDescription.xml"
     ))
     .unwrap();
     assert!(!xml.contains("deflection_u3"));
@@ -647,7 +648,7 @@ const SPACECRAFT_FIXED_AT_START: [&str; 10] = [
 
 #[test]
 fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
-    let md = parse_file("modelDescription/flexspacecraft/modelDescription.xml");
+    let md = parse_file("modelDescription/flexspacecraft/fmi2/modelDescription.xml");
     assert_eq!(md.attr("fmiVersion"), Some("2.0"));
     assert_eq!(md.attr("modelName"), Some("FlexSpacecraft"));
     assert_eq!(md.attr("guid"), Some(SPACECRAFT_GUID));

@@ -1,5 +1,5 @@
 // THE variable table of the FlexPlate FMU (the types: `types.rs`). Data only: build.rs
-// `include!`s this file to render modelDescription/modelDescription.xml and its FMI 3 sibling.
+// `include!`s this file to render modelDescription/flexplate/{fmi2,fmi3}/modelDescription.xml.
 // FlexSpacecraft's table (`flexspacecraft.rs`) takes the plate parameters from here.
 
 use super::Causality::{Input, Output, Parameter};

@@ -1,7 +1,7 @@
 // THE variable table of the FlexSpacecraft FMU (SPEC §6; the types: `types.rs`): a free hub
 // driven by external loads, carrying n_plates of FlexPlate's plates. Data only: build.rs
-// `include!`s this file to render modelDescription/flexspacecraft/modelDescription.xml and its
-// FMI 3 sibling. The plate parameters are FlexPlate's rows (names, defaults, ranges).
+// `include!`s this file to render modelDescription/flexspacecraft/{fmi2,fmi3}/
+// modelDescription.xml. The plate parameters are FlexPlate's rows (names, defaults, ranges).
 
 use super::Causality::{Input, Output, Parameter};
 use super::flexplate::PLATE_PARAMETERS;

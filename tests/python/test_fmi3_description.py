@@ -1,7 +1,7 @@
 """The FMI 3.0 model description through fmpy's reader and validator: the array output
 deflection_u3 and the structural parameters n_elements_length/width that size it. Checked on
 the packaged FMU (target/fmu/FlexPlate-fmi3.fmu) and on the committed
-modelDescription/fmi3/modelDescription.xml, which the FMU must carry unchanged."""
+modelDescription/flexplate/fmi3/modelDescription.xml, which the FMU must carry unchanged."""
 
 import os
 import zipfile
@@ -13,7 +13,7 @@ from fmpy.validation import validate_fmu
 
 from conftest import FMU3, ROOT
 
-XML_DIR = os.path.join(ROOT, "modelDescription", "fmi3")
+XML_DIR = os.path.join(ROOT, "modelDescription", "flexplate", "fmi3")
 XML = os.path.join(XML_DIR, "modelDescription.xml")
 
 
@@ -116,7 +116,7 @@ def test_deflection_u3_in_the_model_structure(md3):
 
 
 def test_fmi2_description_has_no_array():
-    md2 = read_model_description(os.path.join(ROOT, "modelDescription", "modelDescription.xml"))
+    md2 = read_model_description(os.path.join(ROOT, "modelDescription", "flexplate", "fmi2", "modelDescription.xml"))
     v = by_name(md2)
     assert "deflection_u3" not in v
     assert v["n_elements_length"].type == "Integer"
