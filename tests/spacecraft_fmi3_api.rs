@@ -162,6 +162,39 @@ fn states_restore_into_a_fresh_instance_reset_and_interleaving_replay_bit_for_bi
 }
 
 #[test]
+fn a_state_with_a_bad_plate_and_a_valid_checksum_is_refused_and_the_instance_stays_usable() {
+    let a = spacecraft(&[("omega_start_3", 0.3)]);
+    run(&a, 0.0, 4, 2.0);
+    let bytes = a.serialize(a.get_state());
+    let expected = run(&a, 0.04, 4, -1.0);
+    // The instance that saved it (the same parameters) and a fresh one (which rebuilds).
+    let b = Fmu3::spacecraft();
+    for (what, bad) in capi::bad_spacecraft_states(&bytes) {
+        for f in [&a, &b] {
+            let (status, s) = f.deserialize(&bad);
+            let status = if status == OK {
+                unsafe { fmi3SetFMUState(f.c, s) }
+            } else {
+                status
+            };
+            assert_eq!(status, ERROR, "{what}: {:?}", f.messages());
+            let msg = f.last_message();
+            assert!(
+                (msg.starts_with("fmi3SetFMUState: ")
+                    || msg.starts_with("fmi3DeserializeFMUState: "))
+                    && msg.contains("unusable FMU state"),
+                "{what}: {msg}"
+            );
+            // Usable: the good state restores and replays bit for bit.
+            let (status, good) = f.deserialize(&bytes);
+            assert_eq!(status, OK, "{what}: {:?}", f.messages());
+            assert_eq!(unsafe { fmi3SetFMUState(f.c, good) }, OK, "{what}");
+            assert_eq!(run(f, 0.04, 4, -1.0), expected, "{what}");
+        }
+    }
+}
+
+#[test]
 fn fmi3_runs_the_fmi2_run_bit_for_bit() {
     let f3 = spacecraft(&[("hub_inertia_23", 0.1)]);
     let got = run(&f3, 0.0, 5, 2.5);

@@ -178,6 +178,40 @@ fn fmu_states_restore_into_a_fresh_instance_and_replay_bit_for_bit() {
 }
 
 #[test]
+fn a_state_with_a_bad_plate_and_a_valid_checksum_is_refused_and_the_instance_stays_usable() {
+    let reals = [("omega_start_3", 0.5)];
+    let a = spacecraft(&reals, SMALL, &[]);
+    run(&a, 0.0, 5, 3.0);
+    let good = a.get_state();
+    let bytes = a.serialize(good);
+    let expected = bits(&run(&a, 0.05, 4, -2.0));
+    // The instance that saved it (the same parameters) and a fresh one (which rebuilds).
+    let b = Fmu::spacecraft(false);
+    for (what, bad) in capi::bad_spacecraft_states(&bytes) {
+        for f in [&a, &b] {
+            let (status, s) = f.deserialize(&bad);
+            let status = if status == OK { f.set_state(s) } else { status };
+            assert_eq!(status, ERROR, "{what}: {:?}", f.messages());
+            let msg = f.last_message();
+            assert!(
+                (msg.starts_with("fmi2SetFMUstate: ")
+                    || msg.starts_with("fmi2DeSerializeFMUstate: "))
+                    && msg.contains("unusable FMU state"),
+                "{what}: {msg}"
+            );
+            // Usable: the good state restores and replays bit for bit.
+            assert_eq!(
+                f.set_state(f.deserialize(&bytes).1),
+                OK,
+                "{what}: {:?}",
+                f.messages()
+            );
+            assert_eq!(bits(&run(f, 0.05, 4, -2.0)), expected, "{what}");
+        }
+    }
+}
+
+#[test]
 fn reset_replays_a_fresh_instance() {
     let f = spacecraft(&[], SMALL, &[]);
     let first = run(&f, 0.0, 6, 4.0);

@@ -328,3 +328,39 @@ impl Drop for Fmu {
         unsafe { fmi2FreeInstance(self.c) };
     }
 }
+
+/// Serialized FlexSpacecraft states that a restore must refuse, each named: `bytes` (a state
+/// saved while stepping) with a NaN in a plate's state or an unusable factorization reference,
+/// serialized again as the FMU serializes (so the checksum is valid: only the restore's own
+/// checks of the plates' states can refuse them).
+pub fn bad_spacecraft_states(bytes: &[u8]) -> Vec<(&'static str, Vec<u8>)> {
+    use flexplate::slave::state::blob;
+    use flexplate::spacecraft::{Spacecraft, SpacecraftSnapshot};
+    let edits: [(&str, fn(&mut SpacecraftSnapshot)); 4] = [
+        ("a NaN displacement of plate 1", |s| {
+            s.plates[0].0.d[3] = f64::NAN
+        }),
+        ("a NaN velocity of plate 2", |s| {
+            s.plates[1].0.v[0] = f64::NAN
+        }),
+        ("a negative factorization step of plate 1", |s| {
+            s.plates[0].1.reference.as_mut().expect("factored").h = -0.01
+        }),
+        ("a NaN factorization step of plate 2", |s| {
+            s.plates[1].1.reference.as_mut().expect("factored").h = f64::NAN
+        }),
+    ];
+    edits
+        .into_iter()
+        .map(|(what, edit)| {
+            let mut state = blob::decode_as::<Spacecraft>(bytes).expect("a FlexSpacecraft state");
+            edit(state.model_mut().expect("saved while stepping"));
+            let edited = blob::encode(&state).expect("serializes");
+            // The edit is in the blob and the blob is well formed: the decoder accepts it.
+            let decoded = blob::decode_as::<Spacecraft>(&edited).expect("a valid checksum");
+            assert_ne!(edited, bytes, "{what}");
+            assert!(decoded.model().is_some(), "{what}");
+            (what, edited)
+        })
+        .collect()
+}
