@@ -336,7 +336,8 @@ impl Drop for Fmu {
 pub fn bad_spacecraft_states(bytes: &[u8]) -> Vec<(&'static str, Vec<u8>)> {
     use flexplate::slave::state::blob;
     use flexplate::spacecraft::{Spacecraft, SpacecraftSnapshot};
-    let edits: [(&str, fn(&mut SpacecraftSnapshot)); 4] = [
+    type Edit = fn(&mut SpacecraftSnapshot);
+    let edits: [(&str, Edit); 4] = [
         ("a NaN displacement of plate 1", |s| {
             s.plates[0].0.d[3] = f64::NAN
         }),
