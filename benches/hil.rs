@@ -15,7 +15,8 @@ mod capi;
 use capi::{Fmu, OK, WARNING, vr};
 use flexplate::HubMotion;
 use flexplate::fmi2::ffi::*;
-use flexplate::variables::{Causality, VARIABLES};
+use flexplate::variables::Causality;
+use flexplate::variables::flexplate::VARIABLES;
 use std::time::Instant;
 
 /// The HIL rig's step; the full model is also timed at the paper's 10 ms.
@@ -127,7 +128,8 @@ fn main() {
     if std::env::args().any(|a| a == "--list") {
         return; // cargo bench's discovery
     }
-    let default_modes = VARIABLES[flexplate::variables::index_of("n_modes").unwrap()].start as i32;
+    let default_modes =
+        VARIABLES[flexplate::variables::flexplate::index_of("n_modes").unwrap()].start as i32;
     let args: Vec<String> = std::env::args().collect();
     if let Some(k) = args.iter().position(|a| a == "--profile") {
         // Reduced runs only, for callgrind.

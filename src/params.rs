@@ -1,7 +1,7 @@
 //! Model parameters, their defaults (the start values of the variable table) and validation.
 
 use crate::error::{Error, Result};
-use crate::variables::{VARIABLES, index_of};
+use crate::variables::flexplate::{VARIABLES, index_of};
 use serde::{Deserialize, Serialize};
 
 /// How the deformation is discretized.

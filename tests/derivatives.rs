@@ -12,7 +12,8 @@ mod capi;
 
 use capi::*;
 use flexplate::fmi2::ffi::*;
-use flexplate::variables::{Causality, VARIABLES};
+use flexplate::variables::Causality;
+use flexplate::variables::flexplate::VARIABLES;
 use std::ffi::c_int;
 use std::ptr::{null, null_mut};
 

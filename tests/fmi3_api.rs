@@ -7,7 +7,7 @@ use capi3::*;
 
 use flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
 use flexplate::fmi3::ffi::*;
-use flexplate::variables::VARIABLES;
+use flexplate::variables::flexplate::VARIABLES;
 use std::ffi::{CStr, c_int};
 use std::ptr::{null, null_mut};
 
@@ -360,7 +360,7 @@ fn variable_dependencies_match_the_model_structure() {
         .iter()
         .filter(|v| v.causality == flexplate::variables::Causality::Output)
         .count()
-        + flexplate::variables::ARRAYS.len();
+        + flexplate::variables::flexplate::ARRAYS.len();
     assert_eq!((outputs.len(), initial.len()), (n_outputs, n_outputs));
     let f = Fmu3::new();
     let query = |vr: u32| -> Vec<u32> {
@@ -469,7 +469,7 @@ fn deflection_u3_follows_the_mesh_configured() {
     for k in 0..50 {
         assert!(f.step(k as f64 * 0.01, 0.01).0 <= WARNING);
     }
-    let array = flexplate::variables::array_value_reference(0);
+    let array = flexplate::variables::flexplate::array_value_reference(0);
     let n = 4 * nx * ny;
     // The array between two scalars, one call.
     let vrs = [vr("tip_u3_corner_pos"), array, vr("tip_u3_corner_neg")];

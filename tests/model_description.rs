@@ -4,10 +4,10 @@
 
 use flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
 use flexplate::slave::log::{Category, LOG_ALL};
-use flexplate::variables::{
-    ARRAYS, Causality, Dimension, VARIABLES, VarType, array_value_reference, index_of,
-    is_structural,
+use flexplate::variables::flexplate::{
+    ARRAYS, VARIABLES, array_value_reference, index_of, is_structural,
 };
+use flexplate::variables::{Causality, Dimension, VarType};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
 use std::collections::BTreeSet;

@@ -134,8 +134,8 @@ const TABLE_HEADER: &str = "| n_modes | DOFs | Ω = 10 tip, moment | Ω = 20 tip
 
 #[test]
 fn the_default_n_modes_meets_the_accuracy_bounds() {
-    let default = flexplate::variables::VARIABLES
-        [flexplate::variables::index_of("n_modes").unwrap()]
+    let default = flexplate::variables::flexplate::VARIABLES
+        [flexplate::variables::flexplate::index_of("n_modes").unwrap()]
     .start as i32;
     let a = accuracy(default);
     println!("{TABLE_HEADER}");

@@ -12,15 +12,14 @@
 //!   of the step and stays in StepMode, so the importer can retry with a smaller step (FMI 3
 //!   has no StepFailed). A caught panic is fmi3Fatal; then only fmi3FreeInstance is accepted.
 //! - Types: Float64 (the table's Real), Int32 (Integer), Boolean, Enumeration through
-//!   fmi3Get/SetInt64 (FMI 3.0 §2.2.6.2), and UInt64 for the structural parameters
-//!   (n_elements_length, n_elements_width: they size the array output); every other type has
-//!   no variable, so any value reference is refused with a message and (NULL, 0) is fine.
+//!   fmi3Get/SetInt64 (FMI 3.0 §2.2.6.2), and UInt64 for the structural parameters (those
+//!   that size an array output, `ModelTable::is_structural`); every other type has no
+//!   variable, so any value reference is refused with a message and (NULL, 0) is fine.
 //!   `time` (the independent variable, value reference [`capabilities::TIME_VALUE_REFERENCE`])
 //!   reads as the instance's time and cannot be set.
-//! - Arrays (`variables::ARRAYS`, value references after the table's rows): `deflection_u3`
-//!   [n_elements_length][n_elements_width][4], u3 at the corners of every element
-//!   (`Plate::corner_deflections_into`), row-major. nValues must be the sum of one per scalar
-//!   and the product of the dimensions per array. Configuration Mode (from Instantiated)
+//! - Arrays (a table's `arrays`, value references after its rows; FlexPlate's `deflection_u3`,
+//!   u3 at the corners of every element): row-major. nValues must be the sum of one per
+//!   scalar and the product of the dimensions per array. Configuration Mode (from Instantiated)
 //!   takes the structural parameters; so does Instantiated, for importers that set all start
 //!   values there ([`Instance::settable`]).
 //! - Messages go through the slave's logger: warnings, errors and fatal errors always (as the
@@ -468,8 +467,8 @@ impl Instance {
         Ok(Outcome::Ok)
     }
 
-    /// fmi3ExitConfigurationMode: back to Instantiated; the plate and the arrays take the new
-    /// sizes when the plate is built (initialization).
+    /// fmi3ExitConfigurationMode: back to Instantiated; the model and the arrays take the new
+    /// sizes when the model is built (initialization).
     pub fn exit_configuration_mode(&mut self) -> CallResult {
         self.phase = Phase::Instantiated;
         Ok(Outcome::Ok)
@@ -559,7 +558,7 @@ impl Instance {
     /// there and in Instantiated (FMI 3.0 §2.3.4: they size arrays, so not once initialization
     /// has begun). Instantiated also takes them because importers set every start value
     /// right after instantiation (fmpy 0.3's simulate_fmu does, and never enters
-    /// Configuration Mode); the arrays are resized when the plate is built.
+    /// Configuration Mode); the arrays are resized when the model is built.
     fn settable(&self, vars: &[Var]) -> CallResult<()> {
         let t = self.slave.table();
         for var in vars {
@@ -618,7 +617,7 @@ impl Instance {
     }
 
     /// A value beyond the table's bounds is refused here (it would not fit the parameter's
-    /// integer); within them the plate's validation at fmi3ExitInitializationMode applies.
+    /// integer); within them the model's validation at fmi3ExitInitializationMode applies.
     pub fn set_uint64(&mut self, vrs: &[u32], values: &[u64]) -> CallResult {
         check_counts(vrs.len(), values.len())?;
         let vars = typed(self.slave.table(), vrs, Type::UInt64)?;

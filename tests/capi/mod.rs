@@ -6,7 +6,8 @@
 
 use flexplate::fmi2::FMI2_CO_SIMULATION;
 use flexplate::fmi2::ffi::*;
-use flexplate::variables::{Causality, ModelTable, flexplate as plate, flexspacecraft, index_of};
+use flexplate::variables::flexplate::{self as plate, index_of};
+use flexplate::variables::{Causality, ModelTable, flexspacecraft};
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;

@@ -5,7 +5,8 @@
 use flexplate::fmi3::ffi::*;
 use flexplate::slave::flexplate::IDENTITY as PLATE;
 use flexplate::slave::flexspacecraft::IDENTITY as SPACECRAFT;
-use flexplate::variables::{ModelTable, flexplate as plate, flexspacecraft, index_of};
+use flexplate::variables::flexplate::{self as plate, index_of};
+use flexplate::variables::{ModelTable, flexspacecraft};
 use std::ffi::{CStr, CString, c_int, c_void};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
