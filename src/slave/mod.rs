@@ -45,12 +45,12 @@
 pub mod registry;
 
 pub mod access;
-pub mod any;
-pub mod fault;
+mod any;
+mod fault;
 pub mod flexplate;
 pub mod flexspacecraft;
-pub mod fmu_states;
-pub mod lifecycle;
+mod fmu_states;
+mod lifecycle;
 pub mod log;
 pub mod models;
 pub mod state;
