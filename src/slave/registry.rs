@@ -1,4 +1,4 @@
-//! The models this library exports, listed once (the [`registry!`] line at the end): the
+//! The models this library exports, listed once (the `registry!` line at the end): the
 //! slave of any of them ([`AnySlave`]), and how an ABI layer finds the model an importer names
 //! by its GUID (FMI 2) or instantiation token (FMI 3), or words the refusal of an unknown one.
 //! The ABI layers ask only this module, so they name no model.
@@ -6,7 +6,8 @@
 //! A model's identity is a fact of the model, kept by its adapter ([`Model::IDENTITY`]), as
 //! each of the Reference-FMUs keeps its own in its `config.h`. Adding a model takes its
 //! variable table (`variables/`), its adapter (a [`Model`] impl in `slave/`) and one line in
-//! the list.
+//! the list; outside the code, build.rs's `MODELS` renders its descriptions (and passes its
+//! GUID and token to the adapter) and packaging/build_fmu.sh's `models` packages it.
 
 use super::Names;
 use super::lifecycle::Slave;
