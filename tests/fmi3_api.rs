@@ -5,12 +5,13 @@ mod capi;
 mod capi3;
 use capi3::*;
 
-use flexplate::fmi3::INSTANTIATION_TOKEN;
 use flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
 use flexplate::fmi3::ffi::*;
-use flexplate::variables::VARIABLES;
+use flexplate::variables::flexplate::VARIABLES;
 use std::ffi::{CStr, c_int};
 use std::ptr::{null, null_mut};
+
+const INSTANTIATION_TOKEN: &str = flexplate::slave::flexplate::IDENTITY.instantiation_token;
 
 const OUTPUTS: [&str; 5] = [
     "tip_u3",
@@ -332,7 +333,7 @@ fn serialized_state_continues_in_a_fresh_instance_and_in_the_fmi2_api() {
 fn variable_dependencies_match_the_model_structure() {
     let xml = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/fmi3/modelDescription.xml"
+        "/modelDescription/flexplate/fmi3/modelDescription.xml"
     ))
     .unwrap();
     // <Output valueReference="v" dependencies="..."/> and the same for <InitialUnknown>.
@@ -359,7 +360,7 @@ fn variable_dependencies_match_the_model_structure() {
         .iter()
         .filter(|v| v.causality == flexplate::variables::Causality::Output)
         .count()
-        + flexplate::variables::ARRAYS.len();
+        + flexplate::variables::flexplate::ARRAYS.len();
     assert_eq!((outputs.len(), initial.len()), (n_outputs, n_outputs));
     let f = Fmu3::new();
     let query = |vr: u32| -> Vec<u32> {
@@ -468,7 +469,7 @@ fn deflection_u3_follows_the_mesh_configured() {
     for k in 0..50 {
         assert!(f.step(k as f64 * 0.01, 0.01).0 <= WARNING);
     }
-    let array = flexplate::variables::array_value_reference(0);
+    let array = flexplate::variables::flexplate::array_value_reference(0);
     let n = 4 * nx * ny;
     // The array between two scalars, one call.
     let vrs = [vr("tip_u3_corner_pos"), array, vr("tip_u3_corner_neg")];

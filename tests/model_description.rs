@@ -1,16 +1,19 @@
-//! The committed model descriptions (FMI 2.0 `modelDescription/modelDescription.xml`, FMI 3.0
-//! `modelDescription/fmi3/modelDescription.xml`) agree with the variable table and the runtime.
+//! The committed model descriptions (FMI 2.0 and 3.0,
+//! `modelDescription/<model>/{fmi2,fmi3}/modelDescription.xml`) agree with the variable table
+//! and the runtime.
 
-use flexplate::fmi2::{GUID, MODEL_IDENTIFIER};
 use flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
 use flexplate::slave::log::{Category, LOG_ALL};
-use flexplate::variables::{
-    ARRAYS, Causality, Dimension, VARIABLES, VarType, array_value_reference, index_of,
-    is_structural,
+use flexplate::variables::flexplate::{
+    ARRAYS, VARIABLES, array_value_reference, index_of, is_structural,
 };
+use flexplate::variables::{Causality, Dimension, VarType};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
 use std::collections::BTreeSet;
+
+const GUID: &str = flexplate::slave::flexplate::IDENTITY.guid;
+const MODEL_IDENTIFIER: &str = flexplate::slave::flexplate::IDENTITY.model_identifier;
 
 #[derive(Debug, Default)]
 struct Element {
@@ -60,12 +63,12 @@ fn element(e: &BytesStart) -> Element {
 
 /// The FMI 2.0 description.
 fn parse() -> Element {
-    parse_file("modelDescription/modelDescription.xml")
+    parse_file("modelDescription/flexplate/fmi2/modelDescription.xml")
 }
 
 /// The FMI 3.0 description.
 fn parse3() -> Element {
-    parse_file("modelDescription/fmi3/modelDescription.xml")
+    parse_file("modelDescription/flexplate/fmi3/modelDescription.xml")
 }
 
 /// The root element of the committed file at `path` (relative to the crate).
@@ -596,7 +599,7 @@ fn fmi2_has_no_array_and_no_structural_parameter() {
     }
     let xml = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/modelDescription.xml"
+        "/modelDescription/flexplate/fmi2/modelDescription.xml"
     ))
     .unwrap();
     assert!(!xml.contains("deflection_u3"));
@@ -606,8 +609,9 @@ fn fmi2_has_no_array_and_no_structural_parameter() {
 
 // ---- FlexSpacecraft ------------------------------------------------------------------------
 
-use flexplate::fmi2::SPACECRAFT_GUID;
-use flexplate::fmi3::SPACECRAFT_INSTANTIATION_TOKEN;
+const SPACECRAFT_GUID: &str = flexplate::slave::flexspacecraft::IDENTITY.guid;
+const SPACECRAFT_INSTANTIATION_TOKEN: &str =
+    flexplate::slave::flexspacecraft::IDENTITY.instantiation_token;
 use flexplate::variables::{flexplate as plate_table, flexspacecraft};
 
 /// SPEC §6's feedthrough, typed here independently of the table: the accelerations and the
@@ -644,7 +648,7 @@ const SPACECRAFT_FIXED_AT_START: [&str; 10] = [
 
 #[test]
 fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
-    let md = parse_file("modelDescription/flexspacecraft/modelDescription.xml");
+    let md = parse_file("modelDescription/flexspacecraft/fmi2/modelDescription.xml");
     assert_eq!(md.attr("fmiVersion"), Some("2.0"));
     assert_eq!(md.attr("modelName"), Some("FlexSpacecraft"));
     assert_eq!(md.attr("guid"), Some(SPACECRAFT_GUID));
