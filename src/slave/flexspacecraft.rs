@@ -57,10 +57,8 @@ pub enum Output {
     TotalEnergy,
 }
 
-/// The inputs: torque, then force ([`loads_of`] order).
-pub const INPUT_NAMES: [&str; 6] = [
-    "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3",
-];
+/// The inputs: torque, then force ([`ExternalLoads::from_array`] order).
+pub const INPUT_NAMES: [&str; 6] = ExternalLoads::NAMES;
 
 const HUB_PARAMETERS: [(&str, Param); 11] = [
     ("hub_mass", Param::HubMass),
@@ -144,20 +142,6 @@ pub const SLOTS: [Slot; ROWS] = build_slots(VARIABLES, &INPUT_NAMES, &PARAMETERS
 
 /// The start values of the inputs, in [`INPUT_NAMES`] order.
 pub const START_INPUTS: [f64; 6] = start_values(VARIABLES, &INPUT_NAMES);
-
-/// The inputs as loads: torque_1..3, force_1..3.
-pub fn loads_of(inputs: &[f64; 6]) -> ExternalLoads {
-    ExternalLoads {
-        torque: [inputs[0], inputs[1], inputs[2]],
-        force: [inputs[3], inputs[4], inputs[5]],
-    }
-}
-
-/// The loads as inputs (the inverse of [`loads_of`]).
-pub fn inputs_of(loads: &ExternalLoads) -> [f64; 6] {
-    let (t, f) = (loads.torque, loads.force);
-    [t[0], t[1], t[2], f[0], f[1], f[2]]
-}
 
 impl Model for Spacecraft {
     type Params = SpacecraftParams;
@@ -250,19 +234,19 @@ impl Model for Spacecraft {
     }
 
     fn start_at(&mut self, t0: f64, inputs: &[f64; 6]) -> Result<(), Error> {
-        Spacecraft::start_at(self, t0, loads_of(inputs))
+        Spacecraft::start_at(self, t0, ExternalLoads::from_array(inputs))
     }
 
     fn set_inputs(&mut self, inputs: &[f64; 6]) -> Result<(), Error> {
-        self.set_loads(loads_of(inputs))
+        self.set_loads(ExternalLoads::from_array(inputs))
     }
 
     fn set_rates(&mut self, rates: &[f64; 6]) -> Result<(), Error> {
-        Spacecraft::set_rates(self, loads_of(rates))
+        Spacecraft::set_rates(self, ExternalLoads::from_array(rates))
     }
 
     fn inputs(&self) -> [f64; 6] {
-        inputs_of(self.loads())
+        self.loads().as_array()
     }
 
     fn do_step(&mut self, h: f64) -> Result<(), Error> {
@@ -299,7 +283,7 @@ impl Model for Spacecraft {
     }
 
     fn snapshot_rates(snap: &SpacecraftSnapshot) -> [f64; 6] {
-        inputs_of(&snap.rates)
+        snap.rates.as_array()
     }
 
     fn fits(params: &SpacecraftParams, snap: &SpacecraftSnapshot) -> Result<(), String> {
@@ -368,7 +352,7 @@ mod tests {
             ..Default::default()
         };
         let mut sc = Spacecraft::try_new(&p).unwrap();
-        sc.set_loads(loads_of(&[0.1, 2.0, 0.0, 1.0, 0.0, 0.5]))
+        sc.set_loads(ExternalLoads::from_array(&[0.1, 2.0, 0.0, 1.0, 0.0, 0.5]))
             .unwrap();
         sc.do_step(0.05).unwrap();
         let all = sc.outputs();

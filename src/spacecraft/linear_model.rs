@@ -43,9 +43,7 @@ use crate::plate::system::Combination;
 use nalgebra::DMatrix;
 
 /// The inputs, in the order of u and of the columns of B and D.
-pub const INPUTS: [&str; 6] = [
-    "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3",
-];
+pub const INPUTS: [&str; 6] = ExternalLoads::NAMES;
 
 /// The hub's outputs, in the order of the first rows of C and D; `tip_u3_1..n` (one per
 /// plate) follow, then [`LOAD_OUTPUTS`].
@@ -350,13 +348,6 @@ fn derivative(f: impl Fn(f64) -> Vec<f64>, h: f64) -> Vec<f64> {
         .collect()
 }
 
-fn loads_of(u: &[f64; 6]) -> ExternalLoads {
-    ExternalLoads {
-        torque: [u[0], u[1], u[2]],
-        force: [u[3], u[4], u[5]],
-    }
-}
-
 impl SpacecraftLinearModel {
     /// The linear model of the spacecraft `params` about its steady spin `omega_start`
     /// (module docs).
@@ -418,7 +409,13 @@ impl SpacecraftLinearModel {
                 |s| {
                     let mut u = [0.0; 6];
                     u[k] = s;
-                    eq.evaluate(&z_s, &zd_s, &loads_of(&u), &base, Some(usize::MAX))
+                    eq.evaluate(
+                        &z_s,
+                        &zd_s,
+                        &ExternalLoads::from_array(&u),
+                        &base,
+                        Some(usize::MAX),
+                    )
                 },
                 INPUT_STEP * step_scale,
             );

@@ -65,6 +65,25 @@ pub struct ExternalLoads {
 }
 
 impl ExternalLoads {
+    /// The loads' names as FMU inputs, in the order of [`ExternalLoads::from_array`].
+    pub const NAMES: [&str; 6] = [
+        "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3",
+    ];
+
+    /// The loads of torque_1..3, force_1..3.
+    pub fn from_array(u: &[f64; 6]) -> Self {
+        ExternalLoads {
+            torque: [u[0], u[1], u[2]],
+            force: [u[3], u[4], u[5]],
+        }
+    }
+
+    /// torque_1..3, force_1..3 (the inverse of [`ExternalLoads::from_array`]).
+    pub fn as_array(&self) -> [f64; 6] {
+        let (t, f) = (self.torque, self.force);
+        [t[0], t[1], t[2], f[0], f[1], f[2]]
+    }
+
     fn advanced(&self, rate: &ExternalLoads, dt: f64) -> ExternalLoads {
         ExternalLoads {
             torque: std::array::from_fn(|i| self.torque[i] + rate.torque[i] * dt),
@@ -73,10 +92,10 @@ impl ExternalLoads {
     }
 
     pub fn validate(&self) -> Result<()> {
-        const NAMES: [&str; 6] = [
-            "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3",
-        ];
-        for (name, v) in NAMES.iter().zip(self.torque.iter().chain(&self.force)) {
+        for (name, v) in Self::NAMES
+            .iter()
+            .zip(self.torque.iter().chain(&self.force))
+        {
             if !v.is_finite() {
                 return Err(Error::InvalidInput { name, value: *v });
             }
