@@ -2,7 +2,18 @@
 # Builds the release library and packages, for every model of `models` below, target/fmu/NAME.fmu
 # (FMI 2.0) and target/fmu/NAME-fmi3.fmu (FMI 3.0) around the same stripped library, which
 # exports both APIs and every model (see packaging/packager).
-# Honours CARGO_TARGET_DIR. Usage: packaging/build_fmu.sh [--windows] [--aarch64]
+# Honours CARGO_TARGET_DIR. Usage: packaging/build_fmu.sh [--windows] [--aarch64] [--cross-check]
+#
+# Besides the binaries, modelDescription.xml and documentation/, every FMU carries what importers
+# and users look for: documentation/licenses/ (LICENSE-MIT, LICENSE-APACHE, NOTICE), an icon
+# (FMI 2 model.png, FMI 3 terminalsAndIcons/icon.png; packaging/icons.py draws them) and the
+# reference results of one characteristic run in the FMI-LS-REF layout
+# (extra/org.fmi-standard.fmi-ls-ref/, documentation/fmi-ls-ref.html). Those come from the FMU
+# itself: it is packaged once, run through fmpy by packaging/reference.py (in the venv of
+# scripts/venv.sh), and packaged again with the results; the library and the description do
+# not change between the two.
+# --cross-check also writes the FMI cross-check tree (rules v4.1) for every FMU to
+# target/fmu/cross-check/fmus/{2.0,3.0}/cs/{linux64,win64}/FlexPlate/VERSION/MODEL/.
 #
 # --windows also cross-compiles the library for x86_64-pc-windows-gnu in the Debian chroot of
 # packaging/cross.sh (set up on first use: about 8 min here, then cached under target/cross/)
@@ -23,12 +34,13 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 target="${CARGO_TARGET_DIR:-$root/target}"
 out="$target/fmu"
-windows=0 aarch64=0
+windows=0 aarch64=0 cross_check=0
 for arg in "$@"; do
     case "$arg" in
     --windows) windows=1 ;;
     --aarch64) aarch64=1 ;;
-    *) echo "usage: packaging/build_fmu.sh [--windows] [--aarch64]" >&2; exit 2 ;;
+    --cross-check) cross_check=1 ;;
+    *) echo "usage: packaging/build_fmu.sh [--windows] [--aarch64] [--cross-check]" >&2; exit 2 ;;
     esac
 done
 
@@ -77,17 +89,39 @@ if [ "$aarch64" = 1 ]; then
     fmi3_only+=(--library "$out/FlexPlate-aarch64.so")
 fi
 
+py="$(scripts/venv.sh | tail -n 1)"
+python3 packaging/icons.py "$out/icons"
+fmus=()
 for model in "${models[@]}"; do
     read -r name folder docs <<<"$model"
     for version in 2 3; do
+        # The files beside the binaries, staged at their paths inside the FMU.
+        stage="$out/stage/$name-fmi$version"
+        rm -rf "$stage"
+        mkdir -p "$stage/documentation/licenses"
+        cp LICENSE-MIT LICENSE-APACHE NOTICE "$stage/documentation/licenses/"
         if [ "$version" = 2 ]; then
             md="$folder/modelDescription.xml" fmu="$out/$name.fmu" extra=()
+            cp "$out/icons/$name.png" "$stage/model.png"
         else
             md="$folder/fmi3/modelDescription.xml" fmu="$out/$name-fmi3.fmu" extra=("${fmi3_only[@]}")
+            mkdir -p "$stage/terminalsAndIcons"
+            cp "$out/icons/$name.png" "$stage/terminalsAndIcons/icon.png"
         fi
-        "$target/release/flexplate-packager" "${libraries[@]}" "${extra[@]}" \
-            --model-description "$root/$md" \
-            --documentation "$root/$docs" \
-            --output "$fmu"
+        package() {
+            "$target/release/flexplate-packager" "${libraries[@]}" "${extra[@]}" \
+                --model-description "$root/$md" \
+                --documentation "$root/$docs" \
+                --extra "$stage" \
+                --output "$fmu"
+        }
+        package
+        "$py" packaging/reference.py stage "$fmu" "$stage"
+        package
+        fmus+=("$fmu")
     done
 done
+if [ "$cross_check" = 1 ]; then
+    rm -rf "$out/cross-check"
+    "$py" packaging/reference.py cross-check "$out/cross-check" "${fmus[@]}"
+fi

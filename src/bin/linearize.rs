@@ -16,12 +16,18 @@ use flexplate::linear_model::{Parts, to_json};
 use flexplate::{Params, Plate, cli};
 use std::process::ExitCode;
 
+const USAGE: &str = "usage: linearize [--omega W1 W2 W3] [--accel A1 A2 A3] [--out FILE.json] \
+[--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N] [--am-modes NL NW] \
+[--no-stiffening] [--rayleigh ALPHA BETA] [--length L] [--width W] [--thickness H] \
+[--youngs-modulus E] [--poisson-ratio NU] [--areal-density RHO] [--hub-radius R] \
+[--mount-position X Y Z] [--mount-angles YAW PITCH ROLL]";
+
 fn main() -> ExitCode {
     let mut omega = [0.0; 3];
     let mut accel = [0.0; 3];
     let mut out: Option<String> = None;
     let mut p = Params::default();
-    let parsed = cli::parse(std::env::args().skip(1), |option, args| {
+    let exit = cli::options("linearize", USAGE, |option, args| {
         match option {
             "--omega" => omega = args.three(option)?,
             "--accel" => accel = args.three(option)?,
@@ -34,9 +40,8 @@ fn main() -> ExitCode {
         }
         Ok(true)
     });
-    if let Err(e) = parsed {
-        eprintln!("linearize: {e}");
-        return ExitCode::from(1);
+    if let Some(code) = exit {
+        return code;
     }
     let result = Plate::try_new(&p).and_then(|plate| {
         let parts = Parts::of(&plate);

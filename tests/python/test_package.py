@@ -178,3 +178,45 @@ def test_fmi3_library_exports_every_function_of_the_header(fmu3_path):
     assert not missing, f"not exported: {missing}"
     extra = sorted(s for s in exports if s.startswith("fmi3") and s[4:] not in FMI3_ALL)
     assert not extra, f"fmi3 exports not in the header: {extra}"
+
+
+# ---- what importers look for besides the binaries (packaging/build_fmu.sh) -----------------
+
+ALL_FMUS = ["FlexPlate.fmu", "FlexPlate-fmi3.fmu", "FlexSpacecraft.fmu", "FlexSpacecraft-fmi3.fmu"]
+LICENSES = ["LICENSE-MIT", "LICENSE-APACHE", "NOTICE"]
+
+
+def png_size(data):
+    """(width, height) of a PNG, after checking its signature and header chunk."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR", "not a PNG"
+    return struct.unpack(">II", data[16:24])
+
+
+@pytest.mark.parametrize("name", ALL_FMUS)
+def test_every_fmu_carries_the_licenses_and_an_icon(fmu_path, name):
+    path = os.path.join(os.path.dirname(fmu_path), name)
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    with zipfile.ZipFile(path) as z:
+        for license_ in LICENSES:
+            with open(os.path.join(root, license_), "rb") as f:
+                assert z.read(f"documentation/licenses/{license_}") == f.read(), license_
+        # FMI 2: model.png at the root (fmpy's GUI shows it); FMI 3: terminalsAndIcons/icon.png.
+        icon = "terminalsAndIcons/icon.png" if "fmi3" in name else "model.png"
+        assert png_size(z.read(icon)) == (128, 128)
+
+
+@pytest.mark.parametrize("name", ALL_FMUS)
+def test_validate_fmu_is_clean_with_the_extra_files(fmu_path, name):
+    from fmpy.validation import validate_fmu
+    assert validate_fmu(os.path.join(os.path.dirname(fmu_path), name)) == []
+
+
+def test_the_icons_are_what_the_script_draws(fmu_path, tmp_path):
+    import subprocess
+    import sys
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    subprocess.run([sys.executable, os.path.join(root, "packaging", "icons.py"), str(tmp_path)],
+                   check=True)
+    for model in ["FlexPlate", "FlexSpacecraft"]:
+        with zipfile.ZipFile(os.path.join(os.path.dirname(fmu_path), f"{model}.fmu")) as z:
+            assert z.read("model.png") == (tmp_path / f"{model}.png").read_bytes()

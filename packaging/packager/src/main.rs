@@ -11,6 +11,10 @@
 //! documentation/index.html              (and any other file of the documentation folder)
 //! ```
 //!
+//! and every file under each `--extra` folder at its path relative to that folder: the icon
+//! (`model.png`, FMI 3 `terminalsAndIcons/icon.png`), `documentation/licenses/`, the reference
+//! results under `extra/` (packaging/build_fmu.sh stages them). A path given twice is an error.
+//!
 //! `--library` may be given once per platform; the platform is read from the binary's own
 //! header (ELF or PE, and its machine), never from its name, so a library cannot land in
 //! another platform's folder. Before writing, it checks that each library carries the GUID
@@ -18,7 +22,7 @@
 //! be packaged with a newer description.
 //!
 //! Usage: `flexplate-packager --library L [--library L2 ..] --model-description M
-//! --documentation D --output O`
+//! --documentation D [--extra DIR ..] --output O`
 
 use std::fs;
 use std::io::Write;
@@ -29,6 +33,7 @@ use zip::{CompressionMethod, DateTime, ZipWriter};
 
 struct Args {
     libraries: Vec<PathBuf>,
+    extras: Vec<PathBuf>,
     model_description: PathBuf,
     documentation: PathBuf,
     output: PathBuf,
@@ -36,6 +41,7 @@ struct Args {
 
 fn parse_args() -> Result<Args, String> {
     let mut libraries = Vec::new();
+    let mut extras = Vec::new();
     let mut model_description = None;
     let mut documentation = None;
     let mut output = None;
@@ -44,6 +50,10 @@ fn parse_args() -> Result<Args, String> {
         if flag == "--library" {
             let value = it.next().ok_or("--library needs a value")?;
             libraries.push(PathBuf::from(value));
+            continue;
+        }
+        if flag == "--extra" {
+            extras.push(PathBuf::from(it.next().ok_or("--extra needs a folder")?));
             continue;
         }
         let slot = match flag.as_str() {
@@ -62,6 +72,7 @@ fn parse_args() -> Result<Args, String> {
     }
     Ok(Args {
         libraries,
+        extras,
         model_description: need(model_description, "--model-description")?,
         documentation: need(documentation, "--documentation")?,
         output: need(output, "--output")?,
@@ -127,16 +138,22 @@ fn read(path: &Path) -> Result<Vec<u8>, String> {
     fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }
 
-/// Files under `dir`, as (path inside the FMU, bytes), sorted.
-fn documentation(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, String> {
+/// Files under `dir`, as (path inside the FMU: `prefix` and the path below `dir`, bytes),
+/// sorted.
+fn tree(dir: &Path, prefix: &str) -> Result<Vec<(String, Vec<u8>)>, String> {
     let mut files = Vec::new();
-    let mut stack = vec![(dir.to_path_buf(), String::from("documentation"))];
+    let mut stack = vec![(dir.to_path_buf(), String::from(prefix))];
     while let Some((path, name)) = stack.pop() {
         let entries =
             fs::read_dir(&path).map_err(|e| format!("cannot list {}: {e}", path.display()))?;
         for entry in entries {
             let entry = entry.map_err(|e| e.to_string())?;
-            let child = format!("{name}/{}", entry.file_name().to_string_lossy());
+            let file = entry.file_name().to_string_lossy().into_owned();
+            let child = if name.is_empty() {
+                file
+            } else {
+                format!("{name}/{file}")
+            };
             if entry.path().is_dir() {
                 stack.push((entry.path(), child));
             } else {
@@ -145,6 +162,11 @@ fn documentation(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, String> {
         }
     }
     files.sort();
+    Ok(files)
+}
+
+fn documentation(dir: &Path) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let files = tree(dir, "documentation")?;
     if !files.iter().any(|(n, _)| n == "documentation/index.html") {
         return Err(format!("{} has no index.html", dir.display()));
     }
@@ -193,6 +215,14 @@ fn package(args: &Args) -> Result<(), String> {
     }
     for (name, bytes) in documentation(&args.documentation)? {
         files.push((name, bytes, 0o644));
+    }
+    for dir in &args.extras {
+        for (name, bytes) in tree(dir, "")? {
+            if files.iter().any(|(n, _, _)| *n == name) {
+                return Err(format!("{name} is given twice (in {})", dir.display()));
+            }
+            files.push((name, bytes, 0o644));
+        }
     }
 
     if let Some(dir) = args.output.parent() {
