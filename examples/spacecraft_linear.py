@@ -9,7 +9,7 @@ the paper's plates as wings along ±a1 on FlexSpacecraft's default hub (50 kg, 5
   spin Ω = 3 rad/s about a3, present against traditional (dynamic_stiffening = false). a3 is
   the spacecraft's major axis (the wings lie in the a1-a2 plane), so the spin is a stable
   steady motion, the one a spin-stabilized spacecraft flies; the spin stiffens the wings'
-  bending (u3 is along the spin axis: the rotating cantilever of SPEC §4), which only the
+  bending (u3 is along the spin axis: the rotating cantilever of docs/VERIFICATION.md), which only the
   present model has, and turns the rigid body's 1/(J s) into the nutation pole pair
   s/(J (s² + ω_n²)). At Ω = 3 rad/s (Ω/ω_1 = 0.24) the first pair moves up by 3 %.
 - The poles against a time response: the FlexSpacecraft FMU (fmpy) at the same spin after a
@@ -205,8 +205,9 @@ def main(argv=None):
              "present": ("C0", "-", f"Ω = {SPIN:g} rad/s about a3, present"),
              "traditional": ("C3", "--", f"Ω = {SPIN:g} rad/s about a3, traditional")}
     for k, (col, ls, label) in style.items():
-        for a in ax[:2]:
-            a.loglog(w, np.abs(g[k]), color=col, ls=ls, label=label)
+        ax[0].loglog(w, np.abs(g[k]), color=col, ls=ls, label=label)
+        # Linear in ω: a log axis this narrow labels its minor ticks over each other.
+        ax[1].semilogy(w, np.abs(g[k]), color=col, ls=ls, label=label)
     j_total = 5.0 + 2 * 7.5 * 0.5 / 3.0
     ax[0].loglog(w, 1.0 / (j_total * w), ":", color="gray", label="rigid body 1/(J s), J = 7.5")
     ax[0].set(xlabel="ω [rad/s]", ylabel="|omega_2 / torque_2| [rad/s / N m]",
@@ -217,9 +218,15 @@ def main(argv=None):
     ax[0].legend(fontsize=8)
     ax[2].plot(t, 1e3 * (r[:, 3] - r[:, 4]), lw=0.6, label="tip_u3_1 − tip_u3_2 [mm]")
     ax[2].plot(t, 1e4 * r[:, 1], label="omega_1 [1e-4 rad/s]")
-    ax[2].set(xlabel="t [s]", title=f"FMU after a torque_2 pulse at Ω = {SPIN:g} rad/s\n"
-              f"nutation {nutation:.4f} (pole {checks['nutation (sine fit)'][1]:.4f}), "
-              f"bending {flap:.3f} (pole {checks['antisymmetric bending (spectral peak)'][1]:.3f}) rad/s")
+    ax[2].set(xlabel="t [s]", title=f"FMU after a torque_2 pulse at Ω = {SPIN:g} rad/s")
+    # The measured frequencies beside the poles, inside the panel (a title this long is cut).
+    ax[2].text(0.02, 0.98, f"nutation {nutation:.4f} rad/s (pole {checks['nutation (sine fit)'][1]:.4f})\n"
+               f"bending {flap:.3f} rad/s (pole "
+               f"{checks['antisymmetric bending (spectral peak)'][1]:.3f})",
+               transform=ax[2].transAxes, va="top", fontsize=8,
+               bbox=dict(facecolor="white", alpha=0.8, edgecolor="none"))
+    low, high = ax[2].get_ylim()
+    ax[2].set_ylim(low, high + 0.35 * (high - low))  # room for the text above the curves
     ax[2].legend(fontsize=8)
     ax[2].grid(True, alpha=0.3)
     fig.tight_layout()

@@ -126,3 +126,28 @@ def test_scripts_are_executable():
     for name in ["packaging/notice.py", "packaging/icons.py", "packaging/reference.py",
                  "scripts/test.sh", "packaging/build_fmu.sh"]:
         assert os.stat(os.path.join(ROOT, name)).st_mode & stat.S_IXUSR, name
+
+
+def test_the_mode_table_tells_symmetric_from_antisymmetric_and_fe_modes_keeps_the_poles(tmp_path):
+    """examples/modes.py on linearize_spacecraft at rest (4×2 wings): the lowest flexible mode
+    is the symmetric one, which torque_2 does not excite (force_3 does); the next is the
+    antisymmetric one torque_2 → omega_2 shows. fe_modes has the same lowest poles."""
+    sys.path.insert(0, os.path.join(ROOT, "examples"))
+    import json
+    import modes
+    tables = {}
+    for variant in ["fe", "fe_modes"]:
+        path = tmp_path / f"{variant}.json"
+        code, _, err = cargo_bin("linearize_spacecraft", "--omega", "0", "0", "0", "--mesh", "4",
+                                 "2", "--discretization", variant, "--out", str(path))
+        assert code == 0, err
+        with open(path) as f:
+            tables[variant] = modes.modes(json.load(f), 4)
+    first, second = tables["fe"][:2]
+    assert first["shape"] == "symmetric" and second["shape"] == "antisymmetric"
+    assert first["relative"]["torque_2->omega_2"] < 1e-6
+    assert first["relative"]["force_3->tip_u3_1"] == 1.0
+    assert second["relative"]["torque_2->omega_2"] == 1.0
+    for full, reduced in zip(tables["fe"], tables["fe_modes"]):
+        assert reduced["shape"] == full["shape"]
+        assert abs(reduced["frequency_rad_s"] / full["frequency_rad_s"] - 1) < 1e-6
