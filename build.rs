@@ -335,7 +335,7 @@ fn root_attributes(
         ("description", t.description.into()),
         ("author", "FlexPlate developers".into()),
         ("version", version.into()),
-        ("license", "MIT".into()),
+        ("license", "MIT OR Apache-2.0".into()),
         ("generationTool", "flexplate build.rs (quick-xml)".into()),
         ("variableNamingConvention", "flat".into()),
     ]

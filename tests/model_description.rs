@@ -112,7 +112,7 @@ fn header_and_capabilities() {
     assert_eq!(md.attr("modelName"), Some("FlexPlate"));
     assert_eq!(md.attr("guid"), Some(GUID));
     assert_eq!(md.attr("version"), Some(env!("CARGO_PKG_VERSION")));
-    assert_eq!(md.attr("license"), Some("MIT"));
+    assert_eq!(md.attr("license"), Some("MIT OR Apache-2.0"));
     assert_eq!(md.attr("variableNamingConvention"), Some("flat"));
     for key in ["author", "generationTool"] {
         assert!(md.attr(key).is_some_and(|v| !v.is_empty()), "{key}");

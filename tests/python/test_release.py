@@ -151,3 +151,25 @@ def test_the_mode_table_tells_symmetric_from_antisymmetric_and_fe_modes_keeps_th
     for full, reduced in zip(tables["fe"], tables["fe_modes"]):
         assert reduced["shape"] == full["shape"]
         assert abs(reduced["frequency_rad_s"] / full["frequency_rad_s"] - 1) < 1e-6
+
+
+def test_the_readme_snippets_run_and_print_what_they_say(fmu_path, spacecraft_fmu_path):
+    """The README's two fmpy programs, as a newcomer pastes them (from the repository root)."""
+    if os.path.dirname(fmu_path) != os.path.join(ROOT, "target", "fmu"):
+        pytest.skip("the snippets name target/fmu/ (CARGO_TARGET_DIR is elsewhere)")
+    with open(os.path.join(ROOT, "README.md"), encoding="utf-8") as f:
+        snippets = re.findall(r"```python\n(.*?)```", f.read(), re.DOTALL)
+    assert len(snippets) == 2
+    outputs = []
+    for code in snippets:
+        p = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                           text=True, timeout=300)
+        assert p.returncode == 0, p.stderr
+        outputs.append((p.stdout.split(), p.stdout + p.stderr))
+    # FlexPlate: the peak tip deflection of the paper's Ω = 20 spin-up, and its 5 % warning.
+    (plate, plate_log), (spacecraft, _) = outputs
+    assert abs(float(plate[-1]) - 0.0522) < 5e-4
+    assert "% of the length" in plate_log
+    # FlexSpacecraft: the slew reached its 10°, the wing's tip back near rest.
+    angle, tip = float(spacecraft[-2]), float(spacecraft[-1])
+    assert abs(angle - 10.0) < 1e-3 and abs(tip) < 1e-5
