@@ -5,7 +5,9 @@ wings (plate 1's generalized coordinates against plate 2's, each in its own fram
 two-wing spacecraft is symmetric under a half turn about a3, so each mode is one or the other),
 bending or torsion for FlexPlate (its two tip corners the same way or opposite).
 
-    python examples/modes.py FILE.json [--modes N] [--json OUT.json]
+    python examples/modes.py FILE.json [--modes N] [--json OUT.json] [--into]
+
+--into adds the table to FILE.json itself, as "modes" beside A, B, C, D.
 
 For a mode with eigenvalue λ, right eigenvector v and left eigenvector w (wᴴA = λwᴴ), the
 transfer function's partial fraction is G(s) = Σ R/(s − λ) + D with R = (C v)(wᴴ B)/(wᴴ v): the
@@ -91,6 +93,8 @@ def main():
     parser.add_argument("file", help="JSON of linearize or linearize_spacecraft")
     parser.add_argument("--modes", type=int, default=8, help="how many modes (lowest first)")
     parser.add_argument("--json", help="also write the table (absolute residues) here")
+    parser.add_argument("--into", action="store_true",
+                        help='add the table to FILE.json as "modes"')
     args = parser.parse_args()
     with open(args.file) as f:
         model = json.load(f)
@@ -100,6 +104,10 @@ def main():
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=1)
+    if args.into:
+        model["modes"] = rows
+        with open(args.file, "w") as f:
+            json.dump(model, f)
 
 
 if __name__ == "__main__":
