@@ -265,7 +265,32 @@ fn main() -> ExitCode {
 
 #[cfg(test)]
 mod tests {
-    use super::platform;
+    use super::{platform, tree};
+    use std::fs;
+
+    #[test]
+    fn a_tree_keeps_its_paths_below_the_prefix() {
+        let dir = std::env::temp_dir().join(format!("packager-tree-{}", std::process::id()));
+        fs::create_dir_all(dir.join("extra/ls")).unwrap();
+        fs::write(dir.join("model.png"), b"png").unwrap();
+        fs::write(dir.join("extra/ls/manifest.xml"), b"xml").unwrap();
+        let names = |prefix| -> Vec<String> {
+            tree(&dir, prefix)
+                .unwrap()
+                .into_iter()
+                .map(|(n, _)| n)
+                .collect()
+        };
+        assert_eq!(names(""), ["extra/ls/manifest.xml", "model.png"]);
+        assert_eq!(
+            names("documentation"),
+            [
+                "documentation/extra/ls/manifest.xml",
+                "documentation/model.png"
+            ]
+        );
+        fs::remove_dir_all(&dir).unwrap();
+    }
 
     fn elf(class: u8, machine: u16) -> Vec<u8> {
         let mut b = b"\x7fELF".to_vec();
