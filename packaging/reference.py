@@ -64,7 +64,8 @@ def torque_pulse(t, peak=2.0, width=0.5):
 EXPERIMENTS = {
     "FlexPlate": Experiment(
         name="spin-up",
-        description="the paper's spin-up about a2 to 10 rad/s in 5 s (default parameters)",
+        description="the paper's spin-up about a2 to 10 rad/s in 5 s, every parameter at its "
+                    "default",
         stop_time=5.0, step_size=0.01, inputs=spin_up,
         outputs=["tip_u3", "tip_u3_corner_pos", "tip_u3_corner_neg", "tip_position_1",
                  "tip_position_3", "root_force_1", "root_force_3", "root_moment_2",
@@ -191,13 +192,13 @@ def convention(model, e):
     """The paragraphs both the FMU's fmi-ls-ref.html and the cross-check README carry."""
     return [
         f"{model}: {e.description}, {e.stop_time:g} s in communication steps of "
-        f"{e.step_size * 1000:g} ms, every parameter at its default.",
+        f"{e.step_size * 1000:g} ms.",
         f"{model}_in.csv holds every input of the FMU at every communication point (linear "
         "interpolation between its rows gives the same values on that grid). The reference run "
         "set the inputs at each communication point t from the row of t, held them over the step "
         "(no input derivatives), called doStep(t, h) and read the outputs at t + h, and at 0 "
         "after initialization. An output that feeds through from the inputs therefore belongs at "
-        "t + h to the inputs of t, as with fmpy's simulate_fmu and the FMU Compliance Checker.",
+        "t + h to the inputs of t, as with fmpy's simulate_fmu.",
         f"{model}_ref.csv holds {len(e.outputs)} outputs: {', '.join(e.outputs)}. They are "
         "produced by the packaging (packaging/reference.py) from this FMU, through fmpy.",
         f"An importer that does the same should reproduce every output within {REL_TOL:g} of "
