@@ -1,6 +1,6 @@
 //! A small in-process harness over the FMU's C API, the importer's view, with a logger that
 //! records every message (and checks it comes as the argument of a "%s" format). Used by
-//! tests/fmi_api.rs (the API itself) and the reliability tests (concurrency, validity
+//! tests/fmi/fmi_api.rs (the API itself) and the reliability tests (concurrency, validity
 //! warnings) through `mod capi;`; not every test binary uses every helper.
 #![allow(dead_code)]
 

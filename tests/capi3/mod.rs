@@ -1,5 +1,5 @@
 //! A small in-process harness over the FMI 3.0 C API (the importer's view), with a logMessage
-//! callback that records every message. Used by tests/fmi3_api.rs.
+//! callback that records every message. Used by tests/fmi/fmi3_api.rs.
 #![allow(dead_code)]
 
 use flexplate::fmi3::ffi::*;

@@ -4,7 +4,7 @@ and FMU2Slave with logging off (fmpy's default). Each check is against an indepe
 - held steps (simulate_fmu, inputs held from t = 0, which fmpy applies at the start of each
   step): the root loads settle within 0.1 % on the rigid-plate quasi-static closed forms
   (root_force_1 = ρ W ω² L²/2 = 46.875 N for omega_2 = 5 rad/s; the a0 and domega_3 loads of
-  tests/masters.rs) by t = 0.4 s at 10 ms and 1 ms steps; the control: spectral_radius = 1 (the
+  tests/plate/masters.rs) by t = 0.4 s at 10 ms and 1 ms steps; the control: spectral_radius = 1 (the
   trapezoidal rule) never settles, so the check can fail;
 - jittered h: the paper's Ω = 20 spin-up with h = t_{k+1} - t_k (simulate_fmu's own loop, which
   it reproduces bit for bit) against h = 0.01 exactly: outputs agree to 1e-9 of their peak;

@@ -4,7 +4,7 @@
 //! general 3-axis motion with a translating hub. `cargo test --release --test reduced_order --
 //! --ignored --nocapture` prints the accuracy table of the README.
 
-mod common;
+use crate::common;
 
 use common::{root_loads, run, spin_up};
 use flexplate::{Discretization, HubMotion, Outputs, Params, Plate, plate::modal};

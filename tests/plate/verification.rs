@@ -2,7 +2,7 @@
 //! closed forms, SPEC §4 tables, limit cases, conservation laws and measured convergence rates.
 #![allow(clippy::needless_range_loop, clippy::type_complexity)]
 
-mod common;
+use crate::common;
 
 use common::*;
 use flexplate::plate::basis::Material;

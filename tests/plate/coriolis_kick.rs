@@ -7,7 +7,7 @@
 //! exactly in sum (its velocities sum to the displacement change at any step); it is itself
 //! checked against the impulse −c Δs of the static stretch on the bending modes.
 
-mod common;
+use crate::common;
 
 use flexplate::plate::system::Combination;
 use flexplate::{HubMotion, Params, Plate};

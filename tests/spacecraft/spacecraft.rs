@@ -3,7 +3,7 @@
 //! prescribed motion, stiff plates are a rigid body), FlexPlate driven by the recorded hub
 //! motion, and the traditional model's divergence under a spin-up past its first frequency.
 
-mod common;
+use crate::common;
 
 use flexplate::spacecraft::{ExternalLoads, Spacecraft, SpacecraftOutputs, SpacecraftParams};
 use flexplate::{Discretization, HubMotion, Params, Plate};

@@ -11,7 +11,7 @@
 //! Without one of the slave's invalidations the first comparison fails (tried for each: the
 //! stale values of the change's predecessor are read).
 
-mod capi;
+use crate::capi;
 
 use capi::{DISCARD, Fmu, OK};
 use flexplate::variables::{Causality, ModelTable};

@@ -5,7 +5,7 @@
 //! corresponding plate axis.
 #![allow(clippy::needless_range_loop)]
 
-mod capi;
+use crate::capi;
 
 use flexplate::{HubMotion, Outputs, Params, Plate, plate::modal};
 use nalgebra::{Matrix3, Rotation3, Vector3};

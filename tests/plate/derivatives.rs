@@ -8,7 +8,7 @@
 //! difference has no truncation error: what separates it from the exact derivative is
 //! round-off, about 1e-10 of a row's largest entry at the steps used here.
 
-mod capi;
+use crate::capi;
 
 use capi::*;
 use flexplate::fmi2::ffi::*;

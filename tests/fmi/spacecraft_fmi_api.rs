@@ -3,7 +3,7 @@
 //! that restore into a fresh instance and replay bit for bit, reset, interleaved instances,
 //! divergence and warnings.
 
-mod capi;
+use crate::capi;
 
 use capi::{DISCARD, ERROR, Fmu, NAME, OK, WARNING};
 use flexplate::fmi2::FMI2_CO_SIMULATION;

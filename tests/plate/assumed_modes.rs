@@ -106,7 +106,7 @@ fn spin_up_tip_deflection_agrees_with_the_finite_elements() {
 
 #[test]
 fn spin_about_a2_follows_the_first_order_beam_relation() {
-    // The finite elements' check of tests/verification.rs on the assumed modes: ν = 0, spin
+    // The finite elements' check of tests/plate/verification.rs on the assumed modes: ν = 0, spin
     // about a2 without the Coriolis coupling, first-order theory gives λ² = λ_flap(γ)² - γ²
     // (λ_flap: the rotating cantilever of SPEC §4's table), λ = ω sqrt(ρL⁴/D),
     // γ = Ω sqrt(ρL⁴/D). The traditional model (no Kd) instead gives λ² = λ₀² - γ² exactly

@@ -1,8 +1,8 @@
 //! The FMI 3.0 C API called in-process, the way an importer calls the shared library; and
 //! against the FMI 2.0 API of the same library (one core: the same numbers, bit for bit).
 
-mod capi;
-mod capi3;
+use crate::capi;
+use crate::capi3;
 use capi3::*;
 
 use flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;

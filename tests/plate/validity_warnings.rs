@@ -1,11 +1,11 @@
 //! Validity warnings through the C API: raised once per run, with the numbers, as
 //! logStatusWarning (fmi2Warning), never silently.
 
-mod capi;
+use crate::capi;
 use capi::*;
 
 /// SPEC §4's first frequency of the paper plate at rest, λ sqrt(D/(ρL⁴)) with λ = 3.4392
-/// (12.568 rad/s); the default 8×4 mesh is within 0.02 % of it (tests/verification.rs).
+/// (12.568 rad/s); the default 8×4 mesh is within 0.02 % of it (tests/plate/verification.rs).
 fn first_frequency_reference() -> f64 {
     let p = flexplate::Params::default();
     let d = p.youngs_modulus * p.thickness.powi(3) / (12.0 * (1.0 - p.poisson_ratio.powi(2)));

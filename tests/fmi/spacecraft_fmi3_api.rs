@@ -3,8 +3,8 @@
 //! instances, the variable dependencies are the feedthrough, derivatives are refused, and the
 //! FMI 3 run is the FMI 2 run bit for bit.
 
-mod capi;
-mod capi3;
+use crate::capi;
+use crate::capi3;
 
 use capi3::{DISCARD, ERROR, Fmu3, OK, WARNING};
 use flexplate::fmi3::ffi::*;

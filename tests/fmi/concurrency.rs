@@ -1,7 +1,7 @@
 //! 8 instances on 8 threads through the C API give bit-identical outputs to the same runs
 //! done one after another (each run with its own spin rate, mesh and step count).
 
-mod capi;
+use crate::capi;
 use capi::*;
 
 const OUTPUTS: [&str; 6] = [

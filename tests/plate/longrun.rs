@@ -3,7 +3,7 @@
 //! integral drift against round-off growth, and memory flat. About 45 s in release, far
 //! more in debug: #[ignore]d, run by scripts/longrun.sh (release, --nocapture for the numbers).
 
-mod common;
+use crate::common;
 
 use common::released_in_three_axis_spin;
 use flexplate::Params;

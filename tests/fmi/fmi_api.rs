@@ -1,6 +1,6 @@
 //! The FMU's C API called in-process, the way an importer calls the shared library.
 
-mod capi;
+use crate::capi;
 use capi::*;
 
 use flexplate::fmi2::ffi::*;

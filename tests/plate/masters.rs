@@ -8,7 +8,7 @@
 //! vanishes to first order, and otherwise the same plate brought to the same inputs by a
 //! smooth ramp, which excites nothing ("the run without the disturbance").
 
-mod common;
+use crate::common;
 
 use common::{rel, root_loads, run};
 use flexplate::{HubMotion, Params, Plate};

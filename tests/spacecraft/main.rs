@@ -1,0 +1,8 @@
+//! FlexSpacecraft's physics: invariants, limits, the prescribed model inside, the kinetics by
+//! quadrature, the linear model. One test crate for all of them.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod spacecraft;
+mod spacecraft_linear;
