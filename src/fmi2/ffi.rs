@@ -160,7 +160,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 /// Runs `make` behind `catch_unwind`: the new instance boxed, or NULL. A panic is logged
 /// through the callbacks' logger (if one was given) before NULL is returned. Public only
-/// for tests/fmi_api.rs, which makes `make` panic.
+/// for tests/fmi/fmi_api.rs, which makes `make` panic.
 ///
 /// Safety: `functions` is NULL or valid for the duration of the call and its members for
 /// the instance's lifetime (FMI 2.0 §2.1.5); `instanceName` is NULL or NUL-terminated.

@@ -31,7 +31,7 @@
 //! spin-up). More terms converge slowly (6 × 6: 12.664 rad/s), because products of free-free
 //! beam functions represent the restraint of the anticlastic curvature at the clamp poorly:
 //! that, not the spin, is the whole AM-FE difference (about 2.4 % in the spin-up tip deflection
-//! at both Ω = 10 and 20 rad/s, `tests/assumed_modes.rs`).
+//! at both Ω = 10 and 20 rad/s, `tests/plate/assumed_modes.rs`).
 //!
 //! In plane: s and r are clamped at the root and expanded in
 //!
@@ -42,7 +42,7 @@
 //! orthonormal (M11 = M22 = ρ L W I). (s, 1) carries the centrifugal stretch of a spin about a2
 //! or a3, (r, y) its Poisson contraction and the stretch of a spin about a1 or a3, (r, 1) and
 //! (s, y) the in-plane bending of a spin about a3. [`N_AXIAL`] = 4, chosen on two measured
-//! counts (the `am_study_*` tests of `tests/assumed_modes.rs` print them):
+//! counts (the `am_study_*` tests of `tests/plate/assumed_modes.rs` print them):
 //! - the centrifugal stretch itself (it carries the root force and the elastic part of the root
 //!   loads): for the ν = 0 strip spun about a2 the tip stretch s(L) is within 3.1e-4 of the exact
 //!   bar solution -L + tan(kL)/k, k = Ω sqrt(ρ/β1) (1 term 1.4e-2, 2 terms 2.3e-3, 8 terms

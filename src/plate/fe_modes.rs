@@ -299,7 +299,7 @@ mod tests {
             }
         }
         // The subspace iteration's frequencies are the full model's, from the dense eigensolver
-        // of `modal` (12.57 rad/s itself is checked to 2e-4 in tests/verification.rs, which this
+        // of `modal` (12.57 rad/s itself is checked to 2e-4 in tests/plate/verification.rs, which this
         // test used to repeat at 2e-3). It stops at 1e-10 relative change of the eigenvalues;
         // measured 5.9e-11 (the first six), bound 5e-10.
         let sys = crate::plate::system::System::new(full, true, (0.0, 0.0));

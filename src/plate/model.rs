@@ -10,7 +10,7 @@
 
 use crate::error::{Error, Result};
 use crate::groups::Groups;
-use crate::linalg::{dot, sparse_dot};
+use crate::linalg::{SparseLu, dot, sparse_dot};
 use crate::plate::fem;
 use crate::plate::hub::HubMotion;
 use crate::plate::integrator::{FactorMemo, Scheme, State};
@@ -18,7 +18,7 @@ use crate::plate::loads::{self, RootLoads};
 use crate::plate::mount::Mount;
 use crate::plate::params::{Discretization, Params};
 use crate::plate::plate_core::{PlateCore, check_deflection, for_each_internal_step};
-use crate::plate::system::System;
+use crate::plate::system::{Combination, System};
 use serde::{Deserialize, Serialize};
 
 /// What the plate reports after each step.
@@ -87,12 +87,8 @@ fn first_frequency_at_rest(sys: &System) -> f64 {
     let n = sys.n();
     let rest = HubMotion::default();
     let mut values = vec![0.0; sys.pattern().nnz()];
-    sys.assemble_into(
-        &rest,
-        crate::plate::system::Combination::STIFFNESS,
-        &mut values,
-    );
-    let Ok(mut lu) = crate::linalg::SparseLu::new(sys.pattern()) else {
+    sys.assemble_into(&rest, Combination::STIFFNESS, &mut values);
+    let Ok(mut lu) = SparseLu::new(sys.pattern()) else {
         return f64::NAN;
     };
     if lu.refactor(&values).is_err() || n == 0 {
@@ -106,10 +102,10 @@ fn first_frequency_at_rest(sys: &System) -> f64 {
     let mut x = vec![1.0; n];
     let mut lambda = f64::NAN;
     for _ in 0..30 {
-        let mut y = mul(crate::plate::system::Combination::MASS, &x);
+        let mut y = mul(Combination::MASS, &x);
         lu.solve_in_place(&mut y);
-        let ky = mul(crate::plate::system::Combination::STIFFNESS, &y);
-        let my = mul(crate::plate::system::Combination::MASS, &y);
+        let ky = mul(Combination::STIFFNESS, &y);
+        let my = mul(Combination::MASS, &y);
         let (num, den) = (dot(&y, &ky), dot(&y, &my));
         if !(den > 0.0 && num.is_finite()) {
             return f64::NAN;
