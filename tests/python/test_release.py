@@ -60,15 +60,21 @@ def run_test_sh(as_nobody, **env):
     """scripts/test.sh up to its first command, with a `cargo` on PATH that fails at once (so
     nothing is built): what the script says before it starts. As root, `as_nobody` runs it as
     uid/gid 65534 through setpriv (a developer's laptop without root)."""
-    stub = tempfile.mkdtemp()
+    # /tmp (world-traversable, unlike a private TMPDIR) so that uid 65534 reaches the stub.
+    stub = tempfile.mkdtemp(dir="/tmp" if os.stat("/tmp").st_mode & 0o001 else None)
     try:
-        os.chmod(stub, 0o755)
+        # A copy of the script in a folder anyone can read (the clone's may not be: CI's
+        # folder, a home directory), beside the stub; it stops at the stub before using more.
+        os.makedirs(os.path.join(stub, "scripts"))
+        shutil.copy(os.path.join(ROOT, "scripts", "test.sh"), os.path.join(stub, "scripts"))
+        for d in [stub, os.path.join(stub, "scripts")]:
+            os.chmod(d, 0o755)
         cargo = os.path.join(stub, "cargo")
         with open(cargo, "w") as f:
             f.write("#!/bin/sh\necho \"stub cargo $*\" >&2\nexit 3\n")
         os.chmod(cargo, 0o755)
         environment = {"PATH": f"{stub}:/usr/bin:/bin", "HOME": stub, **env}
-        command = ["bash", os.path.join(ROOT, "scripts", "test.sh")]
+        command = ["bash", os.path.join(stub, "scripts", "test.sh")]
         if as_nobody and os.geteuid() == 0:
             command = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"] + command
         p = subprocess.run(command, capture_output=True, text=True, env=environment, cwd=stub,
