@@ -5,15 +5,23 @@
 
 use super::Fault;
 use super::flexplate as plate;
-use super::models::Model;
+use super::models::{Identity, Model};
 use super::values::{self, build_slots, start_values};
 use crate::error::Error;
 use crate::groups::Groups;
-use crate::model::Plate;
+use crate::plate::model::Plate;
 use crate::spacecraft::{
     ExternalLoads, Spacecraft, SpacecraftOutputs, SpacecraftParams, SpacecraftSnapshot,
 };
 use crate::variables::flexspacecraft::{MODEL, VARIABLES};
+
+/// FlexSpacecraft's identity in this build (build.rs renders the GUID and token into its
+/// descriptions).
+pub const IDENTITY: Identity = Identity {
+    model_identifier: MODEL.model_identifier,
+    guid: env!("FLEXSPACECRAFT_GUID"),
+    instantiation_token: env!("FLEXSPACECRAFT_FMI3_TOKEN"),
+};
 
 /// A slot of FlexSpacecraft's table.
 pub type Slot = values::Slot<Param, Output>;
@@ -49,10 +57,8 @@ pub enum Output {
     TotalEnergy,
 }
 
-/// The inputs: torque, then force ([`loads_of`] order).
-pub const INPUT_NAMES: [&str; 6] = [
-    "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3",
-];
+/// The inputs: torque, then force ([`ExternalLoads::from_array`] order).
+pub const INPUT_NAMES: [&str; 6] = ExternalLoads::NAMES;
 
 const HUB_PARAMETERS: [(&str, Param); 11] = [
     ("hub_mass", Param::HubMass),
@@ -137,20 +143,6 @@ pub const SLOTS: [Slot; ROWS] = build_slots(VARIABLES, &INPUT_NAMES, &PARAMETERS
 /// The start values of the inputs, in [`INPUT_NAMES`] order.
 pub const START_INPUTS: [f64; 6] = start_values(VARIABLES, &INPUT_NAMES);
 
-/// The inputs as loads: torque_1..3, force_1..3.
-pub fn loads_of(inputs: &[f64; 6]) -> ExternalLoads {
-    ExternalLoads {
-        torque: [inputs[0], inputs[1], inputs[2]],
-        force: [inputs[3], inputs[4], inputs[5]],
-    }
-}
-
-/// The loads as inputs (the inverse of [`loads_of`]).
-pub fn inputs_of(loads: &ExternalLoads) -> [f64; 6] {
-    let (t, f) = (loads.torque, loads.force);
-    [t[0], t[1], t[2], f[0], f[1], f[2]]
-}
-
 impl Model for Spacecraft {
     type Params = SpacecraftParams;
     type Inputs = [f64; 6];
@@ -161,7 +153,7 @@ impl Model for Spacecraft {
 
     const TABLE: &'static crate::variables::ModelTable = &MODEL;
     const SLOTS: &'static [Slot] = &SLOTS;
-    const GUID: &'static str = env!("FLEXSPACECRAFT_GUID");
+    const IDENTITY: Identity = IDENTITY;
     const MAGIC: &'static [u8; 8] = b"FLXSPCFT";
     const NOUN: &'static str = "spacecraft";
 
@@ -242,19 +234,19 @@ impl Model for Spacecraft {
     }
 
     fn start_at(&mut self, t0: f64, inputs: &[f64; 6]) -> Result<(), Error> {
-        Spacecraft::start_at(self, t0, loads_of(inputs))
+        Spacecraft::start_at(self, t0, ExternalLoads::from_array(inputs))
     }
 
     fn set_inputs(&mut self, inputs: &[f64; 6]) -> Result<(), Error> {
-        self.set_loads(loads_of(inputs))
+        self.set_loads(ExternalLoads::from_array(inputs))
     }
 
     fn set_rates(&mut self, rates: &[f64; 6]) -> Result<(), Error> {
-        Spacecraft::set_rates(self, loads_of(rates))
+        Spacecraft::set_rates(self, ExternalLoads::from_array(rates))
     }
 
     fn inputs(&self) -> [f64; 6] {
-        inputs_of(self.loads())
+        self.loads().as_array()
     }
 
     fn do_step(&mut self, h: f64) -> Result<(), Error> {
@@ -291,7 +283,7 @@ impl Model for Spacecraft {
     }
 
     fn snapshot_rates(snap: &SpacecraftSnapshot) -> [f64; 6] {
-        inputs_of(&snap.rates)
+        snap.rates.as_array()
     }
 
     fn fits(params: &SpacecraftParams, snap: &SpacecraftSnapshot) -> Result<(), String> {
@@ -317,7 +309,7 @@ impl Model for Spacecraft {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::slave::values::lookup_in;
+    use crate::slave::access::lookup_in;
 
     #[test]
     fn every_variable_is_wired() {
@@ -351,7 +343,7 @@ mod tests {
     #[test]
     fn each_output_is_computed_by_its_group() {
         let p = SpacecraftParams {
-            plate: crate::params::Params {
+            plate: crate::plate::params::Params {
                 n_elements_length: 4,
                 n_elements_width: 2,
                 ..Default::default()
@@ -360,7 +352,7 @@ mod tests {
             ..Default::default()
         };
         let mut sc = Spacecraft::try_new(&p).unwrap();
-        sc.set_loads(loads_of(&[0.1, 2.0, 0.0, 1.0, 0.0, 0.5]))
+        sc.set_loads(ExternalLoads::from_array(&[0.1, 2.0, 0.0, 1.0, 0.0, 0.5]))
             .unwrap();
         sc.do_step(0.05).unwrap();
         let all = sc.outputs();

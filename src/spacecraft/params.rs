@@ -1,8 +1,8 @@
 //! FlexSpacecraft's parameters: every FlexPlate plate parameter, with its name and default,
-//! plus the hub's mass properties, the number of plates and the initial spin (SPEC §6).
+//! plus the hub's mass properties, the number of plates and the initial spin.
 
 use crate::error::{Error, Result};
-use crate::params::Params;
+use crate::plate::params::Params;
 use serde::{Deserialize, Serialize};
 
 /// Largest number of plates on the hub.

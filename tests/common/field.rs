@@ -3,10 +3,10 @@
 //! (finite elements: the element's local rows scattered to the free DOFs; assumed modes: the
 //! basis itself), and Gauss points split at the lines where the field is only piecewise smooth.
 
-use flexplate::basis::{Basis, GAUSS_5, ShapeValues};
-use flexplate::fem::element::AcmElement;
-use flexplate::fem::mesh::Mesh;
-use flexplate::modes::AssumedModes;
+use flexplate::plate::assumed_modes::AssumedModes;
+use flexplate::plate::basis::{Basis, GAUSS_5, ShapeValues};
+use flexplate::plate::fem::element::AcmElement;
+use flexplate::plate::fem::mesh::Mesh;
 use flexplate::{Discretization, Params};
 
 enum Kind {

@@ -3,8 +3,8 @@
 
 pub mod field;
 
-use flexplate::solver::generalized_alpha::jacobi_energy;
-use flexplate::system::Combination;
+use flexplate::plate::integrator::jacobi_energy;
+use flexplate::plate::system::Combination;
 use flexplate::{HubMotion, Outputs, Params, Plate};
 
 /// The paper's spin-up about a2 (see [`HubMotion::paper_spin_up`]).
