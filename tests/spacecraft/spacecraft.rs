@@ -1,7 +1,9 @@
-//! FlexSpacecraft's physics against independent numbers: conservation laws of the free
-//! system (momenta and energy), the limits it must reduce to (a huge hub is FlexPlate's
-//! prescribed motion, stiff plates are a rigid body), FlexPlate driven by the recorded hub
-//! motion, and the traditional model's divergence under a spin-up past its first frequency.
+//! FlexSpacecraft's physics against independent numbers: the plates' kinetics against the
+//! quadrature of their displacement field, conservation laws of the free system (momenta and
+//! energy; with damping, the energy lost is the damping's work), the limits it must reduce to
+//! (a huge hub is FlexPlate's prescribed motion, stiff plates are a rigid body, a steady spin
+//! holds FlexPlate's steady deflection), FlexPlate driven by the recorded hub motion, and the
+//! traditional model's stall and divergence under a spin-up past its first frequency.
 
 use crate::common;
 
