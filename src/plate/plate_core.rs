@@ -238,9 +238,11 @@ impl PlateCore {
         Ok(())
     }
 
-    /// Continues from the saved `st` and `memo` ([`PlateCore::check_saved`] first).
+    /// Continues from the saved `st` and `memo`, which [`PlateCore::check_saved`] accepted:
+    /// the callers check every part of a saved state before they restore any, so that a
+    /// refused state changes nothing.
     pub fn restore(&mut self, st: &State, memo: &FactorMemo) -> Result<()> {
-        self.check_saved(st, memo)?;
+        debug_assert!(self.check_saved(st, memo).is_ok());
         self.solver.restore_memo(&self.sys, memo)?;
         self.state.clone_from(st);
         Ok(())
