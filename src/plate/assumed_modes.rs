@@ -453,10 +453,10 @@ pub fn discretize(p: &Params, basis: &AssumedModes) -> Discrete {
     let mut s = ShapeValues::zeros(n);
     let c = 0.5 * p.width;
     for (row, y) in disc.tip_rows.iter_mut().zip([0.0, c, -c]) {
-        basis.eval(p.tip_x(), y, &mut s);
+        basis.eval(p.free_edge_x(), y, &mut s);
         row.copy_from_slice(&s.n3);
     }
-    basis.eval(p.tip_x(), 0.0, &mut s);
+    basis.eval(p.free_edge_x(), 0.0, &mut s);
     disc.tip_in_plane_rows[0].copy_from_slice(&s.n1);
     disc.tip_in_plane_rows[1].copy_from_slice(&s.n2);
     let mesh = crate::plate::fem::mesh::Mesh::new(p);

@@ -39,7 +39,7 @@ impl Material {
             d: p.bending_stiffness(),
             nu,
             rho: p.areal_density,
-            x_tip: p.tip_x(),
+            x_tip: p.free_edge_x(),
             half_width: 0.5 * p.width,
         }
     }

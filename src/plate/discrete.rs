@@ -19,7 +19,7 @@ pub struct RigidBody {
 
 impl RigidBody {
     pub fn of_plate(p: &Params) -> Self {
-        let (rho, w, r, xt) = (p.areal_density, p.width, p.hub_radius, p.tip_x());
+        let (rho, w, r, xt) = (p.areal_density, p.width, p.hub_radius, p.free_edge_x());
         let l = p.length;
         let mass = rho * l * w;
         let sx = rho * w * (xt * xt - r * r) / 2.0;

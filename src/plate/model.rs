@@ -363,7 +363,7 @@ impl Plate {
         let disc = &self.core.system().disc;
         let tip_u3 = dot(&disc.tip_rows[0], &st.d);
         let [tip_s, tip_r] = disc.tip_in_plane_rows.each_ref().map(|r| dot(r, &st.d));
-        let tip_b = [self.params.tip_x() + tip_s, tip_r, tip_u3];
+        let tip_b = [self.params.free_edge_x() + tip_s, tip_r, tip_u3];
         self.core.mount().point_to_hub(&tip_b)
     }
 

@@ -86,6 +86,15 @@ pub struct Params {
     pub max_internal_step: f64,
     /// Generalized-α spectral radius ρ∞ ∈ [0, 1] (1: the trapezoidal rule, no numerical damping).
     pub spectral_radius: f64,
+    /// Tip body (`crate::plate::tip_body`): mass [kg], 0 for none.
+    pub tip_mass: f64,
+    /// Tip body: principal moments of inertia about its centre of mass, along b1, b2, b3 [kg·m²].
+    pub tip_inertia_1: f64,
+    pub tip_inertia_2: f64,
+    pub tip_inertia_3: f64,
+    /// Tip body: its attachment point, x from the root (0 < tip_x ≤ L) and y (|tip_y| ≤ W/2) [m].
+    pub tip_x: f64,
+    pub tip_y: f64,
 }
 
 fn start(name: &str) -> f64 {
@@ -121,6 +130,12 @@ impl Default for Params {
             rayleigh_beta: start("rayleigh_beta"),
             max_internal_step: start("max_internal_step"),
             spectral_radius: start("spectral_radius"),
+            tip_mass: start("tip_mass"),
+            tip_inertia_1: start("tip_inertia_1"),
+            tip_inertia_2: start("tip_inertia_2"),
+            tip_inertia_3: start("tip_inertia_3"),
+            tip_x: start("tip_x"),
+            tip_y: start("tip_y"),
         }
     }
 }
@@ -225,6 +240,33 @@ impl Params {
             Closed,
             Closed,
         )?;
+        for (name, v) in [
+            ("tip_mass", self.tip_mass),
+            ("tip_inertia_1", self.tip_inertia_1),
+            ("tip_inertia_2", self.tip_inertia_2),
+            ("tip_inertia_3", self.tip_inertia_3),
+        ] {
+            check(name, v, Closed, Closed)?;
+        }
+        if self.has_tip_body() {
+            // The attachment point matters only with a body there, so a user who changes the
+            // plate's size without one is not asked to move it.
+            let half = 0.5 * self.width;
+            if !(self.tip_x > 0.0 && self.tip_x <= self.length) {
+                return Err(Error::InvalidParameter {
+                    name: "tip_x",
+                    value: self.tip_x,
+                    valid: format!("(0, {}] m (0 < tip_x <= length)", self.length),
+                });
+            }
+            if !(self.tip_y.abs() <= half) {
+                return Err(Error::InvalidParameter {
+                    name: "tip_y",
+                    value: self.tip_y,
+                    valid: format!("[{}, {}] m (|tip_y| <= width/2)", -half, half),
+                });
+            }
+        }
         if self.n_elements_width % 2 != 0 {
             return Err(Error::InvalidParameter {
                 name: "n_elements_width",
@@ -241,9 +283,26 @@ impl Params {
         self.youngs_modulus * h * h * h / (12.0 * (1.0 - self.poisson_ratio * self.poisson_ratio))
     }
 
-    /// Tip x coordinate x_t = R + L.
-    pub fn tip_x(&self) -> f64 {
+    /// The free edge's x coordinate x_t = R + L.
+    pub fn free_edge_x(&self) -> f64 {
         self.hub_radius + self.length
+    }
+
+    /// The tip body's principal moments of inertia [kg·m²].
+    pub fn tip_inertia(&self) -> [f64; 3] {
+        [self.tip_inertia_1, self.tip_inertia_2, self.tip_inertia_3]
+    }
+
+    /// Whether a tip body is attached (a mass or an inertia > 0).
+    pub fn has_tip_body(&self) -> bool {
+        [
+            self.tip_mass,
+            self.tip_inertia_1,
+            self.tip_inertia_2,
+            self.tip_inertia_3,
+        ]
+        .iter()
+        .any(|&v| v > 0.0)
     }
 }
 

@@ -52,6 +52,10 @@ pub enum Param {
     RayleighBeta,
     MaxInternalStep,
     SpectralRadius,
+    TipMass,
+    TipInertia(usize),
+    TipX,
+    TipY,
 }
 
 /// A value of [`Outputs`]; components are 0-based (hub axes a1, a2, a3).
@@ -74,7 +78,7 @@ pub const INPUT_NAMES: [&str; 9] = [
     "accel_3",
 ];
 
-pub const PARAMETERS: [(&str, Param); 24] = [
+pub const PARAMETERS: [(&str, Param); 30] = [
     ("length", Param::Length),
     ("width", Param::Width),
     ("thickness", Param::Thickness),
@@ -99,6 +103,12 @@ pub const PARAMETERS: [(&str, Param); 24] = [
     ("rayleigh_beta", Param::RayleighBeta),
     ("max_internal_step", Param::MaxInternalStep),
     ("spectral_radius", Param::SpectralRadius),
+    ("tip_mass", Param::TipMass),
+    ("tip_inertia_1", Param::TipInertia(0)),
+    ("tip_inertia_2", Param::TipInertia(1)),
+    ("tip_inertia_3", Param::TipInertia(2)),
+    ("tip_x", Param::TipX),
+    ("tip_y", Param::TipY),
 ];
 
 pub const OUTPUTS: [(&str, Output); 19] = [
@@ -158,6 +168,10 @@ pub fn parameter(p: &Params, which: Param) -> f64 {
         Param::RayleighBeta => p.rayleigh_beta,
         Param::MaxInternalStep => p.max_internal_step,
         Param::SpectralRadius => p.spectral_radius,
+        Param::TipMass => p.tip_mass,
+        Param::TipInertia(k) => p.tip_inertia()[k],
+        Param::TipX => p.tip_x,
+        Param::TipY => p.tip_y,
     }
 }
 
@@ -197,6 +211,12 @@ pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fau
         Param::RayleighBeta => p.rayleigh_beta = value,
         Param::MaxInternalStep => p.max_internal_step = value,
         Param::SpectralRadius => p.spectral_radius = value,
+        Param::TipMass => p.tip_mass = value,
+        Param::TipInertia(0) => p.tip_inertia_1 = value,
+        Param::TipInertia(1) => p.tip_inertia_2 = value,
+        Param::TipInertia(_) => p.tip_inertia_3 = value,
+        Param::TipX => p.tip_x = value,
+        Param::TipY => p.tip_y = value,
     }
     Ok(())
 }

@@ -295,6 +295,65 @@ pub const PLATE_PARAMETERS: &[Variable] = &[
     ),
     bounded(
         real(
+            "tip_mass",
+            Parameter,
+            "kg",
+            0.0,
+            "tip body: mass, a rigid body attached at (tip_x, tip_y) on the mid-plane (0: none)",
+        ),
+        Some(0.0),
+        None,
+    ),
+    bounded(
+        real(
+            "tip_inertia_1",
+            Parameter,
+            "kg.m2",
+            0.0,
+            "tip body: principal moment of inertia about its centre of mass, along b1",
+        ),
+        Some(0.0),
+        None,
+    ),
+    bounded(
+        real(
+            "tip_inertia_2",
+            Parameter,
+            "kg.m2",
+            0.0,
+            "tip body: principal moment of inertia about its centre of mass, along b2",
+        ),
+        Some(0.0),
+        None,
+    ),
+    bounded(
+        real(
+            "tip_inertia_3",
+            Parameter,
+            "kg.m2",
+            0.0,
+            "tip body: principal moment of inertia about its centre of mass, along b3",
+        ),
+        Some(0.0),
+        None,
+    ),
+    real(
+        "tip_x",
+        Parameter,
+        "m",
+        1.0,
+        "tip body: attachment point's distance from the root along b1, 0 < tip_x <= length \
+         (checked only with a tip body; the default is the default length)",
+    ),
+    real(
+        "tip_y",
+        Parameter,
+        "m",
+        0.0,
+        "tip body: attachment point's y, |tip_y| <= width/2 (checked only with a tip body)",
+    ),
+    bounded(
+        real(
             "max_internal_step",
             Parameter,
             "s",
