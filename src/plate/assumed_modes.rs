@@ -71,6 +71,7 @@
 
 use crate::linalg::Pattern;
 use crate::plate::basis::{Basis, Integrals, Material, ShapeValues};
+use crate::plate::tip_body::{Rotor, TipBody};
 use crate::plate::discrete::{Discrete, RigidBody};
 use crate::plate::params::Params;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -406,18 +407,17 @@ pub fn integrals_on(p: &Params, basis: &AssumedModes, cells: (usize, usize)) -> 
     let n = basis.len();
     let mut out = Integrals::zeros(n);
     let mut scratch = ShapeValues::zeros(n);
+    let tip = TipBody::of_params(p);
     let xs = |i: usize| p.hub_radius + p.length * i as f64 / nx as f64;
     // Symmetric about y = 0, with y = 0 exactly a cell boundary.
     let ys = |j: usize| 0.5 * p.width * (2.0 * j as f64 - ny as f64) / ny as f64;
     for i in 0..nx {
         for j in 0..ny {
-            out.add_rectangle(
-                basis,
-                &mat,
-                [xs(i), xs(i + 1)],
-                [ys(j), ys(j + 1)],
-                &mut scratch,
-            );
+            let (x, y) = ([xs(i), xs(i + 1)], [ys(j), ys(j + 1)]);
+            out.add_rectangle(basis, &mat, x, y, &mut scratch);
+            if let Some(tip) = &tip {
+                tip.add_cell(&mut out, basis, x, y, &mut scratch);
+            }
         }
     }
     out
@@ -451,6 +451,12 @@ pub fn discretize(p: &Params, basis: &AssumedModes) -> Discrete {
     let dofs: Vec<Option<usize>> = all.iter().map(|&a| Some(a)).collect();
     disc.scatter(&local, &dofs);
     let mut s = ShapeValues::zeros(n);
+    if let Some(tip) = TipBody::of_params(p).filter(|t| t.inertia != [0.0; 3]) {
+        disc.rotor = Rotor {
+            inertia: tip.inertia,
+            rows: tip.rotation_rows(basis, &mut s),
+        };
+    }
     let c = 0.5 * p.width;
     for (row, y) in disc.tip_rows.iter_mut().zip([0.0, c, -c]) {
         basis.eval(p.free_edge_x(), y, &mut s);

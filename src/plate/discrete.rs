@@ -6,6 +6,7 @@
 use crate::linalg::{Pattern, SparseRow};
 use crate::plate::basis::Integrals;
 use crate::plate::params::Params;
+use crate::plate::tip_body::{Rotor, TipBody};
 
 /// Rigid-plate mass properties about O (exact, from the geometry).
 #[derive(Clone, Debug, PartialEq)]
@@ -18,7 +19,30 @@ pub struct RigidBody {
 }
 
 impl RigidBody {
+    /// The plate's and its tip body's.
     pub fn of_plate(p: &Params) -> Self {
+        let mut body = Self::of_bare_plate(p);
+        if let Some(tip) = TipBody::of_params(p) {
+            let (m, px, py) = (tip.mass, tip.x, tip.y);
+            body.mass += m;
+            body.first_moment[0] += m * px;
+            body.first_moment[1] += m * py;
+            // m (|p|² I − p pᵀ) + A, p = (x_b, y_b, 0).
+            let added = [
+                [m * py * py + tip.inertia[0], -m * px * py, 0.0],
+                [-m * px * py, m * px * px + tip.inertia[1], 0.0],
+                [0.0, 0.0, m * (px * px + py * py) + tip.inertia[2]],
+            ];
+            for (row, add) in body.inertia.iter_mut().zip(added) {
+                for (v, a) in row.iter_mut().zip(add) {
+                    *v += a;
+                }
+            }
+        }
+        body
+    }
+
+    fn of_bare_plate(p: &Params) -> Self {
         let (rho, w, r, xt) = (p.areal_density, p.width, p.hub_radius, p.free_edge_x());
         let l = p.length;
         let mass = rho * l * w;
@@ -75,6 +99,8 @@ pub struct Discrete {
     pub rigid: RigidBody,
     /// Present for the finite elements (which have clamped DOFs).
     pub clamp: Option<ClampProjections>,
+    /// The tip body's rotary inertia (its translation is in the matrices above).
+    pub rotor: Rotor,
 }
 
 impl Discrete {
@@ -100,6 +126,7 @@ impl Discrete {
             node_rows: Vec::new(),
             rigid,
             clamp: None,
+            rotor: Rotor::default(),
         }
     }
 

@@ -23,6 +23,7 @@ use crate::error::{Error, Result};
 use crate::linalg::SparseLu;
 use crate::linalg::{Pattern, dot, sparse_dot, sparse_row};
 use crate::plate::discrete::Discrete;
+use crate::plate::tip_body::Rotor;
 use faer::{Mat, Side};
 
 /// Largest n_modes (the variable table's bound).
@@ -56,9 +57,11 @@ pub fn project(full: &Discrete, n_modes: usize) -> Result<(Discrete, Vec<f64>)> 
     Ok((project_on(full, &basis), frequencies))
 }
 
+/// M = Σ M_ii plus the tip body's rotary mass.
 fn mass_values(d: &Discrete) -> Vec<f64> {
+    let rotary = d.rotor.mass_values(&d.pattern);
     (0..d.pattern.nnz())
-        .map(|p| d.m[0][0][p] + d.m[1][1][p] + d.m[2][2][p])
+        .map(|p| d.m[0][0][p] + d.m[1][1][p] + d.m[2][2][p] + rotary[p])
         .collect()
 }
 
@@ -184,7 +187,9 @@ fn add_static_correction(
     stiffness: &mut SparseLu,
     basis: &mut Vec<Vec<f64>>,
 ) {
-    for load in d.z.iter().chain(&d.x).chain(&d.y) {
+    // The tip body's rotary loads Θ_aᵀ g_a join the nine hub loads.
+    let rotary = if d.rotor.is_empty() { &d.rotor.rows[..0] } else { &d.rotor.rows[..] };
+    for load in d.z.iter().chain(&d.x).chain(&d.y).chain(rotary) {
         let mut psi = load.clone();
         stiffness.solve_in_place(&mut psi);
         let before = form(&d.pattern, mass, &psi, &psi).sqrt();
@@ -260,6 +265,14 @@ fn project_on(d: &Discrete, basis: &[Vec<f64>]) -> Discrete {
             sparse_row(&projected)
         })
         .collect();
+    reduced.rotor = Rotor {
+        inertia: d.rotor.inertia,
+        rows: if d.rotor.is_empty() {
+            Default::default()
+        } else {
+            std::array::from_fn(|a| vector(&d.rotor.rows[a]))
+        },
+    };
     // No clamped DOFs in modal coordinates: the root loads come from the inertial integral.
     reduced.clamp = None;
     reduced

@@ -19,6 +19,7 @@ pub mod mount;
 pub mod params;
 pub mod plate_core;
 pub mod system;
+pub mod tip_body;
 
 pub use hub::HubMotion;
 pub use model::{Outputs, Plate, Snapshot};

@@ -3,9 +3,10 @@
 use super::element::{AcmElement, ELEMENT_DOFS, NODE_DOFS};
 use super::mesh::Mesh;
 use crate::linalg::Pattern;
-use crate::plate::basis::{Integrals, Material};
+use crate::plate::basis::{Integrals, Material, ShapeValues};
 use crate::plate::discrete::{ClampProjections, Discrete, RigidBody};
 use crate::plate::params::Params;
+use crate::plate::tip_body::{Rotor, TipBody};
 
 /// Rigid motion k of a node at (x, y) as its five DOF values [s, r, u3, θx, θy]:
 /// translations e1, e2, e3, then rotations e_m × p about a1, a2, a3.
@@ -47,10 +48,30 @@ pub fn assemble(p: &Params) -> Discrete {
         kd: vec![vec![vec![0.0; n]; 6]; 6],
         ..Default::default()
     };
+    let tip = TipBody::of_params(p);
+    let mut scratch = ShapeValues::zeros(ELEMENT_DOFS);
     for &(ex, ey) in &elements {
-        let element = AcmElement::new([mesh.x[ex], mesh.x[ex + 1]], [mesh.y[ey], mesh.y[ey + 1]]);
-        let local = element.integrals(&mat);
+        let (xs, ys) = ([mesh.x[ex], mesh.x[ex + 1]], [mesh.y[ey], mesh.y[ey + 1]]);
+        let element = AcmElement::new(xs, ys);
+        let mut local = element.integrals(&mat);
         let dofs = dofs_of(ex, ey);
+        if let Some(tip) = &tip {
+            tip.add_cell(&mut local, &element, xs, ys, &mut scratch);
+            if tip.inertia != [0.0; 3] && tip.in_x(xs) && tip.in_y(ys) {
+                let mut rows = [vec![0.0; n], vec![0.0; n]];
+                for (row, local_row) in rows.iter_mut().zip(tip.rotation_rows(&element, &mut scratch)) {
+                    for (dof, v) in dofs.iter().zip(local_row) {
+                        if let Some(g) = dof {
+                            row[*g] += v;
+                        }
+                    }
+                }
+                sys.rotor = Rotor {
+                    inertia: tip.inertia,
+                    rows,
+                };
+            }
+        }
         sys.scatter(&local, &dofs);
         if ex == 0 {
             project_clamped_rows(&mesh, ey, &local, &dofs, &mut clamp);

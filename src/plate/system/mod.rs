@@ -52,8 +52,11 @@ impl Combination {
 /// Relative size below which an entry of the summed mass matrix is round-off.
 const MASS_ROUND_OFF: f64 = 1e-13;
 
-/// Number of constant terms: K, the nine M_ij (m = M_11 + M_22 + M_33) and the six Kd.
-pub const TERMS: usize = 16;
+/// Number of constant terms: K, the nine M_ij (m = M_11 + M_22 + M_33), the six Kd and the
+/// tip body's four rotary products Θ_aᵀ Θ_b (empty without one).
+pub const TERMS: usize = 20;
+/// Index of the first rotary term (Θ_aᵀ Θ_b at ROTOR + 2a + b).
+const ROTOR: usize = 16;
 
 /// One coefficient per constant term.
 pub type Coefficients = [f64; TERMS];
@@ -88,6 +91,8 @@ pub struct System {
     stiffness_upper: Term,
     blocks: [[Term; 3]; 3],
     kd: [Term; 6],
+    /// Θ_aᵀ Θ_b of the tip body's rotation rows (`crate::plate::tip_body`).
+    rotor: [Term; 4],
     /// `true`: present model (Kd terms); `false`: traditional model.
     pub dynamic_stiffening: bool,
     /// Rayleigh damping α m + β K.
@@ -103,6 +108,7 @@ impl System {
             stiffness_upper: Term::new(p, &upper_doubled(p, &disc.k)),
             blocks: std::array::from_fn(|i| std::array::from_fn(|j| Term::new(p, &disc.m[i][j]))),
             kd: std::array::from_fn(|l| Term::new(p, &disc.kd[l])),
+            rotor: std::array::from_fn(|k| Term::new(p, &disc.rotor.outer_values(p, k / 2, k % 2))),
             disc,
             dynamic_stiffening,
             rayleigh,
@@ -171,6 +177,17 @@ impl System {
                 c[10 + l] = op.k * coef;
             }
         }
+        let rotor = &self.disc.rotor;
+        if !rotor.is_empty() {
+            let ops = rotor.operators(t);
+            for a in 0..2 {
+                for b in 0..2 {
+                    let diagonal = if a == b { mass * rotor.inertia[a] } else { 0.0 };
+                    c[ROTOR + 2 * a + b] =
+                        diagonal + op.c * ops.damping[a][b] + op.k * ops.stiffness[a][b];
+                }
+            }
+        }
         c
     }
 
@@ -178,7 +195,8 @@ impl System {
         match index {
             0 => &self.stiffness,
             1..=9 => &self.blocks[(index - 1) / 3][(index - 1) % 3],
-            _ => &self.kd[index - 10],
+            10..ROTOR => &self.kd[index - 10],
+            _ => &self.rotor[index - ROTOR],
         }
     }
 
@@ -197,6 +215,9 @@ impl System {
         let mut all = vec![0.0; shared.nnz()];
         for i in 0..3 {
             self.blocks[i][i].add_scaled_into(1.0, &mut all);
+        }
+        for a in 0..2 {
+            self.rotor[3 * a].add_scaled_into(self.disc.rotor.inertia[a], &mut all);
         }
         let largest = all.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         for v in &mut all {
@@ -324,6 +345,15 @@ impl System {
                     for (fa, va) in f.iter_mut().zip(vec) {
                         *fa -= s * va;
                     }
+                }
+            }
+        }
+        let rotor = &d.rotor;
+        if !rotor.is_empty() {
+            let g = rotor.operators(t).load;
+            for (row, s) in rotor.rows.iter().zip(g) {
+                for (fa, va) in f.iter_mut().zip(row) {
+                    *fa -= s * va;
                 }
             }
         }
