@@ -77,8 +77,10 @@ pub fn inertial(sys: &System, st: &State) -> RootLoads {
     let sa = cross(&s_u, &hub.accel);
     let jdw = mat_vec(&jp, &hub.domega);
     let wjw = cross(&w, &mat_vec(&jp, &w));
-    let moment =
-        std::array::from_fn(|i| -(sa[i] + jdw[i] + wjw[i] + p_x_udd[i] + 2.0 * p_x_w_x_ud[i]));
+    let rotary = rotary_moment(sys, st, hub);
+    let moment = std::array::from_fn(|i| {
+        -(sa[i] + jdw[i] + wjw[i] + p_x_udd[i] + 2.0 * p_x_w_x_ud[i]) + rotary[i]
+    });
 
     let (force_rigid, moment_rigid) = rigid(sys, hub);
     RootLoads {
@@ -143,7 +145,10 @@ pub fn inertial_tangent(
             &cross(&dw, &mat_vec(&jp, &w)),
             &cross(&w, &mat_vec(&jp, &dw)),
         );
-        std::array::from_fn(|i| -(sa[i] + jdw[i] + gyro[i] + p_x_udd[i] + 2.0 * p_x_dw_x_ud[i]))
+        let rotary = rotary_moment_tangent(sys, st, accel_tangent, direction);
+        std::array::from_fn(|i| {
+            -(sa[i] + jdw[i] + gyro[i] + p_x_udd[i] + 2.0 * p_x_dw_x_ud[i]) + rotary[i]
+        })
     };
 
     let force_rigid = std::array::from_fn(|i| {
@@ -162,6 +167,51 @@ pub fn inertial_tangent(
         force_rigid,
         moment_rigid,
     }
+}
+
+/// θ, θ̇ and Θ `accel` of the tip body's rotation, `None` without its rotary inertia.
+fn rotor_angles(sys: &System, st: &State, accel: &[f64]) -> Option<[[f64; 3]; 3]> {
+    let rotor = &sys.disc.rotor;
+    if rotor.is_empty() {
+        return None;
+    }
+    let rows = rotor.sparse_rows();
+    Some([&st.d, &st.v, accel].map(|q| rotor.angle(&rows, q)))
+}
+
+/// The tip body's rotary share of the moment beyond its rigid part, to first order:
+/// −(Ḣ + ω × H) with H = ([θ]A − A[θ]) ω + A θ̇ (`crate::plate::tip_body`).
+fn rotary_moment(sys: &System, st: &State, hub: &HubMotion) -> [f64; 3] {
+    let Some([theta, rate, accel]) = rotor_angles(sys, st, &st.a) else {
+        return [0.0; 3];
+    };
+    let rotor = &sys.disc.rotor;
+    let (h, h_rate) = rotor.first_order_momentum([&theta, &rate, &accel], &hub.omega, &hub.domega);
+    let w_h = cross(&hub.omega, &h);
+    std::array::from_fn(|i| -(h_rate[i] + w_h[i]))
+}
+
+/// The derivative of [`rotary_moment`] along the change `direction` of the hub motion, q̈
+/// changing by `accel_tangent`: H is linear in ω and Ḣ in (ω, ω̇, θ̈), so
+/// δH = ([θ]A − A[θ]) δω, δḢ = ([θ̇]A − A[θ̇]) δω + ([θ]A − A[θ]) δω̇ + A δθ̈, and
+/// δ(ω × H) = δω × H + ω × δH.
+fn rotary_moment_tangent(
+    sys: &System,
+    st: &State,
+    accel_tangent: &[f64],
+    direction: &HubMotion,
+) -> [f64; 3] {
+    let Some([theta, rate, d_accel]) = rotor_angles(sys, st, accel_tangent) else {
+        return [0.0; 3];
+    };
+    let rotor = &sys.disc.rotor;
+    let hub = &st.hub;
+    let (h, _) = rotor.first_order_momentum([&theta, &rate, &d_accel], &hub.omega, &hub.domega);
+    let (dh_plus, dh_rate) =
+        rotor.first_order_momentum([&theta, &rate, &d_accel], &direction.omega, &direction.domega);
+    let dh: [f64; 3] = std::array::from_fn(|i| dh_plus[i] - rotor.inertia[i] * rate[i]);
+    let (w_dh, dw_h) = (cross(&hub.omega, &dh), cross(&direction.omega, &h));
+    std::array::from_fn(|i| -(dh_rate[i] + w_dh[i] + dw_h[i]))
 }
 
 fn add(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {

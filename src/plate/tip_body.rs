@@ -378,3 +378,165 @@ pub struct SecondOrder {
 fn unit(k: usize) -> [f64; 3] {
     std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 })
 }
+
+#[cfg(test)]
+mod tests {
+    //! The rotor's expansions against the exact rigid-body kinetic energy
+    //! T = ½ Ωᵀ R A Rᵀ Ω, R = exp([θ×]) by Rodrigues' formula, Ω = ω + vee(Ṙ Rᵀ) with Ṙ by
+    //! central differences along a trajectory θ(t) = ε Θ(t).
+    use super::*;
+
+    fn rodrigues(t: &[f64; 3]) -> M3 {
+        let phi = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+        let s = skew(t);
+        let ss = mul(&s, &s);
+        let (a, b) = if phi < 1e-8 {
+            (1.0 - phi * phi / 6.0, 0.5 - phi * phi / 24.0)
+        } else {
+            (phi.sin() / phi, (1.0 - phi.cos()) / (phi * phi))
+        };
+        let id = diag(&[1.0; 3]);
+        lin(&[(1.0, &id), (a, &s), (b, &ss)])
+    }
+
+    fn transpose(a: &M3) -> M3 {
+        std::array::from_fn(|i| std::array::from_fn(|j| a[j][i]))
+    }
+
+    const A: [f64; 3] = [0.7, 1.3, 0.4];
+    const OMEGA: [f64; 3] = [0.9, -1.7, 2.3];
+    const DOMEGA: [f64; 3] = [-0.6, 0.8, 0.35];
+
+    /// θ(t) = ε (a smooth planar path: θ3 = 0, as the plate's rotation), with its rates.
+    fn path(eps: f64, t: f64) -> [[f64; 3]; 3] {
+        let (c1, c2) = ((1.3 * t).cos(), (0.7 * t + 0.4).sin());
+        let theta = [eps * c1, eps * 0.6 * c2, 0.0];
+        let rate = [
+            -eps * 1.3 * (1.3 * t).sin(),
+            eps * 0.6 * 0.7 * (0.7 * t + 0.4).cos(),
+            0.0,
+        ];
+        let accel = [
+            -eps * 1.69 * c1,
+            -eps * 0.6 * 0.49 * c2,
+            0.0,
+        ];
+        [theta, rate, accel]
+    }
+
+    /// The exact T at time t of the path (hub rate ω + t ω̇).
+    fn exact_energy(eps: f64, t: f64) -> f64 {
+        let dt = 1e-5;
+        let r = |t: f64| rodrigues(&path(eps, t)[0]);
+        let (rp, rm, r0) = (r(t + dt), r(t - dt), r(t));
+        let rdot = lin(&[(0.5 / dt, &rp), (-0.5 / dt, &rm)]);
+        let w = mul(&rdot, &transpose(&r0));
+        let rel = [w[2][1], w[0][2], w[1][0]];
+        let omega: [f64; 3] = std::array::from_fn(|i| OMEGA[i] + t * DOMEGA[i]);
+        let big = add3(omega, rel);
+        let b = mul(&mul(&r0, &diag(&A)), &transpose(&r0));
+        0.5 * (0..3).map(|i| big[i] * mv(&b, &big)[i]).sum::<f64>()
+    }
+
+    fn rotor() -> Rotor {
+        Rotor {
+            inertia: A,
+            rows: Default::default(),
+        }
+    }
+
+    /// T to second order from [`Rotor::momentum`]: ½ ωᵀ B ω + ω · B ω_r + ½ θ̇ᵀ A θ̇.
+    fn expanded_energy(eps: f64, t: f64) -> f64 {
+        let [theta, rate, accel] = path(eps, t);
+        let r = rotor().momentum([&theta, &rate, &accel]);
+        let omega: [f64; 3] = std::array::from_fn(|i| OMEGA[i] + t * DOMEGA[i]);
+        let b = lin(&[(1.0, &diag(&A)), (1.0, &r.inertia)]);
+        let dot = |x: &[f64; 3], y: &[f64; 3]| (0..3).map(|i| x[i] * y[i]).sum::<f64>();
+        0.5 * dot(&omega, &mv(&b, &omega)) + dot(&omega, &r.relative) + r.energy
+    }
+
+    #[test]
+    fn the_second_order_energy_is_the_rigid_body_s_to_third_order() {
+        // The error of the expansion is O(ε³): a ratio of about 8 per halving of ε.
+        let t = 0.37;
+        let errors: Vec<f64> = [0.02, 0.01, 0.005]
+            .iter()
+            .map(|&eps| (exact_energy(eps, t) - expanded_energy(eps, t)).abs())
+            .collect();
+        println!("errors {errors:?}");
+        for pair in errors.windows(2) {
+            let ratio = pair[0] / pair[1];
+            assert!((6.0..10.0).contains(&ratio), "ratio {ratio}: {errors:?}");
+        }
+        assert!(errors[2] < 1e-6, "{errors:?}");
+    }
+
+    #[test]
+    fn the_equations_are_lagrange_s_of_the_rigid_body_energy() {
+        // d/dt ∂T/∂θ̇ − ∂T/∂θ of the exact T, by differences of its Lagrangian in (θ, θ̇) along
+        // the path, against A θ̈ + G θ̇ + K θ + g at first order in ε (error O(ε²)).
+        let lagrangian = |theta: [f64; 3], rate: [f64; 3], t: f64| -> f64 {
+            let omega: [f64; 3] = std::array::from_fn(|i| OMEGA[i] + t * DOMEGA[i]);
+            let r = rodrigues(&theta);
+            // Ω = ω + J(θ) θ̇ with SO(3)'s left Jacobian
+            // J = I + (1 − cos φ)/φ² [θ] + (φ − sin φ)/φ³ [θ]² (exact).
+            let phi = (theta[0] * theta[0] + theta[1] * theta[1]).sqrt();
+            let st = skew(&theta);
+            let jac = lin(&[
+                (1.0, &diag(&[1.0; 3])),
+                ((1.0 - phi.cos()) / (phi * phi), &st),
+                ((phi - phi.sin()) / (phi * phi * phi), &mul(&st, &st)),
+            ]);
+            let rel = mv(&jac, &rate);
+            let big = add3(omega, rel);
+            let b = mul(&mul(&r, &diag(&A)), &transpose(&r));
+            0.5 * (0..3).map(|i| big[i] * mv(&b, &big)[i]).sum::<f64>()
+        };
+        let t = 0.52;
+        let mut residuals = Vec::new();
+        for eps in [0.01, 0.005, 0.0025] {
+            let [theta, rate, accel] = path(eps, t);
+            let h = 1e-4;
+            let dl_drate = |tt: f64, k: usize| {
+                let [th, ra, _] = path(eps, tt);
+                let (mut p, mut m) = (ra, ra);
+                p[k] += h;
+                m[k] -= h;
+                (lagrangian(th, p, tt) - lagrangian(th, m, tt)) / (2.0 * h)
+            };
+            let omega: [f64; 3] = std::array::from_fn(|i| OMEGA[i] + t * DOMEGA[i]);
+            let hub = crate::plate::hub::HubMotion {
+                omega,
+                domega: DOMEGA,
+                accel: [0.0; 3],
+            }
+            .terms();
+            let ops = rotor().operators(&hub);
+            for k in 0..2 {
+                let dt = 1e-4;
+                let lhs = (dl_drate(t + dt, k) - dl_drate(t - dt, k)) / (2.0 * dt) - {
+                    let (mut p, mut m) = (theta, theta);
+                    p[k] += h;
+                    m[k] -= h;
+                    (lagrangian(p, rate, t) - lagrangian(m, rate, t)) / (2.0 * h)
+                };
+                let model = A[k] * accel[k]
+                    + (0..2)
+                        .map(|b| ops.damping[k][b] * rate[b] + ops.stiffness[k][b] * theta[b])
+                        .sum::<f64>()
+                    + ops.load[k];
+                residuals.push((lhs - model).abs() / eps);
+            }
+        }
+        println!("residual / ε: {residuals:?}");
+        // Per unit ε the residual falls like ε (it is O(ε²)): the zeroth- and first-order
+        // terms are exact. A wrong g would make it grow like 1/ε, a wrong G or K leave it
+        // constant.
+        for k in 0..2 {
+            for pair in [(k, 2 + k), (2 + k, 4 + k)] {
+                let ratio = residuals[pair.0] / residuals[pair.1];
+                assert!((1.8..2.2).contains(&ratio), "θ{}: {residuals:?}", k + 1);
+            }
+        }
+    }
+}

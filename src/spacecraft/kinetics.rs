@@ -30,7 +30,8 @@
 use crate::linalg::cross;
 #[cfg(target_arch = "x86_64")]
 use crate::linalg::has_avx2;
-use crate::linalg::{Pattern, dot};
+use crate::linalg::{Pattern, SparseRow, dot};
+use crate::plate::tip_body::Rotor;
 use crate::plate::system::System;
 
 /// Several constant matrices on the union of their non-zeros, so that their products take one
@@ -223,6 +224,8 @@ pub struct PlateInertia {
     mass: f64,
     first_moment: [f64; 3],
     inertia: [[f64; 3]; 3],
+    /// The tip body's rotary inertia and its rotation rows, if it has one.
+    rotor: Option<(Rotor, [SparseRow; 2])>,
 }
 
 /// One plate's second-order kinetic quantities at an instant, plate frame, about O_p.
@@ -327,6 +330,7 @@ impl PlateInertia {
             mass: disc.rigid.mass,
             first_moment: disc.rigid.first_moment,
             inertia: disc.rigid.inertia,
+            rotor: (!disc.rotor.is_empty()).then(|| (disc.rotor.clone(), disc.rotor.sparse_rows())),
         }
     }
 
@@ -404,7 +408,7 @@ impl PlateInertia {
         let j1d = first_order_inertia(&xud, &yud);
         let j2d = second_order_inertia(&pi_rate);
         let inertia_rate = std::array::from_fn(|k| std::array::from_fn(|l| j1d[k][l] + j2d[k][l]));
-        Kinetics {
+        let mut out = Kinetics {
             mass: self.mass,
             first_moment: add3(self.first_moment, u),
             first_moment_rate: ud,
@@ -414,7 +418,21 @@ impl PlateInertia {
             relative_momentum: add3(p_cross(&xud, &yud), cross_moment(&pi_d)),
             relative_momentum_rate: add3(p_cross(&xudd, &yudd), cross_moment(&pi_dd)),
             relative_energy: 0.0,
+        };
+        if let Some((rotor, rows)) = &self.rotor {
+            // The tip body's B ω + B ω_r beyond its rigid A ω: J' += B − A, h += B ω_r.
+            let angles = [d, v, a].map(|q| rotor.angle(rows, q));
+            let r = rotor.momentum([&angles[0], &angles[1], &angles[2]]);
+            for k in 0..3 {
+                for l in 0..3 {
+                    out.inertia[k][l] += r.inertia[k][l];
+                    out.inertia_rate[k][l] += r.inertia_rate[k][l];
+                }
+            }
+            out.relative_momentum = add3(out.relative_momentum, r.relative);
+            out.relative_momentum_rate = add3(out.relative_momentum_rate, r.relative_rate);
         }
+        out
     }
 
     /// ½ q̇ᵀ m q̇ = ½ Σ_i q̇ᵀ M_ii q̇ at q̇ = `v`.
@@ -426,7 +444,11 @@ impl PlateInertia {
             }
             MassBlocks::Separate(blocks) => std::array::from_fn(|i| blocks[4 * i].quadratic(v)[0]),
         };
-        0.5 * diagonal.iter().sum::<f64>()
+        let rotary = self.rotor.as_ref().map_or(0.0, |(rotor, rows)| {
+            let rate = rotor.angle(rows, v);
+            0.5 * (0..3).map(|i| rotor.inertia[i] * rate[i] * rate[i]).sum::<f64>()
+        });
+        0.5 * diagonal.iter().sum::<f64>() + rotary
     }
 }
 

@@ -31,7 +31,7 @@ impl Field {
     /// `cells` (along, across) only for assumed modes: uniform cells that quadrature takes
     /// piece by piece (the beam functions are smooth, not polynomial).
     pub fn of(p: &Params, cells: (usize, usize)) -> Field {
-        let (r, xt, c) = (p.hub_radius, p.tip_x(), 0.5 * p.width);
+        let (r, xt, c) = (p.hub_radius, p.free_edge_x(), 0.5 * p.width);
         match p.discretization {
             Discretization::FiniteElements => {
                 let mesh = Mesh::new(p);

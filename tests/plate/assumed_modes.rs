@@ -159,7 +159,7 @@ fn centrifugal_stretch_matches_the_bar_solution() {
     let q = k.lu().solve(&nalgebra::DVector::from_vec(f)).unwrap();
     let basis = AssumedModes::new(&p);
     let mut s = ShapeValues::zeros(basis.len());
-    basis.eval(p.tip_x(), 0.0, &mut s);
+    basis.eval(p.free_edge_x(), 0.0, &mut s);
     let tip: f64 = s.n1.iter().zip(q.iter()).map(|(a, b)| a * b).sum();
     let beta1 = p.youngs_modulus * p.thickness;
     let kk = omega * (p.areal_density / beta1).sqrt();
@@ -291,7 +291,7 @@ fn am_study_axial_stretch() {
         sys.load_into(&hub, &mut f);
         let q = k.lu().solve(&nalgebra::DVector::from_vec(f)).unwrap();
         let mut s = ShapeValues::zeros(basis.len());
-        basis.eval(p.tip_x(), 0.0, &mut s);
+        basis.eval(p.free_edge_x(), 0.0, &mut s);
         let tip: f64 = s.n1.iter().zip(q.iter()).map(|(a, b)| a * b).sum();
         basis.eval(p.hub_radius, 0.0, &mut s);
         let strain: f64 = s.n1x.iter().zip(q.iter()).map(|(a, b)| a * b).sum();

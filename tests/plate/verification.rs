@@ -203,7 +203,7 @@ fn assembled_mass_and_first_moment_are_the_plate_s() {
     };
     let plate = Plate::try_new(&p).unwrap();
     let disc = &plate.system().disc;
-    let (rho, w, r, xt) = (p.areal_density, p.width, p.hub_radius, p.tip_x());
+    let (rho, w, r, xt) = (p.areal_density, p.width, p.hub_radius, p.free_edge_x());
     let total = rho * p.length * w;
     let first_moment = rho * w * (xt * xt - r * r) / 2.0;
     let cp = disc.clamp.as_ref().unwrap();
@@ -264,7 +264,7 @@ fn rigid_limit_of_the_root_loads() {
         hub_radius: 0.3,
         ..paper(4, 2, 0.002)
     };
-    let (rho, w, r, xt) = (p.areal_density, p.width, p.hub_radius, p.tip_x());
+    let (rho, w, r, xt) = (p.areal_density, p.width, p.hub_radius, p.free_edge_x());
     let scale_m = rho * w * xt.powi(3) / 3.0 * 4.0; // |dω2| reaches 2Ω/T = 4
     let scale_f = rho * w * 100.0 * xt * xt / 2.0;
     let mut plate = Plate::try_new(&p).unwrap();

@@ -335,7 +335,7 @@ fn stiff_plates_spin_up_like_a_rigid_body_of_the_total_inertia() {
             sc.do_step(h).unwrap();
         }
         let pl = &p.plate;
-        let (rho, w, r, xt) = (pl.areal_density, pl.width, pl.hub_radius, pl.tip_x());
+        let (rho, w, r, xt) = (pl.areal_density, pl.width, pl.hub_radius, pl.free_edge_x());
         let mut wing = rho * w * (xt.powi(3) - r.powi(3)) / 3.0;
         if axis == 2 {
             wing += rho * pl.length * w.powi(3) / 12.0;
