@@ -15,5 +15,6 @@ mod longrun;
 mod masters;
 mod mounting;
 mod reduced_order;
+mod tip_body;
 mod validity_warnings;
 mod verification;
