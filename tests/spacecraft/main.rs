@@ -6,3 +6,4 @@ mod common;
 
 mod spacecraft;
 mod spacecraft_linear;
+mod tip_body;

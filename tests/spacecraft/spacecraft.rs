@@ -17,15 +17,15 @@ fn norm(v: &[f64; 3]) -> f64 {
 /// Largest drifts after a torque and force pulse on all three axes (0.5 s), over `t_end` of
 /// free motion: each component of the angular and linear momentum relative to its norm, and
 /// the total energy relative to itself.
-struct Drift {
-    angular: f64,
-    linear: f64,
-    energy: f64,
+pub(crate) struct Drift {
+    pub(crate) angular: f64,
+    pub(crate) linear: f64,
+    pub(crate) energy: f64,
     /// Largest rise of the energy over its value after the pulse, relative.
     energy_rise: f64,
 }
 
-fn free_motion_drift(p: &SpacecraftParams, h: f64, t_end: f64) -> Drift {
+pub(crate) fn free_motion_drift(p: &SpacecraftParams, h: f64, t_end: f64) -> Drift {
     let mut sc = Spacecraft::try_new(p).unwrap();
     let pulse = ExternalLoads {
         torque: [0.3, 1.0, -0.5],
@@ -235,7 +235,7 @@ fn energy_balance(p: &SpacecraftParams, h: f64, t_end: f64) -> (f64, f64) {
 
 /// One plate on a hub of inertia `inertia` under the torque inertia·dω(t) of the paper's
 /// Ω = 20 spin-up (with its rate over each step); the outputs after each step.
-fn paper_torque_run(plate: Params, h: f64, t_end: f64, inertia: f64) -> Vec<SpacecraftOutputs> {
+pub(crate) fn paper_torque_run(plate: Params, h: f64, t_end: f64, inertia: f64) -> Vec<SpacecraftOutputs> {
     let p = SpacecraftParams {
         plate,
         hub_mass: 1e9,
