@@ -304,3 +304,20 @@ fn non_input_knowns_and_non_output_unknowns_are_refused() {
     let (status, _) = directional(&f, &["root_force_1"], &["omega_1"], &[f64::NAN]);
     assert_eq!(status, ERROR);
 }
+
+#[test]
+fn derivatives_with_a_tip_body_equal_central_differences() {
+    // Its rotary inertia adds hub-motion terms to c, k, f and the root moment (each with its
+    // own tangent); an off-centre body inside an element, every variant.
+    let body = [
+        ("tip_mass", 0.1),
+        ("tip_inertia_1", 0.003),
+        ("tip_inertia_2", 0.006),
+        ("tip_inertia_3", 0.008),
+        ("tip_x", 0.83),
+        ("tip_y", -0.11),
+    ];
+    check_against_central_differences("FE with a tip body", &body, &[], &[]);
+    check_against_central_differences("fe_modes with a tip body", &body, &[("discretization", 3)], &[]);
+    check_against_central_differences("assumed modes with a tip body", &body, &[("discretization", 2)], &[]);
+}
