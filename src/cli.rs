@@ -143,6 +143,13 @@ pub fn plate_option(p: &mut Params, option: &str, args: &mut Args) -> Result<boo
         "--thickness" => p.thickness = args.number(option)?,
         "--youngs-modulus" => p.youngs_modulus = args.number(option)?,
         "--poisson-ratio" => p.poisson_ratio = args.number(option)?,
+        "--orthotropic" => {
+            p.material = crate::MaterialKind::Orthotropic;
+            p.modulus_1 = args.number(option)?;
+            p.modulus_2 = args.number(option)?;
+            p.shear_modulus_12 = args.number(option)?;
+            p.poisson_ratio_12 = args.number(option)?;
+        }
         "--areal-density" => p.areal_density = args.number(option)?,
         "--hub-radius" => p.hub_radius = args.number(option)?,
         "--mount-position" => {
@@ -241,6 +248,32 @@ mod tests {
             run("--x 1 2"),
             Err("unexpected argument \"2\" (every value follows its option)".into())
         );
+    }
+
+    #[test]
+    fn orthotropic_sets_the_material_and_its_four_constants_in_order() {
+        let mut p = Params::default();
+        let line = "--orthotropic 1e11 1e10 5e9 0.25 --thickness 0.01";
+        let parsed = parse(line.split_whitespace().map(String::from), |option, args| {
+            plate_option(&mut p, option, args)
+        });
+        assert_eq!(parsed, Ok(Parsed::Run));
+        assert_eq!(p.material, crate::MaterialKind::Orthotropic);
+        assert_eq!(
+            (
+                p.modulus_1,
+                p.modulus_2,
+                p.shear_modulus_12,
+                p.poisson_ratio_12
+            ),
+            (1e11, 1e10, 5e9, 0.25)
+        );
+        assert_eq!(p.thickness, 0.01);
+        let short = parse(
+            ["--orthotropic", "1e11", "1e10"].map(String::from),
+            |o, a| plate_option(&mut Params::default(), o, a),
+        );
+        assert_eq!(short, Err("--orthotropic needs a number".into()));
     }
 
     #[test]

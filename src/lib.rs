@@ -52,4 +52,4 @@ pub mod spacecraft;
 pub mod variables;
 
 pub use error::{Error, Result};
-pub use plate::{Discretization, HubMotion, Mount, Outputs, Params, Plate, Snapshot};
+pub use plate::{Discretization, HubMotion, MaterialKind, Mount, Outputs, Params, Plate, Snapshot};

@@ -5,23 +5,79 @@
 //! (one element's 20 DOFs) and the assumed modes (global functions) are both bases, so every
 //! matrix of the model is integrated by the same code:
 //!
-//! - K = ∫ β1 (s,x² + r,y² + 2ν s,x r,y) + β2 (s,y + r,x)² + D (bending, Kirchhoff) dA
+//! - K = ∫ εᵀ A ε + κᵀ D κ dA with the membrane strains ε = (s,x, r,y, s,y + r,x) and the
+//!   curvatures κ = (u3,xx, u3,yy, 2 u3,xy) (Kirchhoff), A and D the layer's [`Stiffness`]es
 //! - M_ij = ∫ ρ N_iᵀ N_j,  Z_i = ∫ ρ N_iᵀ,  X_i = ∫ ρ x N_iᵀ,  Y_i = ∫ ρ y N_iᵀ
 //! - Kd = ∫ w(x, y) N3,xᵀ N3,x dA (Kd1, Kd1X, Kd1Y) or ∫ w N3,yᵀ N3,y dA (Kd2, Kd2X, Kd2Y),
 //!   with the weights of [`kd_weights`] (docs/DERIVATION.md).
 
+use crate::plate::params::ElasticConstants;
 use nalgebra::{DMatrix, DVector};
+
+/// A symmetric stiffness matrix of an orthotropic layer with its material axes along b1, b2,
+/// in Voigt order (xx, yy, xy) with engineering shear (γxy = s,y + r,x; twist 2 u3,xy):
+///
+/// ```text
+/// [c11 c12  0 ]
+/// [c12 c22  0 ]
+/// [ 0   0  c66]
+/// ```
+///
+/// Only the four independent entries are kept: with the material axes along the plate's the
+/// shear-extension couplings (16, 26) vanish, and storing them would only multiply zeros.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stiffness {
+    pub c11: f64,
+    pub c22: f64,
+    pub c12: f64,
+    pub c66: f64,
+}
+
+impl Stiffness {
+    /// The plane-stress reduced stiffness Q of the layer: Q11 = E1/(1 − ν12ν21),
+    /// Q22 = E2/(1 − ν12ν21), Q12 = ν12 Q22, Q66 = G12, with ν21 = ν12 E2/E1.
+    pub fn reduced(c: &ElasticConstants) -> Self {
+        let (e1, e2, nu12) = (c.modulus_1, c.modulus_2, c.poisson_ratio_12);
+        let nu21 = nu12 * e2 / e1;
+        let denominator = 1.0 - nu12 * nu21;
+        let q22 = e2 / denominator;
+        Stiffness {
+            c11: e1 / denominator,
+            c22: q22,
+            c12: nu12 * q22,
+            c66: c.shear_modulus_12,
+        }
+    }
+
+    /// Every entry times `factor` (A = Q h, D = Q h³ / 12).
+    pub fn scaled(self, factor: f64) -> Self {
+        Stiffness {
+            c11: self.c11 * factor,
+            c22: self.c22 * factor,
+            c12: self.c12 * factor,
+            c66: self.c66 * factor,
+        }
+    }
+
+    /// The bilinear form eaᵀ C eb of two strain (or curvature) vectors in Voigt order.
+    #[inline]
+    pub fn form(&self, ea: [f64; 3], eb: [f64; 3]) -> f64 {
+        self.c11 * ea[0] * eb[0]
+            + self.c22 * ea[1] * eb[1]
+            + self.c12 * (ea[0] * eb[1] + ea[1] * eb[0])
+            + self.c66 * ea[2] * eb[2]
+    }
+}
 
 /// Plate constants entering the integrands.
 #[derive(Clone, Copy, Debug)]
 pub struct Material {
-    /// Membrane stiffness β1 = E h / (1 - ν²).
-    pub beta1: f64,
-    /// Shear membrane stiffness β2 = G h.
-    pub beta2: f64,
-    /// Bending stiffness D.
-    pub d: f64,
-    pub nu: f64,
+    /// Membrane stiffness A = Q h [N/m].
+    pub a: Stiffness,
+    /// Bending stiffness D = Q h³ / 12 [N·m].
+    pub d: Stiffness,
+    /// Thickness h [m] (Q = A / h).
+    pub thickness: f64,
     /// Mass per unit area ρ.
     pub rho: f64,
     /// Tip coordinate x_t = R + L.
@@ -31,17 +87,33 @@ pub struct Material {
 }
 
 impl Material {
+    /// A and D of the layer of `p` (isotropic: E1 = E2 = E, G12 = E / (2 (1 + ν)), ν12 = ν).
     pub fn from_params(p: &crate::plate::params::Params) -> Self {
-        let (e, nu, h) = (p.youngs_modulus, p.poisson_ratio, p.thickness);
+        let h = p.thickness;
+        let q = Stiffness::reduced(&p.elastic_constants());
         Material {
-            beta1: e * h / (1.0 - nu * nu),
-            beta2: e * h / (2.0 * (1.0 + nu)),
-            d: p.bending_stiffness(),
-            nu,
+            a: q.scaled(h),
+            d: q.scaled(h * h * h / 12.0),
+            thickness: h,
             rho: p.areal_density,
             x_tip: p.tip_x(),
             half_width: 0.5 * p.width,
         }
+    }
+
+    /// Membrane stiffness along b1, A11 [N/m].
+    pub fn a11(&self) -> f64 {
+        self.a.c11
+    }
+
+    /// Bending stiffness along b1, D11 [N·m].
+    pub fn d11(&self) -> f64 {
+        self.d.c11
+    }
+
+    /// Reduced stiffness along b1, Q11 = A11 / h [Pa] (σ_x = Q11 ε_x where ε_y = 0).
+    pub fn q11(&self) -> f64 {
+        self.a.c11 / self.thickness
     }
 }
 
@@ -195,37 +267,29 @@ impl Integrals {
         let n = s.len();
         let rows = [&s.n1, &s.n2, &s.n3];
         let kdw = kd_weights(mat, x, y);
-        let (b1, b2, d, nu, rho) = (mat.beta1, mat.beta2, mat.d, mat.nu, mat.rho);
+        let rho = mat.rho;
         for a in 0..n {
             let ca = component[a];
             let va = rows[ca][a];
             self.z[ca][a] += w * rho * va;
             self.x[ca][a] += w * rho * x * va;
             self.y[ca][a] += w * rho * y * va;
-            let shear_a = s.n1y[a] + s.n2x[a];
+            let strain_a = [s.n1x[a], s.n2y[a], s.n1y[a] + s.n2x[a]];
+            let curvature_a = [s.n3xx[a], s.n3yy[a], 2.0 * s.n3xy[a]];
             for b in 0..n {
                 let cb = component[b];
                 self.m[ca][cb][(a, b)] += w * rho * va * rows[cb][b];
                 if ca == 2 && cb == 2 {
-                    let bending = d
-                        * (s.n3xx[a] * s.n3xx[b]
-                            + s.n3yy[a] * s.n3yy[b]
-                            + nu * (s.n3xx[a] * s.n3yy[b] + s.n3yy[a] * s.n3xx[b])
-                            + 2.0 * (1.0 - nu) * s.n3xy[a] * s.n3xy[b]);
-                    self.k[(a, b)] += w * bending;
+                    let curvature_b = [s.n3xx[b], s.n3yy[b], 2.0 * s.n3xy[b]];
+                    self.k[(a, b)] += w * mat.d.form(curvature_a, curvature_b);
                     let gx = s.n3x[a] * s.n3x[b];
                     let gy = s.n3y[a] * s.n3y[b];
                     for (l, kd) in self.kd.iter_mut().enumerate() {
                         kd[(a, b)] += w * kdw[l] * if l < 3 { gx } else { gy };
                     }
                 } else if ca != 2 && cb != 2 {
-                    let shear_b = s.n1y[b] + s.n2x[b];
-                    let membrane = b1
-                        * (s.n1x[a] * s.n1x[b]
-                            + s.n2y[a] * s.n2y[b]
-                            + nu * (s.n1x[a] * s.n2y[b] + s.n2y[a] * s.n1x[b]))
-                        + b2 * shear_a * shear_b;
-                    self.k[(a, b)] += w * membrane;
+                    let strain_b = [s.n1x[b], s.n2y[b], s.n1y[b] + s.n2x[b]];
+                    self.k[(a, b)] += w * mat.a.form(strain_a, strain_b);
                 }
             }
         }

@@ -23,4 +23,4 @@ pub mod system;
 pub use hub::HubMotion;
 pub use model::{Outputs, Plate, Snapshot};
 pub use mount::Mount;
-pub use params::{Discretization, Params};
+pub use params::{Discretization, MaterialKind, Params};

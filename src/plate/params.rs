@@ -38,6 +38,46 @@ impl Discretization {
     }
 }
 
+/// How the plate's layer responds to strain (`material`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum MaterialKind {
+    /// `youngs_modulus`, `poisson_ratio`.
+    Isotropic,
+    /// `modulus_1`, `modulus_2`, `shear_modulus_12`, `poisson_ratio_12`, material axes along
+    /// b1, b2.
+    Orthotropic,
+}
+
+impl MaterialKind {
+    /// The enumeration value of the variable table (1-based item index).
+    pub fn index(self) -> i32 {
+        match self {
+            MaterialKind::Isotropic => 1,
+            MaterialKind::Orthotropic => 2,
+        }
+    }
+
+    /// Inverse of [`MaterialKind::index`].
+    pub fn from_index(index: i32) -> Option<Self> {
+        [MaterialKind::Isotropic, MaterialKind::Orthotropic]
+            .into_iter()
+            .find(|m| m.index() == index)
+    }
+}
+
+/// The engineering constants of the layer in its material axes (b1, b2): an isotropic layer is
+/// the case E1 = E2 = E, G12 = E / (2 (1 + ν)), ν12 = ν.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ElasticConstants {
+    /// E1, E2 [Pa].
+    pub modulus_1: f64,
+    pub modulus_2: f64,
+    /// G12 [Pa].
+    pub shear_modulus_12: f64,
+    /// ν12 (ν21 = ν12 E2 / E1).
+    pub poisson_ratio_12: f64,
+}
+
 /// All parameters of a plate model. Field names are the FMU variable names.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -51,6 +91,15 @@ pub struct Params {
     pub youngs_modulus: f64,
     /// Poisson's ratio ν, in (-1, 0.5).
     pub poisson_ratio: f64,
+    /// Isotropic (`youngs_modulus`, `poisson_ratio`) or orthotropic (the four below).
+    pub material: MaterialKind,
+    /// Orthotropic: Young's moduli E1 along b1 and E2 along b2 [Pa].
+    pub modulus_1: f64,
+    pub modulus_2: f64,
+    /// Orthotropic: in-plane shear modulus G12 [Pa].
+    pub shear_modulus_12: f64,
+    /// Orthotropic: major Poisson's ratio ν12, |ν12| < sqrt(E1 / E2).
+    pub poisson_ratio_12: f64,
     /// Mass per unit area ρ [kg/m²].
     pub areal_density: f64,
     /// Distance R from the plate-frame origin O_p to the clamped edge, along b1 [m].
@@ -101,6 +150,12 @@ impl Default for Params {
             thickness: start("thickness"),
             youngs_modulus: start("youngs_modulus"),
             poisson_ratio: start("poisson_ratio"),
+            material: MaterialKind::from_index(start("material") as i32)
+                .expect("the table's default is an item"),
+            modulus_1: start("modulus_1"),
+            modulus_2: start("modulus_2"),
+            shear_modulus_12: start("shear_modulus_12"),
+            poisson_ratio_12: start("poisson_ratio_12"),
             areal_density: start("areal_density"),
             hub_radius: start("hub_radius"),
             mount_position_1: start("mount_position_1"),
@@ -195,6 +250,7 @@ impl Params {
             check(name, v, Open, Closed)?;
         }
         check("poisson_ratio", self.poisson_ratio, Open, Open)?;
+        self.validate_orthotropic()?;
         check("hub_radius", self.hub_radius, Closed, Closed)?;
         for (name, v) in [
             ("mount_position_1", self.mount_position_1),
@@ -235,10 +291,59 @@ impl Params {
         Ok(())
     }
 
-    /// Bending stiffness D = E h³ / (12 (1 - ν²)) [N·m].
+    /// The orthotropic constants: each in its table range whatever the material (the
+    /// description declares the ranges); the layer's condition ν12² E2/E1 < 1 (1 - ν12 ν21 > 0,
+    /// a positive-definite stiffness) only when the layer is orthotropic, the one it concerns.
+    fn validate_orthotropic(&self) -> Result<()> {
+        use Bound::{Closed, Open};
+        for (name, v) in [
+            ("modulus_1", self.modulus_1),
+            ("modulus_2", self.modulus_2),
+            ("shear_modulus_12", self.shear_modulus_12),
+        ] {
+            check(name, v, Open, Closed)?;
+        }
+        check("poisson_ratio_12", self.poisson_ratio_12, Closed, Closed)?; // finite
+        let (e1, e2, nu12) = (self.modulus_1, self.modulus_2, self.poisson_ratio_12);
+        if self.material == MaterialKind::Orthotropic && nu12 * nu12 * e2 / e1 >= 1.0 {
+            let bound = (e1 / e2).sqrt();
+            return Err(Error::InvalidParameter {
+                name: "poisson_ratio_12",
+                value: nu12,
+                valid: format!(
+                    "(-{bound}, {bound}), |poisson_ratio_12| < sqrt(modulus_1 / modulus_2)"
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// The layer's engineering constants in its material axes (the isotropic ones when
+    /// `material` is isotropic).
+    pub fn elastic_constants(&self) -> ElasticConstants {
+        match self.material {
+            MaterialKind::Isotropic => {
+                let (e, nu) = (self.youngs_modulus, self.poisson_ratio);
+                ElasticConstants {
+                    modulus_1: e,
+                    modulus_2: e,
+                    shear_modulus_12: e / (2.0 * (1.0 + nu)),
+                    poisson_ratio_12: nu,
+                }
+            }
+            MaterialKind::Orthotropic => ElasticConstants {
+                modulus_1: self.modulus_1,
+                modulus_2: self.modulus_2,
+                shear_modulus_12: self.shear_modulus_12,
+                poisson_ratio_12: self.poisson_ratio_12,
+            },
+        }
+    }
+
+    /// Bending stiffness along b1, D11 = Q11 h³ / 12 [N·m] (isotropic: D = E h³ / (12 (1 - ν²))),
+    /// the one a beam along the length has.
     pub fn bending_stiffness(&self) -> f64 {
-        let h = self.thickness;
-        self.youngs_modulus * h * h * h / (12.0 * (1.0 - self.poisson_ratio * self.poisson_ratio))
+        crate::plate::basis::Material::from_params(self).d11()
     }
 
     /// Tip x coordinate x_t = R + L.
@@ -360,5 +465,75 @@ mod tests {
             msg.contains("mount_yaw") && msg.contains("(-inf, inf) rad"),
             "{msg}"
         );
+    }
+
+    fn orthotropic(e1: f64, e2: f64, g12: f64, nu12: f64) -> Params {
+        Params {
+            material: MaterialKind::Orthotropic,
+            modulus_1: e1,
+            modulus_2: e2,
+            shear_modulus_12: g12,
+            poisson_ratio_12: nu12,
+            ..Default::default()
+        }
+    }
+
+    fn refusal(p: &Params) -> String {
+        p.validate().unwrap_err().to_string()
+    }
+
+    #[test]
+    fn orthotropic_defaults_are_the_isotropic_plate_and_the_material_round_trips() {
+        let p = Params::default();
+        assert_eq!(p.material, MaterialKind::Isotropic);
+        let q = Params {
+            material: MaterialKind::Orthotropic,
+            ..p.clone()
+        };
+        q.validate().unwrap();
+        assert_eq!(q.elastic_constants(), p.elastic_constants());
+        for m in [MaterialKind::Isotropic, MaterialKind::Orthotropic] {
+            assert_eq!(MaterialKind::from_index(m.index()), Some(m));
+        }
+        assert_eq!(MaterialKind::from_index(0), None);
+        assert_eq!(MaterialKind::from_index(3), None);
+    }
+
+    #[test]
+    fn orthotropic_refusals_name_the_variable_and_its_range() {
+        for (p, name) in [
+            (orthotropic(0.0, 7e9, 5e9, 0.3), "modulus_1"),
+            (orthotropic(7e10, -7e9, 5e9, 0.3), "modulus_2"),
+            (orthotropic(7e10, 7e9, 0.0, 0.3), "shear_modulus_12"),
+        ] {
+            let msg = refusal(&p);
+            assert!(
+                msg.contains(&format!("parameter {name} ")) && msg.contains("(0, inf) Pa"),
+                "{msg}"
+            );
+        }
+        assert!(refusal(&orthotropic(7e10, 7e9, 5e9, f64::NAN)).contains("poisson_ratio_12"));
+        // ν12² E2/E1 < 1: with E1/E2 = 1/10, |ν12| < sqrt(0.1) = 0.3162...
+        orthotropic(7e9, 7e10, 5e9, 0.316).validate().unwrap();
+        for nu12 in [0.3163, -0.5, 1.0] {
+            let msg = refusal(&orthotropic(7e9, 7e10, 5e9, nu12));
+            let bound = 0.1f64.sqrt();
+            assert!(
+                msg.contains(&format!("poisson_ratio_12 = {nu12}"))
+                    && msg.contains(&format!("(-{bound}, {bound})"))
+                    && msg.contains("|poisson_ratio_12| < sqrt(modulus_1 / modulus_2)"),
+                "{msg}"
+            );
+        }
+        // The other way round ν12 may exceed 1 (E1/E2 = 10: |ν12| < 3.162...).
+        orthotropic(7e10, 7e9, 5e9, 3.0).validate().unwrap();
+        assert!(refusal(&orthotropic(7e10, 7e9, 5e9, 3.17)).contains("poisson_ratio_12"));
+        // An isotropic plate does not use the layer's ν12 (its range is still checked above).
+        Params {
+            material: MaterialKind::Isotropic,
+            ..orthotropic(7e9, 7e10, 5e9, 0.5)
+        }
+        .validate()
+        .unwrap();
     }
 }

@@ -10,7 +10,7 @@ use crate::error::Error;
 use crate::groups::Groups;
 use crate::plate::hub::HubMotion;
 use crate::plate::model::{Outputs, Plate, Snapshot};
-use crate::plate::params::{Discretization, Params};
+use crate::plate::params::{Discretization, MaterialKind, Params};
 use crate::variables::flexplate::{self, VARIABLES};
 use crate::variables::{ArrayVariable, Variable};
 
@@ -33,6 +33,11 @@ pub enum Param {
     Thickness,
     YoungsModulus,
     PoissonRatio,
+    Material,
+    Modulus1,
+    Modulus2,
+    ShearModulus12,
+    PoissonRatio12,
     ArealDensity,
     HubRadius,
     MountPosition1,
@@ -74,12 +79,17 @@ pub const INPUT_NAMES: [&str; 9] = [
     "accel_3",
 ];
 
-pub const PARAMETERS: [(&str, Param); 24] = [
+pub const PARAMETERS: [(&str, Param); 29] = [
     ("length", Param::Length),
     ("width", Param::Width),
     ("thickness", Param::Thickness),
     ("youngs_modulus", Param::YoungsModulus),
     ("poisson_ratio", Param::PoissonRatio),
+    ("material", Param::Material),
+    ("modulus_1", Param::Modulus1),
+    ("modulus_2", Param::Modulus2),
+    ("shear_modulus_12", Param::ShearModulus12),
+    ("poisson_ratio_12", Param::PoissonRatio12),
     ("areal_density", Param::ArealDensity),
     ("hub_radius", Param::HubRadius),
     ("mount_position_1", Param::MountPosition1),
@@ -139,6 +149,11 @@ pub fn parameter(p: &Params, which: Param) -> f64 {
         Param::Thickness => p.thickness,
         Param::YoungsModulus => p.youngs_modulus,
         Param::PoissonRatio => p.poisson_ratio,
+        Param::Material => p.material.index() as f64,
+        Param::Modulus1 => p.modulus_1,
+        Param::Modulus2 => p.modulus_2,
+        Param::ShearModulus12 => p.shear_modulus_12,
+        Param::PoissonRatio12 => p.poisson_ratio_12,
         Param::ArealDensity => p.areal_density,
         Param::HubRadius => p.hub_radius,
         Param::MountPosition1 => p.mount_position_1,
@@ -170,6 +185,19 @@ pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fau
         Param::Thickness => p.thickness = value,
         Param::YoungsModulus => p.youngs_modulus = value,
         Param::PoissonRatio => p.poisson_ratio = value,
+        Param::Material => {
+            p.material = MaterialKind::from_index(int).ok_or_else(|| {
+                Fault::from(Error::InvalidParameter {
+                    name: "material",
+                    value,
+                    valid: "1 (isotropic) or 2 (orthotropic)".into(),
+                })
+            })?
+        }
+        Param::Modulus1 => p.modulus_1 = value,
+        Param::Modulus2 => p.modulus_2 = value,
+        Param::ShearModulus12 => p.shear_modulus_12 = value,
+        Param::PoissonRatio12 => p.poisson_ratio_12 = value,
         Param::ArealDensity => p.areal_density = value,
         Param::HubRadius => p.hub_radius = value,
         Param::MountPosition1 => p.mount_position_1 = value,

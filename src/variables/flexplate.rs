@@ -21,6 +21,24 @@ pub const DISCRETIZATION_ITEMS: &[(&str, &str)] = &[
     ),
 ];
 
+/// Enumeration items of `material`.
+pub const MATERIAL_ITEMS: &[(&str, &str)] = &[
+    (
+        "isotropic",
+        "homogeneous isotropic layer: youngs_modulus, poisson_ratio",
+    ),
+    (
+        "orthotropic",
+        "homogeneous orthotropic layer, material axes along b1, b2: modulus_1, modulus_2, \
+         shear_modulus_12, poisson_ratio_12",
+    ),
+];
+
+/// The default plate's Young's modulus and Poisson's ratio: the orthotropic constants default
+/// to the same layer (E1 = E2 = E, G12 = E / (2 (1 + nu)), nu12 = nu).
+const YOUNGS_MODULUS_DEFAULT: f64 = 7.0e10;
+const POISSON_RATIO_DEFAULT: f64 = 0.3;
+
 /// Default generalized-alpha spectral radius rho_inf (see the integrator's module docs for
 /// how it was chosen).
 pub const SPECTRAL_RADIUS_DEFAULT: f64 = 0.7;
@@ -122,7 +140,13 @@ pub const PLATE_PARAMETERS: &[Variable] = &[
         None,
     ),
     bounded(
-        real("youngs_modulus", Parameter, "Pa", 7.0e10, "Young's modulus"),
+        real(
+            "youngs_modulus",
+            Parameter,
+            "Pa",
+            YOUNGS_MODULUS_DEFAULT,
+            "Young's modulus",
+        ),
         Some(0.0),
         None,
     ),
@@ -131,11 +155,65 @@ pub const PLATE_PARAMETERS: &[Variable] = &[
             "poisson_ratio",
             Parameter,
             "1",
-            0.3,
+            POISSON_RATIO_DEFAULT,
             "Poisson's ratio, -1 < nu < 0.5",
         ),
         Some(-1.0),
         Some(0.5),
+    ),
+    Variable {
+        name: "material",
+        causality: Parameter,
+        ty: VarType::Enumeration("Material", MATERIAL_ITEMS),
+        unit: "",
+        start: 1.0,
+        min: Some(1.0),
+        max: Some(2.0),
+        description: "isotropic (1: youngs_modulus, poisson_ratio) or orthotropic (2: modulus_1, \
+                      modulus_2, shear_modulus_12, poisson_ratio_12, material axes along b1, b2)",
+    },
+    bounded(
+        real(
+            "modulus_1",
+            Parameter,
+            "Pa",
+            YOUNGS_MODULUS_DEFAULT,
+            "orthotropic: Young's modulus E1 along b1 (with the four orthotropic defaults, \
+             material = orthotropic is the default isotropic plate: E1 = E2 = E, \
+             G12 = E/(2(1+nu)), nu12 = nu)",
+        ),
+        Some(0.0),
+        None,
+    ),
+    bounded(
+        real(
+            "modulus_2",
+            Parameter,
+            "Pa",
+            YOUNGS_MODULUS_DEFAULT,
+            "orthotropic: Young's modulus E2 along b2 (default E: see modulus_1)",
+        ),
+        Some(0.0),
+        None,
+    ),
+    bounded(
+        real(
+            "shear_modulus_12",
+            Parameter,
+            "Pa",
+            YOUNGS_MODULUS_DEFAULT / (2.0 * (1.0 + POISSON_RATIO_DEFAULT)),
+            "orthotropic: in-plane shear modulus G12 (default E/(2(1+nu)): see modulus_1)",
+        ),
+        Some(0.0),
+        None,
+    ),
+    real(
+        "poisson_ratio_12",
+        Parameter,
+        "1",
+        POISSON_RATIO_DEFAULT,
+        "orthotropic: major Poisson's ratio nu12 (nu21 = nu12 E2/E1), |nu12| < \
+         sqrt(modulus_1/modulus_2) (default nu: see modulus_1)",
     ),
     bounded(
         real(

@@ -14,6 +14,7 @@ mod linear_model;
 mod longrun;
 mod masters;
 mod mounting;
+mod orthotropic;
 mod reduced_order;
 mod validity_warnings;
 mod verification;

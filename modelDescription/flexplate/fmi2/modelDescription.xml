@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{429623e8-cd90-77ff-d76f-7752ce76b709}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{51d0a206-d33f-f8ac-e8cf-c24707b28c43}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -43,6 +43,12 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <SimpleType name="Material">
+      <Enumeration>
+        <Item name="isotropic" value="1" description="homogeneous isotropic layer: youngs_modulus, poisson_ratio"/>
+        <Item name="orthotropic" value="2" description="homogeneous orthotropic layer, material axes along b1, b2: modulus_1, modulus_2, shear_modulus_12, poisson_ratio_12"/>
+      </Enumeration>
+    </SimpleType>
     <SimpleType name="Discretization">
       <Enumeration>
         <Item name="finite_elements" value="1" description="ACM plate elements with bilinear membrane elements"/>
@@ -103,134 +109,144 @@
     <ScalarVariable name="poisson_ratio" valueReference="13" description="Poisson&apos;s ratio, -1 &lt; nu &lt; 0.5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-1" max="0.5" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="areal_density" valueReference="14" description="mass per unit area of the plate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="material" valueReference="14" description="isotropic (1: youngs_modulus, poisson_ratio) or orthotropic (2: modulus_1, modulus_2, shear_modulus_12, poisson_ratio_12, material axes along b1, b2)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Material" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="modulus_1" valueReference="15" description="orthotropic: Young&apos;s modulus E1 along b1 (with the four orthotropic defaults, material = orthotropic is the default isotropic plate: E1 = E2 = E, G12 = E/(2(1+nu)), nu12 = nu)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0" start="70000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="modulus_2" valueReference="16" description="orthotropic: Young&apos;s modulus E2 along b2 (default E: see modulus_1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0" start="70000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="shear_modulus_12" valueReference="17" description="orthotropic: in-plane shear modulus G12 (default E/(2(1+nu)): see modulus_1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0" start="26923076923.076923"/>
+    </ScalarVariable>
+    <ScalarVariable name="poisson_ratio_12" valueReference="18" description="orthotropic: major Poisson&apos;s ratio nu12 (nu21 = nu12 E2/E1), |nu12| &lt; sqrt(modulus_1/modulus_2) (default nu: see modulus_1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="areal_density" valueReference="19" description="mass per unit area of the plate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m2" min="0" start="7.5"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_radius" valueReference="15" description="distance R from the plate-frame origin O_p to the clamped edge along b1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub_radius" valueReference="20" description="distance R from the plate-frame origin O_p to the clamped edge along b1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_position_1" valueReference="16" description="plate-frame origin O_p relative to O, a1 component" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_position_1" valueReference="21" description="plate-frame origin O_p relative to O, a1 component" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_position_2" valueReference="17" description="plate-frame origin O_p relative to O, a2 component" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_position_2" valueReference="22" description="plate-frame origin O_p relative to O, a2 component" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_position_3" valueReference="18" description="plate-frame origin O_p relative to O, a3 component" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_position_3" valueReference="23" description="plate-frame origin O_p relative to O, a3 component" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_yaw" valueReference="19" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_yaw" valueReference="24" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_pitch" valueReference="20" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_pitch" valueReference="25" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_roll" valueReference="21" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_roll" valueReference="26" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_elements_length" valueReference="22" description="finite elements along the length" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_elements_length" valueReference="27" description="finite elements along the length" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="200" start="8"/>
     </ScalarVariable>
-    <ScalarVariable name="n_elements_width" valueReference="23" description="finite elements across the width (even: a node line on the centreline)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_elements_width" valueReference="28" description="finite elements across the width (even: a node line on the centreline)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="2" max="100" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="dynamic_stiffening" valueReference="24" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dynamic_stiffening" valueReference="29" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="discretization" valueReference="25" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="discretization" valueReference="30" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Discretization" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="n_modes_length" valueReference="26" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_modes_length" valueReference="31" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="n_modes_width" valueReference="27" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_modes_width" valueReference="32" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="n_modes" valueReference="28" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_modes" valueReference="33" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="60" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="rayleigh_alpha" valueReference="29" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rayleigh_alpha" valueReference="34" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rayleigh_beta" valueReference="30" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rayleigh_beta" valueReference="35" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_internal_step" valueReference="31" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_internal_step" valueReference="36" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="spectral_radius" valueReference="32" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spectral_radius" valueReference="37" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3" valueReference="33" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3" valueReference="38" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_pos" valueReference="34" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_pos" valueReference="39" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_neg" valueReference="35" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_neg" valueReference="40" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_position_1" valueReference="36" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_position_1" valueReference="41" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_position_2" valueReference="37" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_position_2" valueReference="42" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_position_3" valueReference="38" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_position_3" valueReference="43" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_1" valueReference="39" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_1" valueReference="44" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_2" valueReference="40" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_2" valueReference="45" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_3" valueReference="41" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_3" valueReference="46" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_1" valueReference="42" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_1" valueReference="47" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_2" valueReference="43" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_2" valueReference="48" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_3" valueReference="44" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_3" valueReference="49" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_1" valueReference="45" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_1" valueReference="50" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_2" valueReference="46" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_2" valueReference="51" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_3" valueReference="47" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_3" valueReference="52" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_1" valueReference="48" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_1" valueReference="53" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_2" valueReference="49" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_2" valueReference="54" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_3" valueReference="50" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_3" valueReference="55" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="strain_energy" valueReference="51" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="strain_energy" valueReference="56" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9"/>
@@ -238,28 +254,33 @@
       <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="52" dependencies=""/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="57" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
-      <Unknown index="52" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
+      <Unknown index="57" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{45b4b007-fd7f-0d3e-ce01-17d9e457791e}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{5149d28a-7700-f768-5a16-87c7a327a841}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -43,6 +43,10 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <EnumerationType name="Material">
+      <Item name="isotropic" value="1" description="homogeneous isotropic layer: youngs_modulus, poisson_ratio"/>
+      <Item name="orthotropic" value="2" description="homogeneous orthotropic layer, material axes along b1, b2: modulus_1, modulus_2, shear_modulus_12, poisson_ratio_12"/>
+    </EnumerationType>
     <EnumerationType name="Discretization">
       <Item name="finite_elements" value="1" description="ACM plate elements with bilinear membrane elements"/>
       <Item name="assumed_modes" value="2" description="products of beam functions (Yoo &amp; Chung 2001)"/>
@@ -74,62 +78,62 @@
     <Float64 name="thickness" valueReference="11" description="plate thickness" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.0025"/>
     <Float64 name="youngs_modulus" valueReference="12" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="0" start="70000000000"/>
     <Float64 name="poisson_ratio" valueReference="13" description="Poisson&apos;s ratio, -1 &lt; nu &lt; 0.5" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1" max="0.5" start="0.3"/>
-    <Float64 name="areal_density" valueReference="14" description="mass per unit area of the plate" causality="parameter" variability="fixed" initial="exact" unit="kg/m2" min="0" start="7.5"/>
-    <Float64 name="hub_radius" valueReference="15" description="distance R from the plate-frame origin O_p to the clamped edge along b1" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0"/>
-    <Float64 name="mount_position_1" valueReference="16" description="plate-frame origin O_p relative to O, a1 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="mount_position_2" valueReference="17" description="plate-frame origin O_p relative to O, a2 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="mount_position_3" valueReference="18" description="plate-frame origin O_p relative to O, a3 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="mount_yaw" valueReference="19" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <Float64 name="mount_pitch" valueReference="20" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <Float64 name="mount_roll" valueReference="21" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <UInt64 name="n_elements_length" valueReference="22" description="finite elements along the length" causality="structuralParameter" variability="fixed" initial="exact" min="1" max="200" start="8"/>
-    <UInt64 name="n_elements_width" valueReference="23" description="finite elements across the width (even: a node line on the centreline)" causality="structuralParameter" variability="fixed" initial="exact" min="2" max="100" start="4"/>
-    <Boolean name="dynamic_stiffening" valueReference="24" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Enumeration name="discretization" valueReference="25" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact" declaredType="Discretization" start="1"/>
-    <Int32 name="n_modes_length" valueReference="26" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact" min="1" max="6" start="4"/>
-    <Int32 name="n_modes_width" valueReference="27" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact" min="1" max="6" start="3"/>
-    <Int32 name="n_modes" valueReference="28" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact" min="1" max="60" start="6"/>
-    <Float64 name="rayleigh_alpha" valueReference="29" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="0"/>
-    <Float64 name="rayleigh_beta" valueReference="30" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0"/>
-    <Float64 name="max_internal_step" valueReference="31" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
-    <Float64 name="spectral_radius" valueReference="32" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
-    <Float64 name="tip_u3" valueReference="33" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_corner_pos" valueReference="34" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_corner_neg" valueReference="35" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_position_1" valueReference="36" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_position_2" valueReference="37" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_position_3" valueReference="38" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="root_force_1" valueReference="39" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_2" valueReference="40" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_3" valueReference="41" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_moment_1" valueReference="42" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_2" valueReference="43" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_3" valueReference="44" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_force_elastic_1" valueReference="45" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_elastic_2" valueReference="46" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_elastic_3" valueReference="47" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_moment_elastic_1" valueReference="48" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_elastic_2" valueReference="49" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_elastic_3" valueReference="50" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="strain_energy" valueReference="51" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="deflection_u3" valueReference="52" description="u3 at the four corners of every element [i][j][c]: element i along the length from the root, j across the width from y = -W/2, corners counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)" causality="output" variability="continuous" initial="calculated" unit="m">
-      <Dimension valueReference="22"/>
-      <Dimension valueReference="23"/>
+    <Enumeration name="material" valueReference="14" description="isotropic (1: youngs_modulus, poisson_ratio) or orthotropic (2: modulus_1, modulus_2, shear_modulus_12, poisson_ratio_12, material axes along b1, b2)" causality="parameter" variability="fixed" initial="exact" declaredType="Material" start="1"/>
+    <Float64 name="modulus_1" valueReference="15" description="orthotropic: Young&apos;s modulus E1 along b1 (with the four orthotropic defaults, material = orthotropic is the default isotropic plate: E1 = E2 = E, G12 = E/(2(1+nu)), nu12 = nu)" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="0" start="70000000000"/>
+    <Float64 name="modulus_2" valueReference="16" description="orthotropic: Young&apos;s modulus E2 along b2 (default E: see modulus_1)" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="0" start="70000000000"/>
+    <Float64 name="shear_modulus_12" valueReference="17" description="orthotropic: in-plane shear modulus G12 (default E/(2(1+nu)): see modulus_1)" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="0" start="26923076923.076923"/>
+    <Float64 name="poisson_ratio_12" valueReference="18" description="orthotropic: major Poisson&apos;s ratio nu12 (nu21 = nu12 E2/E1), |nu12| &lt; sqrt(modulus_1/modulus_2) (default nu: see modulus_1)" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.3"/>
+    <Float64 name="areal_density" valueReference="19" description="mass per unit area of the plate" causality="parameter" variability="fixed" initial="exact" unit="kg/m2" min="0" start="7.5"/>
+    <Float64 name="hub_radius" valueReference="20" description="distance R from the plate-frame origin O_p to the clamped edge along b1" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0"/>
+    <Float64 name="mount_position_1" valueReference="21" description="plate-frame origin O_p relative to O, a1 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="mount_position_2" valueReference="22" description="plate-frame origin O_p relative to O, a2 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="mount_position_3" valueReference="23" description="plate-frame origin O_p relative to O, a3 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="mount_yaw" valueReference="24" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
+    <Float64 name="mount_pitch" valueReference="25" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
+    <Float64 name="mount_roll" valueReference="26" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
+    <UInt64 name="n_elements_length" valueReference="27" description="finite elements along the length" causality="structuralParameter" variability="fixed" initial="exact" min="1" max="200" start="8"/>
+    <UInt64 name="n_elements_width" valueReference="28" description="finite elements across the width (even: a node line on the centreline)" causality="structuralParameter" variability="fixed" initial="exact" min="2" max="100" start="4"/>
+    <Boolean name="dynamic_stiffening" valueReference="29" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Enumeration name="discretization" valueReference="30" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact" declaredType="Discretization" start="1"/>
+    <Int32 name="n_modes_length" valueReference="31" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact" min="1" max="6" start="4"/>
+    <Int32 name="n_modes_width" valueReference="32" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact" min="1" max="6" start="3"/>
+    <Int32 name="n_modes" valueReference="33" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact" min="1" max="60" start="6"/>
+    <Float64 name="rayleigh_alpha" valueReference="34" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="0"/>
+    <Float64 name="rayleigh_beta" valueReference="35" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0"/>
+    <Float64 name="max_internal_step" valueReference="36" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
+    <Float64 name="spectral_radius" valueReference="37" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
+    <Float64 name="tip_u3" valueReference="38" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_pos" valueReference="39" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg" valueReference="40" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_position_1" valueReference="41" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_position_2" valueReference="42" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_position_3" valueReference="43" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="root_force_1" valueReference="44" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_2" valueReference="45" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_3" valueReference="46" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_moment_1" valueReference="47" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_2" valueReference="48" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_3" valueReference="49" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_force_elastic_1" valueReference="50" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_elastic_2" valueReference="51" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_elastic_3" valueReference="52" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_moment_elastic_1" valueReference="53" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_elastic_2" valueReference="54" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_elastic_3" valueReference="55" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="strain_energy" valueReference="56" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="deflection_u3" valueReference="57" description="u3 at the four corners of every element [i][j][c]: element i along the length from the root, j across the width from y = -W/2, corners counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)" causality="output" variability="continuous" initial="calculated" unit="m">
+      <Dimension valueReference="27"/>
+      <Dimension valueReference="28"/>
       <Dimension start="4"/>
     </Float64>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="33" dependencies=""/>
-    <Output valueReference="34" dependencies=""/>
-    <Output valueReference="35" dependencies=""/>
-    <Output valueReference="36" dependencies=""/>
-    <Output valueReference="37" dependencies=""/>
     <Output valueReference="38" dependencies=""/>
-    <Output valueReference="39" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="40" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="41" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="42" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="43" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="39" dependencies=""/>
+    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="42" dependencies=""/>
+    <Output valueReference="43" dependencies=""/>
     <Output valueReference="44" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="45" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="46" dependencies="0 1 2 3 4 5 6 7 8"/>
@@ -137,27 +141,32 @@
     <Output valueReference="48" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="49" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="50" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="51" dependencies=""/>
-    <Output valueReference="52" dependencies=""/>
-    <InitialUnknown valueReference="33" dependencies=""/>
-    <InitialUnknown valueReference="34" dependencies=""/>
-    <InitialUnknown valueReference="35" dependencies=""/>
-    <InitialUnknown valueReference="36" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="37" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="38" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="39" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="40" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="41" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="42" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="43" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="44" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="45" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="46" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="51" dependencies=""/>
-    <InitialUnknown valueReference="52" dependencies=""/>
+    <Output valueReference="51" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="52" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="53" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="54" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="55" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="57" dependencies=""/>
+    <InitialUnknown valueReference="38" dependencies=""/>
+    <InitialUnknown valueReference="39" dependencies=""/>
+    <InitialUnknown valueReference="40" dependencies=""/>
+    <InitialUnknown valueReference="41" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="42" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="43" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="44" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="45" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="46" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="51" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="53" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="55" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="56" dependencies=""/>
+    <InitialUnknown valueReference="57" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>
