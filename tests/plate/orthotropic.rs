@@ -84,7 +84,8 @@ fn isotropic_layer_gives_todays_integrand_for_both_bases() {
     };
     let element = AcmElement::new([0.25, 0.5], [-0.125, 0.0]);
     let modes = AssumedModes::new(&Params::assumed_modes(4, 3));
-    let bases: [(&str, &dyn Basis, [(f64, f64); 3]); 2] = [
+    type Sample<'a> = (&'a str, &'a dyn Basis, [(f64, f64); 3]);
+    let bases: [Sample; 2] = [
         (
             "ACM element",
             &element,
@@ -113,7 +114,7 @@ fn isotropic_layer_gives_todays_integrand_for_both_bases() {
                 let want = todays_isotropic_stiffness(&p, &s, &component);
                 let err = max_rel(got.k.as_slice(), want.as_slice());
                 println!("{layer}, {name} at ({x}, {y}): {err:.1e}");
-                // Measured ≤ 2e-16 (round-off); bound 1e-12.
+                // Measured ≤ 3.4e-16 (round-off); bound 1e-12.
                 assert!(err < 1e-12, "{layer}, {name} at ({x}, {y}): {err:e}");
             }
         }

@@ -7,6 +7,8 @@ import subprocess
 import sys
 
 import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi1 import FMICallException
 
 from conftest import ROOT, dominant_frequency, pulse_response
 
@@ -84,4 +86,28 @@ def test_sandwich_wing_first_frequency_is_the_d11_beam(fmu_path):
     f = dominant_frequency(res["time"], res["tip_u3"])
     print(f"sandwich wing: h = {layer['thickness']:.5f} m, E1 = {layer['modulus_1']:.4e} Pa; "
           f"first frequency {f:.4f} rad/s, D11 beam {expected:.4f} rad/s ({f / expected - 1:+.1e})")
-    assert abs(f / expected - 1.0) < 2e-3
+    # Measured -1.7e-4 (the 8x4 mesh and the zero-crossing estimate); bound 1e-3.
+    assert abs(f / expected - 1.0) < 1e-3
+
+
+@pytest.mark.parametrize("name, start, valid", [
+    # nu12^2 E2/E1 = 2.5: |nu12| < sqrt(E1/E2) = 0.316...
+    ("poisson_ratio_12", dict(material=2, modulus_1=1e10, modulus_2=1e11, poisson_ratio_12=0.5),
+     "(-0.31622776601683794, 0.31622776601683794), |poisson_ratio_12| < "
+     "sqrt(modulus_1 / modulus_2)"),
+    ("shear_modulus_12", dict(material=2, shear_modulus_12=0.0), "(0, inf) Pa"),
+], ids=["poisson_ratio_12", "shear_modulus_12"])
+def test_fmu_refuses_an_impossible_layer_naming_it(fmu_path, name, start, valid):
+    """Refused at initialization, the message naming the variable and its valid range."""
+    messages = []
+
+    def logger(env, instance, status, category, message):
+        messages.append((status, message.decode()))
+
+    with pytest.raises(FMICallException):
+        simulate_fmu(fmu_path, stop_time=0.1, output_interval=0.01, start_values=start,
+                     output=["tip_u3"], logger=logger)
+    errors = [m for st, m in messages if st == 3]
+    assert errors, messages
+    print(errors[-1])
+    assert f"parameter {name} " in errors[-1] and valid in errors[-1], errors[-1]
