@@ -24,4 +24,4 @@ pub mod tip_body;
 pub use hub::HubMotion;
 pub use model::{Outputs, Plate, Snapshot};
 pub use mount::Mount;
-pub use params::{Discretization, Params};
+pub use params::{Discretization, MaterialKind, Params};
