@@ -8,6 +8,7 @@
 //! factorization, `paper_step` the work of `cargo bench --bench hil -- --paper-step` (the
 //! spin-up's first 10 s at the paper's 10 ms steps, inputs held over each step as a master
 //! without input derivatives holds them, outputs read). `RUNS` repetitions after the set-up, so that two counts give one repetition.
+//! `TIP=1` puts a tip body on the plate.
 
 use flexplate::linalg::SparseLu;
 use flexplate::plate::integrator::Scheme;
@@ -21,12 +22,19 @@ fn env(name: &str, default: usize) -> usize {
         .unwrap_or(default)
 }
 
-/// A plate of the nx × nx/2 mesh whose internal step is `h`.
+/// A plate of the nx × nx/2 mesh whose internal step is `h`; with `TIP=1` a tip body (mass and
+/// all three rotary inertias, off the centreline).
 fn plate(nx: i32, h: f64) -> Plate {
+    let tip = env("TIP", 0) == 1;
     Plate::try_new(&Params {
         n_elements_length: nx,
         n_elements_width: nx / 2,
         max_internal_step: h,
+        tip_mass: if tip { 0.2 } else { 0.0 },
+        tip_inertia_1: if tip { 0.002 } else { 0.0 },
+        tip_inertia_2: if tip { 0.003 } else { 0.0 },
+        tip_inertia_3: if tip { 0.004 } else { 0.0 },
+        tip_y: if tip { 0.125 } else { 0.0 },
         ..Default::default()
     })
     .unwrap()

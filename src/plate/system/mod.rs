@@ -93,6 +93,9 @@ pub struct System {
     kd: [Term; 6],
     /// Θ_aᵀ Θ_b of the tip body's rotation rows (`crate::plate::tip_body`).
     rotor: [Term; 4],
+    /// The terms in use: [`ROTOR`] without a rotary inertia, so that the passes over the
+    /// terms skip the four empty ones.
+    used: usize,
     /// `true`: present model (Kd terms); `false`: traditional model.
     pub dynamic_stiffening: bool,
     /// Rayleigh damping α m + β K.
@@ -109,6 +112,7 @@ impl System {
             blocks: std::array::from_fn(|i| std::array::from_fn(|j| Term::new(p, &disc.m[i][j]))),
             kd: std::array::from_fn(|l| Term::new(p, &disc.kd[l])),
             rotor: std::array::from_fn(|k| Term::new(p, &disc.rotor.outer_values(p, k / 2, k % 2))),
+            used: if disc.rotor.is_empty() { ROTOR } else { TERMS },
             disc,
             dynamic_stiffening,
             rayleigh,
@@ -178,7 +182,7 @@ impl System {
             }
         }
         let rotor = &self.disc.rotor;
-        if !rotor.is_empty() {
+        if self.used > ROTOR {
             let ops = rotor.operators(t);
             for a in 0..2 {
                 for b in 0..2 {
@@ -246,7 +250,7 @@ impl System {
     /// Values of the operator on the shared pattern.
     pub fn assemble_into(&self, hub: &HubMotion, op: Combination, out: &mut [f64]) {
         out.fill(0.0);
-        for (i, &c) in self.coefficients(hub, op).iter().enumerate() {
+        for (i, &c) in self.coefficients(hub, op)[..self.used].iter().enumerate() {
             if c != 0.0 {
                 self.term(i).add_scaled_into(c, out);
             }
@@ -256,7 +260,7 @@ impl System {
     /// Values on the shared pattern of Σ cᵢ Termᵢ.
     pub fn assemble_coefficients_into(&self, c: &Coefficients, out: &mut [f64]) {
         out.fill(0.0);
-        for (i, &ci) in c.iter().enumerate() {
+        for (i, &ci) in c[..self.used].iter().enumerate() {
             if ci != 0.0 {
                 self.term(i).add_scaled_into(ci, out);
             }
@@ -271,7 +275,7 @@ impl System {
     /// y += (Σ cᵢ Termᵢ) x; terms with cᵢ = 0 cost nothing, so a difference of two operators
     /// (the refinement's S - S_ref) touches only the terms the hub motion changed.
     pub fn mul_add_coefficients_into(&self, c: &Coefficients, x: &[f64], y: &mut [f64]) {
-        for (i, &ci) in c.iter().enumerate() {
+        for (i, &ci) in c[..self.used].iter().enumerate() {
             if ci != 0.0 {
                 self.term(i).mul_add_into(ci, x, y);
             }
@@ -303,7 +307,7 @@ impl System {
     ) {
         const { assert!(K <= 3, "at most three operators per pass") };
         z.resize(self.n(), 0.0);
-        for i in 0..TERMS {
+        for i in 0..self.used {
             let term = self.term(i);
             let mut used = (0..K).filter(|&k| c[k][i] != 0.0);
             match (used.next(), used.next(), used.next()) {
@@ -349,7 +353,7 @@ impl System {
             }
         }
         let rotor = &d.rotor;
-        if !rotor.is_empty() {
+        if self.used > ROTOR {
             let g = rotor.operators(t).load;
             for (row, s) in rotor.rows.iter().zip(g) {
                 for (fa, va) in f.iter_mut().zip(row) {
