@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Sketch of the frames of a mounted plate (SPEC §5 "Mounting"): the hub frame a1, a2, a3 at O,
+"""Sketch of the frames of a mounted plate (docs/DERIVATION.md, "Mounting"): the hub frame a1, a2, a3 at O,
 the plate frame b1, b2, b3 at O_p = O + r with C = Rz(yaw) Ry(pitch) Rx(roll) (columns of C are
 b1, b2, b3 in hub components), and the plate, clamped along b2 at x = R, length along b1.
 Writes docs/frames.png (or --out FILE)."""

@@ -2,7 +2,7 @@
 """FlexPlate main job: the paper's spin-up simulations through fmpy and the packaged FMU.
 
 Jiang & Li, "Dynamic analysis of rectangular plate undergoing overall motion": the paper plate
-(SPEC Table 1) clamped to a hub spun up about a2 as
+(the paper's Table 1) clamped to a hub spun up about a2 as
 
     omega_2(t) = (Omega/T) (t - (T/2 pi) sin(2 pi t / T))   for t <= T,   Omega after,
     domega_2(t) = (Omega/T) (1 - cos(2 pi t / T))            for t <= T,   0 after.

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """FlexPlate parameter sweep on Dask: peak tip deflection and root moment over (Omega, T).
 
-The paper's spin-up about a2 (SPEC §1),
+The paper's spin-up about a2 (docs/DERIVATION.md),
 
     omega_2(t) = (Omega/T) (t - (T/2 pi) sin(2 pi t / T))   for t <= T,   Omega after,
     domega_2(t) = (Omega/T) (1 - cos(2 pi t / T))            for t <= T,   0 after,
@@ -60,7 +60,7 @@ ROOT = os.path.dirname(HERE)
 DEFAULT_FMU = os.path.join(ROOT, "target", "fmu", "FlexPlate.fmu")
 
 MODELS = {"present": True, "traditional": False}  # model -> dynamic_stiffening
-FIRST_FREQUENCY = 12.57  # rad/s, paper plate at rest (SPEC §4): the traditional model's limit
+FIRST_FREQUENCY = 12.57  # rad/s, paper plate at rest (docs/VERIFICATION.md): the traditional model's limit
 FULL_OMEGAS = [2.0 * i for i in range(1, 13)]  # 2 .. 24 rad/s
 FULL_PERIODS = [float(i) for i in range(1, 11)]  # 1 .. 10 s
 QUICK_OMEGAS = [5.0, 10.0, 20.0]

@@ -150,6 +150,12 @@ pub fn plate_option(p: &mut Params, option: &str, args: &mut Args) -> Result<boo
             p.shear_modulus_12 = args.number(option)?;
             p.poisson_ratio_12 = args.number(option)?;
         }
+        "--tip-body" => {
+            p.tip_mass = args.number(option)?;
+            [p.tip_inertia_1, p.tip_inertia_2, p.tip_inertia_3] = args.three(option)?;
+            p.tip_x = args.number(option)?;
+            p.tip_y = args.number(option)?;
+        }
         "--areal-density" => p.areal_density = args.number(option)?,
         "--hub-radius" => p.hub_radius = args.number(option)?,
         "--mount-position" => {

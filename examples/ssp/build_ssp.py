@@ -5,7 +5,7 @@ archives that put them together with FlexPlate.fmu or FlexSpacecraft.fmu.
 Systems (one SystemStructure.ssd each, committed under examples/ssp/<system>/ for the default
 scenario, and packed with the FMUs it names into target/ssp/<system>[-<scenario>].ssp):
 
-- spacecraft: FlexSpacecraft.fmu (hub with two wings inside, SPEC §6) and the attitude
+- spacecraft: FlexSpacecraft.fmu (hub with two wings inside, docs/SPACECRAFT.md) and the attitude
   controller; attitude and rates to the controller, torques to the spacecraft.
 - wings: the same spacecraft closed the way a user without FlexSpacecraft would: RigidHub.fmu
   (pythonfmu) and two FlexPlate.fmu instances ("wing_pos" at +a1, "wing_neg" at −a1, yaw π),

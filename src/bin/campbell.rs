@@ -6,7 +6,7 @@
 //! Usage: see [`USAGE`] (`campbell --help`).
 //! CSV columns: omega, present_gyro_1..k, present_1..k, traditional_1..k, in rad/s; a negative
 //! value is the growth rate of a divergent (statically unstable) mode. Without --out the CSV goes
-//! to stdout. The plate is the default paper plate (SPEC Table 1).
+//! to stdout. The plate is the default paper plate (the paper's Table 1).
 
 use flexplate::{HubMotion, Params, Plate, cli, plate::modal};
 use std::io::Write;

@@ -6,11 +6,11 @@
 //!                  [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N]
 //!                  [--am-modes NL NW] [--no-stiffening] [--rayleigh ALPHA BETA]
 //!                  [--length L] [--width W] [--thickness H] [--youngs-modulus E]
-//!                  [--poisson-ratio NU] [--orthotropic E1 E2 G12 NU12]
+//!                  [--poisson-ratio NU] [--orthotropic E1 E2 G12 NU12] [--tip-body M J1 J2 J3 X Y]
 //!                  [--areal-density RHO] [--hub-radius R]
 //!                  [--mount-position X Y Z] [--mount-angles YAW PITCH ROLL]
 //! ω [rad/s] and a0 [m/s²] are hub components at O, like the FMU's inputs (dω = 0: a steady
-//! motion). The plate options are the FMU parameters of the same names (SPEC Table 1 by
+//! motion). The plate options are the FMU parameters of the same names (the paper's Table 1 by
 //! default). Without --out the JSON goes to stdout.
 
 use flexplate::plate::linear_model::{Parts, to_json};
@@ -20,7 +20,7 @@ use std::process::ExitCode;
 const USAGE: &str = "usage: linearize [--omega W1 W2 W3] [--accel A1 A2 A3] [--out FILE.json] \
 [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N] [--am-modes NL NW] \
 [--no-stiffening] [--rayleigh ALPHA BETA] [--length L] [--width W] [--thickness H] \
-[--youngs-modulus E] [--poisson-ratio NU] [--orthotropic E1 E2 G12 NU12] \
+[--youngs-modulus E] [--poisson-ratio NU] [--orthotropic E1 E2 G12 NU12] [--tip-body M J1 J2 J3 X Y] \
 [--areal-density RHO] [--hub-radius R] \
 [--mount-position X Y Z] [--mount-angles YAW PITCH ROLL]";
 

@@ -7,7 +7,7 @@
 //!                  [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N]
 //!                  [--no-stiffening] [--rayleigh ALPHA BETA] [--length L] [--width W]
 //!                  [--thickness H] [--youngs-modulus E] [--poisson-ratio NU]
-//!                  [--orthotropic E1 E2 G12 NU12]
+//!                  [--orthotropic E1 E2 G12 NU12] [--tip-body M J1 J2 J3 X Y]
 //!                  [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z]
 //!                  [--mount-angles YAW PITCH ROLL]
 //! --omega is the steady spin (FlexSpacecraft's omega_start, a components, rad/s; default at
@@ -25,7 +25,7 @@ const USAGE: &str = "usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.
 [--n-plates N] [--hub-mass M] [--hub-inertia J11 J22 J33] [--hub-products J12 J13 J23] \
 [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N] [--no-stiffening] \
 [--rayleigh ALPHA BETA] [--length L] [--width W] [--thickness H] [--youngs-modulus E] \
-[--poisson-ratio NU] [--orthotropic E1 E2 G12 NU12] [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z] \
+[--poisson-ratio NU] [--orthotropic E1 E2 G12 NU12] [--tip-body M J1 J2 J3 X Y] [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z] \
 [--mount-angles YAW PITCH ROLL]";
 
 fn parse() -> Result<(SpacecraftParams, Option<String>), ExitCode> {

@@ -71,9 +71,9 @@
 
 use crate::linalg::Pattern;
 use crate::plate::basis::{Basis, Integrals, Material, ShapeValues};
-use crate::plate::tip_body::{Rotor, TipBody};
 use crate::plate::discrete::{Discrete, RigidBody};
 use crate::plate::params::Params;
+use crate::plate::tip_body::{Rotor, TipBody};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Axial functions a_k(ξ) along the length for each of s and r (times 1 and y across the width).

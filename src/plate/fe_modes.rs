@@ -188,7 +188,11 @@ fn add_static_correction(
     basis: &mut Vec<Vec<f64>>,
 ) {
     // The tip body's rotary loads Θ_aᵀ g_a join the nine hub loads.
-    let rotary = if d.rotor.is_empty() { &d.rotor.rows[..0] } else { &d.rotor.rows[..] };
+    let rotary = if d.rotor.is_empty() {
+        &d.rotor.rows[..0]
+    } else {
+        &d.rotor.rows[..]
+    };
     for load in d.z.iter().chain(&d.x).chain(&d.y).chain(rotary) {
         let mut psi = load.clone();
         stiffness.solve_in_place(&mut psi);

@@ -207,8 +207,11 @@ fn rotary_moment_tangent(
     let rotor = &sys.disc.rotor;
     let hub = &st.hub;
     let (h, _) = rotor.first_order_momentum([&theta, &rate, &d_accel], &hub.omega, &hub.domega);
-    let (dh_plus, dh_rate) =
-        rotor.first_order_momentum([&theta, &rate, &d_accel], &direction.omega, &direction.domega);
+    let (dh_plus, dh_rate) = rotor.first_order_momentum(
+        [&theta, &rate, &d_accel],
+        &direction.omega,
+        &direction.domega,
+    );
     let dh: [f64; 3] = std::array::from_fn(|i| dh_plus[i] - rotor.inertia[i] * rate[i]);
     let (w_dh, dw_h) = (cross(&hub.omega, &dh), cross(&direction.omega, &h));
     std::array::from_fn(|i| -(dh_rate[i] + w_dh[i] + dw_h[i]))

@@ -308,14 +308,16 @@ impl Params {
             // The attachment point matters only with a body there, so a user who changes the
             // plate's size without one is not asked to move it.
             let half = 0.5 * self.width;
-            if !(self.tip_x > 0.0 && self.tip_x <= self.length) {
+            let on_plate = self.tip_x > 0.0 && self.tip_x <= self.length; // false for NaN
+            if !on_plate {
                 return Err(Error::InvalidParameter {
                     name: "tip_x",
                     value: self.tip_x,
                     valid: format!("(0, {}] m (0 < tip_x <= length)", self.length),
                 });
             }
-            if !(self.tip_y.abs() <= half) {
+            let across = self.tip_y.abs() <= half; // false for NaN
+            if !across {
                 return Err(Error::InvalidParameter {
                     name: "tip_y",
                     value: self.tip_y,
@@ -424,6 +426,39 @@ mod tests {
             (7.0e10, 0.3, 7.5)
         );
         p.validate().unwrap();
+    }
+
+    #[test]
+    fn a_tip_body_off_the_plate_is_refused_and_without_one_its_point_is_not_checked() {
+        let body = |tip_x: f64, tip_y: f64| Params {
+            tip_mass: 1.0,
+            tip_x,
+            tip_y,
+            ..Default::default()
+        };
+        for (p, name) in [
+            (body(1.2, 0.0), "tip_x"),
+            (body(0.0, 0.0), "tip_x"),
+            (body(f64::NAN, 0.0), "tip_x"),
+            (body(1.0, 0.26), "tip_y"),
+            (body(1.0, f64::NAN), "tip_y"),
+        ] {
+            let msg = p.validate().unwrap_err().to_string();
+            assert!(msg.contains(name) && msg.contains("valid range"), "{msg}");
+        }
+        let shorter = Params {
+            length: 0.8,
+            ..Default::default()
+        };
+        shorter.validate().unwrap(); // tip_x = 1 > L, but no body
+        let msg = Params {
+            tip_inertia_2: -1.0,
+            ..Default::default()
+        }
+        .validate()
+        .unwrap_err()
+        .to_string();
+        assert!(msg.contains("tip_inertia_2"), "{msg}");
     }
 
     #[test]

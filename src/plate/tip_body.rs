@@ -152,7 +152,10 @@ impl TipBody {
     /// The rotation rows (θ1 = N3,y, θ2 = −N3,x at p_b) of `basis`, in its own numbering.
     pub fn rotation_rows(&self, basis: &impl Basis, scratch: &mut ShapeValues) -> [Vec<f64>; 2] {
         basis.eval(self.x, self.y, scratch);
-        [scratch.n3y.clone(), scratch.n3x.iter().map(|v| -v).collect()]
+        [
+            scratch.n3y.clone(),
+            scratch.n3x.iter().map(|v| -v).collect(),
+        ]
     }
 }
 
@@ -416,11 +419,7 @@ mod tests {
             eps * 0.6 * 0.7 * (0.7 * t + 0.4).cos(),
             0.0,
         ];
-        let accel = [
-            -eps * 1.69 * c1,
-            -eps * 0.6 * 0.49 * c2,
-            0.0,
-        ];
+        let accel = [-eps * 1.69 * c1, -eps * 0.6 * 0.49 * c2, 0.0];
         [theta, rate, accel]
     }
 

@@ -31,8 +31,8 @@ use crate::linalg::cross;
 #[cfg(target_arch = "x86_64")]
 use crate::linalg::has_avx2;
 use crate::linalg::{Pattern, SparseRow, dot};
-use crate::plate::tip_body::Rotor;
 use crate::plate::system::System;
+use crate::plate::tip_body::Rotor;
 
 /// Several constant matrices on the union of their non-zeros, so that their products take one
 /// pass, by columns (only the columns with entries: each M_ij block of a finite-element plate
@@ -446,7 +446,9 @@ impl PlateInertia {
         };
         let rotary = self.rotor.as_ref().map_or(0.0, |(rotor, rows)| {
             let rate = rotor.angle(rows, v);
-            0.5 * (0..3).map(|i| rotor.inertia[i] * rate[i] * rate[i]).sum::<f64>()
+            0.5 * (0..3)
+                .map(|i| rotor.inertia[i] * rate[i] * rate[i])
+                .sum::<f64>()
         });
         0.5 * diagonal.iter().sum::<f64>() + rotary
     }

@@ -1,4 +1,4 @@
-// THE variable table of the FlexSpacecraft FMU (SPEC §6; the types: `types.rs`): a free hub
+// THE variable table of the FlexSpacecraft FMU (docs/SPACECRAFT.md; the types: `types.rs`): a free hub
 // driven by external loads, carrying n_plates of FlexPlate's plates. Data only: build.rs
 // `include!`s this file to render modelDescription/flexspacecraft/{fmi2,fmi3}/
 // modelDescription.xml. The plate parameters are FlexPlate's rows (names, defaults, ranges).

@@ -318,6 +318,16 @@ fn derivatives_with_a_tip_body_equal_central_differences() {
         ("tip_y", -0.11),
     ];
     check_against_central_differences("FE with a tip body", &body, &[], &[]);
-    check_against_central_differences("fe_modes with a tip body", &body, &[("discretization", 3)], &[]);
-    check_against_central_differences("assumed modes with a tip body", &body, &[("discretization", 2)], &[]);
+    check_against_central_differences(
+        "fe_modes with a tip body",
+        &body,
+        &[("discretization", 3)],
+        &[],
+    );
+    check_against_central_differences(
+        "assumed modes with a tip body",
+        &body,
+        &[("discretization", 2)],
+        &[],
+    );
 }

@@ -29,6 +29,14 @@ fn mounted() -> Params {
         rayleigh_beta: 1e-4,
         n_elements_length: 4,
         n_elements_width: 2,
+        // A tip body off the centreline, inside an element: its rotary terms are hub-motion
+        // polynomials of the same form as the plate's.
+        tip_mass: 0.3,
+        tip_inertia_1: 0.002,
+        tip_inertia_2: 0.004,
+        tip_inertia_3: 0.005,
+        tip_x: 0.9,
+        tip_y: 0.1,
         ..Default::default()
     }
 }

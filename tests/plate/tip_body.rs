@@ -108,7 +108,12 @@ fn a_tip_body_at_rest_gives_the_euler_bernoulli_frequencies() {
     // functions) the third frequency is 2.9e-3 high with the mass alone and 4.2e-2 with the
     // rotary inertia (a series truncation; the finite elements have none of it). Bounds 5e-3
     // and 5e-2 for them.
-    let cases = [(20.0, 0.5, 0.0), (20.0, 2.0, 0.0), (80.0, 0.5, 0.002), (80.0, 2.0, 0.002)];
+    let cases = [
+        (20.0, 0.5, 0.0),
+        (20.0, 2.0, 0.0),
+        (80.0, 0.5, 0.002),
+        (80.0, 2.0, 0.002),
+    ];
     for (disc, bound) in [
         (Discretization::FiniteElements, 1e-3),
         (Discretization::FeModes, 1e-3),
@@ -145,7 +150,11 @@ fn a_tip_body_at_rest_gives_the_euler_bernoulli_frequencies() {
         }
         println!("{disc:?}: worst {worst:.2e}, with rotary inertia {worst_rotary:.2e}");
         assert!(worst < bound, "{disc:?}: {worst:e}");
-        let rotary_bound = if disc == Discretization::AssumedModes { 5e-2 } else { 1e-3 };
+        let rotary_bound = if disc == Discretization::AssumedModes {
+            5e-2
+        } else {
+            1e-3
+        };
         assert!(worst_rotary < rotary_bound, "{disc:?}: {worst_rotary:e}");
     }
 }
@@ -189,7 +198,10 @@ fn rigid_root_loads_with_a_tip_body_are_the_closed_form() {
             * dw;
         let f1 = rho * width * w * w * ((big_r + l).powi(2) - big_r.powi(2)) / 2.0
             + p.tip_mass * w * w * x;
-        println!("{disc:?}: M2 {} vs {m2}, F1 {} vs {f1}", r.moment_rigid[1], r.force_rigid[0]);
+        println!(
+            "{disc:?}: M2 {} vs {m2}, F1 {} vs {f1}",
+            r.moment_rigid[1], r.force_rigid[0]
+        );
         assert!(rel(r.moment_rigid[1], m2) < 1e-12, "{disc:?}");
         assert!(rel(r.force_rigid[0], f1) < 1e-12, "{disc:?}");
     }
@@ -251,7 +263,11 @@ fn rayleigh_ritz_a3(p: &Params, spin: f64) -> f64 {
     let l_inv = chol.l().try_inverse().unwrap();
     let c = &l_inv * k_mat * l_inv.transpose();
     let eig = c.symmetric_eigen();
-    let lowest = eig.eigenvalues.iter().cloned().fold(f64::INFINITY, f64::min);
+    let lowest = eig
+        .eigenvalues
+        .iter()
+        .cloned()
+        .fold(f64::INFINITY, f64::min);
     lowest.sqrt()
 }
 
@@ -273,7 +289,10 @@ fn a_tip_body_spinning_about_a3_stiffens_by_its_centrifugal_tension() {
                 "{disc:?} γ = {gamma}: {got:.5} rad/s, Rayleigh-Ritz {want:.5} ({:.1e})",
                 rel(got, want)
             );
-            assert!(rel(got, want) < 1e-3, "{disc:?} γ = {gamma}: {got} vs {want}");
+            assert!(
+                rel(got, want) < 1e-3,
+                "{disc:?} γ = {gamma}: {got} vs {want}"
+            );
         }
     }
 }
@@ -313,4 +332,3 @@ fn about_a2_the_traditional_model_diverges_at_the_tip_loaded_first_frequency() {
         assert!(f > w1, "the present model stiffens: {f} at {s} ω1");
     }
 }
-

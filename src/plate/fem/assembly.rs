@@ -59,7 +59,10 @@ pub fn assemble(p: &Params) -> Discrete {
             tip.add_cell(&mut local, &element, xs, ys, &mut scratch);
             if tip.inertia != [0.0; 3] && tip.in_x(xs) && tip.in_y(ys) {
                 let mut rows = [vec![0.0; n], vec![0.0; n]];
-                for (row, local_row) in rows.iter_mut().zip(tip.rotation_rows(&element, &mut scratch)) {
+                for (row, local_row) in rows
+                    .iter_mut()
+                    .zip(tip.rotation_rows(&element, &mut scratch))
+                {
                     for (dof, v) in dofs.iter().zip(local_row) {
                         if let Some(g) = dof {
                             row[*g] += v;
