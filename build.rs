@@ -279,11 +279,6 @@ fn dependence(t: &ModelTable, v: &Variable) -> Dependence {
     })
 }
 
-/// Whether an output feeds through from the inputs.
-fn feeds_through(t: &ModelTable, v: &Variable) -> bool {
-    dependence(t, v) == Dependence::Feedthrough
-}
-
 type Attrs<'a> = Vec<(&'a str, String)>;
 
 fn empty(w: &mut Writer<Vec<u8>>, name: &str, attrs: &Attrs) -> io::Result<()> {
@@ -520,34 +515,34 @@ fn model_variables(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
 }
 
 fn model_structure(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let inputs = indices(t, |v| v.causality == Causality::Input);
-    // At initialization the knowns are the inputs and the parameters (initial="exact"): the
-    // rigid-body part of the root loads depends on the geometry and density, the elastic part
-    // on the discretization.
-    let knowns_at_init = indices(t, |v| {
-        matches!(v.causality, Causality::Input | Causality::Parameter)
-    });
     let outputs = outputs(t);
     // Outputs list the inputs a feedthrough output depends on; InitialUnknowns the knowns at
-    // initialization. Deflections and strain energy depend on neither (they start at zero).
-    let unknowns = |w: &mut Writer<Vec<u8>>, element: &str, knowns: &str| {
+    // initialization: the inputs it feeds through from and the parameters (initial="exact":
+    // the rigid-body part of the root loads depends on the geometry and density, the elastic
+    // part on the discretization). Deflections and strain energy depend on neither (they
+    // start at zero).
+    let unknowns = |w: &mut Writer<Vec<u8>>, element: &str, at_init: bool| {
         nested(w, element, &vec![], |w| {
             for (i, v) in &outputs {
-                let deps = if feeds_through(t, v) { knowns } else { "" };
+                let d = dependence(t, v);
+                let deps = indices(t, |known| {
+                    if at_init {
+                        d.on_known_at_init(known)
+                    } else {
+                        d.on_input(known)
+                    }
+                });
                 empty(
                     w,
                     "Unknown",
-                    &vec![
-                        ("index", (i + 1).to_string()),
-                        ("dependencies", deps.to_string()),
-                    ],
+                    &vec![("index", (i + 1).to_string()), ("dependencies", deps)],
                 )?;
             }
             Ok(())
         })
     };
     nested(w, "ModelStructure", &vec![], |w| {
-        unknowns(w, "Outputs", &inputs)?;
-        unknowns(w, "InitialUnknowns", &knowns_at_init)
+        unknowns(w, "Outputs", false)?;
+        unknowns(w, "InitialUnknowns", true)
     })
 }

@@ -196,16 +196,12 @@ fn array_variable(
 }
 
 fn model_structure(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let inputs = value_references(t, |v| v.causality == Causality::Input);
     // At initialization the knowns are the inputs and the variables with initial="exact"
     // (FMI 3.0 §2.4.8 Model Structure): every parameter of the table, the structural parameters
     // (n_elements_length/width, causality="structuralParameter", initial="exact") included, so
     // these lists keep them. (At communication points the knowns would be the parameters with
     // causality="parameter" only, but no Output lists a parameter.)
     let parameters = value_references(t, |v| v.causality == Causality::Parameter);
-    let knowns_at_init = value_references(t, |v| {
-        matches!(v.causality, Causality::Input | Causality::Parameter)
-    });
     let outputs = outputs(t);
     // The array outputs follow the rows' value references. They are functions of the
     // displacement state alone (no feedthrough), and the plate starts at rest, so they depend
@@ -227,12 +223,11 @@ fn model_structure(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         Ok(())
     };
     nested(w, "ModelStructure", &vec![], |w| {
-        // In Step Mode the feedthrough outputs depend on the inputs, the rest on the state.
+        // In Step Mode the feedthrough outputs depend on the inputs they feed through from,
+        // the rest on the state.
         for (vr, v) in &outputs {
-            let deps = match dependence(t, v) {
-                Dependence::Feedthrough => inputs.as_str(),
-                Dependence::State | Dependence::StateParametersAtInit => "",
-            };
+            let d = dependence(t, v);
+            let deps = value_references(t, |known| d.on_input(known));
             empty(
                 w,
                 "Output",
@@ -245,12 +240,12 @@ fn model_structure(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         array_unknowns(w, "Output")?;
         // At initialization the plate is at rest: deflections and strain energy are zero
         // whatever the knowns, the tip position is the geometry and the mount, and the root
-        // loads depend on everything.
+        // loads depend on everything (a feedthrough output: its inputs and every parameter).
         for (vr, v) in &outputs {
-            let deps = match dependence(t, v) {
-                Dependence::Feedthrough => knowns_at_init.as_str(),
-                Dependence::StateParametersAtInit => parameters.as_str(),
-                Dependence::State => "",
+            let d = dependence(t, v);
+            let deps = match d {
+                Dependence::StateParametersAtInit => parameters.clone(),
+                _ => value_references(t, |known| d.on_known_at_init(known)),
             };
             empty(
                 w,

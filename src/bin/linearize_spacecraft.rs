@@ -2,38 +2,43 @@
 //! D as JSON with the keys of `linearize`'s files (`flexplate::spacecraft::linear_model`,
 //! docs/LINEAR_MODELS.md).
 //!
-//! Usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.json] [--n-plates N]
-//!                  [--hub-mass M] [--hub-inertia J11 J22 J33] [--hub-products J12 J13 J23]
-//!                  [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N]
+//! Usage: linearize_spacecraft [--omega W1 W2 W3] [--wheel-momentum H1 H2 H3] [--out FILE.json]
+//!                  [--n-plates N] [--hub-mass M] [--hub-inertia J11 J22 J33]
+//!                  [--hub-products J12 J13 J23] [--mesh NX NY]
+//!                  [--discretization fe|am|fe_modes] [--n-modes N]
 //!                  [--no-stiffening] [--rayleigh ALPHA BETA] [--length L] [--width W]
 //!                  [--thickness H] [--youngs-modulus E] [--poisson-ratio NU]
 //!                  [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z]
 //!                  [--mount-angles YAW PITCH ROLL]
 //! --omega is the steady spin (FlexSpacecraft's omega_start, a components, rad/s; default at
 //! rest); it must be a steady motion of the whole (a principal axis through the centre of
-//! mass). Every other option is the FMU parameter of the same name (FlexSpacecraft's defaults:
-//! two paper plates as wings along ±a1 on a 50 kg, 5 kg·m² hub). Without --out the JSON goes
-//! to stdout.
+//! mass). --wheel-momentum is the reaction wheels' steady momentum relative to the hub (a
+//! components, N·m·s; default none): along the spin, or any at rest. Every other option is
+//! the FMU parameter of the same name (FlexSpacecraft's defaults: two paper plates as wings
+//! along ±a1 on a 50 kg, 5 kg·m² hub). Without --out the JSON goes to stdout.
 
 use flexplate::cli;
 use flexplate::spacecraft::SpacecraftParams;
 use flexplate::spacecraft::linear_model::{SpacecraftLinearModel, to_json};
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.json] \
+const USAGE: &str = "usage: linearize_spacecraft [--omega W1 W2 W3] [--wheel-momentum H1 H2 H3] \
+[--out FILE.json] \
 [--n-plates N] [--hub-mass M] [--hub-inertia J11 J22 J33] [--hub-products J12 J13 J23] \
 [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N] [--no-stiffening] \
 [--rayleigh ALPHA BETA] [--length L] [--width W] [--thickness H] [--youngs-modulus E] \
 [--poisson-ratio NU] [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z] \
 [--mount-angles YAW PITCH ROLL]";
 
-fn parse() -> Result<(SpacecraftParams, Option<String>), ExitCode> {
+fn parse() -> Result<(SpacecraftParams, [f64; 3], Option<String>), ExitCode> {
     let mut sc = SpacecraftParams::default();
+    let mut wheels = [0.0; 3];
     let mut out = None;
     let exit = cli::options("linearize_spacecraft", USAGE, |option, args| {
         let p = &mut sc.plate;
         match option {
             "--omega" => sc.omega_start = args.three(option)?,
+            "--wheel-momentum" => wheels = args.three(option)?,
             "--out" => out = Some(args.value(option, "FILE")?),
             "--n-plates" => sc.n_plates = args.value(option, "an integer in [1, 4]")?,
             "--hub-mass" => sc.hub_mass = args.number(option)?,
@@ -53,16 +58,16 @@ fn parse() -> Result<(SpacecraftParams, Option<String>), ExitCode> {
     });
     match exit {
         Some(code) => Err(code),
-        None => Ok((sc, out)),
+        None => Ok((sc, wheels, out)),
     }
 }
 
 fn main() -> ExitCode {
-    let (params, out) = match parse() {
+    let (params, wheels, out) = match parse() {
         Ok(p) => p,
         Err(code) => return code,
     };
-    let model = match SpacecraftLinearModel::about_start_spin(&params) {
+    let model = match SpacecraftLinearModel::about_spin_with_wheels(&params, wheels) {
         Ok(m) => m,
         Err(e) => {
             eprintln!("linearize_spacecraft: {e}");

@@ -715,14 +715,11 @@ impl Instance {
             unreachable!("every output is classified (build.rs checks it)")
         };
         Ok(match dependence {
-            Dependence::Feedthrough if initializing => {
-                rows(&|w| matches!(w.causality, Causality::Input | Causality::Parameter))
-            }
-            Dependence::Feedthrough => rows(&|w| w.causality == Causality::Input),
             Dependence::StateParametersAtInit if initializing => {
                 rows(&|w| w.causality == Causality::Parameter)
             }
-            Dependence::State | Dependence::StateParametersAtInit => Vec::new(),
+            d if initializing => rows(&|w| d.on_known_at_init(w)),
+            d => rows(&|w| d.on_input(w)),
         })
     }
 

@@ -1,7 +1,7 @@
 //! FlexSpacecraft as a [`Model`] of the slave: the free hub with its plates
-//! ([`Spacecraft`]) under external loads, its slots (the six load inputs, the [`Param`] fields
-//! of [`SpacecraftParams`], FlexPlate's plate parameters among them, the [`Output`]s) and its
-//! snapshot. It provides no directional derivatives (the table says so).
+//! ([`Spacecraft`]) under external loads, its slots (the six load inputs and the wheels'
+//! momentum, the [`Param`] fields of [`SpacecraftParams`], FlexPlate's plate parameters among
+//! them, the [`Output`]s), its snapshot and its exact directional derivatives.
 
 use super::Fault;
 use super::flexplate as plate;
@@ -57,8 +57,8 @@ pub enum Output {
     TotalEnergy,
 }
 
-/// The inputs: torque, then force ([`ExternalLoads::from_array`] order).
-pub const INPUT_NAMES: [&str; 6] = ExternalLoads::NAMES;
+/// The inputs: torque, force, then the wheels' momentum ([`ExternalLoads::from_array`] order).
+pub const INPUT_NAMES: [&str; 9] = ExternalLoads::NAMES;
 
 const HUB_PARAMETERS: [(&str, Param); 11] = [
     ("hub_mass", Param::HubMass),
@@ -141,11 +141,11 @@ const ROWS: usize = VARIABLES.len();
 pub const SLOTS: [Slot; ROWS] = build_slots(VARIABLES, &INPUT_NAMES, &PARAMETERS, &OUTPUTS);
 
 /// The start values of the inputs, in [`INPUT_NAMES`] order.
-pub const START_INPUTS: [f64; 6] = start_values(VARIABLES, &INPUT_NAMES);
+pub const START_INPUTS: [f64; 9] = start_values(VARIABLES, &INPUT_NAMES);
 
 impl Model for Spacecraft {
     type Params = SpacecraftParams;
-    type Inputs = [f64; 6];
+    type Inputs = [f64; 9];
     type Snapshot = SpacecraftSnapshot;
     type Outputs = SpacecraftOutputs;
     type Param = Param;
@@ -233,19 +233,19 @@ impl Model for Spacecraft {
         }
     }
 
-    fn start_at(&mut self, t0: f64, inputs: &[f64; 6]) -> Result<(), Error> {
+    fn start_at(&mut self, t0: f64, inputs: &[f64; 9]) -> Result<(), Error> {
         Spacecraft::start_at(self, t0, ExternalLoads::from_array(inputs))
     }
 
-    fn set_inputs(&mut self, inputs: &[f64; 6]) -> Result<(), Error> {
+    fn set_inputs(&mut self, inputs: &[f64; 9]) -> Result<(), Error> {
         self.set_loads(ExternalLoads::from_array(inputs))
     }
 
-    fn set_rates(&mut self, rates: &[f64; 6]) -> Result<(), Error> {
+    fn set_rates(&mut self, rates: &[f64; 9]) -> Result<(), Error> {
         Spacecraft::set_rates(self, ExternalLoads::from_array(rates))
     }
 
-    fn inputs(&self) -> [f64; 6] {
+    fn inputs(&self) -> [f64; 9] {
         self.loads().as_array()
     }
 
@@ -282,7 +282,7 @@ impl Model for Spacecraft {
         &snap.params
     }
 
-    fn snapshot_rates(snap: &SpacecraftSnapshot) -> [f64; 6] {
+    fn snapshot_rates(snap: &SpacecraftSnapshot) -> [f64; 9] {
         snap.rates.as_array()
     }
 
@@ -303,6 +303,13 @@ impl Model for Spacecraft {
             }
         }
         Ok(())
+    }
+
+    fn output_derivative(&mut self, direction: &[f64; 9]) -> Result<SpacecraftOutputs, Fault> {
+        Ok(Spacecraft::output_derivative(
+            self,
+            &ExternalLoads::from_array(direction),
+        )?)
     }
 }
 
@@ -352,7 +359,7 @@ mod tests {
             ..Default::default()
         };
         let mut sc = Spacecraft::try_new(&p).unwrap();
-        sc.set_loads(ExternalLoads::from_array(&[0.1, 2.0, 0.0, 1.0, 0.0, 0.5]))
+        sc.set_loads(ExternalLoads::from_array(&[0.1, 2.0, 0.0, 1.0, 0.0, 0.5, 0.3, -0.2, 0.4]))
             .unwrap();
         sc.do_step(0.05).unwrap();
         let all = sc.outputs();

@@ -14,11 +14,13 @@
 //!
 //!   θ̇ − (ω − ω_s) + ω_s × θ = 0                      (attitude error kinematics)
 //!   m_h (v̇ + ω × v) − F − Σ F_k = 0                   (hub force balance)
-//!   J_h ω̇ + ω × J_h ω − τ − Σ M_k = 0                 (hub moment balance)
+//!   J_h ω̇ + ω × (J_h ω + h_w) − τ − Σ M_k = 0        (hub moment balance)
 //!   q̇_k − (q̇_k) = 0,   M q̈_k + c(u_k) q̇_k + k(u_k) q_k − f(u_k) = 0
 //!
-//! with u_k plate k's hub motion (ω, ω̇, a0 = v̇ + ω × v) in its frame. About the steady spin
-//! z_s = [0, 0, ω_s, q_s, 0, …] (k(u_s) q_s = f(u_s), ż = 0, u = 0):
+//! with u_k plate k's hub motion (ω, ω̇, a0 = v̇ + ω × v) in its frame and h_w the wheels'
+//! momentum. About the steady spin z_s = [0, 0, ω_s, q_s, 0, …] (k(u_s) q_s = f(u_s), ż = 0)
+//! with the wheels' steady momentum h_s (u = (0, 0, h_s); its gyroscopic term ω × h_w
+//! linearizes to δω × h_s in A and ω_s × δh_w in B):
 //!
 //!   E δż + R_z δz + R_u δu = 0,   E = ∂R/∂ż,   A = −E⁻¹ R_z,   B = −E⁻¹ R_u,
 //!
@@ -43,7 +45,7 @@ use crate::plate::system::Combination;
 use nalgebra::DMatrix;
 
 /// The inputs, in the order of u and of the columns of B and D.
-pub const INPUTS: [&str; 6] = ExternalLoads::NAMES;
+pub const INPUTS: [&str; 9] = ExternalLoads::NAMES;
 
 /// The hub's outputs, in the order of the first rows of C and D; `tip_u3_1..n` (one per
 /// plate) follow, then [`LOAD_OUTPUTS`].
@@ -86,6 +88,8 @@ const INPUT_STEP: f64 = 1.0;
 pub struct SpacecraftLinearModel {
     /// The steady spin ω_s [rad/s], a components.
     pub omega: [f64; 3],
+    /// The wheels' steady momentum h_s [N·m·s], a components.
+    pub wheel_momentum: [f64; 3],
     pub a: DMatrix<f64>,
     pub b: DMatrix<f64>,
     pub c: DMatrix<f64>,
@@ -257,14 +261,15 @@ impl Equations {
         let j = &self.params.hub_inertia;
         let (a0, j_dw) = (hub.accel(), mat_vec(j, &hub.domega));
         let w_jw = cross(&hub.omega, &mat_vec(j, &hub.omega));
+        let w_hw = cross(&hub.omega, &u.wheel_momentum);
         let ws_theta = cross(&ws, &hub.theta);
         let mut out = vec![0.0; self.size() + self.n_outputs()];
         for i in 0..3 {
             out[i] = hub.dtheta[i] - (hub.omega[i] - ws[i]) + ws_theta[i];
             let forces = [self.params.hub_mass * a0[i], u.force[i], force[i]];
             out[3 + i] = forces[0] - forces[1] - forces[2];
-            let moments = [j_dw[i], w_jw[i], u.torque[i], moment[i]];
-            out[6 + i] = moments[0] + moments[1] - moments[2] - moments[3];
+            let moments = [j_dw[i], w_jw[i], w_hw[i], u.torque[i], moment[i]];
+            out[6 + i] = moments[0] + moments[1] + moments[2] - moments[3] - moments[4];
             let size = |t: &[f64]| t.iter().map(|v| v.abs()).sum::<f64>();
             scale = scale.max(size(&forces)).max(size(&moments));
         }
@@ -355,23 +360,41 @@ impl SpacecraftLinearModel {
         Self::with_step(params, 1.0)
     }
 
-    /// The same with the differences' steps scaled by `step_scale` (the result must not
-    /// change beyond round-off: the differences are exact).
+    /// The linear model about the steady spin `omega_start` with the reaction wheels' momentum
+    /// held at `wheel_momentum` (a components; a steady motion needs it along the spin, or
+    /// any at rest).
+    pub fn about_spin_with_wheels(
+        params: &SpacecraftParams,
+        wheel_momentum: [f64; 3],
+    ) -> Result<Self> {
+        Self::build(params, wheel_momentum, 1.0)
+    }
+
+    /// [`SpacecraftLinearModel::about_start_spin`] with the differences' steps scaled by
+    /// `step_scale` (the result must not change beyond round-off: the differences are exact).
     pub fn with_step(params: &SpacecraftParams, step_scale: f64) -> Result<Self> {
+        Self::build(params, [0.0; 3], step_scale)
+    }
+
+    fn build(params: &SpacecraftParams, wheel_momentum: [f64; 3], step_scale: f64) -> Result<Self> {
         let eq = Equations::new(params)?;
         let (z_s, q_steady) = eq.steady()?;
         let (size, p) = (eq.size(), eq.n_outputs());
         let zd_s = vec![0.0; size];
-        let no_loads = ExternalLoads::default();
+        let steady_inputs = ExternalLoads {
+            wheel_momentum,
+            ..Default::default()
+        };
         let base = eq.all_terms(&z_s, &zd_s);
-        let (at_steady, scale) = eq.combine(&z_s, &zd_s, &no_loads, &base);
+        let (at_steady, scale) = eq.combine(&z_s, &zd_s, &steady_inputs, &base);
         let steady_residual = at_steady[3..HUB].iter().fold(0.0f64, |m, r| m.max(r.abs()))
             / scale.max(f64::MIN_POSITIVE);
         if steady_residual > STEADY_TOLERANCE {
             return Err(Error::Singular(format!(
                 "linear model: the spin omega_start = {:?} rad/s is not a steady motion of the \
                  spacecraft (the hub's equations leave {steady_residual:.2e} of their terms: \
-                 not a principal axis through the centre of mass)",
+                 not a principal axis through the centre of mass, or wheels' momentum not along \
+                 it)",
                 params.omega_start
             )));
         }
@@ -391,7 +414,7 @@ impl SpacecraftLinearModel {
                     } else {
                         z[j] += s;
                     }
-                    eq.evaluate(&z, &zd, &no_loads, &base, eq.owner(j))
+                    eq.evaluate(&z, &zd, &steady_inputs, &base, eq.owner(j))
                 },
                 step,
             )
@@ -407,8 +430,8 @@ impl SpacecraftLinearModel {
         for k in 0..INPUTS.len() {
             let col = derivative(
                 |s| {
-                    let mut u = [0.0; 6];
-                    u[k] = s;
+                    let mut u = steady_inputs.as_array();
+                    u[k] += s;
                     eq.evaluate(
                         &z_s,
                         &zd_s,
@@ -436,6 +459,7 @@ impl SpacecraftLinearModel {
         let d = ju.rows(size, p) + &y_zd * &b;
         Ok(SpacecraftLinearModel {
             omega: params.omega_start,
+            wheel_momentum,
             a,
             b,
             c,
@@ -487,7 +511,8 @@ row-major nested lists. x (order of `states`): attitude_1..3 = the hub's small r
 theta relative to the steady-spin reference frame R_ref(t) = exp(t [omega x]) (R = R_ref \
 exp([theta x]), quaternion q = q_ref (1, theta/2)), velocity_1..3 = the deviation of the \
 velocity of O (a components), omega_1..3 = the deviation of the hub's angular velocity, then \
-per plate q - q_s and qdot (plate frame). u = torque_1..3, force_1..3 (a components, at O). \
+per plate q - q_s and qdot (plate frame). u = torque_1..3, force_1..3 (a components, at O), \
+wheel_momentum_1..3 (the deviation from the wheels' steady momentum spacecraft.wheel_momentum). \
 y = the deviations of the outputs from y_steady (names as the FMU's; attitude_1..3 = theta; \
 domega, accel and the plates' loads feed through, D). Built from the implicit residual \
 R(x, xdot, u) = 0 of the continuous-time equations: A = -E^-1 R_x, B = -E^-1 R_u, \
@@ -511,6 +536,7 @@ pub fn to_json(model: &SpacecraftLinearModel, params: &SpacecraftParams) -> serd
             "hub_inertia": params.hub_inertia,
             "n_plates": params.n_plates,
             "omega_start": params.omega_start,
+            "wheel_momentum": model.wheel_momentum,
         },
         "omega": model.omega,
         "accel": [0.0, 0.0, 0.0],

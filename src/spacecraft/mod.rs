@@ -1,15 +1,17 @@
 //! FlexSpacecraft: a free rigid hub carrying `n_plates` FlexPlate plates, driven by external
-//! torques and forces, hub and plates integrated together (docs/SPACECRAFT.md).
+//! torques and forces and carrying reaction wheels, hub and plates integrated together (docs/SPACECRAFT.md).
 //!
 //! Unknowns: the hub's velocity v of O and angular velocity ω (a components), each plate's q.
 //! One kinetic energy, kept to second order in the deformation, gives both: the plates'
 //! equations are FlexPlate's with (ω, dω, a0) now unknowns (a0 = v̇ + ω × v), and the hub's are
 //! the momentum balances of the whole body in quasi-velocities,
 //!
-//!   m_hub a0 = F_ext + Σ_k F_k,   J_hub dω + ω × (J_hub ω) = τ_ext + Σ_k M_k,
+//!   m_hub a0 = F_ext + Σ_k F_k,   J_hub dω + ω × (J_hub ω + h_w) = τ_ext + Σ_k M_k,
 //!
-//! with F_k, M_k the second-order loads of plate k on the hub ([`kinetics`]). So the system's
-//! momenta and, without damping, its energy are invariants of the model.
+//! with F_k, M_k the second-order loads of plate k on the hub ([`kinetics`]) and h_w the
+//! reaction wheels' momentum relative to the hub (an input; their motor's reaction −dh_w/dt
+//! is in τ_ext). So the system's momenta and, without damping and with the wheels held, its
+//! energy are invariants of the model.
 //!
 //! Time stepping: each internal step is one implicit step of the whole system. The plates take
 //! their generalized-α step (FlexPlate's [`GeneralizedAlpha`], its factor reuse and the
@@ -28,14 +30,17 @@
 //!   for is below [`NEWTON_TOL`] of the step's change, so no evaluation only confirms.
 //! - The Jacobian (6 × 6) is made by differences, kept and Broyden-updated while it converges
 //!   fast; an input jump (the accelerations of hub and plates jump together, the same balance
-//!   at the instant) has its own, since there the plates respond through m⁻¹, not S⁻¹. A
-//!   jump's first residual is the one left less the loads' change: no evaluation.
+//!   at the instant) has its own, since there the plates respond through m⁻¹, not S⁻¹: exact,
+//!   from the plates' acceleration tangents ([`derivative`], which also gives the outputs'
+//!   directional derivatives). A jump's first residual is the one left less the inputs'
+//!   change: no evaluation.
 //! - The kinetics' quadratic forms come from left factors (M_ijᵀq, Kd q, Kd q̇) and dot
 //!   products; over a jump, which changes q̈ only, the factors are kept.
 //!
 //! The attitude and position follow by kinematics ([`attitude`]).
 
 pub mod attitude;
+mod derivative;
 pub mod kinetics;
 pub mod linear_model;
 mod newton;
@@ -57,47 +62,56 @@ pub use params::SpacecraftParams;
 use serde::{Deserialize, Serialize};
 use wing::Wing;
 
-/// External loads on the hub: torque about O and force at O, a components.
+/// The hub's inputs: the external torque about O and force at O, and the reaction wheels'
+/// angular momentum relative to the hub (not a load: held and ramped like the loads, it adds
+/// its gyroscopic term ω × h_w to the hub's equation; the wheels' motor reaction −dh_w/dt is
+/// the user's, in `torque`), a components.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ExternalLoads {
     pub torque: [f64; 3],
     pub force: [f64; 3],
+    pub wheel_momentum: [f64; 3],
 }
 
 impl ExternalLoads {
-    /// The loads' names as FMU inputs, in the order of [`ExternalLoads::from_array`].
-    pub const NAMES: [&str; 6] = [
-        "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3",
+    /// The inputs' names as FMU inputs, in the order of [`ExternalLoads::from_array`].
+    pub const NAMES: [&str; 9] = [
+        "torque_1",
+        "torque_2",
+        "torque_3",
+        "force_1",
+        "force_2",
+        "force_3",
+        "wheel_momentum_1",
+        "wheel_momentum_2",
+        "wheel_momentum_3",
     ];
 
-    /// The loads of torque_1..3, force_1..3.
-    pub fn from_array(u: &[f64; 6]) -> Self {
+    /// The inputs of torque_1..3, force_1..3, wheel_momentum_1..3.
+    pub fn from_array(u: &[f64; 9]) -> Self {
         ExternalLoads {
             torque: [u[0], u[1], u[2]],
             force: [u[3], u[4], u[5]],
+            wheel_momentum: [u[6], u[7], u[8]],
         }
     }
 
-    /// torque_1..3, force_1..3 (the inverse of [`ExternalLoads::from_array`]).
-    pub fn as_array(&self) -> [f64; 6] {
-        let (t, f) = (self.torque, self.force);
-        [t[0], t[1], t[2], f[0], f[1], f[2]]
+    /// torque_1..3, force_1..3, wheel_momentum_1..3 (the inverse of
+    /// [`ExternalLoads::from_array`]).
+    pub fn as_array(&self) -> [f64; 9] {
+        let (t, f, h) = (self.torque, self.force, self.wheel_momentum);
+        [t[0], t[1], t[2], f[0], f[1], f[2], h[0], h[1], h[2]]
     }
 
     fn advanced(&self, rate: &ExternalLoads, dt: f64) -> ExternalLoads {
-        ExternalLoads {
-            torque: std::array::from_fn(|i| self.torque[i] + rate.torque[i] * dt),
-            force: std::array::from_fn(|i| self.force[i] + rate.force[i] * dt),
-        }
+        let (u, r) = (self.as_array(), rate.as_array());
+        ExternalLoads::from_array(&std::array::from_fn(|i| u[i] + r[i] * dt))
     }
 
     pub fn validate(&self) -> Result<()> {
-        for (name, v) in Self::NAMES
-            .iter()
-            .zip(self.torque.iter().chain(&self.force))
-        {
+        for (name, v) in Self::NAMES.iter().zip(self.as_array()) {
             if !v.is_finite() {
-                return Err(Error::InvalidInput { name, value: *v });
+                return Err(Error::InvalidInput { name, value: v });
             }
         }
         Ok(())
@@ -426,12 +440,16 @@ impl Spacecraft {
 
     fn jump_to(&mut self, loads: &ExternalLoads) -> Result<()> {
         let before = self.hub.accelerations();
-        // Before anything moves the residual is the one left less the loads' change.
+        // Before anything moves the residual is the one left less the loads' change (and
+        // plus the change of the wheels' gyroscopic term ω × h_w).
         let start = self.residual_left.map(|(r, scale)| {
+            let dh: [f64; 3] =
+                std::array::from_fn(|i| loads.wheel_momentum[i] - self.loads.wheel_momentum[i]);
+            let gyroscopic = cross(&self.hub.omega, &dh);
             let change = Vector6::from_iterator(
                 (0..3)
                     .map(|i| loads.force[i] - self.loads.force[i])
-                    .chain((0..3).map(|i| loads.torque[i] - self.loads.torque[i])),
+                    .chain((0..3).map(|i| loads.torque[i] - self.loads.torque[i] - gyroscopic[i])),
             );
             let size = change.iter().map(|c| c.abs()).sum::<f64>();
             (r - change, scale + size)

@@ -107,6 +107,8 @@ impl Spacecraft {
         let j = &self.params.hub_inertia;
         let j_dw = mat_vec(j, &hub.domega);
         let w_jw = cross(&hub.omega, &mat_vec(j, &hub.omega));
+        // The wheels' momentum joins the hub's: its gyroscopic term (dh_w/dt is in the torque).
+        let w_hw = cross(&hub.omega, &ext.wheel_momentum);
         let mut r = Vector6::zeros();
         let mut scale: f64 = 0.0;
         for i in 0..3 {
@@ -116,16 +118,17 @@ impl Spacecraft {
                 force[i],
             ];
             r[i] = terms[0] - terms[1] - terms[2];
-            let moments = [j_dw[i], w_jw[i], ext.torque[i], moment[i]];
-            r[i + 3] = moments[0] + moments[1] - moments[2] - moments[3];
+            let moments = [j_dw[i], w_jw[i], w_hw[i], ext.torque[i], moment[i]];
+            r[i + 3] = moments[0] + moments[1] + moments[2] - moments[3] - moments[4];
             let size = |t: &[f64]| t.iter().map(|v| v.abs()).sum::<f64>();
             scale = scale.max(size(&terms)).max(size(&moments)).max(plates_size);
         }
         Ok((r, scale))
     }
 
-    /// The Jacobian ∂R/∂y at `y` by forward differences, inverted. The plates' trials are
-    /// left as they were (the state at `y`, if they held it).
+    /// The Jacobian ∂R/∂y at `y`, inverted: a jump's exactly (it is the same at every `y`:
+    /// [`Spacecraft::jump_jacobian_inverse`]), a step's by forward differences. The plates'
+    /// trials are left as they were (the state at `y`, if they held it).
     pub(super) fn jacobian_at(
         &mut self,
         trial: &Trial,
@@ -133,6 +136,9 @@ impl Spacecraft {
         r: &Vector6<f64>,
     ) -> Result<Matrix6<f64>> {
         self.stats.jacobians += 1;
+        if let Trial::Jump { .. } = trial {
+            return self.jump_jacobian_inverse();
+        }
         let kept: Vec<_> = self.wings.iter().map(Wing::trial_copy).collect();
         let mut jac = Matrix6::zeros();
         let scale = 1e-3 * (1.0 + y.amax());

@@ -111,7 +111,9 @@ impl Spacecraft {
         let jw = mat_vec(&p.hub_inertia, &hub.omega);
         // Momenta about O and kinetic energy, a components.
         let mut momentum: [f64; 3] = std::array::from_fn(|i| p.hub_mass * hub.velocity[i]);
-        let mut angular = jw;
+        // The wheels' momentum relative to the hub is part of the system's; their kinetic
+        // energy relative to the hub is not in `kinetic` (the wheel model's, with its motor).
+        let mut angular: [f64; 3] = std::array::from_fn(|i| jw[i] + self.loads.wheel_momentum[i]);
         let mut kinetic =
             0.5 * p.hub_mass * dot(&hub.velocity, &hub.velocity) + 0.5 * dot(&hub.omega, &jw);
         let mut strain = 0.0;

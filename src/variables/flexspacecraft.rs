@@ -7,7 +7,7 @@ use super::Causality::{Input, Output, Parameter};
 use super::flexplate::PLATE_PARAMETERS;
 use super::*;
 
-/// External loads on the hub (inputs), hub (a) components.
+/// External loads on the hub and the reaction wheels' momentum (inputs), hub (a) components.
 const INPUTS: &[Variable] = &[
     real(
         "torque_1",
@@ -50,6 +50,29 @@ const INPUTS: &[Variable] = &[
         "N",
         0.0,
         "external force on the hub at O, a3 component",
+    ),
+    real(
+        "wheel_momentum_1",
+        Input,
+        "N.m.s",
+        0.0,
+        "angular momentum of the reaction wheels relative to the hub, a1 component (their \
+         gyroscopic term enters the hub's equation; their motor's reaction -dh/dt is the \
+         user's, through torque_1..3)",
+    ),
+    real(
+        "wheel_momentum_2",
+        Input,
+        "N.m.s",
+        0.0,
+        "angular momentum of the reaction wheels relative to the hub, a2 component",
+    ),
+    real(
+        "wheel_momentum_3",
+        Input,
+        "N.m.s",
+        0.0,
+        "angular momentum of the reaction wheels relative to the hub, a3 component",
     ),
 ];
 
@@ -435,10 +458,14 @@ pub const VARIABLES: &[Variable] =
 pub const ARRAYS: &[ArrayVariable] = &[];
 
 /// Feedthrough: the accelerations and the plates' loads depend on the inputs at the same
-/// instant (they jump with the loads); rates, attitude, position, tips, momenta and energies
-/// do not, so a controller that reads rates and attitude closes its loop without an algebraic
-/// loop. At the start the spin, deflections, momenta and energies follow omega_start (the
-/// parameters); attitude, position and velocity are the identity and zero.
+/// instant (they jump with the loads and with the wheels' gyroscopic term); the angular
+/// momentum on the wheels' momentum alone (it adds to the hub's); rates, attitude, position,
+/// tips, the linear momentum and the energies (the wheels' motion relative to the hub is not
+/// in them) on none, so a controller that reads rates and attitude closes its loop without
+/// an algebraic loop. At the start the spin, deflections, momenta and energies follow
+/// omega_start (the parameters); attitude, position and velocity are the identity and zero.
+const WHEELS: &[&str] = &["wheel_momentum_1", "wheel_momentum_2", "wheel_momentum_3"];
+
 const DEPENDENCE: &[(&str, Dependence)] = &[
     ("omega_1", Dependence::StateParametersAtInit),
     ("omega_2", Dependence::StateParametersAtInit),
@@ -469,9 +496,9 @@ const DEPENDENCE: &[(&str, Dependence)] = &[
     ("plates_moment_1", Dependence::Feedthrough),
     ("plates_moment_2", Dependence::Feedthrough),
     ("plates_moment_3", Dependence::Feedthrough),
-    ("angular_momentum_1", Dependence::StateParametersAtInit),
-    ("angular_momentum_2", Dependence::StateParametersAtInit),
-    ("angular_momentum_3", Dependence::StateParametersAtInit),
+    ("angular_momentum_1", Dependence::FeedthroughOf(WHEELS)),
+    ("angular_momentum_2", Dependence::FeedthroughOf(WHEELS)),
+    ("angular_momentum_3", Dependence::FeedthroughOf(WHEELS)),
     ("linear_momentum_1", Dependence::StateParametersAtInit),
     ("linear_momentum_2", Dependence::StateParametersAtInit),
     ("linear_momentum_3", Dependence::StateParametersAtInit),
@@ -488,8 +515,9 @@ pub const MODEL: ModelTable = ModelTable {
     variables: VARIABLES,
     arrays: ARRAYS,
     dependence: DEPENDENCE,
-    // Not provided: the hub's Newton solve would need its own tangent.
-    provides_directional_derivatives: false,
+    // The exact tangent of the instant's coupled hub and plate accelerations
+    // (`spacecraft::derivative`).
+    provides_directional_derivatives: true,
 };
 
 /// Row index of a variable by name (its value reference); `None` when there is no such variable.

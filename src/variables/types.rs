@@ -85,11 +85,39 @@ pub struct ArrayVariable {
 pub enum Dependence {
     /// Direct feedthrough: every input (and at initialization every input and parameter).
     Feedthrough,
+    /// Direct feedthrough of the named inputs only (and at initialization of them and every
+    /// parameter): the state and those inputs.
+    FeedthroughOf(&'static [&'static str]),
     /// A function of the state alone; at initialization of no known either.
     State,
     /// A function of the state alone; its initial value depends on the parameters (FMI 3.0's
     /// InitialUnknowns say so; FMI 2.0's list no known for it, as FlexPlate always did).
     StateParametersAtInit,
+}
+
+impl Dependence {
+    /// Whether an output of this dependence depends at once on the input `input` at a
+    /// communication point (false for a row that is not an input).
+    pub fn on_input(&self, input: &Variable) -> bool {
+        input.causality == Causality::Input
+            && match self {
+                Dependence::Feedthrough => true,
+                Dependence::FeedthroughOf(names) => names.iter().any(|n| *n == input.name),
+                Dependence::State | Dependence::StateParametersAtInit => false,
+            }
+    }
+
+    /// Whether an output of this dependence depends on the known `known` (an input or a
+    /// parameter) at initialization. `StateParametersAtInit`'s parameters are left to the
+    /// caller (FMI 2's descriptions list none of them, FMI 3's all).
+    pub fn on_known_at_init(&self, known: &Variable) -> bool {
+        match self {
+            Dependence::Feedthrough | Dependence::FeedthroughOf(_) => {
+                known.causality == Causality::Parameter || self.on_input(known)
+            }
+            Dependence::State | Dependence::StateParametersAtInit => false,
+        }
+    }
 }
 
 /// One model: its variable table and what its descriptions declare beyond the rows.

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{a4810e0c-3910-b76b-724c-cb12f8eb61ea}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{67b29a3a-f0f8-b747-d053-af296e0c9c45}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -10,6 +10,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -47,9 +50,6 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
-    <Unit name="N.m.s">
-      <BaseUnit kg="1" m="2" s="-1"/>
-    </Unit>
     <Unit name="N.s">
       <BaseUnit kg="1" m="1" s="-1"/>
     </Unit>
@@ -81,93 +81,93 @@
     <Float64 name="force_1" valueReference="3" description="external force on the hub at O, a1 component" causality="input" variability="continuous" unit="N" start="0"/>
     <Float64 name="force_2" valueReference="4" description="external force on the hub at O, a2 component" causality="input" variability="continuous" unit="N" start="0"/>
     <Float64 name="force_3" valueReference="5" description="external force on the hub at O, a3 component" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="hub_mass" valueReference="6" description="hub mass (its centre of mass is O), &gt; 0" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="50"/>
-    <Float64 name="hub_inertia_11" valueReference="7" description="hub inertia tensor about O, J11" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="5"/>
-    <Float64 name="hub_inertia_22" valueReference="8" description="hub inertia tensor about O, J22" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="5"/>
-    <Float64 name="hub_inertia_33" valueReference="9" description="hub inertia tensor about O, J33" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="5"/>
-    <Float64 name="hub_inertia_12" valueReference="10" description="hub inertia tensor about O, J12 = -integral of x y dm (the tensor must be positive definite)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0"/>
-    <Float64 name="hub_inertia_13" valueReference="11" description="hub inertia tensor about O, J13 = -integral of x z dm" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0"/>
-    <Float64 name="hub_inertia_23" valueReference="12" description="hub inertia tensor about O, J23 = -integral of y z dm" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0"/>
-    <Int32 name="n_plates" valueReference="13" description="plates on the hub; plate k is the mounted plate turned about a3 by 2 pi (k - 1) / n_plates" causality="parameter" variability="fixed" initial="exact" min="1" max="4" start="2"/>
-    <Float64 name="omega_start_1" valueReference="14" description="hub angular velocity at the start, a1 component (the plates start in their steady deflection at that spin)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
-    <Float64 name="omega_start_2" valueReference="15" description="hub angular velocity at the start, a2 component" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
-    <Float64 name="omega_start_3" valueReference="16" description="hub angular velocity at the start, a3 component" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
-    <Float64 name="length" valueReference="17" description="plate length along b1 (root to free edge)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="1"/>
-    <Float64 name="width" valueReference="18" description="plate width along b2 (clamped edge)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.5"/>
-    <Float64 name="thickness" valueReference="19" description="plate thickness" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.0025"/>
-    <Float64 name="youngs_modulus" valueReference="20" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="0" start="70000000000"/>
-    <Float64 name="poisson_ratio" valueReference="21" description="Poisson&apos;s ratio, -1 &lt; nu &lt; 0.5" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1" max="0.5" start="0.3"/>
-    <Float64 name="areal_density" valueReference="22" description="mass per unit area of the plate" causality="parameter" variability="fixed" initial="exact" unit="kg/m2" min="0" start="7.5"/>
-    <Float64 name="hub_radius" valueReference="23" description="distance R from the plate-frame origin O_p to the clamped edge along b1" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0"/>
-    <Float64 name="mount_position_1" valueReference="24" description="plate-frame origin O_p relative to O, a1 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="mount_position_2" valueReference="25" description="plate-frame origin O_p relative to O, a2 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="mount_position_3" valueReference="26" description="plate-frame origin O_p relative to O, a3 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="mount_yaw" valueReference="27" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <Float64 name="mount_pitch" valueReference="28" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <Float64 name="mount_roll" valueReference="29" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
-    <Int32 name="n_elements_length" valueReference="30" description="finite elements along the length" causality="parameter" variability="fixed" initial="exact" min="1" max="200" start="8"/>
-    <Int32 name="n_elements_width" valueReference="31" description="finite elements across the width (even: a node line on the centreline)" causality="parameter" variability="fixed" initial="exact" min="2" max="100" start="4"/>
-    <Boolean name="dynamic_stiffening" valueReference="32" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact" start="true"/>
-    <Enumeration name="discretization" valueReference="33" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact" declaredType="Discretization" start="1"/>
-    <Int32 name="n_modes_length" valueReference="34" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact" min="1" max="6" start="4"/>
-    <Int32 name="n_modes_width" valueReference="35" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact" min="1" max="6" start="3"/>
-    <Int32 name="n_modes" valueReference="36" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact" min="1" max="60" start="6"/>
-    <Float64 name="rayleigh_alpha" valueReference="37" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="0"/>
-    <Float64 name="rayleigh_beta" valueReference="38" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0"/>
-    <Float64 name="max_internal_step" valueReference="39" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
-    <Float64 name="spectral_radius" valueReference="40" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
-    <Float64 name="omega_1" valueReference="41" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="omega_2" valueReference="42" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="omega_3" valueReference="43" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="domega_1" valueReference="44" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="domega_2" valueReference="45" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="domega_3" valueReference="46" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="accel_1" valueReference="47" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="accel_2" valueReference="48" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="accel_3" valueReference="49" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="attitude_q0" valueReference="50" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="attitude_q1" valueReference="51" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="attitude_q2" valueReference="52" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="attitude_q3" valueReference="53" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="position_1" valueReference="54" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="position_2" valueReference="55" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="position_3" valueReference="56" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="velocity_1" valueReference="57" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="velocity_2" valueReference="58" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="velocity_3" valueReference="59" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="tip_u3_1" valueReference="60" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_2" valueReference="61" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_3" valueReference="62" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_4" valueReference="63" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="plates_force_1" valueReference="64" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="plates_force_2" valueReference="65" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="plates_force_3" valueReference="66" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="plates_moment_1" valueReference="67" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="plates_moment_2" valueReference="68" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="plates_moment_3" valueReference="69" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="angular_momentum_1" valueReference="70" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
-    <Float64 name="angular_momentum_2" valueReference="71" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
-    <Float64 name="angular_momentum_3" valueReference="72" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
-    <Float64 name="linear_momentum_1" valueReference="73" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="linear_momentum_2" valueReference="74" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="linear_momentum_3" valueReference="75" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="kinetic_energy" valueReference="76" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="strain_energy" valueReference="77" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="total_energy" valueReference="78" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="wheel_momentum_1" valueReference="6" description="angular momentum of the reaction wheels relative to the hub, a1 component (their gyroscopic term enters the hub&apos;s equation; their motor&apos;s reaction -dh/dt is the user&apos;s, through torque_1..3)" causality="input" variability="continuous" unit="N.m.s" start="0"/>
+    <Float64 name="wheel_momentum_2" valueReference="7" description="angular momentum of the reaction wheels relative to the hub, a2 component" causality="input" variability="continuous" unit="N.m.s" start="0"/>
+    <Float64 name="wheel_momentum_3" valueReference="8" description="angular momentum of the reaction wheels relative to the hub, a3 component" causality="input" variability="continuous" unit="N.m.s" start="0"/>
+    <Float64 name="hub_mass" valueReference="9" description="hub mass (its centre of mass is O), &gt; 0" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="50"/>
+    <Float64 name="hub_inertia_11" valueReference="10" description="hub inertia tensor about O, J11" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="5"/>
+    <Float64 name="hub_inertia_22" valueReference="11" description="hub inertia tensor about O, J22" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="5"/>
+    <Float64 name="hub_inertia_33" valueReference="12" description="hub inertia tensor about O, J33" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="5"/>
+    <Float64 name="hub_inertia_12" valueReference="13" description="hub inertia tensor about O, J12 = -integral of x y dm (the tensor must be positive definite)" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0"/>
+    <Float64 name="hub_inertia_13" valueReference="14" description="hub inertia tensor about O, J13 = -integral of x z dm" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0"/>
+    <Float64 name="hub_inertia_23" valueReference="15" description="hub inertia tensor about O, J23 = -integral of y z dm" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" start="0"/>
+    <Int32 name="n_plates" valueReference="16" description="plates on the hub; plate k is the mounted plate turned about a3 by 2 pi (k - 1) / n_plates" causality="parameter" variability="fixed" initial="exact" min="1" max="4" start="2"/>
+    <Float64 name="omega_start_1" valueReference="17" description="hub angular velocity at the start, a1 component (the plates start in their steady deflection at that spin)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
+    <Float64 name="omega_start_2" valueReference="18" description="hub angular velocity at the start, a2 component" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
+    <Float64 name="omega_start_3" valueReference="19" description="hub angular velocity at the start, a3 component" causality="parameter" variability="fixed" initial="exact" unit="rad/s" start="0"/>
+    <Float64 name="length" valueReference="20" description="plate length along b1 (root to free edge)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="1"/>
+    <Float64 name="width" valueReference="21" description="plate width along b2 (clamped edge)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.5"/>
+    <Float64 name="thickness" valueReference="22" description="plate thickness" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.0025"/>
+    <Float64 name="youngs_modulus" valueReference="23" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="0" start="70000000000"/>
+    <Float64 name="poisson_ratio" valueReference="24" description="Poisson&apos;s ratio, -1 &lt; nu &lt; 0.5" causality="parameter" variability="fixed" initial="exact" unit="1" min="-1" max="0.5" start="0.3"/>
+    <Float64 name="areal_density" valueReference="25" description="mass per unit area of the plate" causality="parameter" variability="fixed" initial="exact" unit="kg/m2" min="0" start="7.5"/>
+    <Float64 name="hub_radius" valueReference="26" description="distance R from the plate-frame origin O_p to the clamped edge along b1" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0"/>
+    <Float64 name="mount_position_1" valueReference="27" description="plate-frame origin O_p relative to O, a1 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="mount_position_2" valueReference="28" description="plate-frame origin O_p relative to O, a2 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="mount_position_3" valueReference="29" description="plate-frame origin O_p relative to O, a3 component" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="mount_yaw" valueReference="30" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
+    <Float64 name="mount_pitch" valueReference="31" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
+    <Float64 name="mount_roll" valueReference="32" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0"/>
+    <Int32 name="n_elements_length" valueReference="33" description="finite elements along the length" causality="parameter" variability="fixed" initial="exact" min="1" max="200" start="8"/>
+    <Int32 name="n_elements_width" valueReference="34" description="finite elements across the width (even: a node line on the centreline)" causality="parameter" variability="fixed" initial="exact" min="2" max="100" start="4"/>
+    <Boolean name="dynamic_stiffening" valueReference="35" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact" start="true"/>
+    <Enumeration name="discretization" valueReference="36" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact" declaredType="Discretization" start="1"/>
+    <Int32 name="n_modes_length" valueReference="37" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact" min="1" max="6" start="4"/>
+    <Int32 name="n_modes_width" valueReference="38" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact" min="1" max="6" start="3"/>
+    <Int32 name="n_modes" valueReference="39" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact" min="1" max="60" start="6"/>
+    <Float64 name="rayleigh_alpha" valueReference="40" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="0"/>
+    <Float64 name="rayleigh_beta" valueReference="41" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0"/>
+    <Float64 name="max_internal_step" valueReference="42" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
+    <Float64 name="spectral_radius" valueReference="43" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
+    <Float64 name="omega_1" valueReference="44" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="omega_2" valueReference="45" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="omega_3" valueReference="46" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="domega_1" valueReference="47" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="domega_2" valueReference="48" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="domega_3" valueReference="49" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="accel_1" valueReference="50" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="accel_2" valueReference="51" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="accel_3" valueReference="52" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="attitude_q0" valueReference="53" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="attitude_q1" valueReference="54" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="attitude_q2" valueReference="55" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="attitude_q3" valueReference="56" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="position_1" valueReference="57" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="position_2" valueReference="58" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="position_3" valueReference="59" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="velocity_1" valueReference="60" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="velocity_2" valueReference="61" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="velocity_3" valueReference="62" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="tip_u3_1" valueReference="63" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_2" valueReference="64" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_3" valueReference="65" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_4" valueReference="66" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="plates_force_1" valueReference="67" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plates_force_2" valueReference="68" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plates_force_3" valueReference="69" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plates_moment_1" valueReference="70" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plates_moment_2" valueReference="71" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plates_moment_3" valueReference="72" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="angular_momentum_1" valueReference="73" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
+    <Float64 name="angular_momentum_2" valueReference="74" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
+    <Float64 name="angular_momentum_3" valueReference="75" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
+    <Float64 name="linear_momentum_1" valueReference="76" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
+    <Float64 name="linear_momentum_2" valueReference="77" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
+    <Float64 name="linear_momentum_3" valueReference="78" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
+    <Float64 name="kinetic_energy" valueReference="79" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="strain_energy" valueReference="80" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="total_energy" valueReference="81" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated" unit="J"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="41" dependencies=""/>
-    <Output valueReference="42" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
-    <Output valueReference="44" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="45" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="46" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="47" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="48" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="49" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="50" dependencies=""/>
-    <Output valueReference="51" dependencies=""/>
-    <Output valueReference="52" dependencies=""/>
+    <Output valueReference="44" dependencies=""/>
+    <Output valueReference="45" dependencies=""/>
+    <Output valueReference="46" dependencies=""/>
+    <Output valueReference="47" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="48" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="49" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="50" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="51" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="52" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="53" dependencies=""/>
     <Output valueReference="54" dependencies=""/>
     <Output valueReference="55" dependencies=""/>
@@ -179,33 +179,33 @@
     <Output valueReference="61" dependencies=""/>
     <Output valueReference="62" dependencies=""/>
     <Output valueReference="63" dependencies=""/>
-    <Output valueReference="64" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="65" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="66" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="67" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="68" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="69" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="70" dependencies=""/>
-    <Output valueReference="71" dependencies=""/>
-    <Output valueReference="72" dependencies=""/>
-    <Output valueReference="73" dependencies=""/>
-    <Output valueReference="74" dependencies=""/>
-    <Output valueReference="75" dependencies=""/>
+    <Output valueReference="64" dependencies=""/>
+    <Output valueReference="65" dependencies=""/>
+    <Output valueReference="66" dependencies=""/>
+    <Output valueReference="67" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="68" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="69" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="70" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="71" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="72" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="73" dependencies="6 7 8"/>
+    <Output valueReference="74" dependencies="6 7 8"/>
+    <Output valueReference="75" dependencies="6 7 8"/>
     <Output valueReference="76" dependencies=""/>
     <Output valueReference="77" dependencies=""/>
     <Output valueReference="78" dependencies=""/>
-    <InitialUnknown valueReference="41" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="42" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="43" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="44" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="45" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="46" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="50" dependencies=""/>
-    <InitialUnknown valueReference="51" dependencies=""/>
-    <InitialUnknown valueReference="52" dependencies=""/>
+    <Output valueReference="79" dependencies=""/>
+    <Output valueReference="80" dependencies=""/>
+    <Output valueReference="81" dependencies=""/>
+    <InitialUnknown valueReference="44" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="45" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="46" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="51" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
     <InitialUnknown valueReference="53" dependencies=""/>
     <InitialUnknown valueReference="54" dependencies=""/>
     <InitialUnknown valueReference="55" dependencies=""/>
@@ -213,24 +213,27 @@
     <InitialUnknown valueReference="57" dependencies=""/>
     <InitialUnknown valueReference="58" dependencies=""/>
     <InitialUnknown valueReference="59" dependencies=""/>
-    <InitialUnknown valueReference="60" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="61" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="62" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="63" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="64" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="65" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="66" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="67" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="68" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="69" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="70" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="71" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="72" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="73" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="74" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="75" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="76" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="77" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="78" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="60" dependencies=""/>
+    <InitialUnknown valueReference="61" dependencies=""/>
+    <InitialUnknown valueReference="62" dependencies=""/>
+    <InitialUnknown valueReference="63" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="64" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="65" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="66" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="67" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="68" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="69" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="70" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="71" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="72" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="73" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="74" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="75" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="76" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="77" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="78" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="79" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="80" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
+    <InitialUnknown valueReference="81" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
   </ModelStructure>
 </fmiModelDescription>
