@@ -55,6 +55,7 @@ fn time_spacecraft(plate: &Params, h: f64) -> (f64, flexplate::spacecraft::Stats
         sc.set_loads(ExternalLoads {
             torque: [0.0, torque, 0.0],
             force: [0.0; 3],
+            ..Default::default()
         })
         .unwrap();
         motions.push(sc.plate_state(0).hub);

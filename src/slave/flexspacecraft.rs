@@ -359,8 +359,10 @@ mod tests {
             ..Default::default()
         };
         let mut sc = Spacecraft::try_new(&p).unwrap();
-        sc.set_loads(ExternalLoads::from_array(&[0.1, 2.0, 0.0, 1.0, 0.0, 0.5, 0.3, -0.2, 0.4]))
-            .unwrap();
+        sc.set_loads(ExternalLoads::from_array(&[
+            0.1, 2.0, 0.0, 1.0, 0.0, 0.5, 0.3, -0.2, 0.4,
+        ]))
+        .unwrap();
         sc.do_step(0.05).unwrap();
         let all = sc.outputs();
         let nan = SpacecraftOutputs {

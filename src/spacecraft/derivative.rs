@@ -88,47 +88,48 @@ impl Spacecraft {
         tangents
     }
 
-    /// A = diag(m_h I, J_h) − Σ_k L_k from the plates' load tangents.
-    fn instant_matrix(&self, tangents: &[Matrix6<f64>]) -> Matrix6<f64> {
+    /// Each plate's load tangent L_k (the first `n_plates`) and A⁻¹, A = diag(m_h I, J_h) −
+    /// Σ_k L_k, at the current state.
+    fn instant_tangent(&mut self) -> Result<([Matrix6<f64>; MAX_PLATES as usize], Matrix6<f64>)> {
+        let tangents = self.load_tangents();
         let mut a = Matrix6::zeros();
         a.fixed_view_mut::<3, 3>(0, 0)
             .copy_from(&(Matrix3::identity() * self.params.hub_mass));
         let j = &self.params.hub_inertia;
         a.fixed_view_mut::<3, 3>(3, 3)
             .copy_from(&Matrix3::from_fn(|r, c| j[r][c]));
-        tangents.iter().fold(a, |a, l| a - l)
+        let a = tangents[..self.wings.len()].iter().fold(a, |a, l| a - l);
+        let inverse = a
+            .try_inverse()
+            .ok_or_else(|| Error::Singular("the hub's jump Jacobian is singular".into()))?;
+        Ok((tangents, inverse))
     }
 
     /// The inverse of the exact Jacobian ∂R/∂y of the hub's equations at an input jump from
     /// the current state (the module docs' A).
     pub(super) fn jump_jacobian_inverse(&mut self) -> Result<Matrix6<f64>> {
-        let tangents = self.load_tangents();
-        self.instant_matrix(&tangents[..self.wings.len()])
-            .try_inverse()
-            .ok_or_else(|| Error::Singular("the hub's jump Jacobian is singular".into()))
+        Ok(self.instant_tangent()?.1)
     }
 
     /// The derivative of the outputs along the change `direction` of the inputs at the current
     /// state, exactly (module docs): the accelerations and the plates' loads jump with the
     /// inputs; the angular momentum carries the wheels' momentum (rotated to e components);
     /// the rates, attitude, position, velocity, tips, linear momentum and energies are
-    /// functions of the state alone (zero).
+    /// functions of the state alone (zero). The jump Jacobian it makes is kept for the input
+    /// jumps that follow (a master solving a loop sets inputs at this state next): their
+    /// Newton then ends after one correction, at round-off.
     pub fn output_derivative(&mut self, direction: &ExternalLoads) -> Result<SpacecraftOutputs> {
         direction.validate()?;
-        let tangents = self.load_tangents();
-        let tangents = &tangents[..self.wings.len()];
-        let a = self.instant_matrix(tangents);
+        let (tangents, inverse) = self.instant_tangent()?;
+        self.jacobian_inverse[1] = Some(inverse);
         let gyroscopic = cross(&self.hub.omega, &direction.wheel_momentum);
         let b = Vector6::from_iterator(
             (0..3)
                 .map(|i| direction.force[i])
                 .chain((0..3).map(|i| direction.torque[i] - gyroscopic[i])),
         );
-        let dy = a
-            .lu()
-            .solve(&b)
-            .ok_or_else(|| Error::Singular("the hub's jump Jacobian is singular".into()))?;
-        let plates: Vector6<f64> = tangents.iter().map(|l| l * dy).sum();
+        let dy = inverse * b;
+        let plates: Vector6<f64> = tangents[..self.wings.len()].iter().map(|l| l * dy).sum();
         let three = |v: &Vector6<f64>, k: usize| [v[k], v[k + 1], v[k + 2]];
         Ok(SpacecraftOutputs {
             domega: three(&dy, 3),

@@ -614,8 +614,9 @@ const SPACECRAFT_INSTANTIATION_TOKEN: &str =
     flexplate::slave::flexspacecraft::IDENTITY.instantiation_token;
 use flexplate::variables::{flexplate as plate_table, flexspacecraft};
 
-/// SPEC §6's feedthrough, typed here independently of the table: the accelerations and the
-/// plates' loads depend on the inputs at the same instant; nothing else does.
+/// The feedthrough, typed here independently of the table: the accelerations and the plates'
+/// loads depend on all the inputs at the same instant, the angular momentum on the wheels'
+/// momentum ([`SPACECRAFT_WHEEL_FEEDTHROUGH`]); nothing else does.
 const SPACECRAFT_FEEDTHROUGH: [&str; 12] = [
     "domega_1",
     "domega_2",
@@ -630,6 +631,16 @@ const SPACECRAFT_FEEDTHROUGH: [&str; 12] = [
     "plates_moment_2",
     "plates_moment_3",
 ];
+
+/// The outputs that depend at once on the wheels' momentum alone: the angular momentum, which
+/// carries it.
+const SPACECRAFT_WHEEL_FEEDTHROUGH: [&str; 3] = [
+    "angular_momentum_1",
+    "angular_momentum_2",
+    "angular_momentum_3",
+];
+
+const SPACECRAFT_WHEELS: [&str; 3] = ["wheel_momentum_1", "wheel_momentum_2", "wheel_momentum_3"];
 
 /// Outputs that start at values fixed whatever the parameters (identity attitude, O at rest at
 /// the origin).
@@ -655,7 +666,7 @@ fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
     assert_ne!(SPACECRAFT_GUID, GUID);
     let cs = md.child("CoSimulation");
     assert_eq!(cs.attr("modelIdentifier"), Some("FlexSpacecraft"));
-    assert_eq!(cs.attr("providesDirectionalDerivative"), Some("false"));
+    assert_eq!(cs.attr("providesDirectionalDerivative"), Some("true"));
     assert_eq!(cs.attr("canInterpolateInputs"), Some("true"));
     assert_eq!(cs.attr("canSerializeFMUstate"), Some("true"));
 
@@ -663,7 +674,9 @@ fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
     let vars = md.child("ModelVariables").all("ScalarVariable");
     assert_eq!(vars.len(), table.len());
     let mut inputs = Vec::new();
+    let mut wheels = Vec::new();
     let mut knowns_at_init = Vec::new();
+    let mut wheels_at_init = Vec::new();
     let mut outputs = Vec::new();
     for (row, (sv, v)) in vars.iter().zip(table).enumerate() {
         assert_eq!(sv.attr("name"), Some(v.name));
@@ -678,8 +691,15 @@ fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
             Causality::Input => {
                 inputs.push(row + 1);
                 knowns_at_init.push(row + 1);
+                if SPACECRAFT_WHEELS.contains(&v.name) {
+                    wheels.push(row + 1);
+                    wheels_at_init.push(row + 1);
+                }
             }
-            Causality::Parameter => knowns_at_init.push(row + 1),
+            Causality::Parameter => {
+                knowns_at_init.push(row + 1);
+                wheels_at_init.push(row + 1);
+            }
             Causality::Output => outputs.push((row + 1, v.name)),
         }
     }
@@ -693,13 +713,24 @@ fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
     assert_eq!(
         names(Causality::Input),
         [
-            "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3"
+            "torque_1",
+            "torque_2",
+            "torque_3",
+            "force_1",
+            "force_2",
+            "force_3",
+            "wheel_momentum_1",
+            "wheel_momentum_2",
+            "wheel_momentum_3"
         ]
     );
     assert_eq!(outputs.len(), 38);
 
     let ms = md.child("ModelStructure");
-    for (element, knowns) in [("Outputs", &inputs), ("InitialUnknowns", &knowns_at_init)] {
+    for (element, knowns, wheel_knowns) in [
+        ("Outputs", &inputs, &wheels),
+        ("InitialUnknowns", &knowns_at_init, &wheels_at_init),
+    ] {
         let unknowns = ms.child(element).all("Unknown");
         let listed: Vec<usize> = unknowns
             .iter()
@@ -711,6 +742,9 @@ fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
             let deps = indices(u.attr("dependencies").unwrap());
             if SPACECRAFT_FEEDTHROUGH.contains(name) {
                 assert_eq!(&deps, knowns, "{element} {name}");
+            } else if SPACECRAFT_WHEEL_FEEDTHROUGH.contains(name) {
+                // The wheels' momentum (and at initialization every parameter).
+                assert_eq!(&deps, wheel_knowns, "{element} {name}");
             } else {
                 assert!(deps.is_empty(), "{element} {name}: {deps:?}");
             }
@@ -729,8 +763,8 @@ fn spacecraft_fmi3_description_is_its_table_with_exactly_the_feedthrough() {
     );
     let cs = md.child("CoSimulation");
     assert_eq!(cs.attr("modelIdentifier"), Some("FlexSpacecraft"));
-    assert_eq!(cs.attr("providesDirectionalDerivatives"), Some("false"));
-    assert_eq!(cs.attr("providesAdjointDerivatives"), Some("false"));
+    assert_eq!(cs.attr("providesDirectionalDerivatives"), Some("true"));
+    assert_eq!(cs.attr("providesAdjointDerivatives"), Some("true"));
 
     let table = flexspacecraft::VARIABLES;
     let vars = &md.child("ModelVariables").children;
@@ -757,6 +791,12 @@ fn spacecraft_fmi3_description_is_its_table_with_exactly_the_feedthrough() {
     let mut knowns_at_init: Vec<u32> = inputs.iter().chain(&parameters).copied().collect();
     knowns_at_init.sort();
     let outputs = vr_text(Causality::Output);
+    let wheels: Vec<u32> = SPACECRAFT_WHEELS
+        .iter()
+        .map(|n| flexspacecraft::index_of(n).unwrap() as u32)
+        .collect();
+    let mut wheels_at_init: Vec<u32> = wheels.iter().chain(&parameters).copied().collect();
+    wheels_at_init.sort();
     let ms = md.child("ModelStructure");
     for element in ["Output", "InitialUnknown"] {
         let listed = ms.all(element);
@@ -769,10 +809,13 @@ fn spacecraft_fmi3_description_is_its_table_with_exactly_the_feedthrough() {
             let name = table[vr as usize].name;
             let deps = value_references(u.attr("dependencies").unwrap());
             let feedthrough = SPACECRAFT_FEEDTHROUGH.contains(&name);
+            let from_wheels = SPACECRAFT_WHEEL_FEEDTHROUGH.contains(&name);
             let expected: &[u32] = match element {
                 "Output" if feedthrough => &inputs,
+                "Output" if from_wheels => &wheels,
                 "Output" => &[],
                 _ if feedthrough => &knowns_at_init,
+                _ if from_wheels => &wheels_at_init,
                 _ if SPACECRAFT_FIXED_AT_START.contains(&name) => &[],
                 // The start spin, deflections, momenta and energies follow omega_start.
                 _ => &parameters,

@@ -1,7 +1,8 @@
 //! FlexSpacecraft through the FMI 3.0 C API: the token picks the model, parameter errors name
 //! the variable, FMU states restore into a fresh instance bit for bit, reset, interleaved
-//! instances, the variable dependencies are the feedthrough, derivatives are refused, and the
-//! FMI 3 run is the FMI 2 run bit for bit.
+//! instances, the variable dependencies are the feedthrough, the directional and adjoint
+//! derivatives are central differences and each other's transpose, and the FMI 3 run is the
+//! FMI 2 run bit for bit.
 
 use crate::capi;
 use crate::capi3;
@@ -211,8 +212,8 @@ fn fmi3_runs_the_fmi2_run_bit_for_bit() {
 }
 
 #[test]
-fn dependencies_are_the_feedthrough_and_derivatives_are_refused() {
-    let f = spacecraft(&[]);
+fn dependencies_are_the_feedthrough_and_the_adjoint_is_the_transposed_derivative() {
+    let f = spacecraft(&[("omega_start_1", 0.4), ("omega_start_3", 1.1)]);
     let n_deps = |name: &str| {
         let mut n = usize::MAX;
         assert_eq!(
@@ -222,27 +223,108 @@ fn dependencies_are_the_feedthrough_and_derivatives_are_refused() {
         n
     };
     for name in ["domega_1", "accel_3", "plates_force_2", "plates_moment_3"] {
-        assert_eq!(n_deps(name), 6, "{name}");
+        assert_eq!(n_deps(name), 9, "{name}");
+    }
+    for name in ["angular_momentum_1", "angular_momentum_3"] {
+        assert_eq!(n_deps(name), 3, "{name}: the wheels' momentum");
     }
     for name in [
         "omega_1",
         "attitude_q0",
         "position_2",
         "tip_u3_1",
+        "linear_momentum_1",
         "total_energy",
     ] {
         assert_eq!(n_deps(name), 0, "{name}");
     }
-    let (u, k) = (f.vr("domega_3"), f.vr("torque_3"));
-    let mut d = [0.0];
-    let status =
-        unsafe { fmi3GetDirectionalDerivative(f.c, &u, 1, &k, 1, &1.0, 1, d.as_mut_ptr(), 1) };
-    assert_eq!(status, ERROR);
-    assert!(
-        f.last_message()
-            .contains("FlexSpacecraft does not provide directional derivatives"),
-        "{}",
-        f.last_message()
+    // Some steps under a torque and the wheels' momentum, then every output's derivative
+    // along every input (fmi3GetDirectionalDerivative, one input at a time) and along every
+    // output's seed (fmi3GetAdjointDerivative): the adjoint's matrix is the transpose, and
+    // both equal central differences of fmi3SetFloat64/fmi3GetFloat64 (the outputs are
+    // affine in the inputs at a state).
+    for (name, v) in [
+        ("torque_2", 0.7),
+        ("wheel_momentum_3", 2.0),
+        ("force_1", -1.0),
+    ] {
+        assert_eq!(f.set_float64(name, v), OK);
+    }
+    for k in 0..10 {
+        assert_eq!(f.step(0.01 * k as f64, 0.01).0, OK, "{:?}", f.messages());
+    }
+    let table = &flexplate::variables::flexspacecraft::MODEL;
+    let rows = |c: flexplate::variables::Causality| -> Vec<u32> {
+        (0..table.variables.len() as u32)
+            .filter(|&r| table.variables[r as usize].causality == c)
+            .collect()
+    };
+    let (inputs, outputs) = (
+        rows(flexplate::variables::Causality::Input),
+        rows(flexplate::variables::Causality::Output),
     );
+    let mut forward = vec![vec![f64::NAN; outputs.len()]; inputs.len()];
+    for (k, column) in forward.iter_mut().enumerate() {
+        let status = unsafe {
+            fmi3GetDirectionalDerivative(
+                f.c,
+                outputs.as_ptr(),
+                outputs.len(),
+                &inputs[k],
+                1,
+                &1.0,
+                1,
+                column.as_mut_ptr(),
+                outputs.len(),
+            )
+        };
+        assert_eq!(status, OK, "{:?}", f.messages());
+    }
+    for (o, &out) in outputs.iter().enumerate() {
+        let mut row = vec![f64::NAN; inputs.len()];
+        let status = unsafe {
+            fmi3GetAdjointDerivative(
+                f.c,
+                &out,
+                1,
+                inputs.as_ptr(),
+                inputs.len(),
+                &1.0,
+                1,
+                row.as_mut_ptr(),
+                inputs.len(),
+            )
+        };
+        assert_eq!(status, OK, "{:?}", f.messages());
+        for (k, value) in row.iter().enumerate() {
+            assert_eq!(value.to_bits(), forward[k][o].to_bits());
+        }
+    }
+    let u0 = f.get_float64s(&inputs);
+    let state = f.get_state();
+    let mut worst = 0.0f64;
+    for (k, &input) in inputs.iter().enumerate() {
+        let step = 0.1 * u0[k].abs().max(1.0);
+        let mut ys = Vec::new();
+        for sign in [1.0, -1.0] {
+            assert_eq!(unsafe { fmi3SetFMUState(f.c, state) }, OK);
+            let value = u0[k] + sign * step;
+            assert_eq!(unsafe { fmi3SetFloat64(f.c, &input, 1, &value, 1) }, OK);
+            ys.push(f.get_float64s(&outputs));
+        }
+        for o in 0..outputs.len() {
+            let fd = (ys[0][o] - ys[1][o]) / (2.0 * step);
+            let scale = forward.iter().map(|c| c[o].abs()).fold(0.0f64, f64::max);
+            if scale == 0.0 {
+                assert_eq!(fd, 0.0);
+                continue;
+            }
+            worst = worst.max((forward[k][o] - fd).abs() / scale);
+        }
+    }
+    // Measured 6.8e-12 (the derivative's exact jump Jacobian, kept in the state, solves each
+    // probe's jump to round-off); the acceptance 1e-8.
+    println!("FMI 3 directional derivatives against central differences: {worst:.1e}");
+    assert!(worst < 1e-10, "{worst:e}");
     let _ = (DISCARD, WARNING);
 }

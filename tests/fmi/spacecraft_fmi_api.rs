@@ -1,7 +1,8 @@
 //! FlexSpacecraft through the FMI 2.0 C API (the same library as FlexPlate; the GUID picks
 //! the model): instantiation, parameter errors naming the variable, feedthrough, FMU states
 //! that restore into a fresh instance and replay bit for bit, reset, interleaved instances,
-//! divergence and warnings.
+//! divergence and warnings, the hub's Euler equation from the outputs, directional
+//! derivatives against central differences.
 
 use crate::capi;
 
@@ -323,67 +324,13 @@ fn divergence_is_an_error_that_keeps_the_data() {
 /// (t = 0.68 s; 20 N m takes 3.3 s).
 const DIVERGENCE_TORQUE: f64 = 100.0;
 
-#[test]
-fn no_directional_derivatives_and_no_model_exchange() {
-    let f = spacecraft(&[], SMALL, &[]);
-    let (u, k) = (f.vr("domega_3"), f.vr("torque_3"));
-    let mut d = [0.0];
-    let status = unsafe { fmi2GetDirectionalDerivative(f.c, &u, 1, &k, 1, &1.0, d.as_mut_ptr()) };
-    assert_eq!(status, ERROR);
-    assert!(
-        f.last_message()
-            .contains("FlexSpacecraft does not provide directional derivatives"),
-        "{}",
-        f.last_message()
-    );
-}
+/// A tumbling hub with a non-diagonal inertia, pitched plates off O and a hub radius: a state
+/// where no term of the hub's equations vanishes.
+const TUMBLING_INERTIA: [[f64; 3]; 3] = [[5.0, -0.3, 0.2], [-0.3, 4.0, 0.1], [0.2, 0.1, 6.0]];
+const TUMBLING_MASS: f64 = 40.0;
 
-/// The hub's own equations with the outputs: J_h·domega + ω × (J_h ω) − torque −
-/// plates_moment and m_h·accel − force − plates_force, each relative to its largest term.
-fn hub_residuals(
-    f: &Fmu,
-    j: &[[f64; 3]; 3],
-    mass: f64,
-    torque: &[f64; 3],
-    force: &[f64; 3],
-) -> [f64; 2] {
-    let names: Vec<String> = ["omega", "domega", "accel", "plates_moment", "plates_force"]
-        .iter()
-        .flat_map(|g| (1..=3).map(move |i| format!("{g}_{i}")))
-        .collect();
-    let names: Vec<&str> = names.iter().map(String::as_str).collect();
-    let v = f.get_reals(&names);
-    let three = |k: usize| -> [f64; 3] { [v[k], v[k + 1], v[k + 2]] };
-    let (w, dw, a0, moment, pforce) = (three(0), three(3), three(6), three(9), three(12));
-    let jv = |x: &[f64; 3]| -> [f64; 3] {
-        std::array::from_fn(|i| (0..3).map(|k| j[i][k] * x[k]).sum())
-    };
-    let jw = jv(&w);
-    let gyro = [
-        w[1] * jw[2] - w[2] * jw[1],
-        w[2] * jw[0] - w[0] * jw[2],
-        w[0] * jw[1] - w[1] * jw[0],
-    ];
-    let jdw = jv(&dw);
-    let largest = |terms: &[[f64; 3]]| terms.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    let rot = (0..3).fold(0.0f64, |m, i| {
-        m.max((jdw[i] + gyro[i] - torque[i] - moment[i]).abs())
-    }) / largest(&[jdw, gyro, *torque, moment]);
-    let lin = (0..3).fold(0.0f64, |m, i| {
-        m.max((mass * a0[i] - force[i] - pforce[i]).abs())
-    }) / largest(&[a0.map(|x| mass * x), *force, pforce]);
-    [rot, lin]
-}
-
-#[test]
-fn the_hub_s_euler_equation_closes_with_the_reported_plate_loads() {
-    // SPEC §6: the hub is a rigid body under the external loads and the plates' loads, so
-    // J_h·domega + ω × (J_h ω) = torque + plates_moment and m_h·accel = force + plates_force,
-    // from the outputs alone: at the start, right after inputs jump (feedthrough: the hub
-    // accelerations and the plates' loads jump together) and after steps of a tumbling,
-    // accelerating hub with a non-diagonal inertia, pitched plates off O and a hub radius.
-    let j = [[5.0, -0.3, 0.2], [-0.3, 4.0, 0.1], [0.2, 0.1, 6.0]];
-    let mass = 40.0;
+fn tumbling() -> Fmu {
+    let j = TUMBLING_INERTIA;
     let reals = [
         ("hub_inertia_11", j[0][0]),
         ("hub_inertia_22", j[1][1]),
@@ -391,7 +338,7 @@ fn the_hub_s_euler_equation_closes_with_the_reported_plate_loads() {
         ("hub_inertia_12", j[0][1]),
         ("hub_inertia_13", j[0][2]),
         ("hub_inertia_23", j[1][2]),
-        ("hub_mass", mass),
+        ("hub_mass", TUMBLING_MASS),
         ("omega_start_1", 0.3),
         ("omega_start_2", -0.5),
         ("omega_start_3", 1.2),
@@ -399,37 +346,212 @@ fn the_hub_s_euler_equation_closes_with_the_reported_plate_loads() {
         ("mount_position_1", 0.4),
         ("mount_pitch", 0.2),
     ];
-    let f = spacecraft(&reals, SMALL, &[]);
+    spacecraft(&reals, SMALL, &[])
+}
+
+/// The nine inputs, the outputs (in table order).
+fn spacecraft_inputs_and_outputs() -> (Vec<&'static str>, Vec<&'static str>) {
+    use flexplate::variables::Causality;
+    let names = |c: Causality| {
+        flexplate::variables::flexspacecraft::VARIABLES
+            .iter()
+            .filter(|v| v.causality == c)
+            .map(|v| v.name)
+            .collect::<Vec<_>>()
+    };
+    (names(Causality::Input), names(Causality::Output))
+}
+
+/// The inputs' values at "time" `s`: all nine non-zero and changing.
+fn varied_inputs(s: f64) -> [f64; 9] {
+    [
+        0.5 * s.cos(),
+        -1.0 + s,
+        2.0 * s.sin(),
+        3.0 - s,
+        1.0,
+        -2.0 * s.cos(),
+        0.4 + 0.3 * s,
+        -0.8 * s.cos(),
+        1.5 * s.sin() - 0.2,
+    ]
+}
+
+#[test]
+fn directional_derivatives_are_central_differences_of_the_fmu() {
+    // At a state after 0.2 s of all nine inputs changing (tumbling, deflected, moving) and
+    // at an operating point with all nine non-zero: fmi2GetDirectionalDerivative of every
+    // output along every input against central differences of fmi2SetReal/fmi2GetReal from
+    // the same FMU state. At a state the outputs are affine in the inputs (the hub's and the
+    // plates' accelerations solve a linear system), so the differences have no truncation
+    // error; a large step (0.1 of the input) keeps their round-off low. The derivative's exact
+    // jump Jacobian is kept in the state, so every probe's jump ends after one Newton
+    // correction at round-off (with a Jacobian kept from an earlier state it would stop at
+    // its tolerance, 1e-7 of the jump). Measured 6.4e-13 of each output's largest
+    // derivative; the acceptance 1e-8, the bound 1e-10.
+    let f = tumbling();
+    let (inputs, outputs) = spacecraft_inputs_and_outputs();
+    assert_eq!(inputs.len(), 9);
+    for k in 0..20 {
+        for (name, u) in inputs.iter().zip(varied_inputs(k as f64 * 0.2)) {
+            assert_eq!(f.set_real(name, u), OK);
+        }
+        assert_eq!(f.step(k as f64 * 0.01, 0.01), OK, "{:?}", f.messages());
+    }
+    let u0 = varied_inputs(7.3);
+    for (name, u) in inputs.iter().zip(u0) {
+        assert_eq!(f.set_real(name, u), OK);
+    }
+    let out_vrs: Vec<u32> = outputs.iter().map(|n| f.vr(n)).collect();
+    let derivative = |knowns: &[&str], seed: &[f64]| -> Vec<f64> {
+        let k: Vec<u32> = knowns.iter().map(|n| f.vr(n)).collect();
+        let mut d = vec![f64::NAN; out_vrs.len()];
+        let status = unsafe {
+            fmi2GetDirectionalDerivative(
+                f.c,
+                out_vrs.as_ptr(),
+                out_vrs.len(),
+                k.as_ptr(),
+                k.len(),
+                seed.as_ptr(),
+                d.as_mut_ptr(),
+            )
+        };
+        assert_eq!(status, OK, "{:?}", f.messages());
+        d
+    };
+    let exact: Vec<Vec<f64>> = inputs.iter().map(|i| derivative(&[i], &[1.0])).collect();
+    let state = f.get_state();
+    let mut worst = 0.0f64;
+    let table = &flexplate::variables::flexspacecraft::MODEL;
+    for (k, name) in inputs.iter().enumerate() {
+        let step = 0.1 * u0[k].abs().max(1.0);
+        let mut ys = Vec::new();
+        for sign in [1.0, -1.0] {
+            assert_eq!(f.set_state(state), OK);
+            assert_eq!(f.set_real(name, u0[k] + sign * step), OK);
+            ys.push(f.get_reals(&outputs));
+        }
+        let input = &table.variables[f.vr(name) as usize];
+        for (o, out) in outputs.iter().enumerate() {
+            let fd = (ys[0][o] - ys[1][o]) / (2.0 * step);
+            let declared = table.dependence_of(out).unwrap().on_input(input);
+            if !declared {
+                // The ModelStructure says it does not depend on this input: exactly zero.
+                assert_eq!((exact[k][o], fd), (0.0, 0.0), "d{out}/d{name}");
+                continue;
+            }
+            // Relative to the largest derivative of the output's group over the inputs.
+            let row_scale = exact
+                .iter()
+                .map(|column| column[o].abs())
+                .fold(0.0f64, f64::max);
+            assert!(fd != 0.0, "d{out}/d{name} is declared but zero");
+            let e = (exact[k][o] - fd).abs() / row_scale;
+            worst = worst.max(e);
+            assert!(
+                e < 1e-10,
+                "d{out}/d{name}: {} against {fd} ({e:.1e})",
+                exact[k][o]
+            );
+        }
+    }
+    assert_eq!(f.set_state(state), OK);
+    println!("directional derivatives against central differences: {worst:.1e}");
+    // A known listed twice adds its seeds, and several knowns combine linearly.
+    let knowns = ["torque_2", "wheel_momentum_3", "force_1", "torque_2"];
+    let seed = [0.7, -1.3, 2.0, 0.3];
+    let combined = derivative(&knowns, &seed);
+    for (o, out) in outputs.iter().enumerate() {
+        let column = |n: &str| exact[inputs.iter().position(|i| *i == n).unwrap()][o];
+        let want = column("torque_2") + 2.0 * column("force_1") - 1.3 * column("wheel_momentum_3");
+        assert!(
+            (combined[o] - want).abs() <= 1e-12 * want.abs().max(1e-300) + 1e-15,
+            "{out}: {} {want}",
+            combined[o]
+        );
+    }
+}
+
+/// The hub's own equations with the outputs: J_h·domega + ω × (J_h ω + h_w) − torque −
+/// plates_moment and m_h·accel − force − plates_force, each relative to its largest term, at
+/// the inputs `u` (torque, force, wheel momentum).
+fn hub_residuals(f: &Fmu, u: &[f64; 9]) -> [f64; 2] {
+    let (j, mass) = (&TUMBLING_INERTIA, TUMBLING_MASS);
+    let names: Vec<String> = ["omega", "domega", "accel", "plates_moment", "plates_force"]
+        .iter()
+        .flat_map(|g| (1..=3).map(move |i| format!("{g}_{i}")))
+        .collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let v = f.get_reals(&names);
+    let three = |x: &[f64], k: usize| -> [f64; 3] { [x[k], x[k + 1], x[k + 2]] };
+    let (w, dw, a0, moment, pforce) = (
+        three(&v, 0),
+        three(&v, 3),
+        three(&v, 6),
+        three(&v, 9),
+        three(&v, 12),
+    );
+    let (torque, force, wheels) = (three(u, 0), three(u, 3), three(u, 6));
+    let jv = |x: &[f64; 3]| -> [f64; 3] {
+        std::array::from_fn(|i| (0..3).map(|k| j[i][k] * x[k]).sum())
+    };
+    let cross = |a: &[f64; 3], b: &[f64; 3]| -> [f64; 3] {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let gyro = cross(&w, &jv(&w));
+    let wheel_gyro = cross(&w, &wheels);
+    let jdw = jv(&dw);
+    let largest = |terms: &[[f64; 3]]| terms.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    let rot = (0..3).fold(0.0f64, |m, i| {
+        m.max((jdw[i] + gyro[i] + wheel_gyro[i] - torque[i] - moment[i]).abs())
+    }) / largest(&[jdw, gyro, wheel_gyro, torque, moment]);
+    let lin = (0..3).fold(0.0f64, |m, i| {
+        m.max((mass * a0[i] - force[i] - pforce[i]).abs())
+    }) / largest(&[a0.map(|x| mass * x), force, pforce]);
+    [rot, lin]
+}
+
+#[test]
+fn the_hub_s_euler_equation_closes_with_the_reported_plate_loads() {
+    // The hub is a rigid body carrying the wheels' momentum under the external loads and the
+    // plates' loads, so J_h·domega + ω × (J_h ω + h_w) = torque + plates_moment and
+    // m_h·accel = force + plates_force, from the outputs alone: at the start, right after
+    // inputs jump (feedthrough: the hub accelerations and the plates' loads jump together)
+    // and after steps of a tumbling, accelerating hub with a non-diagonal inertia, pitched
+    // plates off O and a hub radius, its wheels' momentum changing.
+    let f = tumbling();
+    let (inputs, _) = spacecraft_inputs_and_outputs();
     // The largest residuals at the start, at the inputs' jumps and at the steps' ends.
     let mut worst = [[0.0f64; 2]; 3];
     let mut record = |at: usize, r: [f64; 2]| {
         worst[at] = [worst[at][0].max(r[0]), worst[at][1].max(r[1])];
     };
-    record(0, hub_residuals(&f, &j, mass, &[0.0; 3], &[0.0; 3]));
+    record(0, hub_residuals(&f, &[0.0; 9]));
     let mut t = 0.0;
     for k in 0..30 {
-        let s = k as f64 * 0.2;
-        let torque = [0.5 * s.cos(), -1.0 + s, 2.0 * s.sin()];
-        let force = [3.0 - s, 1.0, -2.0 * s.cos()];
-        for (i, name) in ["torque_1", "torque_2", "torque_3"].iter().enumerate() {
-            assert_eq!(f.set_real(name, torque[i]), OK);
+        let u = varied_inputs(k as f64 * 0.2);
+        for (name, value) in inputs.iter().zip(u) {
+            assert_eq!(f.set_real(name, value), OK);
         }
-        for (i, name) in ["force_1", "force_2", "force_3"].iter().enumerate() {
-            assert_eq!(f.set_real(name, force[i]), OK);
-        }
-        record(1, hub_residuals(&f, &j, mass, &torque, &force));
+        record(1, hub_residuals(&f, &u));
         assert_eq!(f.step(t, 0.01), OK, "{:?}", f.messages());
         t += 0.01;
-        record(2, hub_residuals(&f, &j, mass, &torque, &force));
+        record(2, hub_residuals(&f, &u));
     }
     println!(
         "hub equations (rotation, translation), of their largest terms: start {:.1e} {:.1e}, \
          jumps {:.1e} {:.1e}, steps {:.1e} {:.1e}",
         worst[0][0], worst[0][1], worst[1][0], worst[1][1], worst[2][0], worst[2][1]
     );
-    // Measured: 3.5e-14 and 4.1e-12 at the start (round-off; the start's accelerations are
-    // solved exactly), 4.3e-9 and 1.9e-8 at the jumps, 8.2e-8 and 5.0e-8 at the steps' ends
-    // (Newton's tolerance, 1e-7 of the accelerations' change over the step). Bounds 3-10x.
+    // Measured: 2.5e-15 and 9.0e-15 at the start (round-off; the start's accelerations are
+    // solved with the exact jump Jacobian), 1.6e-9 and 4.7e-9 at the jumps, 4.6e-8 and
+    // 1.7e-8 at the steps' ends (Newton's tolerance, 1e-7 of the accelerations' change over
+    // the step). Bounds 3-10x.
     let bounds = [1e-10, 1e-7, 3e-7];
     for (w, bound) in worst.iter().zip(bounds) {
         assert!(w[0] < bound && w[1] < bound, "{worst:?}");

@@ -1,8 +1,9 @@
 //! FlexSpacecraft's physics: invariants, limits, the prescribed model inside, the kinetics by
-//! quadrature, the linear model. One test crate for all of them.
+//! quadrature, the linear model, the reaction wheels. One test crate for all of them.
 
 #[path = "../common/mod.rs"]
 mod common;
 
 mod spacecraft;
 mod spacecraft_linear;
+mod wheels;

@@ -30,6 +30,7 @@ fn free_motion_drift(p: &SpacecraftParams, h: f64, t_end: f64) -> Drift {
     let pulse = ExternalLoads {
         torque: [0.3, 1.0, -0.5],
         force: [2.0, -1.0, 3.0],
+        ..Default::default()
     };
     sc.set_loads(pulse).unwrap();
     for _ in 0..(0.5 / h).round() as usize {
@@ -198,6 +199,7 @@ fn energy_balance(p: &SpacecraftParams, h: f64, t_end: f64) -> (f64, f64) {
     sc.set_loads(ExternalLoads {
         torque: [0.3, 1.0, -0.5],
         force: [2.0, -1.0, 3.0],
+        ..Default::default()
     })
     .unwrap();
     for _ in 0..(0.5 / h).round() as usize {
@@ -255,11 +257,13 @@ fn paper_torque_run(plate: Params, h: f64, t_end: f64, inertia: f64) -> Vec<Spac
         sc.set_loads(ExternalLoads {
             torque: [0.0, torque(t), 0.0],
             force: [0.0; 3],
+            ..Default::default()
         })
         .unwrap();
         sc.set_rates(ExternalLoads {
             torque: [0.0, (torque(t + h) - torque(t)) / h, 0.0],
             force: [0.0; 3],
+            ..Default::default()
         })
         .unwrap();
         sc.do_step(h).unwrap();
@@ -380,6 +384,7 @@ fn flexplate_driven_by_the_recorded_hub_motion_gives_the_same_tip() {
         sc.set_loads(ExternalLoads {
             torque: [0.0, torque, 0.0],
             force: [0.0; 3],
+            ..Default::default()
         })
         .unwrap();
         starts.push(motion_of(&sc.outputs()));
@@ -448,6 +453,7 @@ fn the_traditional_model_diverges_under_a_spin_up_past_its_first_frequency() {
         sc.set_loads(ExternalLoads {
             torque: [0.0, torque, 0.0],
             force: [0.0; 3],
+            ..Default::default()
         })
         .unwrap();
         // The largest ω2, and the largest departure from the rigid line [rad/s].

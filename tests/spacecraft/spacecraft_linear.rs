@@ -15,7 +15,7 @@ use flexplate::spacecraft::{ExternalLoads, Spacecraft, SpacecraftParams};
 use flexplate::{Params, Plate};
 use nalgebra::{DMatrix, DVector};
 
-fn coarse_plate() -> Params {
+pub(crate) fn coarse_plate() -> Params {
     Params {
         n_elements_length: 4,
         n_elements_width: 2,
@@ -87,7 +87,7 @@ fn nearest_relative(x: f64, set: &[f64]) -> f64 {
 }
 
 /// G(iw) = c (iw I − A)⁻¹ b + d, as (re, im), by the real 2N system.
-fn frequency_response(
+pub(crate) fn frequency_response(
     m: &SpacecraftLinearModel,
     input: usize,
     output: usize,
@@ -111,7 +111,7 @@ fn frequency_response(
     )
 }
 
-fn index(m: &SpacecraftLinearModel, name: &str) -> usize {
+pub(crate) fn index(m: &SpacecraftLinearModel, name: &str) -> usize {
     m.output(name).unwrap_or_else(|| panic!("no output {name}"))
 }
 
@@ -160,7 +160,7 @@ fn a_huge_hub_has_the_clamped_plate_frequencies_as_its_poles() {
 
 /// Each plate's rigid inertia about its root's axes (hub_radius R, along b1 from x = R):
 /// J_11 = ∫ρ y² = ρ L W³/12, J_22 = ∫ρ x² = ρ W ((R+L)³ − R³)/3, J_33 = J_11 + J_22.
-fn rigid_plate_inertia(p: &Params) -> [f64; 3] {
+pub(crate) fn rigid_plate_inertia(p: &Params) -> [f64; 3] {
     let (rho, l, w, r) = (p.areal_density, p.length, p.width, p.hub_radius);
     let j11 = rho * l * w.powi(3) / 12.0;
     let j22 = rho * w * ((r + l).powi(3) - r.powi(3)) / 3.0;
@@ -306,6 +306,7 @@ fn the_torque_pulse_response_is_the_nonlinear_spacecraft_s() {
     let pulse = ExternalLoads {
         torque: [0.0, 0.02, 0.0],
         force: [0.0, 0.0, 0.0],
+        ..Default::default()
     };
     for spin in [[0.0; 3], [0.0, 0.0, 3.0]] {
         let errors = pulse_errors(spin, pulse, &names);
