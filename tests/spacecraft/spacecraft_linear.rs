@@ -237,7 +237,7 @@ fn pulse_errors(spin: [f64; 3], pulse: ExternalLoads, names: &[&str]) -> Vec<(St
     let p = spacecraft(spin);
     let m = SpacecraftLinearModel::about_start_spin(&p).unwrap();
     let (h, t_pulse, t_end) = (1e-3, 0.3, 2.0);
-    let (n, k) = (m.a.nrows(), 6);
+    let (n, k) = (m.a.nrows(), m.b.ncols());
     let mut aug = DMatrix::zeros(n + k, n + k);
     aug.view_mut((0, 0), (n, n)).copy_from(&(&m.a * h));
     aug.view_mut((0, n), (n, k)).copy_from(&(&m.b * h));
@@ -246,14 +246,7 @@ fn pulse_errors(spin: [f64; 3], pulse: ExternalLoads, names: &[&str]) -> Vec<(St
         e.view((0, 0), (n, n)).into_owned(),
         e.view((0, n), (n, k)).into_owned(),
     );
-    let u_on = DVector::from_column_slice(&[
-        pulse.torque[0],
-        pulse.torque[1],
-        pulse.torque[2],
-        pulse.force[0],
-        pulse.force[1],
-        pulse.force[2],
-    ]);
+    let u_on = DVector::from_column_slice(&pulse.as_array());
     let rows: Vec<usize> = names.iter().map(|s| index(&m, s)).collect();
     let mut sc = Spacecraft::try_new(&p).unwrap();
     let mut x = DVector::zeros(n);
@@ -261,7 +254,7 @@ fn pulse_errors(spin: [f64; 3], pulse: ExternalLoads, names: &[&str]) -> Vec<(St
     let (mut peak, mut diff) = (vec![0.0f64; names.len()], vec![0.0f64; names.len()]);
     for step in 0..steps {
         let on = (step as f64) * h < t_pulse - 1e-9;
-        let u = if on { u_on.clone() } else { DVector::zeros(6) };
+        let u = if on { u_on.clone() } else { DVector::zeros(k) };
         sc.set_loads(if on { pulse } else { ExternalLoads::default() })
             .unwrap();
         sc.do_step(h).unwrap();
