@@ -1,6 +1,6 @@
 """The ModelStructure as a master that solves loops from fmi2GetDirectionalDerivative sees it:
 the declared output dependencies are exactly the inputs with non-zero partial derivatives
-(docs/COUPLING.md). A declared dependency that is zero at a generic state, or a non-zero
+(docs/COUPLING.md), for FlexPlate and FlexSpacecraft. A declared dependency that is zero at a generic state, or a non-zero
 derivative that is not declared, would make such a master build a wrong loop."""
 
 import math
@@ -78,3 +78,36 @@ def test_directional_derivative_predicts_the_output_after_the_next_step_s_input(
     predicted = m_held + g * (dw_new - dw)
     assert abs(predicted - m_new) < 1e-9 * max(1.0, abs(m_new)), (predicted, m_new)
     assert np.isfinite(g) and g != 0.0
+
+
+def test_spacecraft_declared_dependencies_are_the_nonzero_derivatives(spacecraft_fmu_path):
+    # At a generic state (tumbling, deflected, all nine inputs non-zero): the accelerations and
+    # the plates' loads depend on all nine inputs (the wheels' momentum through its gyroscopic
+    # term), the angular momentum on the wheels' momentum alone, the rest on none.
+    from test_spacecraft_derivatives import INPUTS as SC_INPUTS
+    from test_spacecraft_derivatives import Model, declared as sc_declared, general_state, jacobian
+    m = Model(spacecraft_fmu_path)
+    try:
+        general_state(m)
+        exact = jacobian(m)
+        values = m.get(m.outputs)
+    finally:
+        m.free()
+    deps = sc_declared(m.md)
+    assert set(deps) == set(m.outputs)
+    wrong = []
+    for o, out in enumerate(m.outputs):
+        scale = max(1.0, abs(values[o]))
+        for k, name in enumerate(SC_INPUTS):
+            nonzero = abs(exact[o, k]) > 1e-12 * scale
+            if nonzero != (name in deps[out]):
+                wrong.append(f"d{out}/d{name} = {exact[o, k]:.3e}, declared: {name in deps[out]}")
+    assert not wrong, "\n".join(wrong)
+    wheels = {f"wheel_momentum_{i}" for i in (1, 2, 3)}
+    for out in m.outputs:
+        if out.startswith(("domega_", "accel_", "plates_")):
+            assert deps[out] == set(SC_INPUTS), out
+        elif out.startswith("angular_momentum_"):
+            assert deps[out] == wheels, out
+        else:
+            assert not deps[out], out
