@@ -102,7 +102,7 @@ impl Dependence {
         input.causality == Causality::Input
             && match self {
                 Dependence::Feedthrough => true,
-                Dependence::FeedthroughOf(names) => names.iter().any(|n| *n == input.name),
+                Dependence::FeedthroughOf(names) => names.contains(&input.name),
                 Dependence::State | Dependence::StateParametersAtInit => false,
             }
     }

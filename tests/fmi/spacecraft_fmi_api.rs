@@ -45,10 +45,18 @@ fn spacecraft(reals: &[(&str, f64)], ints: &[(&str, i32)], bools: &[(&str, bool)
     f
 }
 
-/// Steps of 10 ms from `t0` under torque_2 = `torque` and torque_3 = 1; the outputs after each.
-fn run(f: &Fmu, t0: f64, steps: usize, torque: f64) -> Vec<Vec<f64>> {
+/// torque_2 = `torque` and torque_3 = 1, the wheels' momentum about a1 at 0.2 `torque` and
+/// ramping about a3 at 0.5 N m.
+fn drive(f: &Fmu, torque: f64) {
     assert_eq!(f.set_real("torque_2", torque), OK);
     assert_eq!(f.set_real("torque_3", 1.0), OK);
+    assert_eq!(f.set_real("wheel_momentum_1", 0.2 * torque), OK);
+    assert_eq!(f.set_input_derivatives(&[("wheel_momentum_3", 1, 0.5)]), OK);
+}
+
+/// Steps of 10 ms from `t0` under [`drive`]'s inputs; the outputs after each.
+fn run(f: &Fmu, t0: f64, steps: usize, torque: f64) -> Vec<Vec<f64>> {
+    drive(f, torque);
     (0..steps)
         .map(|k| {
             assert_eq!(f.step(t0 + 0.01 * k as f64, 0.01), OK, "{:?}", f.messages());
@@ -232,8 +240,7 @@ fn interleaved_instances_of_both_models_do_not_interfere() {
         assert_eq!(b.set_real("torque_2", 7.0), OK);
         assert_eq!(b.step(t, 0.01), OK);
         assert_eq!(p.step(t, 0.01), OK);
-        assert_eq!(a.set_real("torque_2", 2.0), OK);
-        assert_eq!(a.set_real("torque_3", 1.0), OK);
+        drive(&a, 2.0);
         assert_eq!(a.step(t, 0.01), OK);
         let got = a.get_reals(OUTPUTS);
         assert_eq!(
