@@ -1,5 +1,5 @@
 //! FlexSpacecraft's physics: invariants, limits, the prescribed model inside, the kinetics by
-//! quadrature, the linear model. One test crate for all of them.
+//! quadrature, the linear model, the reaction wheels. One test crate for all of them.
 
 #[path = "../common/mod.rs"]
 mod common;
@@ -7,3 +7,4 @@ mod common;
 mod spacecraft;
 mod spacecraft_linear;
 mod tip_body;
+mod wheels;

@@ -1,12 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexSpacecraft" guid="{80563294-74b4-4810-e4fd-072b012fec33}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="FlexSpacecraft" guid="{788c5b90-ce66-1125-ce41-23db6db849a4}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -46,9 +49,6 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
-    </Unit>
-    <Unit name="N.m.s">
-      <BaseUnit kg="1" m="2" s="-1"/>
     </Unit>
     <Unit name="N.s">
       <BaseUnit kg="1" m="1" s="-1"/>
@@ -100,273 +100,279 @@
     <ScalarVariable name="force_3" valueReference="5" description="external force on the hub at O, a3 component" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_mass" valueReference="6" description="hub mass (its centre of mass is O), &gt; 0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel_momentum_1" valueReference="6" description="angular momentum of the reaction wheels relative to the hub, a1 component (their gyroscopic term enters the hub&apos;s equation; their motor&apos;s reaction -dh/dt is the user&apos;s, through torque_1..3)" causality="input" variability="continuous">
+      <Real unit="N.m.s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_momentum_2" valueReference="7" description="angular momentum of the reaction wheels relative to the hub, a2 component" causality="input" variability="continuous">
+      <Real unit="N.m.s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_momentum_3" valueReference="8" description="angular momentum of the reaction wheels relative to the hub, a3 component" causality="input" variability="continuous">
+      <Real unit="N.m.s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub_mass" valueReference="9" description="hub mass (its centre of mass is O), &gt; 0" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_inertia_11" valueReference="7" description="hub inertia tensor about O, J11" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub_inertia_11" valueReference="10" description="hub inertia tensor about O, J11" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_inertia_22" valueReference="8" description="hub inertia tensor about O, J22" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub_inertia_22" valueReference="11" description="hub inertia tensor about O, J22" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_inertia_33" valueReference="9" description="hub inertia tensor about O, J33" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub_inertia_33" valueReference="12" description="hub inertia tensor about O, J33" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_inertia_12" valueReference="10" description="hub inertia tensor about O, J12 = -integral of x y dm (the tensor must be positive definite)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub_inertia_12" valueReference="13" description="hub inertia tensor about O, J12 = -integral of x y dm (the tensor must be positive definite)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_inertia_13" valueReference="11" description="hub inertia tensor about O, J13 = -integral of x z dm" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub_inertia_13" valueReference="14" description="hub inertia tensor about O, J13 = -integral of x z dm" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_inertia_23" valueReference="12" description="hub inertia tensor about O, J23 = -integral of y z dm" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub_inertia_23" valueReference="15" description="hub inertia tensor about O, J23 = -integral of y z dm" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_plates" valueReference="13" description="plates on the hub; plate k is the mounted plate turned about a3 by 2 pi (k - 1) / n_plates" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_plates" valueReference="16" description="plates on the hub; plate k is the mounted plate turned about a3 by 2 pi (k - 1) / n_plates" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_start_1" valueReference="14" description="hub angular velocity at the start, a1 component (the plates start in their steady deflection at that spin)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega_start_1" valueReference="17" description="hub angular velocity at the start, a1 component (the plates start in their steady deflection at that spin)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_start_2" valueReference="15" description="hub angular velocity at the start, a2 component" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega_start_2" valueReference="18" description="hub angular velocity at the start, a2 component" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_start_3" valueReference="16" description="hub angular velocity at the start, a3 component" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="omega_start_3" valueReference="19" description="hub angular velocity at the start, a3 component" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="length" valueReference="17" description="plate length along b1 (root to free edge)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="length" valueReference="20" description="plate length along b1 (root to free edge)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="width" valueReference="18" description="plate width along b2 (clamped edge)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="width" valueReference="21" description="plate width along b2 (clamped edge)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="thickness" valueReference="19" description="plate thickness" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="thickness" valueReference="22" description="plate thickness" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.0025"/>
     </ScalarVariable>
-    <ScalarVariable name="youngs_modulus" valueReference="20" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="youngs_modulus" valueReference="23" description="Young&apos;s modulus" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" start="70000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="poisson_ratio" valueReference="21" description="Poisson&apos;s ratio, -1 &lt; nu &lt; 0.5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="poisson_ratio" valueReference="24" description="Poisson&apos;s ratio, -1 &lt; nu &lt; 0.5" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="-1" max="0.5" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="material" valueReference="22" description="isotropic (1: youngs_modulus, poisson_ratio) or orthotropic (2: modulus_1, modulus_2, shear_modulus_12, poisson_ratio_12, material axes along b1, b2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="material" valueReference="25" description="isotropic (1: youngs_modulus, poisson_ratio) or orthotropic (2: modulus_1, modulus_2, shear_modulus_12, poisson_ratio_12, material axes along b1, b2)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Material" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="modulus_1" valueReference="23" description="orthotropic: Young&apos;s modulus E1 along b1 (with the four orthotropic defaults, material = orthotropic is the default isotropic plate: E1 = E2 = E, G12 = E/(2(1+nu)), nu12 = nu)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="modulus_1" valueReference="26" description="orthotropic: Young&apos;s modulus E1 along b1 (with the four orthotropic defaults, material = orthotropic is the default isotropic plate: E1 = E2 = E, G12 = E/(2(1+nu)), nu12 = nu)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" start="70000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="modulus_2" valueReference="24" description="orthotropic: Young&apos;s modulus E2 along b2 (default E: see modulus_1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="modulus_2" valueReference="27" description="orthotropic: Young&apos;s modulus E2 along b2 (default E: see modulus_1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" start="70000000000"/>
     </ScalarVariable>
-    <ScalarVariable name="shear_modulus_12" valueReference="25" description="orthotropic: in-plane shear modulus G12 (default E/(2(1+nu)): see modulus_1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shear_modulus_12" valueReference="28" description="orthotropic: in-plane shear modulus G12 (default E/(2(1+nu)): see modulus_1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0" start="26923076923.076923"/>
     </ScalarVariable>
-    <ScalarVariable name="poisson_ratio_12" valueReference="26" description="orthotropic: major Poisson&apos;s ratio nu12 (nu21 = nu12 E2/E1), |nu12| &lt; sqrt(modulus_1/modulus_2) (default nu: see modulus_1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="poisson_ratio_12" valueReference="29" description="orthotropic: major Poisson&apos;s ratio nu12 (nu21 = nu12 E2/E1), |nu12| &lt; sqrt(modulus_1/modulus_2) (default nu: see modulus_1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="areal_density" valueReference="27" description="mass per unit area of the plate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="areal_density" valueReference="30" description="mass per unit area of the plate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m2" min="0" start="7.5"/>
     </ScalarVariable>
-    <ScalarVariable name="hub_radius" valueReference="28" description="distance R from the plate-frame origin O_p to the clamped edge along b1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="hub_radius" valueReference="31" description="distance R from the plate-frame origin O_p to the clamped edge along b1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_position_1" valueReference="29" description="plate-frame origin O_p relative to O, a1 component" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_position_1" valueReference="32" description="plate-frame origin O_p relative to O, a1 component" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_position_2" valueReference="30" description="plate-frame origin O_p relative to O, a2 component" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_position_2" valueReference="33" description="plate-frame origin O_p relative to O, a2 component" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_position_3" valueReference="31" description="plate-frame origin O_p relative to O, a3 component" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_position_3" valueReference="34" description="plate-frame origin O_p relative to O, a3 component" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_yaw" valueReference="32" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_yaw" valueReference="35" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): first angle, about z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_pitch" valueReference="33" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_pitch" valueReference="36" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): second angle, about y&apos;" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mount_roll" valueReference="34" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mount_roll" valueReference="37" description="plate-frame orientation C = Rz(yaw) Ry(pitch) Rx(roll): third angle, about x&apos;&apos;" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="n_elements_length" valueReference="35" description="finite elements along the length" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_elements_length" valueReference="38" description="finite elements along the length" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="200" start="8"/>
     </ScalarVariable>
-    <ScalarVariable name="n_elements_width" valueReference="36" description="finite elements across the width (even: a node line on the centreline)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_elements_width" valueReference="39" description="finite elements across the width (even: a node line on the centreline)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="2" max="100" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="dynamic_stiffening" valueReference="37" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dynamic_stiffening" valueReference="40" description="true: present model with the dynamic-stiffness terms; false: traditional model" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="discretization" valueReference="38" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="discretization" valueReference="41" description="finite_elements (1), assumed_modes (2) or fe_modes (3, reduced order)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Discretization" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="n_modes_length" valueReference="39" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_modes_length" valueReference="42" description="assumed modes: clamped-free beam functions along the length" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="4"/>
     </ScalarVariable>
-    <ScalarVariable name="n_modes_width" valueReference="40" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_modes_width" valueReference="43" description="assumed modes: free-free beam functions across the width (1 and y included)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="n_modes" valueReference="41" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_modes" valueReference="44" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="60" start="6"/>
     </ScalarVariable>
-    <ScalarVariable name="rayleigh_alpha" valueReference="42" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rayleigh_alpha" valueReference="45" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rayleigh_beta" valueReference="43" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rayleigh_beta" valueReference="46" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_mass" valueReference="44" description="tip body: mass, a rigid body attached at (tip_x, tip_y) on the mid-plane (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tip_mass" valueReference="47" description="tip body: mass, a rigid body attached at (tip_x, tip_y) on the mid-plane (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_inertia_1" valueReference="45" description="tip body: principal moment of inertia about its centre of mass, along b1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tip_inertia_1" valueReference="48" description="tip body: principal moment of inertia about its centre of mass, along b1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_inertia_2" valueReference="46" description="tip body: principal moment of inertia about its centre of mass, along b2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tip_inertia_2" valueReference="49" description="tip body: principal moment of inertia about its centre of mass, along b2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_inertia_3" valueReference="47" description="tip body: principal moment of inertia about its centre of mass, along b3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tip_inertia_3" valueReference="50" description="tip body: principal moment of inertia about its centre of mass, along b3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_x" valueReference="48" description="tip body: attachment point&apos;s distance from the root along b1, 0 &lt; tip_x &lt;= length (checked only with a tip body; the default is the default length)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tip_x" valueReference="51" description="tip body: attachment point&apos;s distance from the root along b1, 0 &lt; tip_x &lt;= length (checked only with a tip body; the default is the default length)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_y" valueReference="49" description="tip body: attachment point&apos;s y, |tip_y| &lt;= width/2 (checked only with a tip body)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tip_y" valueReference="52" description="tip body: attachment point&apos;s y, |tip_y| &lt;= width/2 (checked only with a tip body)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_internal_step" valueReference="50" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="max_internal_step" valueReference="53" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="spectral_radius" valueReference="51" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spectral_radius" valueReference="54" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_1" valueReference="52" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_1" valueReference="55" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_2" valueReference="53" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_2" valueReference="56" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_3" valueReference="54" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_3" valueReference="57" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="domega_1" valueReference="55" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="domega_1" valueReference="58" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="domega_2" valueReference="56" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="domega_2" valueReference="59" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="domega_3" valueReference="57" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="domega_3" valueReference="60" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_1" valueReference="58" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_1" valueReference="61" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_2" valueReference="59" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_2" valueReference="62" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_3" valueReference="60" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_3" valueReference="63" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q0" valueReference="61" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q0" valueReference="64" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q1" valueReference="62" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q1" valueReference="65" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q2" valueReference="63" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q2" valueReference="66" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q3" valueReference="64" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q3" valueReference="67" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="position_1" valueReference="65" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="position_1" valueReference="68" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="position_2" valueReference="66" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="position_2" valueReference="69" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="position_3" valueReference="67" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="position_3" valueReference="70" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_1" valueReference="68" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="velocity_1" valueReference="71" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_2" valueReference="69" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="velocity_2" valueReference="72" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_3" valueReference="70" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="velocity_3" valueReference="73" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_1" valueReference="71" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_1" valueReference="74" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_2" valueReference="72" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_2" valueReference="75" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_3" valueReference="73" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_3" valueReference="76" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_4" valueReference="74" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_4" valueReference="77" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_force_1" valueReference="75" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_force_1" valueReference="78" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_force_2" valueReference="76" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_force_2" valueReference="79" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_force_3" valueReference="77" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_force_3" valueReference="80" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_moment_1" valueReference="78" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_moment_1" valueReference="81" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_moment_2" valueReference="79" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_moment_2" valueReference="82" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_moment_3" valueReference="80" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_moment_3" valueReference="83" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="angular_momentum_1" valueReference="81" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angular_momentum_1" valueReference="84" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angular_momentum_2" valueReference="82" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angular_momentum_2" valueReference="85" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angular_momentum_3" valueReference="83" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angular_momentum_3" valueReference="86" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="linear_momentum_1" valueReference="84" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="linear_momentum_1" valueReference="87" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="linear_momentum_2" valueReference="85" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="linear_momentum_2" valueReference="88" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="linear_momentum_3" valueReference="86" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="linear_momentum_3" valueReference="89" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="kinetic_energy" valueReference="87" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kinetic_energy" valueReference="90" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="strain_energy" valueReference="88" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="strain_energy" valueReference="91" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="total_energy" valueReference="89" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="total_energy" valueReference="92" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
@@ -378,35 +384,35 @@
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="85" dependencies="7 8 9"/>
+      <Unknown index="86" dependencies="7 8 9"/>
+      <Unknown index="87" dependencies="7 8 9"/>
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
@@ -418,21 +424,24 @@
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52"/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="85" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="86" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="87" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
