@@ -331,8 +331,8 @@ fn divergence_is_an_error_that_keeps_the_data() {
 /// (t = 0.68 s; 20 N m takes 3.3 s).
 const DIVERGENCE_TORQUE: f64 = 100.0;
 
-/// A tumbling hub with a non-diagonal inertia, pitched plates off O and a hub radius: a state
-/// where no term of the hub's equations vanishes.
+/// A tumbling hub with a non-diagonal inertia, pitched plates off O, a hub radius and tip
+/// bodies: a state where no term of the hub's equations vanishes.
 const TUMBLING_INERTIA: [[f64; 3]; 3] = [[5.0, -0.3, 0.2], [-0.3, 4.0, 0.1], [0.2, 0.1, 6.0]];
 const TUMBLING_MASS: f64 = 40.0;
 
@@ -352,6 +352,12 @@ fn tumbling() -> Fmu {
         ("hub_radius", 0.2),
         ("mount_position_1", 0.4),
         ("mount_pitch", 0.2),
+        // A tip body off the centreline with all three rotary inertias.
+        ("tip_mass", 0.05),
+        ("tip_inertia_1", 2e-4),
+        ("tip_inertia_2", 3e-4),
+        ("tip_inertia_3", 4e-4),
+        ("tip_y", 0.1),
     ];
     spacecraft(&reals, SMALL, &[])
 }
