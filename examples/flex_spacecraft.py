@@ -51,7 +51,7 @@ class Spacecraft:
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
         for key, value in params.items():
-            if self.types[key] == "Integer":
+            if self.types[key] in ("Integer", "Enumeration"):
                 self.fmu.setInteger([self.vr[key]], [int(value)])
             elif self.types[key] == "Boolean":
                 self.fmu.setBoolean([self.vr[key]], [bool(value)])
@@ -126,6 +126,18 @@ def run_slew(unzipdir, md, args, h):
         params.update(n_elements_length=4, n_elements_width=2)
     params["max_internal_step"] = min(h, 0.01)
     sc = Spacecraft(unzipdir, md, f"slew_{h:g}", params)
+    rows = fly_slew(sc, j_tot, args, h)
+    sc.close()
+    return rows
+
+
+def fly_slew(sc, j_tot, args, h, held_feedforward=False):
+    """Steps `sc` through the slew (args.angle [deg] in args.slew_time, args.stop_time in all)
+    under PD control at args.bandwidth [rad/s] (zeta 0.7) with the rigid-body feedforward of the
+    total inertia j_tot about a2; rows (t, attitude error, torque_2, tip_u3_1, tip_u3_2,
+    omega_2) at every communication point t = k h. held_feedforward: the feedforward is the
+    reference's mean acceleration over the step, (ω_ref(t + h) − ω_ref(t))/h, which the held
+    torque gives the rigid body exactly (the instantaneous θ̈_ref(t), held, lags by h/2)."""
     wc, zeta = args.bandwidth, 0.7
     kp, kd = j_tot * wc * wc, 2.0 * zeta * wc * j_tot
     angle = math.radians(args.angle)
@@ -136,13 +148,14 @@ def run_slew(unzipdir, md, args, h):
         omega_2, domega_2, q0, q2, tip1, tip2, energy = sc.get(OUTPUTS)
         theta = pitch(q0, q2)
         th_r, w_r, a_r = reference(t, angle, args.slew_time)
+        if held_feedforward:
+            a_r = (reference(t + h, angle, args.slew_time)[1] - w_r) / h
         u = j_tot * a_r + kp * (th_r - theta) + kd * (w_r - omega_2)
         rows.append((t, theta - th_r, u, tip1, tip2, omega_2))
         if k == n:
             break
         sc.set_torque(u)
         sc.step(t, h)
-    sc.close()
     return np.array(rows)
 
 
