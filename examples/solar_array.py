@@ -2,41 +2,52 @@
 """A solar-array wing on FlexSpacecraft: a honeycomb sandwich panel with a tip body, slewed.
 
 The spacecraft: a bus of 500 kg with 300 kg m² about each axis (`hub_*`), two wings along ±a1
-clamped at ±0.8 m from the centre of mass (the bus's side walls; `mount_position_1`,
-`n_plates` = 2). Each wing is one 2 m × 1 m honeycomb sandwich panel (span 2 m along b1):
+clamped 0.8 m from its centre of mass (`mount_position_1`, `n_plates` = 2). Each wing is one
+2 m × 1 m honeycomb sandwich panel, its span (2 m) along b1:
 
-- face sheets 0.15 mm of 0°-dominated CFRP, E_f1 = 100 GPa along the span, E_f2 = 30 GPa
+- face sheets 0.15 mm of 0°-dominated CFRP: E_f1 = 100 GPa along the span, E_f2 = 30 GPa
   across, G_f12 = 5 GPa, ν_f12 = 0.3, 1600 kg/m³;
-- a 7 mm aluminium honeycomb core, 37 kg/m³ (5052 1/4"-0.0007), its in-plane stiffness and its
-  transverse shear flexibility neglected (docs/PANELS.md: 0.2 % on the first frequency here);
-- entered as the one orthotropic layer with the sandwich's A and D
-  (examples/panels.py's `sandwich_equivalent_layer`: h = 12.3 mm, E1 = 2.44 GPa,
-  E2 = 0.73 GPa, G12 = 0.12 GPa, ν12 = 0.3);
-- areal density 2.23 kg/m²: the panel's 0.74 (`sandwich_areal_density`) plus 1.5 for what it
-  carries, triple-junction cells with 0.1 mm cover glass and their adhesive (about 1.2) and the
+- a 7 mm aluminium honeycomb core (5052, 1/4"-0.0007, 37 kg/m³), its in-plane stiffness
+  neglected and its transverse shear too (docs/PANELS.md's estimate: 0.02 % on the first
+  frequency with G_c = 150 MPa);
+- entered as the one orthotropic layer with the sandwich's A and D (examples/panels.py's
+  `sandwich_equivalent_layer`): `material` = 2, h = 12.4 mm, E1 = 2.42 GPa, E2 = 0.727 GPa,
+  G12 = 0.121 GPa, ν12 = 0.3 (D11 = 394 N m);
+- `areal_density` 2.24 kg/m²: the panel's 0.74 (`sandwich_areal_density`) and 1.5 for what it
+  carries, triple-junction cells with 0.1 mm cover glass and their adhesive (about 1.2),
   Kapton insulation, harness and inserts (about 0.3); their stiffness is neglected.
 
-With the tip body (`tip_mass` = 3 kg at the middle of the free edge, `tip_x` = 2 m, `tip_y` = 0:
-a boom end, a magnetometer with its bracket, its centre of mass taken on the panel's mid-plane;
-principal inertias 0.0125, 0.025, 0.0325 kg m², a 0.3 × 0.2 × 0.1 m box) the wing's first
-clamped frequency falls from about 1.9 Hz to 1.1 Hz. The frequencies are measured on the
-FlexPlate FMU, the wing clamped to a fixed hub, from its free vibration after a 0.05 s pulse of
-domega_2 (mean period between zero crossings).
+The tip body: 3 kg at the middle of the free edge (`tip_mass`, `tip_x` = 2 m, `tip_y` = 0), a
+boom end (a magnetometer on its bracket, a 0.3 × 0.2 × 0.1 m box: `tip_inertia_1..3` = 0.0125,
+0.025, 0.0325 kg m²), its centre of mass taken on the panel's mid-plane. It lowers the wing's
+first frequency, clamped, from 1.84 Hz to 0.95 Hz; the frequencies are measured on the FlexPlate
+FMU (the wing on a fixed hub) from the free vibration after a 0.05 s pulse of domega_2 (the mean
+period between zero crossings of tip_u3).
 
-The slew: 30° about a2 in 10 s (cycloidal, examples/spacecraft.py's `reference`), closed by a PD
-controller at 0.5 rad/s (ζ 0.7) with the rigid-body feedforward J_tot θ̈_ref (J_tot: the bus and
-both rigid wings with their tip bodies about a2), stepped by fmpy at 10 ms with
-examples/flex_spacecraft.py's wrapper and loop: attitude and rates do not feed through from
-the torque, so a sample-and-hold master closes the loop. The slew's rate peaks at 0.105 rad/s,
-(Ω/ω1)² = 2e-4 with the tip body: the present model (dynamic_stiffening) and the traditional
-one agree to that order here; the tip body roughly doubles the tip deflection and the attitude
-error. Four runs: present and traditional, with and without the tip body.
+The slew: 30° about a2 in 10 s (cycloidal: examples/spacecraft.py's `reference`), closed by a PD
+controller at 0.5 rad/s (ζ 0.7) with the rigid-body feedforward J_tot θ̈_ref (J_tot: bus and both
+rigid wings with their tip bodies about a2, 379 kg m², 332 without the tip bodies), stepped by
+fmpy at 10 ms with examples/flex_spacecraft.py's wrapper and loop (`fly_slew`). Attitude and
+rates do not feed through from the torque, so a plain sample-and-hold master closes the loop;
+the feedforward is the reference's mean acceleration over each step, which the held torque
+gives the rigid body exactly (the instantaneous θ̈_ref, held, lags by half a step: with it the
+peak attitude errors were 0.016° and 0.013°, mostly that lag). The wings are undamped
+(`rayleigh_*` = 0): their ringing decays through the controller only. Finite elements, 8 × 4
+per wing (about 10 s for the four runs).
+
+What it shows: the tip body makes the tip deflection 3.4 times larger (3.0 mm against 0.9 mm)
+and the attitude error 9 times (0.0091° against 0.00098°), and slower to settle; the slew's
+peak rate 0.105 rad/s is far below the first frequency ((Ω/ω1)² = 3.1e-4 with the tip body),
+so the present model (dynamic_stiffening) and the traditional one agree to about that order
+(5.3e-4 of the peak tip deflection, 6.3e-4 of the peak attitude error): dynamic stiffening does
+not matter for this slew.
 
 Writes to --out (default results/): solar_array_{present,traditional}_{tip,bare}.csv (time,
-attitude error, torque_2, the two tips, omega_2), solar_array_frequencies.csv, solar_array.png
-(tip deflection and attitude error against time) and solar_array_summary.txt (peak attitude
-error, settling time, peak tip, first frequencies), the summary also printed. --quick: 4 × 2
-plates and a 20 s run (smoke tests); the frequencies keep the 8 × 4 mesh.
+attitude error, torque_2, tip_u3_1, tip_u3_2, omega_2), solar_array_frequencies.csv,
+solar_array.png (tip deflection, attitude error and the present − traditional tip difference
+against time) and solar_array_summary.txt (peak attitude error, settling time, final error,
+peak tip, first frequencies, present against traditional), the summary also printed.
+--quick: 4 × 2 plates and a 20 s run (smoke tests); the frequencies keep the 8 × 4 mesh.
 """
 
 from __future__ import annotations

@@ -61,7 +61,8 @@ def southwell(lam, mu, j, r):
         return shape @ beam_basis(lam, x, d)
     tension = quad(lambda x: (r * (1 - x) + (1 - x * x) / 2 + mu * (r + 1)) * phi(x, 1) ** 2,
                    0.0, 1.0)[0]
-    mass = quad(lambda x: phi(x, 0) ** 2, 0.0, 1.0)[0] + mu * phi(1.0, 0) ** 2 + j * phi(1.0, 1) ** 2
+    mass = (quad(lambda x: phi(x, 0) ** 2, 0.0, 1.0)[0] + mu * phi(1.0, 0) ** 2
+            + j * phi(1.0, 1) ** 2)
     return tension / mass
 
 
@@ -89,11 +90,12 @@ def test_solar_array_quick(spacecraft_fmu_path, fmu_path, tmp_path):
     beam = {body: first_lambda(*ratios[body]) ** 2 / length ** 2 * math.sqrt(d11 / rho)
             for body in ratios}
     f = read_csv(tmp_path / "solar_array_frequencies.csv")
-    fmu = {"tip" if flag else "bare": w for flag, w in zip(f["tip_body"], f["first_frequency_rad_s"])}
+    fmu = {"tip" if flag else "bare": w
+           for flag, w in zip(f["tip_body"], f["first_frequency_rad_s"])}
     # The wing clamped (FlexPlate, 8 x 4): within the plate effect of its 1 m width of the
     # Euler-Bernoulli beam of the sandwich's D11 (measured: -1.3 % with the 3 kg point body,
-    # -0.6 % bare; 16 x 8 and 32 x 8 move them by 0.05 %); the tip body's share, the ratio, to
-    # 0.65 % (a tip body left out would give 1.0, its mass alone is 0.51).
+    # -0.6 % bare; 16 x 8 and 32 x 8 move them by 0.05 %); the tip body's share, the ratio of
+    # the two (the beam's 0.516; a body the FMU ignored would give 1), to 0.64 %.
     for body in beam:
         assert abs(fmu[body] / beam[body] - 1.0) < 0.025, (body, fmu[body], beam[body])
     ratio = (fmu["tip"] / fmu["bare"]) / (beam["tip"] / beam["bare"])
@@ -106,9 +108,10 @@ def test_solar_array_quick(spacecraft_fmu_path, fmu_path, tmp_path):
         p, t = runs["present"], runs["traditional"]
         # Present against traditional for this slow slew: their stiffnesses differ by the
         # centrifugal tension's, K_s Ω² against ω1², K_s the Southwell coefficient computed here
-        # (1.71 with the tip body, 1.82 bare, root at r/L = 0.4) and Ω up to the slew's peak rate
-        # 2 angle / T. Measured: peak |Δ tip_u3| / peak |tip_u3| = 1.00 and 1.27 K_s (Ω/ω1)²
-        # (5.4e-4 and 1.9e-4): nonzero, and of that order.
+        # (1.71 with the tip body, 1.82 bare, root at r/L = 0.4), Ω up to the slew's peak rate
+        # 2 angle / T, ω1 the beam's. Measured: peak |Δ tip_u3| / peak |tip_u3| = 1.04 and
+        # 1.29 K_s (Ω/ω1)² (5.4e-4 and 1.9e-4): nonzero, and of that order (the ringing's
+        # frequencies differ by it, so the dynamic difference exceeds the quasi-static one).
         spin = 2.0 * angle / 10.0
         assert abs(np.max(np.abs(p["omega_2"])) / spin - 1.0) < 1e-3
         k_s = southwell(first_lambda(*ratios[body]), *ratios[body], design.MOUNT / length)
@@ -117,8 +120,8 @@ def test_solar_array_quick(spacecraft_fmu_path, fmu_path, tmp_path):
         assert 0.5 * expected < diff < 2.0 * expected, (body, diff, expected)
         # The rigid body: the hub reaches the commanded 30 degrees, and its total inertia is
         # the closed form's. With no external torque but u, the angular momentum about a2 is
-        # ∫u dt; integrated once more, J_tot θ(T) + (the wings' first moment of u3, 1e-5 of it
-        # at T = 20 s) = ∫∫u: J_tot = 300 + 2 (ρW((r+L)³ − r³)/3 + m (r+x)² + J2) to 1e-5
+        # ∫u dt; integrated once more, J_tot θ(T) + (the wings' first moment of u3, below 1e-5
+        # of it at T = 20 s) = ∫∫u: J_tot = 300 + 2 (ρW((r+L)³ − r³)/3 + m (r+x)² + J2) to 1e-5
         # (measured 1e-6; the tip body's rotary inertia J2 alone is 1.3e-4 of it).
         theta_end = angle + p["attitude_error"][-1]
         assert abs(theta_end / angle - 1.0) < 1e-4
