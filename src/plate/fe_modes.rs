@@ -56,7 +56,8 @@ pub fn project(full: &Discrete, n_modes: usize) -> Result<(Discrete, Vec<f64>)> 
     Ok((project_on(full, &basis), frequencies))
 }
 
-fn mass_values(d: &Discrete) -> Vec<f64> {
+/// The values of M = Σ M_ii on the plate's pattern.
+pub(crate) fn mass_values(d: &Discrete) -> Vec<f64> {
     (0..d.pattern.nnz())
         .map(|p| d.m[0][0][p] + d.m[1][1][p] + d.m[2][2][p])
         .collect()
@@ -142,7 +143,7 @@ fn rayleigh_ritz(
 
 /// The lowest `count` eigenpairs of K φ = λ M φ by subspace iteration (block size
 /// min(2 count, count + 8), capped by n), M-orthonormal.
-fn lowest_modes(
+pub(crate) fn lowest_modes(
     d: &Discrete,
     mass: &[f64],
     stiffness: &mut SparseLu,

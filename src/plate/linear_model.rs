@@ -13,7 +13,8 @@
 //!   M q̈ + c(u) q̇ + k(u) q = f(u),      y = y0(u) + Cq(u) q + Cv(u) q̇ + Ca q̈,
 //!
 //! exactly (the root loads are affine in q, q̇, q̈ at a given u, the deflections and the tip
-//! position affine in q). c(u) = C_Rayleigh + Σ ω_i G_i (G_i the gyroscopic matrices);
+//! position affine in q). c(u) = C + Σ ω_i G_i (C the Rayleigh and modal damping, G_i the
+//! gyroscopic matrices);
 //! k(u) = K0 + Σ ω_iω_j Kωω_ij + Σ dω_i Kdω_i + Σ a0_i Ka_i; f, y0 and Cq have the form of k,
 //! Cv that of c, Ca is constant. [`Parts::of`] reads every coefficient off the plate's own
 //! functions by polarization (evaluations at u = ±e_k and ±e_i ± e_j, exact for a quadratic
@@ -145,7 +146,7 @@ impl InputPolynomial {
 pub struct Parts {
     /// M (n × n), constant.
     pub mass: DMatrix<f64>,
-    /// c(u) (n × n): Rayleigh damping plus Σ ω_i G_i.
+    /// c(u) (n × n): the Rayleigh and modal damping plus Σ ω_i G_i.
     pub damping: InputPolynomial,
     /// k(u) (n × n).
     pub stiffness: InputPolynomial,
@@ -243,11 +244,8 @@ impl Parts {
         let n = sys.n();
         let to_plate = |u: &HubMotion| plate.mount().to_plate(u);
         let operator = |op: Combination| {
-            move |u: &HubMotion| {
-                let mut values = vec![0.0; sys.pattern().nnz()];
-                sys.assemble_into(&to_plate(u), op, &mut values);
-                sys.pattern().to_dense(&values)
-            }
+            // The modal damping's low-rank part included.
+            move |u: &HubMotion| sys.dense_operator(&to_plate(u), op)
         };
         let load = |u: &HubMotion| {
             let mut f = vec![0.0; n];
@@ -350,7 +348,7 @@ dstiffness/du_k q_s)], C = [output_q(u0) - output_a M^-1 k, output_v(u0) - outpu
 D_k = doutput/du_k + doutput_q/du_k q_s + output_a B_k (lower block), y_steady = output(u0) + \
 output_q(u0) q_s, with dX/domega_i = X.omega[i] + sum_j omega_j (X.omega_omega[i][j] + \
 X.omega_omega[j][i]), dX/ddomega_i = X.domega[i], dX/daccel_i = X.accel[i]. damping.omega[i] \
-are the gyroscopic matrices G_i, damping.constant the Rayleigh damping, stiffness.constant K0. \
+are the gyroscopic matrices G_i, damping.constant the Rayleigh and modal damping, stiffness.constant K0. \
 See docs/LINEAR_MODELS.md.";
 
 fn rows(m: &DMatrix<f64>) -> serde_json::Value {

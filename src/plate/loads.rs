@@ -177,8 +177,12 @@ pub fn clamp_reactions(sys: &System, st: &State) -> Option<([f64; 3], [f64; 3])>
     let cp = sys.disc.clamp.as_ref()?;
     let hub = &st.hub;
     let (w, q) = (hub.w(), hub.q());
-    let (alpha_r, beta_r) = sys.rayleigh;
+    let (alpha_r, beta_r) = sys.proportional_damping();
     let kdc = hub.kd_coefficients();
+    // The low-rank part of the modal damping: internal, as the β K part.
+    let modal = sys
+        .low_rank_damping()
+        .map_or([0.0; 6], |low| low.clamp_reaction(&st.v));
     let mut r = [0.0; 6];
     for (k, rk) in r.iter_mut().enumerate() {
         let mut sum = 0.0;
@@ -191,7 +195,7 @@ pub fn clamp_reactions(sys: &System, st: &State) -> Option<([f64; 3], [f64; 3])>
             // -f_c
             sum += hub.accel[i] * cp.z[i][k] + q[i][0] * cp.x[i][k] + q[i][1] * cp.y[i][k];
         }
-        sum += dot(&cp.k[k], &st.d) + beta_r * dot(&cp.k[k], &st.v);
+        sum += dot(&cp.k[k], &st.d) + beta_r * dot(&cp.k[k], &st.v) + modal[k];
         if sys.dynamic_stiffening {
             for l in 0..6 {
                 sum += kdc[l] * dot(&cp.kd[l][k], &st.d);

@@ -14,6 +14,7 @@ pub mod integrator;
 pub mod linear_model;
 pub mod loads;
 pub mod modal;
+pub mod modal_damping;
 pub mod model;
 pub mod mount;
 pub mod params;

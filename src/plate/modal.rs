@@ -28,18 +28,11 @@ pub struct Mode {
     pub growth: f64,
 }
 
+/// The operator, modal damping included.
 fn dense(sys: &System, hub: &HubMotion, op: Combination) -> Mat<f64> {
     let n = sys.n();
-    let mut vals = vec![0.0; sys.pattern().nnz()];
-    sys.assemble_into(hub, op, &mut vals);
-    let p = sys.pattern();
-    let mut a = Mat::<f64>::zeros(n, n);
-    for j in 0..n {
-        for q in p.col_ptr[j]..p.col_ptr[j + 1] {
-            a[(p.row_idx[q], j)] = vals[q];
-        }
-    }
-    a
+    let a = sys.dense_operator(hub, op);
+    Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)])
 }
 
 /// The lowest `count` modes at constant spin `omega` (plate components, a0 = 0), sorted by

@@ -82,6 +82,12 @@ pub struct Params {
     pub rayleigh_alpha: f64,
     /// Rayleigh damping C_R = α M + β K.
     pub rayleigh_beta: f64,
+    /// Modal damping ratio ζ of every mode at rest (`crate::plate::modal_damping`), in [0, 1).
+    pub damping_ratio: f64,
+    /// The lowest three modes' own ratios where > 0 (0: `damping_ratio`).
+    pub damping_ratio_1: f64,
+    pub damping_ratio_2: f64,
+    pub damping_ratio_3: f64,
     /// Largest internal (generalized-α) step [s]; a communication step is split into equal substeps.
     pub max_internal_step: f64,
     /// Generalized-α spectral radius ρ∞ ∈ [0, 1] (1: the trapezoidal rule, no numerical damping).
@@ -119,6 +125,10 @@ impl Default for Params {
             n_modes: start("n_modes") as i32,
             rayleigh_alpha: start("rayleigh_alpha"),
             rayleigh_beta: start("rayleigh_beta"),
+            damping_ratio: start("damping_ratio"),
+            damping_ratio_1: start("damping_ratio_1"),
+            damping_ratio_2: start("damping_ratio_2"),
+            damping_ratio_3: start("damping_ratio_3"),
             max_internal_step: start("max_internal_step"),
             spectral_radius: start("spectral_radius"),
         }
@@ -208,6 +218,14 @@ impl Params {
         }
         check("rayleigh_alpha", self.rayleigh_alpha, Closed, Closed)?;
         check("rayleigh_beta", self.rayleigh_beta, Closed, Closed)?;
+        for (name, v) in [
+            ("damping_ratio", self.damping_ratio),
+            ("damping_ratio_1", self.damping_ratio_1),
+            ("damping_ratio_2", self.damping_ratio_2),
+            ("damping_ratio_3", self.damping_ratio_3),
+        ] {
+            check(name, v, Closed, Open)?;
+        }
         check("max_internal_step", self.max_internal_step, Open, Closed)?;
         check("spectral_radius", self.spectral_radius, Closed, Closed)?;
         check("n_modes_length", self.n_modes_length as f64, Closed, Closed)?;
@@ -340,6 +358,25 @@ mod tests {
             let e = p.validate().unwrap_err();
             let msg = e.to_string();
             assert!(msg.contains(name) && msg.contains("valid range"), "{msg}");
+        }
+        for (p, name) in [
+            (
+                Params {
+                    damping_ratio: 1.0,
+                    ..Default::default()
+                },
+                "damping_ratio",
+            ),
+            (
+                Params {
+                    damping_ratio_2: -0.01,
+                    ..Default::default()
+                },
+                "damping_ratio_2",
+            ),
+        ] {
+            let msg = p.validate().unwrap_err().to_string();
+            assert!(msg.contains(name) && msg.contains("[0, 1)"), "{msg}");
         }
         let msg = Params {
             poisson_ratio: 0.7,

@@ -9,6 +9,7 @@
 
 use super::integrator::{FactorMemo, GeneralizedAlpha, Scheme, State, StepEnd};
 use super::params::{Discretization, Params};
+use super::modal_damping::{EXACT_MODES, ModalDamping, Ratios};
 use super::system::{Combination, System};
 use super::{HubMotion, Mount, assumed_modes, fe_modes, fem};
 use crate::error::{Error, Result};
@@ -39,11 +40,19 @@ fn build_system(params: &Params) -> Result<System> {
             fe_modes::project(&fem::assemble(params), params.n_modes as usize)?.0
         }
     };
+    let ratios = Ratios::of(params);
+    let modal = match params.discretization {
+        Discretization::FiniteElements => ModalDamping::lowest_modes(&disc, ratios, EXACT_MODES)?,
+        Discretization::AssumedModes | Discretization::FeModes => {
+            ModalDamping::every_mode(&disc, ratios)?
+        }
+    };
     Ok(System::new(
         disc,
         params.dynamic_stiffening,
         (params.rayleigh_alpha, params.rayleigh_beta),
-    ))
+    )
+    .with_modal_damping(modal))
 }
 
 impl PlateCore {

@@ -50,6 +50,10 @@ pub enum Param {
     NModes,
     RayleighAlpha,
     RayleighBeta,
+    DampingRatio,
+    DampingRatio1,
+    DampingRatio2,
+    DampingRatio3,
     MaxInternalStep,
     SpectralRadius,
 }
@@ -74,7 +78,7 @@ pub const INPUT_NAMES: [&str; 9] = [
     "accel_3",
 ];
 
-pub const PARAMETERS: [(&str, Param); 24] = [
+pub const PARAMETERS: [(&str, Param); 28] = [
     ("length", Param::Length),
     ("width", Param::Width),
     ("thickness", Param::Thickness),
@@ -97,6 +101,10 @@ pub const PARAMETERS: [(&str, Param); 24] = [
     ("n_modes", Param::NModes),
     ("rayleigh_alpha", Param::RayleighAlpha),
     ("rayleigh_beta", Param::RayleighBeta),
+    ("damping_ratio", Param::DampingRatio),
+    ("damping_ratio_1", Param::DampingRatio1),
+    ("damping_ratio_2", Param::DampingRatio2),
+    ("damping_ratio_3", Param::DampingRatio3),
     ("max_internal_step", Param::MaxInternalStep),
     ("spectral_radius", Param::SpectralRadius),
 ];
@@ -156,6 +164,10 @@ pub fn parameter(p: &Params, which: Param) -> f64 {
         Param::NModes => p.n_modes as f64,
         Param::RayleighAlpha => p.rayleigh_alpha,
         Param::RayleighBeta => p.rayleigh_beta,
+        Param::DampingRatio => p.damping_ratio,
+        Param::DampingRatio1 => p.damping_ratio_1,
+        Param::DampingRatio2 => p.damping_ratio_2,
+        Param::DampingRatio3 => p.damping_ratio_3,
         Param::MaxInternalStep => p.max_internal_step,
         Param::SpectralRadius => p.spectral_radius,
     }
@@ -195,6 +207,10 @@ pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fau
         Param::NModes => p.n_modes = int,
         Param::RayleighAlpha => p.rayleigh_alpha = value,
         Param::RayleighBeta => p.rayleigh_beta = value,
+        Param::DampingRatio => p.damping_ratio = value,
+        Param::DampingRatio1 => p.damping_ratio_1 = value,
+        Param::DampingRatio2 => p.damping_ratio_2 = value,
+        Param::DampingRatio3 => p.damping_ratio_3 = value,
         Param::MaxInternalStep => p.max_internal_step = value,
         Param::SpectralRadius => p.spectral_radius = value,
     }

@@ -295,6 +295,51 @@ pub const PLATE_PARAMETERS: &[Variable] = &[
     ),
     bounded(
         real(
+            "damping_ratio",
+            Parameter,
+            "1",
+            0.0,
+            "modal damping ratio of every mode of the plate at rest (clamped, hub at rest), \
+             kept as it is under spin; on top of the Rayleigh damping",
+        ),
+        Some(0.0),
+        Some(1.0),
+    ),
+    bounded(
+        real(
+            "damping_ratio_1",
+            Parameter,
+            "1",
+            0.0,
+            "modal damping ratio of the lowest mode at rest where > 0 (0: damping_ratio)",
+        ),
+        Some(0.0),
+        Some(1.0),
+    ),
+    bounded(
+        real(
+            "damping_ratio_2",
+            Parameter,
+            "1",
+            0.0,
+            "modal damping ratio of the second mode at rest where > 0 (0: damping_ratio)",
+        ),
+        Some(0.0),
+        Some(1.0),
+    ),
+    bounded(
+        real(
+            "damping_ratio_3",
+            Parameter,
+            "1",
+            0.0,
+            "modal damping ratio of the third mode at rest where > 0 (0: damping_ratio)",
+        ),
+        Some(0.0),
+        Some(1.0),
+    ),
+    bounded(
+        real(
             "max_internal_step",
             Parameter,
             "s",

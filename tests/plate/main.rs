@@ -13,6 +13,7 @@ mod derivatives;
 mod linear_model;
 mod longrun;
 mod masters;
+mod modal_damping;
 mod mounting;
 mod reduced_order;
 mod validity_warnings;

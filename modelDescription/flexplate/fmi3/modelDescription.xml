@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{45b4b007-fd7f-0d3e-ce01-17d9e457791e}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{c82b6c84-a526-d47a-1c72-5fcdd824ea9c}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -91,44 +91,44 @@
     <Int32 name="n_modes" valueReference="28" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact" min="1" max="60" start="6"/>
     <Float64 name="rayleigh_alpha" valueReference="29" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="0"/>
     <Float64 name="rayleigh_beta" valueReference="30" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0"/>
-    <Float64 name="max_internal_step" valueReference="31" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
-    <Float64 name="spectral_radius" valueReference="32" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
-    <Float64 name="tip_u3" valueReference="33" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_corner_pos" valueReference="34" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_corner_neg" valueReference="35" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_position_1" valueReference="36" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_position_2" valueReference="37" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_position_3" valueReference="38" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="root_force_1" valueReference="39" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_2" valueReference="40" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_3" valueReference="41" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_moment_1" valueReference="42" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_2" valueReference="43" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_3" valueReference="44" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_force_elastic_1" valueReference="45" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_elastic_2" valueReference="46" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_elastic_3" valueReference="47" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_moment_elastic_1" valueReference="48" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_elastic_2" valueReference="49" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_elastic_3" valueReference="50" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="strain_energy" valueReference="51" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="deflection_u3" valueReference="52" description="u3 at the four corners of every element [i][j][c]: element i along the length from the root, j across the width from y = -W/2, corners counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)" causality="output" variability="continuous" initial="calculated" unit="m">
+    <Float64 name="damping_ratio" valueReference="31" description="modal damping ratio of every mode of the plate at rest (clamped, hub at rest), kept as it is under spin; on top of the Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_1" valueReference="32" description="modal damping ratio of the lowest mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_2" valueReference="33" description="modal damping ratio of the second mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_3" valueReference="34" description="modal damping ratio of the third mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="max_internal_step" valueReference="35" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
+    <Float64 name="spectral_radius" valueReference="36" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
+    <Float64 name="tip_u3" valueReference="37" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_pos" valueReference="38" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg" valueReference="39" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_position_1" valueReference="40" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_position_2" valueReference="41" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_position_3" valueReference="42" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="root_force_1" valueReference="43" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_2" valueReference="44" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_3" valueReference="45" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_moment_1" valueReference="46" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_2" valueReference="47" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_3" valueReference="48" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_force_elastic_1" valueReference="49" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_elastic_2" valueReference="50" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_elastic_3" valueReference="51" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_moment_elastic_1" valueReference="52" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_elastic_2" valueReference="53" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_elastic_3" valueReference="54" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="strain_energy" valueReference="55" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="deflection_u3" valueReference="56" description="u3 at the four corners of every element [i][j][c]: element i along the length from the root, j across the width from y = -W/2, corners counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)" causality="output" variability="continuous" initial="calculated" unit="m">
       <Dimension valueReference="22"/>
       <Dimension valueReference="23"/>
       <Dimension start="4"/>
     </Float64>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="33" dependencies=""/>
-    <Output valueReference="34" dependencies=""/>
-    <Output valueReference="35" dependencies=""/>
-    <Output valueReference="36" dependencies=""/>
     <Output valueReference="37" dependencies=""/>
     <Output valueReference="38" dependencies=""/>
-    <Output valueReference="39" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="40" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="41" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="42" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="39" dependencies=""/>
+    <Output valueReference="40" dependencies=""/>
+    <Output valueReference="41" dependencies=""/>
+    <Output valueReference="42" dependencies=""/>
     <Output valueReference="43" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="44" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="45" dependencies="0 1 2 3 4 5 6 7 8"/>
@@ -137,27 +137,31 @@
     <Output valueReference="48" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="49" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="50" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="51" dependencies=""/>
-    <Output valueReference="52" dependencies=""/>
-    <InitialUnknown valueReference="33" dependencies=""/>
-    <InitialUnknown valueReference="34" dependencies=""/>
-    <InitialUnknown valueReference="35" dependencies=""/>
-    <InitialUnknown valueReference="36" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="37" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="38" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="39" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="40" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="41" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="42" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="43" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="44" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="45" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="46" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
-    <InitialUnknown valueReference="51" dependencies=""/>
-    <InitialUnknown valueReference="52" dependencies=""/>
+    <Output valueReference="51" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="52" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="53" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="54" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="55" dependencies=""/>
+    <Output valueReference="56" dependencies=""/>
+    <InitialUnknown valueReference="37" dependencies=""/>
+    <InitialUnknown valueReference="38" dependencies=""/>
+    <InitialUnknown valueReference="39" dependencies=""/>
+    <InitialUnknown valueReference="40" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="41" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="42" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="43" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="44" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="45" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="46" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="51" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="53" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    <InitialUnknown valueReference="55" dependencies=""/>
+    <InitialUnknown valueReference="56" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

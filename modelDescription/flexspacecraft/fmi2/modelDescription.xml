@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexSpacecraft" guid="{3fbe258b-414e-26bf-34ce-cf02441fd33c}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexSpacecraft" guid="{6d561476-1dea-6bcc-fc65-fbe22527fbdb}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -193,142 +193,150 @@
     <ScalarVariable name="rayleigh_beta" valueReference="38" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_internal_step" valueReference="39" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_ratio" valueReference="39" description="modal damping ratio of every mode of the plate at rest (clamped, hub at rest), kept as it is under spin; on top of the Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio_1" valueReference="40" description="modal damping ratio of the lowest mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio_2" valueReference="41" description="modal damping ratio of the second mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio_3" valueReference="42" description="modal damping ratio of the third mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_internal_step" valueReference="43" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="spectral_radius" valueReference="40" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spectral_radius" valueReference="44" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_1" valueReference="41" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_1" valueReference="45" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_2" valueReference="42" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_2" valueReference="46" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_3" valueReference="43" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_3" valueReference="47" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="domega_1" valueReference="44" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="domega_1" valueReference="48" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="domega_2" valueReference="45" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="domega_2" valueReference="49" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="domega_3" valueReference="46" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="domega_3" valueReference="50" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_1" valueReference="47" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_1" valueReference="51" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_2" valueReference="48" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_2" valueReference="52" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_3" valueReference="49" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_3" valueReference="53" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q0" valueReference="50" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q0" valueReference="54" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q1" valueReference="51" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q1" valueReference="55" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q2" valueReference="52" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q2" valueReference="56" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q3" valueReference="53" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q3" valueReference="57" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="position_1" valueReference="54" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="position_1" valueReference="58" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="position_2" valueReference="55" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="position_2" valueReference="59" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="position_3" valueReference="56" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="position_3" valueReference="60" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_1" valueReference="57" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="velocity_1" valueReference="61" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_2" valueReference="58" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="velocity_2" valueReference="62" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_3" valueReference="59" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="velocity_3" valueReference="63" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_1" valueReference="60" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_1" valueReference="64" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_2" valueReference="61" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_2" valueReference="65" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_3" valueReference="62" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_3" valueReference="66" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_4" valueReference="63" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_4" valueReference="67" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_force_1" valueReference="64" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_force_1" valueReference="68" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_force_2" valueReference="65" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_force_2" valueReference="69" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_force_3" valueReference="66" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_force_3" valueReference="70" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_moment_1" valueReference="67" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_moment_1" valueReference="71" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_moment_2" valueReference="68" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_moment_2" valueReference="72" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_moment_3" valueReference="69" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_moment_3" valueReference="73" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="angular_momentum_1" valueReference="70" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angular_momentum_1" valueReference="74" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angular_momentum_2" valueReference="71" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angular_momentum_2" valueReference="75" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angular_momentum_3" valueReference="72" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angular_momentum_3" valueReference="76" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="linear_momentum_1" valueReference="73" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="linear_momentum_1" valueReference="77" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="linear_momentum_2" valueReference="74" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="linear_momentum_2" valueReference="78" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="linear_momentum_3" valueReference="75" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="linear_momentum_3" valueReference="79" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="kinetic_energy" valueReference="76" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kinetic_energy" valueReference="80" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="strain_energy" valueReference="77" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="strain_energy" valueReference="81" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="total_energy" valueReference="78" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="total_energy" valueReference="82" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies="1 2 3 4 5 6"/>
       <Unknown index="50" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6"/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
@@ -339,36 +347,36 @@
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies="1 2 3 4 5 6"/>
       <Unknown index="70" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6"/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
@@ -379,21 +387,25 @@
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

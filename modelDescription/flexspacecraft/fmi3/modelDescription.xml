@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{a4810e0c-3910-b76b-724c-cb12f8eb61ea}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{0754eaa4-bd82-a1c1-77bf-e39e8dd56969}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -114,61 +114,61 @@
     <Int32 name="n_modes" valueReference="36" description="fe_modes: free-vibration modes kept (plus the static correction of the hub loads)" causality="parameter" variability="fixed" initial="exact" min="1" max="60" start="6"/>
     <Float64 name="rayleigh_alpha" valueReference="37" description="mass-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="0"/>
     <Float64 name="rayleigh_beta" valueReference="38" description="stiffness-proportional Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0"/>
-    <Float64 name="max_internal_step" valueReference="39" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
-    <Float64 name="spectral_radius" valueReference="40" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
-    <Float64 name="omega_1" valueReference="41" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="omega_2" valueReference="42" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="omega_3" valueReference="43" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="domega_1" valueReference="44" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="domega_2" valueReference="45" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="domega_3" valueReference="46" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="accel_1" valueReference="47" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="accel_2" valueReference="48" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="accel_3" valueReference="49" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="attitude_q0" valueReference="50" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="attitude_q1" valueReference="51" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="attitude_q2" valueReference="52" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="attitude_q3" valueReference="53" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="position_1" valueReference="54" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="position_2" valueReference="55" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="position_3" valueReference="56" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="velocity_1" valueReference="57" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="velocity_2" valueReference="58" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="velocity_3" valueReference="59" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="tip_u3_1" valueReference="60" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_2" valueReference="61" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_3" valueReference="62" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_4" valueReference="63" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="plates_force_1" valueReference="64" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="plates_force_2" valueReference="65" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="plates_force_3" valueReference="66" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="plates_moment_1" valueReference="67" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="plates_moment_2" valueReference="68" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="plates_moment_3" valueReference="69" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="angular_momentum_1" valueReference="70" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
-    <Float64 name="angular_momentum_2" valueReference="71" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
-    <Float64 name="angular_momentum_3" valueReference="72" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
-    <Float64 name="linear_momentum_1" valueReference="73" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="linear_momentum_2" valueReference="74" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="linear_momentum_3" valueReference="75" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="kinetic_energy" valueReference="76" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="strain_energy" valueReference="77" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="total_energy" valueReference="78" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="damping_ratio" valueReference="39" description="modal damping ratio of every mode of the plate at rest (clamped, hub at rest), kept as it is under spin; on top of the Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_1" valueReference="40" description="modal damping ratio of the lowest mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_2" valueReference="41" description="modal damping ratio of the second mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_3" valueReference="42" description="modal damping ratio of the third mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="max_internal_step" valueReference="43" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
+    <Float64 name="spectral_radius" valueReference="44" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
+    <Float64 name="omega_1" valueReference="45" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="omega_2" valueReference="46" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="omega_3" valueReference="47" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="domega_1" valueReference="48" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="domega_2" valueReference="49" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="domega_3" valueReference="50" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="accel_1" valueReference="51" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="accel_2" valueReference="52" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="accel_3" valueReference="53" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="attitude_q0" valueReference="54" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="attitude_q1" valueReference="55" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="attitude_q2" valueReference="56" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="attitude_q3" valueReference="57" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="position_1" valueReference="58" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="position_2" valueReference="59" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="position_3" valueReference="60" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="velocity_1" valueReference="61" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="velocity_2" valueReference="62" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="velocity_3" valueReference="63" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="tip_u3_1" valueReference="64" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_2" valueReference="65" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_3" valueReference="66" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_4" valueReference="67" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="plates_force_1" valueReference="68" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plates_force_2" valueReference="69" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plates_force_3" valueReference="70" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plates_moment_1" valueReference="71" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plates_moment_2" valueReference="72" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plates_moment_3" valueReference="73" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="angular_momentum_1" valueReference="74" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
+    <Float64 name="angular_momentum_2" valueReference="75" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
+    <Float64 name="angular_momentum_3" valueReference="76" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
+    <Float64 name="linear_momentum_1" valueReference="77" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
+    <Float64 name="linear_momentum_2" valueReference="78" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
+    <Float64 name="linear_momentum_3" valueReference="79" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
+    <Float64 name="kinetic_energy" valueReference="80" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="strain_energy" valueReference="81" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="total_energy" valueReference="82" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated" unit="J"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="41" dependencies=""/>
-    <Output valueReference="42" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
-    <Output valueReference="44" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="45" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="46" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="47" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="45" dependencies=""/>
+    <Output valueReference="46" dependencies=""/>
+    <Output valueReference="47" dependencies=""/>
     <Output valueReference="48" dependencies="0 1 2 3 4 5"/>
     <Output valueReference="49" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="50" dependencies=""/>
-    <Output valueReference="51" dependencies=""/>
-    <Output valueReference="52" dependencies=""/>
-    <Output valueReference="53" dependencies=""/>
+    <Output valueReference="50" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="51" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="52" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="53" dependencies="0 1 2 3 4 5"/>
     <Output valueReference="54" dependencies=""/>
     <Output valueReference="55" dependencies=""/>
     <Output valueReference="56" dependencies=""/>
@@ -179,58 +179,62 @@
     <Output valueReference="61" dependencies=""/>
     <Output valueReference="62" dependencies=""/>
     <Output valueReference="63" dependencies=""/>
-    <Output valueReference="64" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="65" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="66" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="67" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="64" dependencies=""/>
+    <Output valueReference="65" dependencies=""/>
+    <Output valueReference="66" dependencies=""/>
+    <Output valueReference="67" dependencies=""/>
     <Output valueReference="68" dependencies="0 1 2 3 4 5"/>
     <Output valueReference="69" dependencies="0 1 2 3 4 5"/>
-    <Output valueReference="70" dependencies=""/>
-    <Output valueReference="71" dependencies=""/>
-    <Output valueReference="72" dependencies=""/>
-    <Output valueReference="73" dependencies=""/>
+    <Output valueReference="70" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="71" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="72" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="73" dependencies="0 1 2 3 4 5"/>
     <Output valueReference="74" dependencies=""/>
     <Output valueReference="75" dependencies=""/>
     <Output valueReference="76" dependencies=""/>
     <Output valueReference="77" dependencies=""/>
     <Output valueReference="78" dependencies=""/>
-    <InitialUnknown valueReference="41" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="42" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="43" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="44" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="45" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="46" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="47" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="50" dependencies=""/>
-    <InitialUnknown valueReference="51" dependencies=""/>
-    <InitialUnknown valueReference="52" dependencies=""/>
-    <InitialUnknown valueReference="53" dependencies=""/>
+    <Output valueReference="79" dependencies=""/>
+    <Output valueReference="80" dependencies=""/>
+    <Output valueReference="81" dependencies=""/>
+    <Output valueReference="82" dependencies=""/>
+    <InitialUnknown valueReference="45" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="46" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="47" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="48" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="51" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="53" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
     <InitialUnknown valueReference="54" dependencies=""/>
     <InitialUnknown valueReference="55" dependencies=""/>
     <InitialUnknown valueReference="56" dependencies=""/>
     <InitialUnknown valueReference="57" dependencies=""/>
     <InitialUnknown valueReference="58" dependencies=""/>
     <InitialUnknown valueReference="59" dependencies=""/>
-    <InitialUnknown valueReference="60" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="61" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="62" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="63" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="64" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="65" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="66" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="67" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="68" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="69" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="70" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="71" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="72" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="73" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="74" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="75" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="76" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="77" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-    <InitialUnknown valueReference="78" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="60" dependencies=""/>
+    <InitialUnknown valueReference="61" dependencies=""/>
+    <InitialUnknown valueReference="62" dependencies=""/>
+    <InitialUnknown valueReference="63" dependencies=""/>
+    <InitialUnknown valueReference="64" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="65" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="66" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="67" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="68" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="69" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="70" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="71" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="72" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="73" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="74" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="75" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="76" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="77" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="78" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="79" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="80" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="81" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+    <InitialUnknown valueReference="82" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -59,14 +59,16 @@
 //! replays bit for bit.
 
 mod retarget;
+mod woodbury;
 
 pub use retarget::StepEnd;
+use woodbury::EffectiveFactors;
 
 use crate::error::{Error, Result};
 use crate::linalg::dot;
 use crate::linalg::{EffectiveLu, MassFactor};
 use crate::plate::hub::HubMotion;
-use crate::plate::system::{Coefficients, Combination, System};
+use crate::plate::system::{Coefficients, Combination, MODAL_DAMPING, System};
 use serde::{Deserialize, Serialize};
 
 /// Integrator state: time, displacements, velocities and accelerations of the generalized
@@ -269,7 +271,7 @@ const REFACTOR_COST_IN_SWEEPS: u32 = 20;
 #[derive(Clone, Debug)]
 pub struct GeneralizedAlpha {
     scheme: Scheme,
-    effective: EffectiveLu,
+    effective: EffectiveFactors,
     mass: MassFactor,
     memo: FactorMemo,
     values: Vec<f64>,
@@ -322,7 +324,7 @@ impl GeneralizedAlpha {
         let mass = MassFactor::new(&mass_pattern, &mass_values)?;
         Ok(GeneralizedAlpha {
             scheme,
-            effective: EffectiveLu::for_pattern(sys.pattern())?,
+            effective: EffectiveFactors::new(EffectiveLu::for_pattern(sys.pattern())?),
             mass,
             memo: FactorMemo::default(),
             values: vec![0.0; sys.pattern().nnz()],
@@ -374,7 +376,8 @@ impl GeneralizedAlpha {
         let coefficients = self.effective_coefficients(sys, &r);
         sys.assemble_coefficients_into(&coefficients, &mut self.values);
         self.memo = FactorMemo::default();
-        self.effective.refactor(&self.values)?;
+        self.effective
+            .refactor(sys, &self.values, coefficients[MODAL_DAMPING])?;
         self.memo.reference = Some(r);
         self.stats.refactorizations += 1;
         Ok(())
@@ -644,7 +647,7 @@ impl GeneralizedAlpha {
             self.factor_at(sys, current)?;
         }
         x.copy_from_slice(&self.rhs);
-        self.effective.solve_in_place(x);
+        self.effective.solve_in_place(sys, x);
         let reference = self.memo.reference.expect("factored above");
         let sweeps = self.refine_to(sys, &reference, &current, x, floor_scale, 0.0);
         let m = &mut self.memo;
@@ -665,7 +668,7 @@ impl GeneralizedAlpha {
                 // Too far from the reference: refactor here and solve directly.
                 self.factor_at(sys, current)?;
                 x.copy_from_slice(&self.rhs);
-                self.effective.solve_in_place(x);
+                self.effective.solve_in_place(sys, x);
                 self.memo.steps = 1;
                 if x.iter().all(|v| v.is_finite()) {
                     Ok(())
@@ -707,7 +710,7 @@ impl GeneralizedAlpha {
         for sweep in 1..=MAX_REFINEMENTS {
             self.product.fill(0.0);
             sys.mul_add_coefficients_into(&delta, &self.correction, &mut self.product);
-            self.effective.solve_in_place(&mut self.product);
+            self.effective.solve_in_place(sys, &mut self.product);
             std::mem::swap(&mut self.product, &mut self.correction);
             self.stats.refinement_iterations += 1;
             let size = norm_inf(&self.correction);
@@ -777,6 +780,22 @@ mod tests {
             ..Default::default()
         };
         System::new(crate::plate::fem::assemble(&p), true, (0.3, 1e-4))
+    }
+
+    /// [`system`] with modal damping (8 modes exact, per-mode ratios on two of them).
+    pub(super) fn damped_system() -> System {
+        let p = Params {
+            n_elements_length: 4,
+            n_elements_width: 2,
+            ..Default::default()
+        };
+        let disc = crate::plate::fem::assemble(&p);
+        let ratios = crate::plate::modal_damping::Ratios {
+            all: 0.02,
+            lowest: [0.05, 0.0, 0.01],
+        };
+        let modal = crate::plate::modal_damping::ModalDamping::lowest_modes(&disc, ratios, 8).unwrap();
+        System::new(disc, true, (0.3, 1e-4)).with_modal_damping(modal)
     }
 
     /// A deformed, moving state whose acceleration is consistent at `hub`.
@@ -907,6 +926,30 @@ mod tests {
         assert!(solver.stats.refinement_iterations > 0, "the step refined");
         println!("refined against direct: {error:.2e} of Δ");
         assert!(error <= SOLVE_TOL, "{error:e}");
+    }
+
+    #[test]
+    fn refined_steps_with_modal_damping_equal_a_direct_solve_within_the_tolerance() {
+        // The low-rank damping is solved by Woodbury on the reference factors and refined with
+        // the hub terms; against a fresh solver's direct solve, at 10 ms and 1 ms, over a ramp
+        // of the spin-up (each step on factors of an earlier hub motion).
+        let sys = damped_system();
+        for h in [0.01, 0.001] {
+            let mut solver = GeneralizedAlpha::new(&sys, default_scheme()).unwrap();
+            let hub = |k: usize| HubMotion::paper_spin_up(2.5 + 8.0 * h * k as f64, 5.0, 20.0);
+            let mut st = moving_state(&sys, &mut solver, hub(0));
+            solver.step(&sys, &mut st, h, &hub(0)).unwrap();
+            let mut worst: f64 = 0.0;
+            for k in 1..=10 {
+                worst = worst.max(step_against_direct(&sys, &mut solver, &mut st, h, &hub(k)));
+            }
+            println!(
+                "h = {h}: damped refined against direct {worst:.2e} of Δ ({} sweeps)",
+                solver.stats.refinement_iterations
+            );
+            assert!(solver.stats.refinement_iterations > 0, "the steps refined");
+            assert!(worst <= SOLVE_TOL, "{worst:e}");
+        }
     }
 
     #[test]

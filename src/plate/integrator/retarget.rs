@@ -168,7 +168,7 @@ impl GeneralizedAlpha {
             self.factor_at(sys, current)?;
         }
         x.copy_from_slice(&self.rhs);
-        self.effective.solve_in_place(x);
+        self.effective.solve_in_place(sys, x);
         let reference = self.memo.reference.expect("factored above");
         let absolute = SOLVE_TOL * norm_inf(&end.delta);
         if self
@@ -177,7 +177,7 @@ impl GeneralizedAlpha {
         {
             self.factor_at(sys, current)?;
             x.copy_from_slice(&self.rhs);
-            self.effective.solve_in_place(x);
+            self.effective.solve_in_place(sys, x);
         }
         Ok(())
     }

@@ -8,9 +8,10 @@
 //! its own: it is the sum of the diagonal blocks M_ii, which are hub terms anyway, so a product
 //! with m and the hub terms passes over those entries once.
 
-use crate::linalg::Pattern;
+use crate::linalg::{Pattern, dot};
 use crate::plate::discrete::{Discrete, Moments};
 use crate::plate::hub::{HubMotion, HubTerms};
+use crate::plate::modal_damping::{LowRank, ModalDamping, Shape};
 
 mod term;
 
@@ -52,8 +53,17 @@ impl Combination {
 /// Relative size below which an entry of the summed mass matrix is round-off.
 const MASS_ROUND_OFF: f64 = 1e-13;
 
-/// Number of constant terms: K, the nine M_ij (m = M_11 + M_22 + M_33) and the six Kd.
-pub const TERMS: usize = 16;
+/// Number of constant terms: K, the nine M_ij (m = M_11 + M_22 + M_33), the six Kd and the
+/// modal damping matrix C_ζ ([`MODAL_DAMPING`]).
+pub const TERMS: usize = 17;
+
+/// The index of the modal damping matrix (`crate::plate::modal_damping`) among the terms: a
+/// dense term for the modal variants, a low-rank operator off the pattern for the finite
+/// elements (its coefficient is 0 without modal damping).
+pub const MODAL_DAMPING: usize = 16;
+
+/// The terms on the pattern that every plate has: K, M_ij, Kd_l.
+const PATTERN_TERMS: usize = 16;
 
 /// One coefficient per constant term.
 pub type Coefficients = [f64; TERMS];
@@ -92,6 +102,9 @@ pub struct System {
     pub dynamic_stiffening: bool,
     /// Rayleigh damping α m + β K.
     pub rayleigh: (f64, f64),
+    /// Modal damping (none: `None`), and its matrix as a term when it is dense.
+    modal: Option<ModalDamping>,
+    modal_term: Option<Term>,
 }
 
 impl System {
@@ -106,7 +119,37 @@ impl System {
             disc,
             dynamic_stiffening,
             rayleigh,
+            modal: None,
+            modal_term: None,
         }
+    }
+
+    /// The system with the modal damping `modal` added to its damping (`None`: none).
+    pub fn with_modal_damping(mut self, modal: Option<ModalDamping>) -> Self {
+        self.modal_term = match modal.as_ref().map(|m| &m.shape) {
+            Some(Shape::Dense(values)) => Some(Term::new(self.pattern(), values)),
+            _ => None,
+        };
+        self.modal = modal;
+        self
+    }
+
+    pub fn modal_damping(&self) -> Option<&ModalDamping> {
+        self.modal.as_ref()
+    }
+
+    /// The low-rank part of the modal damping (the finite elements'), which is not on the
+    /// pattern: [`System::assemble_coefficients_into`] leaves it out and the integrator solves
+    /// with it by the Woodbury identity.
+    pub fn low_rank_damping(&self) -> Option<&LowRank> {
+        self.modal.as_ref().and_then(|m| m.low_rank())
+    }
+
+    /// The damping proportional to m and K: the Rayleigh α, and β with the modal damping's
+    /// stiffness-proportional part β_ζ.
+    pub fn proportional_damping(&self) -> (f64, f64) {
+        let beta_modal = self.modal.as_ref().map_or(0.0, |m| m.beta);
+        (self.rayleigh.0, self.rayleigh.1 + beta_modal)
     }
 
     pub fn n(&self) -> usize {
@@ -151,9 +194,12 @@ impl System {
     /// on the hub motion (K, m, Rayleigh damping).
     fn coefficients_of(&self, t: &HubTerms, op: Combination, constant: bool) -> Coefficients {
         let mut c = [0.0; TERMS];
-        let (alpha_r, beta_r) = self.rayleigh;
+        let (alpha_r, beta_r) = self.proportional_damping();
         let mass = if constant {
             c[0] = op.k + op.c * beta_r;
+            if self.modal.is_some() {
+                c[MODAL_DAMPING] = op.c;
+            }
             op.m + op.c * alpha_r
         } else {
             0.0
@@ -174,12 +220,47 @@ impl System {
         c
     }
 
+    /// One of the [`PATTERN_TERMS`].
     fn term(&self, index: usize) -> &Term {
         match index {
             0 => &self.stiffness,
             1..=9 => &self.blocks[(index - 1) / 3][(index - 1) % 3],
             _ => &self.kd[index - 10],
         }
+    }
+
+    /// y += s C_ζ x (nothing without modal damping).
+    fn modal_mul_add_into(&self, s: f64, x: &[f64], y: &mut [f64]) {
+        if let Some(term) = &self.modal_term {
+            term.mul_add_into(s, x, y);
+        } else if let Some(low) = self.low_rank_damping() {
+            low.mul_add_into(s, x, y);
+        }
+    }
+
+    /// vᵀ C v of the damping that does not depend on the hub motion (Rayleigh and modal): the
+    /// power the damping forces dissipate at the velocity v.
+    pub fn damping_form(&self, v: &[f64]) -> f64 {
+        let mut cv = vec![0.0; v.len()];
+        self.mul_add_into(&HubMotion::default(), Combination::DAMPING, v, &mut cv);
+        dot(v, &cv)
+    }
+
+    /// The operator at `hub` as a dense matrix, the low-rank part of the modal damping
+    /// included (for the modal analysis and the linear models).
+    pub fn dense_operator(&self, hub: &HubMotion, op: Combination) -> nalgebra::DMatrix<f64> {
+        let mut values = vec![0.0; self.pattern().nnz()];
+        self.assemble_coefficients_into(&self.coefficients(hub, op), &mut values);
+        let mut a = self.pattern().to_dense(&values);
+        if let Some(low) = self.low_rank_damping()
+            && op.c != 0.0
+        {
+            for (u, w) in low.columns.iter().zip(&low.weights) {
+                let u = nalgebra::DVector::from_column_slice(u);
+                a += (&u * u.transpose()) * (op.c * w);
+            }
+        }
+        a
     }
 
     /// Strain energy ½ qᵀ K q.
@@ -222,23 +303,29 @@ impl System {
         (pattern, values)
     }
 
-    /// Values of the operator on the shared pattern.
+    /// Values of the operator on the shared pattern. The low-rank part of a finite-element
+    /// plate's modal damping is not on it ([`System::dense_operator`] has it).
     pub fn assemble_into(&self, hub: &HubMotion, op: Combination, out: &mut [f64]) {
-        out.fill(0.0);
-        for (i, &c) in self.coefficients(hub, op).iter().enumerate() {
-            if c != 0.0 {
-                self.term(i).add_scaled_into(c, out);
-            }
-        }
+        debug_assert!(
+            op.c == 0.0 || self.low_rank_damping().is_none(),
+            "a damping operator with a low-rank part: dense_operator"
+        );
+        self.assemble_coefficients_into(&self.coefficients(hub, op), out);
     }
 
-    /// Values on the shared pattern of Σ cᵢ Termᵢ.
+    /// Values on the shared pattern of Σ cᵢ Termᵢ, without the low-rank part of the modal
+    /// damping ([`System::low_rank_damping`]).
     pub fn assemble_coefficients_into(&self, c: &Coefficients, out: &mut [f64]) {
         out.fill(0.0);
-        for (i, &ci) in c.iter().enumerate() {
+        for (i, &ci) in c[..PATTERN_TERMS].iter().enumerate() {
             if ci != 0.0 {
                 self.term(i).add_scaled_into(ci, out);
             }
+        }
+        if let Some(term) = &self.modal_term
+            && c[MODAL_DAMPING] != 0.0
+        {
+            term.add_scaled_into(c[MODAL_DAMPING], out);
         }
     }
 
@@ -250,10 +337,13 @@ impl System {
     /// y += (Σ cᵢ Termᵢ) x; terms with cᵢ = 0 cost nothing, so a difference of two operators
     /// (the refinement's S - S_ref) touches only the terms the hub motion changed.
     pub fn mul_add_coefficients_into(&self, c: &Coefficients, x: &[f64], y: &mut [f64]) {
-        for (i, &ci) in c.iter().enumerate() {
+        for (i, &ci) in c[..PATTERN_TERMS].iter().enumerate() {
             if ci != 0.0 {
                 self.term(i).mul_add_into(ci, x, y);
             }
+        }
+        if c[MODAL_DAMPING] != 0.0 {
+            self.modal_mul_add_into(c[MODAL_DAMPING], x, y);
         }
     }
 
@@ -282,7 +372,7 @@ impl System {
     ) {
         const { assert!(K <= 3, "at most three operators per pass") };
         z.resize(self.n(), 0.0);
-        for i in 0..TERMS {
+        for i in 0..PATTERN_TERMS {
             let term = self.term(i);
             let mut used = (0..K).filter(|&k| c[k][i] != 0.0);
             match (used.next(), used.next(), used.next()) {
@@ -294,6 +384,24 @@ impl System {
                 (Some(a), Some(b), Some(d)) => {
                     term.mul_add_sum_into([c[a][i], c[b][i], c[d][i]], [x[a], x[b], x[d]], y, z)
                 }
+            }
+        }
+        let i = MODAL_DAMPING;
+        let mut used = (0..K).filter(|&k| c[k][i] != 0.0);
+        match (used.next(), used.next()) {
+            (None, _) => {}
+            (Some(a), None) => self.modal_mul_add_into(c[a][i], x[a], y),
+            (Some(_), Some(_)) => {
+                // One product with the combination (z is free again after the terms).
+                z.fill(0.0);
+                for k in (0..K).filter(|&k| c[k][i] != 0.0) {
+                    for (zj, xj) in z.iter_mut().zip(x[k]) {
+                        *zj += c[k][i] * xj;
+                    }
+                }
+                let combined = std::mem::take(z);
+                self.modal_mul_add_into(1.0, &combined, y);
+                *z = combined;
             }
         }
     }
