@@ -1,7 +1,7 @@
 //! fmi2GetDirectionalDerivative through the C API against central differences of
 //! fmi2SetReal/fmi2GetReal, at a general state (a plate deformed and moving after a 3-axis
 //! hub motion) and a general operating point (all nine inputs non-zero), with a general mount
-//! pose and Rayleigh damping. Every probe starts from the same FMU state (fmi2SetFMUstate):
+//! pose and Rayleigh damping (and modal damping on top). Every probe starts from the same FMU state (fmi2SetFMUstate):
 //! setting an input makes the acceleration consistent with it, so a probe changes q̈.
 //!
 //! At a given state the outputs are polynomials of degree two in the inputs, so the central
@@ -187,6 +187,20 @@ fn derivatives_of_the_traditional_model_equal_central_differences() {
 fn derivatives_of_the_reduced_and_assumed_modes_models_equal_central_differences() {
     check_against_central_differences("fe_modes", &[], &[("discretization", 3)], &[]);
     check_against_central_differences("assumed modes", &[], &[("discretization", 2)], &[]);
+}
+
+#[test]
+fn derivatives_with_modal_damping_equal_central_differences() {
+    // The modal damping on top of the Rayleigh damping: the full FE model's low-rank part and
+    // the modal variants' dense one (constant matrices: the acceleration's tangent has no
+    // damping term of its own, but q̈ and its jump are those of the damped equation).
+    let damping = [
+        ("damping_ratio", 0.02),
+        ("damping_ratio_1", 0.05),
+        ("damping_ratio_3", 0.01),
+    ];
+    check_against_central_differences("FE damped", &damping, &[], &[]);
+    check_against_central_differences("fe_modes damped", &damping, &[("discretization", 3)], &[]);
 }
 
 #[test]

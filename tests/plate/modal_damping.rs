@@ -12,7 +12,7 @@
 //! - the root loads by the clamp reactions still equal the inertial ones (the damping is
 //!   internal).
 
-use crate::common::{paper, released_in_three_axis_spin};
+use crate::common::{paper, quasi_static_of, released_in_three_axis_spin};
 use flexplate::plate::integrator::jacobi_energy;
 use flexplate::plate::linear_model::Parts;
 use flexplate::plate::loads;
@@ -311,6 +311,12 @@ fn the_jacobi_integral_never_rises_at_constant_spin_and_falls_by_the_damping_wor
             ..params(disc, 0.0)
         };
         let (mut plate, e0) = released_in_three_axis_spin(&p);
+        // The oscillation's energy: E0 above the rotating equilibrium's E = −½ fᵀ q_s.
+        let hub = plate.state().hub;
+        let q_s = quasi_static_of(&plate, &hub);
+        let mut f = vec![0.0; q_s.len()];
+        plate.system().load_into(&hub, &mut f);
+        let oscillation = e0 + 0.5 * f.iter().zip(&q_s).map(|(a, b)| a * b).sum::<f64>();
         let h = 0.002;
         let (mut previous, mut work, mut rise) = (e0, 0.0, 0.0f64);
         for _ in 0..1000 {
@@ -329,12 +335,15 @@ fn the_jacobi_integral_never_rises_at_constant_spin_and_falls_by_the_damping_wor
         let fall = e0 - previous;
         let balance = (fall - work).abs() / fall;
         println!(
-            "{disc:?}: Jacobi integral fell {:.3} of its start, largest rise {rise:.1e} J, \
-             balance with the damping work {balance:.1e}",
-            fall / e0
+            "{disc:?}: Jacobi integral fell {:.3} of the oscillation's {oscillation:.3e} J, \
+             largest rise {rise:.1e} J, balance with the damping work {balance:.1e}",
+            fall / oscillation
         );
-        assert!(fall > 0.1 * e0, "the damping dissipates: {fall:e} of {e0:e}");
-        assert!(rise <= 1e-12 * e0, "{disc:?}: the energy rose by {rise:e} J");
+        assert!(fall > 0.1 * oscillation, "the damping dissipates: {fall:e}");
+        assert!(
+            rise <= 1e-12 * oscillation,
+            "{disc:?}: the energy rose by {rise:e} J"
+        );
         assert!(balance < 1e-8, "{disc:?}: {balance:e}");
     }
 }

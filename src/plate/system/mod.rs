@@ -588,6 +588,61 @@ mod tests {
         }
     }
 
+    /// With modal damping (the finite elements' low-rank part, the reduced variant's dense
+    /// term): the fused products of three operators, two of them with damping, against the
+    /// dense operators.
+    #[test]
+    fn fused_products_with_modal_damping_equal_the_dense_operators() {
+        use crate::plate::modal_damping::{ModalDamping, Ratios};
+        let ratios = Ratios {
+            all: 0.02,
+            lowest: [0.05, 0.0, 0.0],
+        };
+        let fe = crate::plate::fem::assemble(&Params {
+            n_elements_length: 3,
+            n_elements_width: 2,
+            ..Default::default()
+        });
+        let low = ModalDamping::lowest_modes(&fe, ratios, 6).unwrap();
+        let reduced = reduced_system().disc;
+        let dense = ModalDamping::every_mode(&reduced, ratios).unwrap();
+        let hub = HubMotion {
+            omega: [0.3, -1.2, 0.7],
+            domega: [0.1, 0.4, -0.2],
+            accel: [0.5, 0.0, -0.3],
+        };
+        for sys in [
+            System::new(fe, true, (0.2, 1e-4)).with_modal_damping(low),
+            System::new(reduced, true, (0.0, 0.0)).with_modal_damping(dense),
+        ] {
+            let n = sys.n();
+            let x: [Vec<f64>; 3] = std::array::from_fn(|k| {
+                (0..n).map(|i| ((i * (k + 3)) % 7) as f64 - 3.0).collect()
+            });
+            let ops = [
+                Combination::MASS,
+                Combination::DAMPING,
+                crate::plate::integrator::Scheme::new(0.7).effective_op(0.01),
+            ];
+            let mut fused = vec![0.0; n];
+            sys.mul_add_ops_into(
+                &hub,
+                [(ops[0], &x[0]), (ops[1], &x[1]), (ops[2], &x[2])],
+                &mut fused,
+                &mut Vec::new(),
+            );
+            let mut separate = nalgebra::DVector::zeros(n);
+            for k in 0..3 {
+                separate += sys.dense_operator(&hub, ops[k])
+                    * nalgebra::DVector::from_column_slice(&x[k]);
+            }
+            let scale = separate.amax();
+            for (a, b) in fused.iter().zip(separate.iter()) {
+                assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
+            }
+        }
+    }
+
     #[test]
     fn strain_energy_from_the_upper_triangle_is_half_the_full_quadratic_form() {
         let sys = system();
