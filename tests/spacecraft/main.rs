@@ -4,5 +4,6 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod modal_damping;
 mod spacecraft;
 mod spacecraft_linear;
