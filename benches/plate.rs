@@ -7,7 +7,8 @@
 //! spin-up's accuracy against a fine reference, and how the costs grow with the DOFs.
 //!
 //! `cargo bench --bench plate` runs everything; `-- --quick` is faster; `-- summary` skips the
-//! criterion groups (no bench matches that filter) and prints the summary only.
+//! criterion groups (no bench matches that filter) and prints the summary only; `-- --kernels`
+//! the LU kernels' table only, `-- --damping` the modal damping's cost only.
 
 use criterion::{BenchmarkId, Criterion, criterion_group};
 use flexplate::linalg::{BandedLu, DenseLu, EffectiveLu, SparseLu};
@@ -435,11 +436,88 @@ fn kernels() {
     }
 }
 
+/// The modal damping's cost (`-- --damping`): the whole Ω = 20 spin-up (10 s, as a master
+/// drives it) at 1 ms and 10 ms steps with `damping_ratio` = 0.02 against the same run
+/// undamped, full FE 8×4 and 16×8 and fe_modes(6) on 8×4, best of 5 interleaved rounds; the
+/// solver's counters of the damped run; and the set-up (construction, the modes at rest
+/// included) damped against undamped.
+fn damping() {
+    println!("\nmodal damping ζ = 0.02 against undamped (best of 5 interleaved rounds)");
+    println!(
+        "{:>14} {:>6} {:>12} {:>12} {:>7} {:>22} {:>22} {:>9} {:>9} {:>7}",
+        "plate",
+        "step",
+        "undamped",
+        "damped",
+        "ratio",
+        "sweeps/refac undamped",
+        "sweeps/refac damped",
+        "set-up",
+        "damped",
+        "ratio"
+    );
+    let fe_modes = |nx, ny| Params {
+        discretization: flexplate::Discretization::FeModes,
+        ..params(nx, ny)
+    };
+    let cases: [(&str, Params); 3] = [
+        ("FE 8x4", params(8, 4)),
+        ("FE 16x8", params(16, 8)),
+        ("fe_modes 8x4", fe_modes(8, 4)),
+    ];
+    for (name, p) in cases {
+        let damped = Params {
+            damping_ratio: 0.02,
+            ..p.clone()
+        };
+        for step in [0.001, 0.01] {
+            let mut plates = [&p, &damped].map(|q| spin_up_plate(q, step));
+            let mut best = [f64::INFINITY; 4];
+            let mut counts = [Stats::default(); 2];
+            for _ in 0..5 {
+                for (k, plate) in plates.iter_mut().enumerate() {
+                    let t = Instant::now();
+                    let (_, run, _) = whole_spin_up(plate, step, Timing::Exact);
+                    best[k] = best[k].min(t.elapsed().as_secs_f64());
+                    counts[k] = run;
+                    let t = Instant::now();
+                    black_box(Plate::try_new(if k == 0 { &p } else { &damped }).unwrap());
+                    best[2 + k] = best[2 + k].min(t.elapsed().as_secs_f64());
+                }
+            }
+            let per_step = |t: f64| 1e6 * t * step / 10.0;
+            let count = |s: &Stats| {
+                format!(
+                    "{:.2} / {}",
+                    s.refinement_iterations as f64 / s.steps as f64,
+                    s.refactorizations
+                )
+            };
+            println!(
+                "{name:>14} {:>4.0}ms {:>9.2} µs {:>9.2} µs {:>6.3}× {:>22} {:>22} {:>6.1} ms {:>6.1} ms {:>6.2}×",
+                1e3 * step,
+                per_step(best[0]),
+                per_step(best[1]),
+                best[1] / best[0],
+                count(&counts[0]),
+                count(&counts[1]),
+                1e3 * best[2],
+                1e3 * best[3],
+                best[3] / best[2]
+            );
+        }
+    }
+}
+
 criterion_group!(plate, benches);
 
 fn main() {
     if std::env::args().any(|a| a == "--kernels") {
         kernels();
+        return;
+    }
+    if std::env::args().any(|a| a == "--damping") {
+        damping();
         return;
     }
     plate();

@@ -138,6 +138,10 @@ pub fn plate_option(p: &mut Params, option: &str, args: &mut Args) -> Result<boo
             p.rayleigh_alpha = args.number(option)?;
             p.rayleigh_beta = args.number(option)?;
         }
+        "--damping-ratio" => p.damping_ratio = args.number(option)?,
+        "--damping-ratios" => {
+            [p.damping_ratio_1, p.damping_ratio_2, p.damping_ratio_3] = args.three(option)?
+        }
         "--length" => p.length = args.number(option)?,
         "--width" => p.width = args.number(option)?,
         "--thickness" => p.thickness = args.number(option)?,

@@ -5,6 +5,7 @@
 //! Usage: linearize [--omega W1 W2 W3] [--accel A1 A2 A3] [--out FILE.json]
 //!                  [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N]
 //!                  [--am-modes NL NW] [--no-stiffening] [--rayleigh ALPHA BETA]
+//!                  [--damping-ratio Z] [--damping-ratios Z1 Z2 Z3]
 //!                  [--length L] [--width W] [--thickness H] [--youngs-modulus E]
 //!                  [--poisson-ratio NU] [--areal-density RHO] [--hub-radius R]
 //!                  [--mount-position X Y Z] [--mount-angles YAW PITCH ROLL]
@@ -18,7 +19,8 @@ use std::process::ExitCode;
 
 const USAGE: &str = "usage: linearize [--omega W1 W2 W3] [--accel A1 A2 A3] [--out FILE.json] \
 [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N] [--am-modes NL NW] \
-[--no-stiffening] [--rayleigh ALPHA BETA] [--length L] [--width W] [--thickness H] \
+[--no-stiffening] [--rayleigh ALPHA BETA] [--damping-ratio Z] [--damping-ratios Z1 Z2 Z3] \
+[--length L] [--width W] [--thickness H] \
 [--youngs-modulus E] [--poisson-ratio NU] [--areal-density RHO] [--hub-radius R] \
 [--mount-position X Y Z] [--mount-angles YAW PITCH ROLL]";
 

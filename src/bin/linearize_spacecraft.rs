@@ -5,7 +5,8 @@
 //! Usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.json] [--n-plates N]
 //!                  [--hub-mass M] [--hub-inertia J11 J22 J33] [--hub-products J12 J13 J23]
 //!                  [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N]
-//!                  [--no-stiffening] [--rayleigh ALPHA BETA] [--length L] [--width W]
+//!                  [--no-stiffening] [--rayleigh ALPHA BETA] [--damping-ratio Z]
+//!                  [--damping-ratios Z1 Z2 Z3] [--length L] [--width W]
 //!                  [--thickness H] [--youngs-modulus E] [--poisson-ratio NU]
 //!                  [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z]
 //!                  [--mount-angles YAW PITCH ROLL]
@@ -23,7 +24,8 @@ use std::process::ExitCode;
 const USAGE: &str = "usage: linearize_spacecraft [--omega W1 W2 W3] [--out FILE.json] \
 [--n-plates N] [--hub-mass M] [--hub-inertia J11 J22 J33] [--hub-products J12 J13 J23] \
 [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N] [--no-stiffening] \
-[--rayleigh ALPHA BETA] [--length L] [--width W] [--thickness H] [--youngs-modulus E] \
+[--rayleigh ALPHA BETA] [--damping-ratio Z] [--damping-ratios Z1 Z2 Z3] [--length L] [--width W] \
+[--thickness H] [--youngs-modulus E] \
 [--poisson-ratio NU] [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z] \
 [--mount-angles YAW PITCH ROLL]";
 

@@ -96,12 +96,14 @@ impl LowRank {
 
     /// y += s U diag(w) Uᵀ x.
     pub fn mul_add_into(&self, s: f64, x: &[f64], y: &mut [f64]) {
-        for (u, w) in self.columns.iter().zip(&self.weights) {
-            let c = s * w * dot(u, x);
-            for (yi, ui) in y.iter_mut().zip(u) {
-                *yi += c * ui;
-            }
+        // At most EXACT_MODES columns: the projection on the stack.
+        let mut t = [0.0; EXACT_MODES];
+        let t = &mut t[..self.rank()];
+        columns_dot_into(&self.columns, x, t);
+        for (tk, w) in t.iter_mut().zip(&self.weights) {
+            *tk *= s * w;
         }
+        columns_mul_add_into(&self.columns, t, y);
     }
 
     /// The low-rank part's term in the clamp's reactions along its six rigid motions,
@@ -116,6 +118,89 @@ impl LowRank {
             }
         }
         r
+    }
+}
+
+/// t_k = c_k · x for the columns c_k (of x's length): four columns a pass over x, each with
+/// four partial sums, so the additions do not wait on each other.
+pub(crate) fn columns_dot_into(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::linalg::has_avx2() {
+        // SAFETY: the CPU has AVX2.
+        #[allow(unsafe_code)]
+        return unsafe { columns_dot_into_avx2(columns, x, t) };
+    }
+    columns_dot_into_in(columns, x, t)
+}
+
+/// [`columns_dot_into`] compiled for AVX2 (the same operations in the same order).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn columns_dot_into_avx2(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
+    columns_dot_into_in(columns, x, t)
+}
+
+#[inline(always)]
+fn columns_dot_into_in(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
+    let n = x.len();
+    let split = n - n % 4;
+    for (group, out) in columns.chunks(4).zip(t.chunks_mut(4)) {
+        let mut acc = [[0.0; 4]; 4];
+        for (c, column) in group.iter().enumerate() {
+            let column = &column[..n];
+            for (u, xs) in column[..split].chunks_exact(4).zip(x[..split].chunks_exact(4)) {
+                for l in 0..4 {
+                    acc[c][l] += u[l] * xs[l];
+                }
+            }
+            let tail: f64 = (column[split..].iter().zip(&x[split..]))
+                .map(|(u, xi)| u * xi)
+                .sum();
+            acc[c][0] += tail;
+        }
+        for (o, a) in out.iter_mut().zip(&acc) {
+            *o = (a[0] + a[1]) + (a[2] + a[3]);
+        }
+    }
+}
+
+/// y += Σ_k t_k c_k for the columns c_k (of y's length), four columns a pass over y.
+pub(crate) fn columns_mul_add_into(columns: &[Vec<f64>], t: &[f64], y: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::linalg::has_avx2() {
+        // SAFETY: the CPU has AVX2.
+        #[allow(unsafe_code)]
+        return unsafe { columns_mul_add_into_avx2(columns, t, y) };
+    }
+    columns_mul_add_into_in(columns, t, y)
+}
+
+/// [`columns_mul_add_into`] compiled for AVX2 (the same operations in the same order).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn columns_mul_add_into_avx2(columns: &[Vec<f64>], t: &[f64], y: &mut [f64]) {
+    columns_mul_add_into_in(columns, t, y)
+}
+
+#[inline(always)]
+fn columns_mul_add_into_in(columns: &[Vec<f64>], t: &[f64], y: &mut [f64]) {
+    let n = y.len();
+    for (group, s) in columns.chunks(4).zip(t.chunks(4)) {
+        match (group, s) {
+            ([a, b, c, d], &[sa, sb, sc, sd]) => {
+                let (a, b, c, d) = (&a[..n], &b[..n], &c[..n], &d[..n]);
+                for i in 0..n {
+                    y[i] += (sa * a[i] + sb * b[i]) + (sc * c[i] + sd * d[i]);
+                }
+            }
+            _ => {
+                for (column, &sk) in group.iter().zip(s) {
+                    for (yi, ci) in y.iter_mut().zip(column) {
+                        *yi += sk * ci;
+                    }
+                }
+            }
+        }
     }
 }
 
@@ -180,6 +265,8 @@ impl ModalDamping {
         if ratios.is_zero() {
             return Ok(None);
         }
+        // The products keep the projection on the stack.
+        assert!(count <= EXACT_MODES, "at most {EXACT_MODES} exact modes");
         // Without a ratio for every mode, the three lowest modes' own are all there is.
         let count = if ratios.all == 0.0 { 3 } else { count }.min(disc.n());
         let mass = fe_modes::mass_values(disc);

@@ -11,7 +11,7 @@
 
 use crate::error::{Error, Result};
 use crate::linalg::{EffectiveLu, dot};
-use crate::plate::modal_damping::LowRank;
+use crate::plate::modal_damping::{LowRank, columns_dot_into, columns_mul_add_into};
 use crate::plate::system::System;
 use nalgebra::DMatrix;
 
@@ -61,14 +61,9 @@ impl Woodbury {
 
     /// x₀ = S_p⁻¹ b in `x` becomes S⁻¹ b.
     pub(super) fn correct(&mut self, low: &LowRank, x: &mut [f64]) {
-        for (t, u) in self.t.iter_mut().zip(&low.columns) {
-            *t = dot(u, x);
-        }
-        for (&t, y) in self.t.iter().zip(&self.y) {
-            for (xi, yi) in x.iter_mut().zip(y) {
-                *xi -= t * yi;
-            }
-        }
+        columns_dot_into(&low.columns, x, &mut self.t);
+        self.t.iter_mut().for_each(|t| *t = -*t);
+        columns_mul_add_into(&self.y, &self.t, x);
     }
 }
 
