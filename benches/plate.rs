@@ -509,11 +509,57 @@ fn damping() {
     }
 }
 
+/// `-- --damping-profile CASE DAMPED STEP RUNS [SECONDS]`: `RUNS` whole spin-ups of one case
+/// of [`damping`] (CASE fe8, fe16 or fe_modes; DAMPED 0 or 1; STEP in s), or their first
+/// SECONDS, for callgrind: the difference of two run counts is the instructions without the
+/// set-up.
+fn damping_profile(args: &[String]) {
+    let (case, damped, step, runs) = (
+        args[0].as_str(),
+        args[1] == "1",
+        args[2].parse::<f64>().unwrap(),
+        args[3].parse::<usize>().unwrap(),
+    );
+    let base = match case {
+        "fe8" => params(8, 4),
+        "fe16" => params(16, 8),
+        "fe_modes" => Params {
+            discretization: flexplate::Discretization::FeModes,
+            ..params(8, 4)
+        },
+        other => panic!("case {other}: fe8, fe16 or fe_modes"),
+    };
+    let p = Params {
+        damping_ratio: if damped { 0.02 } else { 0.0 },
+        ..base
+    };
+    let mut plate = spin_up_plate(&p, step);
+    let Some(seconds) = args.get(4).map(|s| s.parse::<f64>().unwrap()) else {
+        for _ in 0..runs {
+            black_box(whole_spin_up(&mut plate, step, Timing::Exact));
+        }
+        return;
+    };
+    for _ in 0..runs {
+        plate.start_at(0.0, spin_up(0.0, 20.0)).unwrap();
+        for k in 0..(seconds / step).round() as usize {
+            set_inputs_at(&mut plate, k as f64 * step);
+            plate.do_step(step).unwrap();
+            black_box(plate.outputs().tip_u3);
+        }
+    }
+}
+
 criterion_group!(plate, benches);
 
 fn main() {
     if std::env::args().any(|a| a == "--kernels") {
         kernels();
+        return;
+    }
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(i) = args.iter().position(|a| a == "--damping-profile") {
+        damping_profile(&args[i + 1..]);
         return;
     }
     if std::env::args().any(|a| a == "--damping") {

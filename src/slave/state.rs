@@ -239,8 +239,9 @@ pub mod blob {
     /// 2: FactorMemo counts steps and sweeps; 3: and held sweeps; 4: the integrator's State
     /// gains a field, and a state restores into an instance of other parameters; 5: the
     /// gyroscopic velocity's d₋ and h₋; 6: FlexSpacecraft's Newton keeps its predictor's
-    /// last change and the residual it left.
-    pub const VERSION: u32 = 6;
+    /// last change and the residual it left; 7: the plate parameters gain the modal damping
+    /// ratios.
+    pub const VERSION: u32 = 7;
 
     /// Bytes before the payload of a state of `M`.
     pub const fn header_len<M: Model>() -> usize {

@@ -129,10 +129,17 @@ const VARIANTS: [Discretization; 3] = [
     Discretization::FeModes,
 ];
 
+/// The trapezoidal rule's own relative error of a decrement at ωh = 2π/100: its step
+/// multiplies by exp(2 artanh(λh/2)) = exp(λh + (λh)³/12 + …), which shortens the decay by
+/// (ωh)²/4 a step and lengthens the period by (ωh)²/12, so the decrement per period is
+/// 2πζ (1 − (ωh)²/6) to first order in ζ.
+const TRAPEZOIDAL_DECREMENT_ERROR: f64 = -(2.0 * PI / 100.0) * (2.0 * PI / 100.0) / 6.0;
+
 #[test]
 fn free_decay_at_rest_has_the_decrement_of_the_damping_ratio_in_every_variant() {
-    // Measured (relative errors of the decrement): at most 3e-4 over every case (the
-    // trapezoidal rule's own error at 100 steps a period and the peaks' interpolation).
+    // Measured: the decrement is 2πζ/sqrt(1 − ζ²) (1 − 6.6e-4) in every case, the scheme's
+    // own error (TRAPEZOIDAL_DECREMENT_ERROR) to 4.8e-7. Bounds: 2 % of 2πζ/sqrt(1 − ζ²), and
+    // 2e-5 after the scheme's error.
     let mut worst: f64 = 0.0;
     for disc in VARIANTS {
         for zeta in [0.005, 0.02] {
@@ -147,12 +154,17 @@ fn free_decay_at_rest_has_the_decrement_of_the_damping_ratio_in_every_variant() 
                     k + 1,
                     modes.0[k]
                 );
-                worst = worst.max(e.abs());
+                worst = worst.max((e - TRAPEZOIDAL_DECREMENT_ERROR).abs());
                 assert!(e.abs() < 0.02, "{disc:?} ζ = {zeta}, mode {}: {e:e}", k + 1);
+                assert!(
+                    (e - TRAPEZOIDAL_DECREMENT_ERROR).abs() < 2e-5,
+                    "{disc:?} ζ = {zeta}, mode {}: {e:e}",
+                    k + 1
+                );
             }
         }
     }
-    println!("worst {worst:.1e}");
+    println!("worst residual after the trapezoidal rule's error {worst:.1e}");
 }
 
 #[test]

@@ -141,7 +141,8 @@ def test_get_set_fmu_state_replays_bit_identically(slave, vr):
 
 @pytest.mark.parametrize("name, value, valid", [
     ("poisson_ratio", 0.7, "(-1, 0.5)"), ("thickness", 0.0, "(0, inf)"),
-    ("n_elements_width", 3, "an even number")], ids=lambda v: str(v))
+    ("n_elements_width", 3, "an even number"), ("damping_ratio", 1.0, "[0, 1)")],
+    ids=lambda v: str(v))
 def test_bad_parameter_is_refused_at_initialization_naming_it(fmu_path, name, value, valid):
     """The refusal comes from initialization (never a step: fmi_call_logger sees no
     fmi2DoStep) and the logged message names the parameter and its valid range."""
