@@ -7,7 +7,8 @@
 //! spin-up's accuracy against a fine reference, and how the costs grow with the DOFs.
 //!
 //! `cargo bench --bench plate` runs everything; `-- --quick` is faster; `-- summary` skips the
-//! criterion groups (no bench matches that filter) and prints the summary only.
+//! criterion groups (no bench matches that filter) and prints the summary only; `-- --kernels`
+//! the LU kernels' table only, `-- --damping` the modal damping's cost only.
 
 use criterion::{BenchmarkId, Criterion, criterion_group};
 use flexplate::linalg::{BandedLu, DenseLu, EffectiveLu, SparseLu};
@@ -435,11 +436,134 @@ fn kernels() {
     }
 }
 
+/// The modal damping's cost (`-- --damping`): the whole Ω = 20 spin-up (10 s, as a master
+/// drives it) at 1 ms and 10 ms steps with `damping_ratio` = 0.02 against the same run
+/// undamped, full FE 8×4 and 16×8 and fe_modes(6) on 8×4, best of 5 interleaved rounds; the
+/// solver's counters of the damped run; and the set-up (construction, the modes at rest
+/// included) damped against undamped.
+fn damping() {
+    println!("\nmodal damping ζ = 0.02 against undamped (best of 5 interleaved rounds)");
+    println!(
+        "{:>14} {:>6} {:>12} {:>12} {:>7} {:>22} {:>22} {:>9} {:>9} {:>7}",
+        "plate",
+        "step",
+        "undamped",
+        "damped",
+        "ratio",
+        "sweeps/refac undamped",
+        "sweeps/refac damped",
+        "set-up",
+        "damped",
+        "ratio"
+    );
+    let fe_modes = |nx, ny| Params {
+        discretization: flexplate::Discretization::FeModes,
+        ..params(nx, ny)
+    };
+    let cases: [(&str, Params); 3] = [
+        ("FE 8x4", params(8, 4)),
+        ("FE 16x8", params(16, 8)),
+        ("fe_modes 8x4", fe_modes(8, 4)),
+    ];
+    for (name, p) in cases {
+        let damped = Params {
+            damping_ratio: 0.02,
+            ..p.clone()
+        };
+        for step in [0.001, 0.01] {
+            let mut plates = [&p, &damped].map(|q| spin_up_plate(q, step));
+            let mut best = [f64::INFINITY; 4];
+            let mut counts = [Stats::default(); 2];
+            for _ in 0..5 {
+                for (k, plate) in plates.iter_mut().enumerate() {
+                    let t = Instant::now();
+                    let (_, run, _) = whole_spin_up(plate, step, Timing::Exact);
+                    best[k] = best[k].min(t.elapsed().as_secs_f64());
+                    counts[k] = run;
+                    let t = Instant::now();
+                    black_box(Plate::try_new(if k == 0 { &p } else { &damped }).unwrap());
+                    best[2 + k] = best[2 + k].min(t.elapsed().as_secs_f64());
+                }
+            }
+            let per_step = |t: f64| 1e6 * t * step / 10.0;
+            let count = |s: &Stats| {
+                format!(
+                    "{:.2} / {}",
+                    s.refinement_iterations as f64 / s.steps as f64,
+                    s.refactorizations
+                )
+            };
+            println!(
+                "{name:>14} {:>4.0}ms {:>9.2} µs {:>9.2} µs {:>6.3}× {:>22} {:>22} {:>6.1} ms {:>6.1} ms {:>6.2}×",
+                1e3 * step,
+                per_step(best[0]),
+                per_step(best[1]),
+                best[1] / best[0],
+                count(&counts[0]),
+                count(&counts[1]),
+                1e3 * best[2],
+                1e3 * best[3],
+                best[3] / best[2]
+            );
+        }
+    }
+}
+
+/// `-- --damping-profile CASE DAMPED STEP RUNS [SECONDS]`: `RUNS` whole spin-ups of one case
+/// of [`damping`] (CASE fe8, fe16 or fe_modes; DAMPED 0 or 1; STEP in s), or their first
+/// SECONDS, for callgrind: the difference of two run counts is the instructions without the
+/// set-up.
+fn damping_profile(args: &[String]) {
+    let (case, damped, step, runs) = (
+        args[0].as_str(),
+        args[1] == "1",
+        args[2].parse::<f64>().unwrap(),
+        args[3].parse::<usize>().unwrap(),
+    );
+    let base = match case {
+        "fe8" => params(8, 4),
+        "fe16" => params(16, 8),
+        "fe_modes" => Params {
+            discretization: flexplate::Discretization::FeModes,
+            ..params(8, 4)
+        },
+        other => panic!("case {other}: fe8, fe16 or fe_modes"),
+    };
+    let p = Params {
+        damping_ratio: if damped { 0.02 } else { 0.0 },
+        ..base
+    };
+    let mut plate = spin_up_plate(&p, step);
+    let Some(seconds) = args.get(4).map(|s| s.parse::<f64>().unwrap()) else {
+        for _ in 0..runs {
+            black_box(whole_spin_up(&mut plate, step, Timing::Exact));
+        }
+        return;
+    };
+    for _ in 0..runs {
+        plate.start_at(0.0, spin_up(0.0, 20.0)).unwrap();
+        for k in 0..(seconds / step).round() as usize {
+            set_inputs_at(&mut plate, k as f64 * step);
+            plate.do_step(step).unwrap();
+            black_box(plate.outputs().tip_u3);
+        }
+    }
+}
+
 criterion_group!(plate, benches);
 
 fn main() {
     if std::env::args().any(|a| a == "--kernels") {
         kernels();
+        return;
+    }
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(i) = args.iter().position(|a| a == "--damping-profile") {
+        damping_profile(&args[i + 1..]);
+        return;
+    }
+    if std::env::args().any(|a| a == "--damping") {
+        damping();
         return;
     }
     plate();

@@ -6,7 +6,8 @@
 //!                  [--n-plates N] [--hub-mass M] [--hub-inertia J11 J22 J33]
 //!                  [--hub-products J12 J13 J23] [--mesh NX NY]
 //!                  [--discretization fe|am|fe_modes] [--n-modes N]
-//!                  [--no-stiffening] [--rayleigh ALPHA BETA] [--length L] [--width W]
+//!                  [--no-stiffening] [--rayleigh ALPHA BETA] [--damping-ratio Z]
+//!                  [--damping-ratios Z1 Z2 Z3] [--length L] [--width W]
 //!                  [--thickness H] [--youngs-modulus E] [--poisson-ratio NU]
 //!                  [--orthotropic E1 E2 G12 NU12] [--tip-body M J1 J2 J3 X Y]
 //!                  [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z]
@@ -27,8 +28,9 @@ const USAGE: &str = "usage: linearize_spacecraft [--omega W1 W2 W3] [--wheel-mom
 [--out FILE.json] \
 [--n-plates N] [--hub-mass M] [--hub-inertia J11 J22 J33] [--hub-products J12 J13 J23] \
 [--mesh NX NY] [--discretization fe|am|fe_modes] [--n-modes N] [--no-stiffening] \
-[--rayleigh ALPHA BETA] [--length L] [--width W] [--thickness H] [--youngs-modulus E] \
-[--poisson-ratio NU] [--orthotropic E1 E2 G12 NU12] [--tip-body M J1 J2 J3 X Y] [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z] \
+[--rayleigh ALPHA BETA] [--damping-ratio Z] [--damping-ratios Z1 Z2 Z3] [--length L] [--width W] \
+[--thickness H] [--youngs-modulus E] [--poisson-ratio NU] [--orthotropic E1 E2 G12 NU12] \
+[--tip-body M J1 J2 J3 X Y] [--areal-density RHO] [--hub-radius R] [--mount-position X Y Z] \
 [--mount-angles YAW PITCH ROLL]";
 
 fn parse() -> Result<(SpacecraftParams, [f64; 3], Option<String>), ExitCode> {

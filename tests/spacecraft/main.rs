@@ -4,6 +4,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod modal_damping;
 mod spacecraft;
 mod spacecraft_linear;
 mod tip_body;

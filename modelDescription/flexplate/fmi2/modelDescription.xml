@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{9b727439-acb4-8aac-fc65-2caf3a2a759b}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{9905689a-1ed6-e24b-603e-318febf51e1f}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -199,82 +199,90 @@
     <ScalarVariable name="tip_y" valueReference="41" description="tip body: attachment point&apos;s y, |tip_y| &lt;= width/2 (checked only with a tip body)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_internal_step" valueReference="42" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_ratio" valueReference="42" description="modal damping ratio of every mode of the plate at rest (clamped, hub at rest), kept as it is under spin; on top of the Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio_1" valueReference="43" description="modal damping ratio of the lowest mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio_2" valueReference="44" description="modal damping ratio of the second mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio_3" valueReference="45" description="modal damping ratio of the third mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_internal_step" valueReference="46" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="spectral_radius" valueReference="43" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spectral_radius" valueReference="47" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3" valueReference="44" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3" valueReference="48" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_pos" valueReference="45" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_pos" valueReference="49" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_corner_neg" valueReference="46" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_corner_neg" valueReference="50" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_position_1" valueReference="47" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_position_1" valueReference="51" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_position_2" valueReference="48" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_position_2" valueReference="52" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_position_3" valueReference="49" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_position_3" valueReference="53" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_1" valueReference="50" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_1" valueReference="54" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_2" valueReference="51" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_2" valueReference="55" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_3" valueReference="52" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_3" valueReference="56" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_1" valueReference="53" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_1" valueReference="57" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_2" valueReference="54" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_2" valueReference="58" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_3" valueReference="55" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_3" valueReference="59" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_1" valueReference="56" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_1" valueReference="60" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_2" valueReference="57" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_2" valueReference="61" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_force_elastic_3" valueReference="58" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_force_elastic_3" valueReference="62" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_1" valueReference="59" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_1" valueReference="63" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_2" valueReference="60" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_2" valueReference="64" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="root_moment_elastic_3" valueReference="61" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="root_moment_elastic_3" valueReference="65" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="strain_energy" valueReference="62" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="strain_energy" valueReference="66" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9"/>
@@ -283,28 +291,32 @@
       <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="63" dependencies=""/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="67" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="63" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="67" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{e03031cf-5239-97a9-d846-e4934535bb69}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{14279d4d-7eb5-edd5-1111-13f4e5fe2acd}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -112,44 +112,44 @@
     <Float64 name="tip_inertia_3" valueReference="39" description="tip body: principal moment of inertia about its centre of mass, along b3" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0"/>
     <Float64 name="tip_x" valueReference="40" description="tip body: attachment point&apos;s distance from the root along b1, 0 &lt; tip_x &lt;= length (checked only with a tip body; the default is the default length)" causality="parameter" variability="fixed" initial="exact" unit="m" start="1"/>
     <Float64 name="tip_y" valueReference="41" description="tip body: attachment point&apos;s y, |tip_y| &lt;= width/2 (checked only with a tip body)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="max_internal_step" valueReference="42" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
-    <Float64 name="spectral_radius" valueReference="43" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
-    <Float64 name="tip_u3" valueReference="44" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_corner_pos" valueReference="45" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_corner_neg" valueReference="46" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_position_1" valueReference="47" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_position_2" valueReference="48" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_position_3" valueReference="49" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="root_force_1" valueReference="50" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_2" valueReference="51" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_3" valueReference="52" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_moment_1" valueReference="53" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_2" valueReference="54" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_3" valueReference="55" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_force_elastic_1" valueReference="56" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_elastic_2" valueReference="57" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_force_elastic_3" valueReference="58" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="root_moment_elastic_1" valueReference="59" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_elastic_2" valueReference="60" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="root_moment_elastic_3" valueReference="61" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="strain_energy" valueReference="62" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="deflection_u3" valueReference="63" description="u3 at the four corners of every element [i][j][c]: element i along the length from the root, j across the width from y = -W/2, corners counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)" causality="output" variability="continuous" initial="calculated" unit="m">
+    <Float64 name="damping_ratio" valueReference="42" description="modal damping ratio of every mode of the plate at rest (clamped, hub at rest), kept as it is under spin; on top of the Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_1" valueReference="43" description="modal damping ratio of the lowest mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_2" valueReference="44" description="modal damping ratio of the second mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_3" valueReference="45" description="modal damping ratio of the third mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="max_internal_step" valueReference="46" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
+    <Float64 name="spectral_radius" valueReference="47" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
+    <Float64 name="tip_u3" valueReference="48" description="u3 (along the plate normal b3) at the free-edge midpoint (x = R+L, y = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_pos" valueReference="49" description="u3 at the free corner y = +W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg" valueReference="50" description="u3 at the free corner y = -W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_position_1" valueReference="51" description="deformed free-edge midpoint relative to O, a1 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_position_2" valueReference="52" description="deformed free-edge midpoint relative to O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_position_3" valueReference="53" description="deformed free-edge midpoint relative to O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="root_force_1" valueReference="54" description="force of the plate on the hub along a1, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_2" valueReference="55" description="force of the plate on the hub along a2, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_3" valueReference="56" description="force of the plate on the hub along a3, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_moment_1" valueReference="57" description="moment about O of the plate on the hub, a1 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_2" valueReference="58" description="moment about O of the plate on the hub, a2 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_3" valueReference="59" description="moment about O of the plate on the hub, a3 component, rigid part included" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_force_elastic_1" valueReference="60" description="elastic part of root_force_1 (total minus rigid plate)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_elastic_2" valueReference="61" description="elastic part of root_force_2" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_force_elastic_3" valueReference="62" description="elastic part of root_force_3" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="root_moment_elastic_1" valueReference="63" description="elastic part of root_moment_1" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_elastic_2" valueReference="64" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_moment_elastic_3" valueReference="65" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="strain_energy" valueReference="66" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="deflection_u3" valueReference="67" description="u3 at the four corners of every element [i][j][c]: element i along the length from the root, j across the width from y = -W/2, corners counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)" causality="output" variability="continuous" initial="calculated" unit="m">
       <Dimension valueReference="27"/>
       <Dimension valueReference="28"/>
       <Dimension start="4"/>
     </Float64>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="44" dependencies=""/>
-    <Output valueReference="45" dependencies=""/>
-    <Output valueReference="46" dependencies=""/>
-    <Output valueReference="47" dependencies=""/>
     <Output valueReference="48" dependencies=""/>
     <Output valueReference="49" dependencies=""/>
-    <Output valueReference="50" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="51" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="52" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="53" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="50" dependencies=""/>
+    <Output valueReference="51" dependencies=""/>
+    <Output valueReference="52" dependencies=""/>
+    <Output valueReference="53" dependencies=""/>
     <Output valueReference="54" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="55" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="56" dependencies="0 1 2 3 4 5 6 7 8"/>
@@ -158,27 +158,31 @@
     <Output valueReference="59" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="60" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="61" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="62" dependencies=""/>
-    <Output valueReference="63" dependencies=""/>
-    <InitialUnknown valueReference="44" dependencies=""/>
-    <InitialUnknown valueReference="45" dependencies=""/>
-    <InitialUnknown valueReference="46" dependencies=""/>
-    <InitialUnknown valueReference="47" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="48" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="49" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="51" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="53" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="55" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="56" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="57" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="58" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="59" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="60" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="61" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43"/>
-    <InitialUnknown valueReference="62" dependencies=""/>
-    <InitialUnknown valueReference="63" dependencies=""/>
+    <Output valueReference="62" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="63" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="64" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="65" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="66" dependencies=""/>
+    <Output valueReference="67" dependencies=""/>
+    <InitialUnknown valueReference="48" dependencies=""/>
+    <InitialUnknown valueReference="49" dependencies=""/>
+    <InitialUnknown valueReference="50" dependencies=""/>
+    <InitialUnknown valueReference="51" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="52" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="53" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="55" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="56" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="57" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="58" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="59" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="60" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="61" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="62" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="63" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="64" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="65" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="66" dependencies=""/>
+    <InitialUnknown valueReference="67" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

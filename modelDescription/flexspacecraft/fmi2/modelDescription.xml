@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexSpacecraft" guid="{788c5b90-ce66-1125-ce41-23db6db849a4}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexSpacecraft" guid="{42bf3f28-dc77-c326-f77e-72858b9f7474}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -241,142 +241,150 @@
     <ScalarVariable name="tip_y" valueReference="52" description="tip body: attachment point&apos;s y, |tip_y| &lt;= width/2 (checked only with a tip body)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="max_internal_step" valueReference="53" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping_ratio" valueReference="53" description="modal damping ratio of every mode of the plate at rest (clamped, hub at rest), kept as it is under spin; on top of the Rayleigh damping" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio_1" valueReference="54" description="modal damping ratio of the lowest mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio_2" valueReference="55" description="modal damping ratio of the second mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping_ratio_3" valueReference="56" description="modal damping ratio of the third mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_internal_step" valueReference="57" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="spectral_radius" valueReference="54" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="spectral_radius" valueReference="58" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_1" valueReference="55" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_1" valueReference="59" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_2" valueReference="56" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_2" valueReference="60" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="omega_3" valueReference="57" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="omega_3" valueReference="61" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="domega_1" valueReference="58" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="domega_1" valueReference="62" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="domega_2" valueReference="59" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="domega_2" valueReference="63" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="domega_3" valueReference="60" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="domega_3" valueReference="64" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_1" valueReference="61" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_1" valueReference="65" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_2" valueReference="62" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_2" valueReference="66" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="accel_3" valueReference="63" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="accel_3" valueReference="67" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q0" valueReference="64" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q0" valueReference="68" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q1" valueReference="65" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q1" valueReference="69" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q2" valueReference="66" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q2" valueReference="70" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="attitude_q3" valueReference="67" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="attitude_q3" valueReference="71" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="position_1" valueReference="68" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="position_1" valueReference="72" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="position_2" valueReference="69" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="position_2" valueReference="73" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="position_3" valueReference="70" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="position_3" valueReference="74" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_1" valueReference="71" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="velocity_1" valueReference="75" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_2" valueReference="72" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="velocity_2" valueReference="76" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_3" valueReference="73" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="velocity_3" valueReference="77" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_1" valueReference="74" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_1" valueReference="78" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_2" valueReference="75" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_2" valueReference="79" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_3" valueReference="76" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_3" valueReference="80" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tip_u3_4" valueReference="77" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tip_u3_4" valueReference="81" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_force_1" valueReference="78" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_force_1" valueReference="82" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_force_2" valueReference="79" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_force_2" valueReference="83" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_force_3" valueReference="80" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_force_3" valueReference="84" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_moment_1" valueReference="81" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_moment_1" valueReference="85" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_moment_2" valueReference="82" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_moment_2" valueReference="86" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="plates_moment_3" valueReference="83" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plates_moment_3" valueReference="87" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="angular_momentum_1" valueReference="84" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angular_momentum_1" valueReference="88" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angular_momentum_2" valueReference="85" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angular_momentum_2" valueReference="89" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="angular_momentum_3" valueReference="86" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="angular_momentum_3" valueReference="90" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m.s"/>
     </ScalarVariable>
-    <ScalarVariable name="linear_momentum_1" valueReference="87" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="linear_momentum_1" valueReference="91" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="linear_momentum_2" valueReference="88" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="linear_momentum_2" valueReference="92" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="linear_momentum_3" valueReference="89" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="linear_momentum_3" valueReference="93" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s"/>
     </ScalarVariable>
-    <ScalarVariable name="kinetic_energy" valueReference="90" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="kinetic_energy" valueReference="94" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="strain_energy" valueReference="91" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="strain_energy" valueReference="95" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="total_energy" valueReference="92" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="total_energy" valueReference="96" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
@@ -387,36 +395,36 @@
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9"/>
-      <Unknown index="85" dependencies="7 8 9"/>
-      <Unknown index="86" dependencies="7 8 9"/>
-      <Unknown index="87" dependencies="7 8 9"/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="89" dependencies="7 8 9"/>
+      <Unknown index="90" dependencies="7 8 9"/>
+      <Unknown index="91" dependencies="7 8 9"/>
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
@@ -427,21 +435,25 @@
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="85" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="86" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="87" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="89" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="90" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="91" dependencies="7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{b09fff3f-addb-8396-b299-8862a73376b5}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{f99a290f-a0c6-51d1-3dbf-b407e4d258fd}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -132,61 +132,61 @@
     <Float64 name="tip_inertia_3" valueReference="50" description="tip body: principal moment of inertia about its centre of mass, along b3" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0" start="0"/>
     <Float64 name="tip_x" valueReference="51" description="tip body: attachment point&apos;s distance from the root along b1, 0 &lt; tip_x &lt;= length (checked only with a tip body; the default is the default length)" causality="parameter" variability="fixed" initial="exact" unit="m" start="1"/>
     <Float64 name="tip_y" valueReference="52" description="tip body: attachment point&apos;s y, |tip_y| &lt;= width/2 (checked only with a tip body)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="max_internal_step" valueReference="53" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
-    <Float64 name="spectral_radius" valueReference="54" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
-    <Float64 name="omega_1" valueReference="55" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="omega_2" valueReference="56" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="omega_3" valueReference="57" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="domega_1" valueReference="58" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="domega_2" valueReference="59" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="domega_3" valueReference="60" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="accel_1" valueReference="61" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="accel_2" valueReference="62" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="accel_3" valueReference="63" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="attitude_q0" valueReference="64" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="attitude_q1" valueReference="65" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="attitude_q2" valueReference="66" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="attitude_q3" valueReference="67" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="position_1" valueReference="68" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="position_2" valueReference="69" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="position_3" valueReference="70" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="velocity_1" valueReference="71" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="velocity_2" valueReference="72" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="velocity_3" valueReference="73" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="tip_u3_1" valueReference="74" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_2" valueReference="75" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_3" valueReference="76" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="tip_u3_4" valueReference="77" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="plates_force_1" valueReference="78" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="plates_force_2" valueReference="79" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="plates_force_3" valueReference="80" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="plates_moment_1" valueReference="81" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="plates_moment_2" valueReference="82" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="plates_moment_3" valueReference="83" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
-    <Float64 name="angular_momentum_1" valueReference="84" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
-    <Float64 name="angular_momentum_2" valueReference="85" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
-    <Float64 name="angular_momentum_3" valueReference="86" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
-    <Float64 name="linear_momentum_1" valueReference="87" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="linear_momentum_2" valueReference="88" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="linear_momentum_3" valueReference="89" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
-    <Float64 name="kinetic_energy" valueReference="90" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="strain_energy" valueReference="91" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="total_energy" valueReference="92" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="damping_ratio" valueReference="53" description="modal damping ratio of every mode of the plate at rest (clamped, hub at rest), kept as it is under spin; on top of the Rayleigh damping" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_1" valueReference="54" description="modal damping ratio of the lowest mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_2" valueReference="55" description="modal damping ratio of the second mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="damping_ratio_3" valueReference="56" description="modal damping ratio of the third mode at rest where &gt; 0 (0: damping_ratio)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0" max="1" start="0"/>
+    <Float64 name="max_internal_step" valueReference="57" description="largest internal (generalized-alpha) time step" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1" start="0.01"/>
+    <Float64 name="spectral_radius" valueReference="58" description="generalized-alpha spectral radius at infinite frequency: 1 = trapezoidal rule (no numerical damping), smaller values damp the unresolved in-plane modes that held inputs excite" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.7"/>
+    <Float64 name="omega_1" valueReference="59" description="hub angular velocity, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="omega_2" valueReference="60" description="hub angular velocity, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="omega_3" valueReference="61" description="hub angular velocity, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="domega_1" valueReference="62" description="hub angular acceleration, a1 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="domega_2" valueReference="63" description="hub angular acceleration, a2 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="domega_3" valueReference="64" description="hub angular acceleration, a3 component" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="accel_1" valueReference="65" description="acceleration of O, a1 component (FlexPlate&apos;s a0)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="accel_2" valueReference="66" description="acceleration of O, a2 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="accel_3" valueReference="67" description="acceleration of O, a3 component" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="attitude_q0" valueReference="68" description="unit quaternion (scalar first) of the rotation taking a components to inertial e components, scalar part (a = e at t = 0)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="attitude_q1" valueReference="69" description="attitude quaternion, first vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="attitude_q2" valueReference="70" description="attitude quaternion, second vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="attitude_q3" valueReference="71" description="attitude quaternion, third vector component" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="position_1" valueReference="72" description="position of O, e1 component (0 at t = 0)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="position_2" valueReference="73" description="position of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="position_3" valueReference="74" description="position of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="velocity_1" valueReference="75" description="velocity of O, e1 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="velocity_2" valueReference="76" description="velocity of O, e2 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="velocity_3" valueReference="77" description="velocity of O, e3 component" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="tip_u3_1" valueReference="78" description="tip_u3 of plate 1 (u3 at its free-edge midpoint)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_2" valueReference="79" description="tip_u3 of plate 2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_3" valueReference="80" description="tip_u3 of plate 3 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_4" valueReference="81" description="tip_u3 of plate 4 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="plates_force_1" valueReference="82" description="force of the plates on the hub, a1 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plates_force_2" valueReference="83" description="force of the plates on the hub, a2 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plates_force_3" valueReference="84" description="force of the plates on the hub, a3 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plates_moment_1" valueReference="85" description="moment of the plates on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plates_moment_2" valueReference="86" description="moment of the plates on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plates_moment_3" valueReference="87" description="moment of the plates on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="angular_momentum_1" valueReference="88" description="the whole system&apos;s angular momentum about the inertial origin, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
+    <Float64 name="angular_momentum_2" valueReference="89" description="the whole system&apos;s angular momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
+    <Float64 name="angular_momentum_3" valueReference="90" description="the whole system&apos;s angular momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.m.s"/>
+    <Float64 name="linear_momentum_1" valueReference="91" description="the whole system&apos;s linear momentum, e1 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
+    <Float64 name="linear_momentum_2" valueReference="92" description="the whole system&apos;s linear momentum, e2 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
+    <Float64 name="linear_momentum_3" valueReference="93" description="the whole system&apos;s linear momentum, e3 component" causality="output" variability="continuous" initial="calculated" unit="N.s"/>
+    <Float64 name="kinetic_energy" valueReference="94" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="strain_energy" valueReference="95" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="total_energy" valueReference="96" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated" unit="J"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="55" dependencies=""/>
-    <Output valueReference="56" dependencies=""/>
-    <Output valueReference="57" dependencies=""/>
-    <Output valueReference="58" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="59" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="60" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="61" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="59" dependencies=""/>
+    <Output valueReference="60" dependencies=""/>
+    <Output valueReference="61" dependencies=""/>
     <Output valueReference="62" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="63" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="64" dependencies=""/>
-    <Output valueReference="65" dependencies=""/>
-    <Output valueReference="66" dependencies=""/>
-    <Output valueReference="67" dependencies=""/>
+    <Output valueReference="64" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="65" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="66" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="67" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="68" dependencies=""/>
     <Output valueReference="69" dependencies=""/>
     <Output valueReference="70" dependencies=""/>
@@ -197,58 +197,62 @@
     <Output valueReference="75" dependencies=""/>
     <Output valueReference="76" dependencies=""/>
     <Output valueReference="77" dependencies=""/>
-    <Output valueReference="78" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="79" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="80" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="81" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="78" dependencies=""/>
+    <Output valueReference="79" dependencies=""/>
+    <Output valueReference="80" dependencies=""/>
+    <Output valueReference="81" dependencies=""/>
     <Output valueReference="82" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="83" dependencies="0 1 2 3 4 5 6 7 8"/>
-    <Output valueReference="84" dependencies="6 7 8"/>
-    <Output valueReference="85" dependencies="6 7 8"/>
-    <Output valueReference="86" dependencies="6 7 8"/>
-    <Output valueReference="87" dependencies=""/>
-    <Output valueReference="88" dependencies=""/>
-    <Output valueReference="89" dependencies=""/>
-    <Output valueReference="90" dependencies=""/>
+    <Output valueReference="84" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="85" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="86" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="87" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="88" dependencies="6 7 8"/>
+    <Output valueReference="89" dependencies="6 7 8"/>
+    <Output valueReference="90" dependencies="6 7 8"/>
     <Output valueReference="91" dependencies=""/>
     <Output valueReference="92" dependencies=""/>
-    <InitialUnknown valueReference="55" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="56" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="57" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="58" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="59" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="60" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="61" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="62" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="63" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="64" dependencies=""/>
-    <InitialUnknown valueReference="65" dependencies=""/>
-    <InitialUnknown valueReference="66" dependencies=""/>
-    <InitialUnknown valueReference="67" dependencies=""/>
+    <Output valueReference="93" dependencies=""/>
+    <Output valueReference="94" dependencies=""/>
+    <Output valueReference="95" dependencies=""/>
+    <Output valueReference="96" dependencies=""/>
+    <InitialUnknown valueReference="59" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="60" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="61" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="62" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="63" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="64" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="65" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="66" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="67" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
     <InitialUnknown valueReference="68" dependencies=""/>
     <InitialUnknown valueReference="69" dependencies=""/>
     <InitialUnknown valueReference="70" dependencies=""/>
     <InitialUnknown valueReference="71" dependencies=""/>
     <InitialUnknown valueReference="72" dependencies=""/>
     <InitialUnknown valueReference="73" dependencies=""/>
-    <InitialUnknown valueReference="74" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="75" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="76" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="77" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="78" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="79" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="80" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="81" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="82" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="83" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="84" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="85" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="86" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="87" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="88" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="89" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="90" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="91" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
-    <InitialUnknown valueReference="92" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54"/>
+    <InitialUnknown valueReference="74" dependencies=""/>
+    <InitialUnknown valueReference="75" dependencies=""/>
+    <InitialUnknown valueReference="76" dependencies=""/>
+    <InitialUnknown valueReference="77" dependencies=""/>
+    <InitialUnknown valueReference="78" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="79" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="80" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="81" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="82" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="83" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="84" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="85" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="86" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="87" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="88" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="89" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="90" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="91" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="92" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="93" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="94" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="95" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="96" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,9 +8,10 @@
 //! its own: it is the sum of the diagonal blocks M_ii, which are hub terms anyway, so a product
 //! with m and the hub terms passes over those entries once.
 
-use crate::linalg::Pattern;
+use crate::linalg::{Pattern, dot};
 use crate::plate::discrete::{Discrete, Moments};
 use crate::plate::hub::{HubMotion, HubTerms};
+use crate::plate::modal_damping::{LowRank, ModalDamping, Shape};
 
 mod term;
 
@@ -53,10 +54,20 @@ impl Combination {
 const MASS_ROUND_OFF: f64 = 1e-13;
 
 /// Number of constant terms: K, the nine M_ij (m = M_11 + M_22 + M_33), the six Kd and the
-/// tip body's four rotary products Θ_aᵀ Θ_b (empty without one).
-pub const TERMS: usize = 20;
-/// Index of the first rotary term (Θ_aᵀ Θ_b at ROTOR + 2a + b).
-const ROTOR: usize = 16;
+/// modal damping matrix C_ζ ([`MODAL_DAMPING`]) and the tip body's four rotary products
+/// Θ_aᵀ Θ_b ([`ROTOR`]; empty without one).
+pub const TERMS: usize = 21;
+
+/// Index of the first rotary term (Θ_aᵀ Θ_b at ROTOR + 2a + b, `crate::plate::tip_body`).
+const ROTOR: usize = 17;
+
+/// The index of the modal damping matrix (`crate::plate::modal_damping`) among the terms: a
+/// dense term for the modal variants, a low-rank operator off the pattern for the finite
+/// elements (its coefficient is 0 without modal damping).
+pub const MODAL_DAMPING: usize = 16;
+
+/// The terms on the pattern that every plate has: K, M_ij, Kd_l.
+const PATTERN_TERMS: usize = 16;
 
 /// One coefficient per constant term.
 pub type Coefficients = [f64; TERMS];
@@ -91,15 +102,17 @@ pub struct System {
     stiffness_upper: Term,
     blocks: [[Term; 3]; 3],
     kd: [Term; 6],
-    /// Θ_aᵀ Θ_b of the tip body's rotation rows (`crate::plate::tip_body`).
-    rotor: [Term; 4],
-    /// The terms in use: [`ROTOR`] without a rotary inertia, so that the passes over the
-    /// terms skip the four empty ones.
-    used: usize,
     /// `true`: present model (Kd terms); `false`: traditional model.
     pub dynamic_stiffening: bool,
     /// Rayleigh damping α m + β K.
     pub rayleigh: (f64, f64),
+    /// Modal damping (none: `None`), and its matrix as a term when it is dense.
+    modal: Option<ModalDamping>,
+    modal_term: Option<Term>,
+    /// Θ_aᵀ Θ_b of the tip body's rotation rows, and how many of them are in use (4 with a
+    /// rotary inertia, 0 without: the passes over the terms skip them).
+    rotor: [Term; 4],
+    rotor_terms: usize,
 }
 
 impl System {
@@ -112,11 +125,41 @@ impl System {
             blocks: std::array::from_fn(|i| std::array::from_fn(|j| Term::new(p, &disc.m[i][j]))),
             kd: std::array::from_fn(|l| Term::new(p, &disc.kd[l])),
             rotor: std::array::from_fn(|k| Term::new(p, &disc.rotor.outer_values(p, k / 2, k % 2))),
-            used: if disc.rotor.is_empty() { ROTOR } else { TERMS },
+            rotor_terms: if disc.rotor.is_empty() { 0 } else { 4 },
             disc,
             dynamic_stiffening,
             rayleigh,
+            modal: None,
+            modal_term: None,
         }
+    }
+
+    /// The system with the modal damping `modal` added to its damping (`None`: none).
+    pub fn with_modal_damping(mut self, modal: Option<ModalDamping>) -> Self {
+        self.modal_term = match modal.as_ref().map(|m| &m.shape) {
+            Some(Shape::Dense(values)) => Some(Term::new(self.pattern(), values)),
+            _ => None,
+        };
+        self.modal = modal;
+        self
+    }
+
+    pub fn modal_damping(&self) -> Option<&ModalDamping> {
+        self.modal.as_ref()
+    }
+
+    /// The low-rank part of the modal damping (the finite elements'), which is not on the
+    /// pattern: [`System::assemble_coefficients_into`] leaves it out and the integrator solves
+    /// with it by the Woodbury identity.
+    pub fn low_rank_damping(&self) -> Option<&LowRank> {
+        self.modal.as_ref().and_then(|m| m.low_rank())
+    }
+
+    /// The damping proportional to m and K: the Rayleigh α, and β with the modal damping's
+    /// stiffness-proportional part β_ζ.
+    pub fn proportional_damping(&self) -> (f64, f64) {
+        let beta_modal = self.modal.as_ref().map_or(0.0, |m| m.beta);
+        (self.rayleigh.0, self.rayleigh.1 + beta_modal)
     }
 
     pub fn n(&self) -> usize {
@@ -161,9 +204,12 @@ impl System {
     /// on the hub motion (K, m, Rayleigh damping).
     fn coefficients_of(&self, t: &HubTerms, op: Combination, constant: bool) -> Coefficients {
         let mut c = [0.0; TERMS];
-        let (alpha_r, beta_r) = self.rayleigh;
+        let (alpha_r, beta_r) = self.proportional_damping();
         let mass = if constant {
             c[0] = op.k + op.c * beta_r;
+            if self.modal.is_some() {
+                c[MODAL_DAMPING] = op.c;
+            }
             op.m + op.c * alpha_r
         } else {
             0.0
@@ -181,8 +227,8 @@ impl System {
                 c[10 + l] = op.k * coef;
             }
         }
-        let rotor = &self.disc.rotor;
-        if self.used > ROTOR {
+        if self.rotor_terms > 0 {
+            let rotor = &self.disc.rotor;
             let ops = rotor.operators(t);
             for a in 0..2 {
                 for b in 0..2 {
@@ -195,13 +241,54 @@ impl System {
         c
     }
 
+    /// The indices of the terms on the pattern: the [`PATTERN_TERMS`], then the rotary ones in
+    /// use.
+    fn pattern_terms(&self) -> impl Iterator<Item = usize> + use<> {
+        (0..PATTERN_TERMS).chain(ROTOR..ROTOR + self.rotor_terms)
+    }
+
+    /// One of the terms on the pattern ([`System::pattern_terms`]).
     fn term(&self, index: usize) -> &Term {
         match index {
             0 => &self.stiffness,
             1..=9 => &self.blocks[(index - 1) / 3][(index - 1) % 3],
-            10..ROTOR => &self.kd[index - 10],
+            10..PATTERN_TERMS => &self.kd[index - 10],
             _ => &self.rotor[index - ROTOR],
         }
+    }
+
+    /// y += s C_ζ x (nothing without modal damping).
+    fn modal_mul_add_into(&self, s: f64, x: &[f64], y: &mut [f64]) {
+        if let Some(term) = &self.modal_term {
+            term.mul_add_into(s, x, y);
+        } else if let Some(low) = self.low_rank_damping() {
+            low.mul_add_into(s, x, y);
+        }
+    }
+
+    /// vᵀ C v of the damping that does not depend on the hub motion (Rayleigh and modal): the
+    /// power the damping forces dissipate at the velocity v.
+    pub fn damping_form(&self, v: &[f64]) -> f64 {
+        let mut cv = vec![0.0; v.len()];
+        self.mul_add_into(&HubMotion::default(), Combination::DAMPING, v, &mut cv);
+        dot(v, &cv)
+    }
+
+    /// The operator at `hub` as a dense matrix, the low-rank part of the modal damping
+    /// included (for the modal analysis and the linear models).
+    pub fn dense_operator(&self, hub: &HubMotion, op: Combination) -> nalgebra::DMatrix<f64> {
+        let mut values = vec![0.0; self.pattern().nnz()];
+        self.assemble_coefficients_into(&self.coefficients(hub, op), &mut values);
+        let mut a = self.pattern().to_dense(&values);
+        if let Some(low) = self.low_rank_damping()
+            && op.c != 0.0
+        {
+            for (u, w) in low.columns.iter().zip(&low.weights) {
+                let u = nalgebra::DVector::from_column_slice(u);
+                a += (&u * u.transpose()) * (op.c * w);
+            }
+        }
+        a
     }
 
     /// Strain energy ½ qᵀ K q.
@@ -220,8 +307,10 @@ impl System {
         for i in 0..3 {
             self.blocks[i][i].add_scaled_into(1.0, &mut all);
         }
-        for a in 0..2 {
-            self.rotor[3 * a].add_scaled_into(self.disc.rotor.inertia[a], &mut all);
+        if self.rotor_terms > 0 {
+            for a in 0..2 {
+                self.rotor[3 * a].add_scaled_into(self.disc.rotor.inertia[a], &mut all);
+            }
         }
         let largest = all.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         for v in &mut all {
@@ -247,23 +336,30 @@ impl System {
         (pattern, values)
     }
 
-    /// Values of the operator on the shared pattern.
+    /// Values of the operator on the shared pattern. The low-rank part of a finite-element
+    /// plate's modal damping is not on it ([`System::dense_operator`] has it).
     pub fn assemble_into(&self, hub: &HubMotion, op: Combination, out: &mut [f64]) {
-        out.fill(0.0);
-        for (i, &c) in self.coefficients(hub, op)[..self.used].iter().enumerate() {
-            if c != 0.0 {
-                self.term(i).add_scaled_into(c, out);
-            }
-        }
+        debug_assert!(
+            op.c == 0.0 || self.low_rank_damping().is_none(),
+            "a damping operator with a low-rank part: dense_operator"
+        );
+        self.assemble_coefficients_into(&self.coefficients(hub, op), out);
     }
 
-    /// Values on the shared pattern of Σ cᵢ Termᵢ.
+    /// Values on the shared pattern of Σ cᵢ Termᵢ, without the low-rank part of the modal
+    /// damping ([`System::low_rank_damping`]).
     pub fn assemble_coefficients_into(&self, c: &Coefficients, out: &mut [f64]) {
         out.fill(0.0);
-        for (i, &ci) in c[..self.used].iter().enumerate() {
+        for i in self.pattern_terms() {
+            let ci = c[i];
             if ci != 0.0 {
                 self.term(i).add_scaled_into(ci, out);
             }
+        }
+        if let Some(term) = &self.modal_term
+            && c[MODAL_DAMPING] != 0.0
+        {
+            term.add_scaled_into(c[MODAL_DAMPING], out);
         }
     }
 
@@ -275,10 +371,14 @@ impl System {
     /// y += (Σ cᵢ Termᵢ) x; terms with cᵢ = 0 cost nothing, so a difference of two operators
     /// (the refinement's S - S_ref) touches only the terms the hub motion changed.
     pub fn mul_add_coefficients_into(&self, c: &Coefficients, x: &[f64], y: &mut [f64]) {
-        for (i, &ci) in c[..self.used].iter().enumerate() {
+        for i in self.pattern_terms() {
+            let ci = c[i];
             if ci != 0.0 {
                 self.term(i).mul_add_into(ci, x, y);
             }
+        }
+        if c[MODAL_DAMPING] != 0.0 {
+            self.modal_mul_add_into(c[MODAL_DAMPING], x, y);
         }
     }
 
@@ -307,7 +407,7 @@ impl System {
     ) {
         const { assert!(K <= 3, "at most three operators per pass") };
         z.resize(self.n(), 0.0);
-        for i in 0..self.used {
+        for i in self.pattern_terms() {
             let term = self.term(i);
             let mut used = (0..K).filter(|&k| c[k][i] != 0.0);
             match (used.next(), used.next(), used.next()) {
@@ -319,6 +419,24 @@ impl System {
                 (Some(a), Some(b), Some(d)) => {
                     term.mul_add_sum_into([c[a][i], c[b][i], c[d][i]], [x[a], x[b], x[d]], y, z)
                 }
+            }
+        }
+        let i = MODAL_DAMPING;
+        let mut used = (0..K).filter(|&k| c[k][i] != 0.0);
+        match (used.next(), used.next()) {
+            (None, _) => {}
+            (Some(a), None) => self.modal_mul_add_into(c[a][i], x[a], y),
+            (Some(_), Some(_)) => {
+                // One product with the combination (z is free again after the terms).
+                z.fill(0.0);
+                for k in (0..K).filter(|&k| c[k][i] != 0.0) {
+                    for (zj, xj) in z.iter_mut().zip(x[k]) {
+                        *zj += c[k][i] * xj;
+                    }
+                }
+                let combined = std::mem::take(z);
+                self.modal_mul_add_into(1.0, &combined, y);
+                *z = combined;
             }
         }
     }
@@ -352,8 +470,8 @@ impl System {
                 }
             }
         }
-        let rotor = &d.rotor;
-        if self.used > ROTOR {
+        if self.rotor_terms > 0 {
+            let rotor = &d.rotor;
             let g = rotor.operators(t).load;
             for (row, s) in rotor.rows.iter().zip(g) {
                 for (fa, va) in f.iter_mut().zip(row) {
@@ -511,6 +629,60 @@ mod tests {
         }
         for (a, b) in fused.iter().zip(&separate) {
             assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
+        }
+    }
+
+    /// With modal damping (the finite elements' low-rank part, the reduced variant's dense
+    /// term): the fused products of three operators, two of them with damping, against the
+    /// dense operators.
+    #[test]
+    fn fused_products_with_modal_damping_equal_the_dense_operators() {
+        use crate::plate::modal_damping::{ModalDamping, Ratios};
+        let ratios = Ratios {
+            all: 0.02,
+            lowest: [0.05, 0.0, 0.0],
+        };
+        let fe = crate::plate::fem::assemble(&Params {
+            n_elements_length: 3,
+            n_elements_width: 2,
+            ..Default::default()
+        });
+        let low = ModalDamping::lowest_modes(&fe, ratios, 6).unwrap();
+        let reduced = reduced_system().disc;
+        let dense = ModalDamping::every_mode(&reduced, ratios).unwrap();
+        let hub = HubMotion {
+            omega: [0.3, -1.2, 0.7],
+            domega: [0.1, 0.4, -0.2],
+            accel: [0.5, 0.0, -0.3],
+        };
+        for sys in [
+            System::new(fe, true, (0.2, 1e-4)).with_modal_damping(low),
+            System::new(reduced, true, (0.0, 0.0)).with_modal_damping(dense),
+        ] {
+            let n = sys.n();
+            let x: [Vec<f64>; 3] =
+                std::array::from_fn(|k| (0..n).map(|i| ((i * (k + 3)) % 7) as f64 - 3.0).collect());
+            let ops = [
+                Combination::MASS,
+                Combination::DAMPING,
+                crate::plate::integrator::Scheme::new(0.7).effective_op(0.01),
+            ];
+            let mut fused = vec![0.0; n];
+            sys.mul_add_ops_into(
+                &hub,
+                [(ops[0], &x[0]), (ops[1], &x[1]), (ops[2], &x[2])],
+                &mut fused,
+                &mut Vec::new(),
+            );
+            let mut separate = nalgebra::DVector::zeros(n);
+            for k in 0..3 {
+                separate +=
+                    sys.dense_operator(&hub, ops[k]) * nalgebra::DVector::from_column_slice(&x[k]);
+            }
+            let scale = separate.amax();
+            for (a, b) in fused.iter().zip(separate.iter()) {
+                assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
+            }
         }
     }
 
