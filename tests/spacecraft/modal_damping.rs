@@ -40,6 +40,7 @@ fn tumbling(p: &SpacecraftParams, h: f64, steps: usize) -> (f64, Vec<(f64, f64)>
     sc.set_loads(ExternalLoads {
         torque: [0.3, 1.0, -0.5],
         force: [2.0, -1.0, 3.0],
+        ..Default::default()
     })
     .unwrap();
     for _ in 0..50 {
