@@ -73,6 +73,7 @@ use crate::linalg::Pattern;
 use crate::plate::basis::{Basis, Integrals, Material, ShapeValues};
 use crate::plate::discrete::{Discrete, RigidBody};
 use crate::plate::params::Params;
+use crate::plate::root_stress::RootRows;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Axial functions a_k(ξ) along the length for each of s and r (times 1 and y across the width).
@@ -460,6 +461,7 @@ pub fn discretize(p: &Params, basis: &AssumedModes) -> Discrete {
     disc.tip_in_plane_rows[0].copy_from_slice(&s.n1);
     disc.tip_in_plane_rows[1].copy_from_slice(&s.n2);
     let mesh = crate::plate::fem::mesh::Mesh::new(p);
+    disc.root = RootRows::of_basis(basis, &Material::from_params(p), &mesh);
     disc.node_rows = mesh
         .x
         .iter()

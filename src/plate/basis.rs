@@ -28,6 +28,8 @@ pub struct Material {
     pub x_tip: f64,
     /// Half width c = W / 2.
     pub half_width: f64,
+    /// Thickness h (the surfaces z = ±h/2 of the root stress).
+    pub thickness: f64,
 }
 
 impl Material {
@@ -41,7 +43,23 @@ impl Material {
             rho: p.areal_density,
             x_tip: p.tip_x(),
             half_width: 0.5 * p.width,
+            thickness: h,
         }
+    }
+
+    /// A11: n_x = A11 ε_x where ε_y = 0 (the clamped edge).
+    pub fn a11(&self) -> f64 {
+        self.beta1
+    }
+
+    /// D11: m_x = D11 κ_x where κ_y = 0.
+    pub fn d11(&self) -> f64 {
+        self.d
+    }
+
+    /// Q11: σ_x = Q11 ε_x where ε_y = 0.
+    pub fn q11(&self) -> f64 {
+        self.beta1 / self.thickness
     }
 }
 

@@ -6,6 +6,7 @@
 use crate::linalg::{Pattern, SparseRow};
 use crate::plate::basis::Integrals;
 use crate::plate::params::Params;
+use crate::plate::root_stress::RootRows;
 
 /// Rigid-plate mass properties about O (exact, from the geometry).
 #[derive(Clone, Debug, PartialEq)]
@@ -75,6 +76,8 @@ pub struct Discrete {
     pub rigid: RigidBody,
     /// Present for the finite elements (which have clamped DOFs).
     pub clamp: Option<ClampProjections>,
+    /// The root strain and stress recoveries.
+    pub root: RootRows,
 }
 
 impl Discrete {
@@ -100,6 +103,7 @@ impl Discrete {
             node_rows: Vec::new(),
             rigid,
             clamp: None,
+            root: RootRows::default(),
         }
     }
 

@@ -262,6 +262,7 @@ fn project_on(d: &Discrete, basis: &[Vec<f64>]) -> Discrete {
         .collect();
     // No clamped DOFs in modal coordinates: the root loads come from the inertial integral.
     reduced.clamp = None;
+    reduced.root = d.root.project(basis);
     reduced
 }
 

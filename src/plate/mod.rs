@@ -18,6 +18,7 @@ pub mod model;
 pub mod mount;
 pub mod params;
 pub mod plate_core;
+pub mod root_stress;
 pub mod system;
 
 pub use hub::HubMotion;

@@ -18,6 +18,7 @@ use crate::plate::loads::{self, RootLoads};
 use crate::plate::mount::Mount;
 use crate::plate::params::{Discretization, Params};
 use crate::plate::plate_core::{PlateCore, check_deflection, for_each_internal_step};
+use crate::plate::root_stress::RootStress;
 use crate::plate::system::{Combination, System};
 use serde::{Deserialize, Serialize};
 
@@ -36,6 +37,8 @@ pub struct Outputs {
     pub root: RootLoads,
     /// Strain energy ½ qᵀ K q [J].
     pub strain_energy: f64,
+    /// The root's bending moment, membrane force, strain and stress (plate frame).
+    pub root_stress: RootStress,
 }
 
 /// The groups of outputs [`Plate::outputs_into`] computes: each one pass over the state.
@@ -48,7 +51,10 @@ impl Outputs {
     pub const ROOT_LOADS: Groups = Groups::one(2);
     /// strain_energy: ½ qᵀ K q.
     pub const STRAIN_ENERGY: Groups = Groups::one(3);
-    pub const ALL: Groups = Groups::first(4);
+    /// root_stress: the clamped rows' reactions at the root nodes; they read q̈, which jumps
+    /// with the inputs.
+    pub const ROOT_STRESS: Groups = Groups::one(4);
+    pub const ALL: Groups = Groups::first(5);
 }
 
 /// Everything needed to continue a run exactly: it round-trips through serde.
@@ -185,11 +191,21 @@ impl Plate {
     /// Undeformed and at rest at time `t0` under hub motion `hub` (initial conditions). The run
     /// that follows is the same, bit for bit, as that of a new plate.
     pub fn start_at(&mut self, t0: f64, hub: HubMotion) -> Result<()> {
+        self.start_with(t0, hub, false)
+    }
+
+    /// As [`Plate::start_at`], but in the steady deflection under the held hub motion `hub`
+    /// (k q = f, at rest relative to the hub): a settled plate without a long damped run.
+    pub fn start_steady_at(&mut self, t0: f64, hub: HubMotion) -> Result<()> {
+        self.start_with(t0, hub, true)
+    }
+
+    fn start_with(&mut self, t0: f64, hub: HubMotion, steady: bool) -> Result<()> {
         let hub_b = self.plate_frame(&hub)?;
         if !t0.is_finite() {
             return Err(Error::InvalidStep(format!("start time {t0} is not finite")));
         }
-        self.core.start_at(t0, hub_b, false)?;
+        self.core.start_at(t0, hub_b, steady)?;
         self.hub = hub;
         self.rates = HubMotion::default();
         self.warned_deflection = false;
@@ -356,6 +372,25 @@ impl Plate {
         if groups.meets(Outputs::STRAIN_ENERGY) {
             out.strain_energy = self.core.system().strain_energy(&st.d);
         }
+        if groups.meets(Outputs::ROOT_STRESS) {
+            let sys = self.core.system();
+            out.root_stress = sys.disc.root.stress(sys, st);
+        }
+    }
+
+    /// The bending moment per unit width m_x [N·m/m] at the root nodes (y from −W/2 to W/2),
+    /// as the two root corners of every root element, element j across the width from
+    /// y = −W/2 at [2 j] (y_j) and [2 j + 1] (y_j+1): the `root_edge_moment` array output of
+    /// FMI 3.0 (dimensions n_elements_width and 2), shared nodes once per element as
+    /// `deflection_u3` has them.
+    pub fn root_edge_moment_into(&self, out: &mut Vec<f64>) {
+        let (sys, st) = (self.core.system(), self.core.state());
+        let mut nodes = Vec::new();
+        sys.disc.root.moments_into(sys, st, &mut nodes);
+        out.clear();
+        for pair in nodes.windows(2) {
+            out.extend_from_slice(pair);
+        }
     }
 
     /// The deformed free-edge midpoint relative to O, hub components.
@@ -374,7 +409,9 @@ impl Plate {
     /// The root loads are quadratic in ω and affine in dω and a0 at a given state
     /// ([`loads::inertial_tangent`]); the mount's chain rule takes the direction to the plate
     /// frame ([`Mount::tangent_to_plate`]) and the loads back ([`Mount::loads_to_hub`] is
-    /// linear in the loads).
+    /// linear in the loads). The root stress is the clamp reactions' (linear in q̈ and the hub
+    /// terms) through |·| and the maximum over the root nodes
+    /// ([`crate::plate::root_stress::RootRows::stress_tangent`]).
     pub fn output_derivative(&mut self, direction: &HubMotion) -> Result<Outputs> {
         direction.validate()?;
         let direction_b = self.core.mount().tangent_to_plate(&self.hub, direction);
@@ -383,6 +420,10 @@ impl Plate {
             .acceleration_tangent_into(&direction_b, &mut accel);
         let (sys, st) = (self.core.system(), self.core.state());
         let loads = loads::inertial_tangent(sys, st, &direction_b, &accel);
+        let root_stress = sys
+            .disc
+            .root
+            .stress_tangent(sys, st, &direction_b, &accel);
         Ok(Outputs {
             tip_u3: 0.0,
             tip_u3_corner_pos: 0.0,
@@ -390,6 +431,7 @@ impl Plate {
             tip_position: [0.0; 3],
             root: self.core.mount().loads_to_hub(&loads),
             strain_energy: 0.0,
+            root_stress,
         })
     }
 

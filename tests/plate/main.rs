@@ -15,5 +15,6 @@ mod longrun;
 mod masters;
 mod mounting;
 mod reduced_order;
+mod root_stress;
 mod validity_warnings;
 mod verification;

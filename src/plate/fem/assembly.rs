@@ -6,6 +6,7 @@ use crate::linalg::Pattern;
 use crate::plate::basis::{Integrals, Material};
 use crate::plate::discrete::{ClampProjections, Discrete, RigidBody};
 use crate::plate::params::Params;
+use crate::plate::root_stress::FiniteElementRoot;
 
 /// Rigid motion k of a node at (x, y) as its five DOF values [s, r, u3, θx, θy]:
 /// translations e1, e2, e3, then rotations e_m × p about a1, a2, a3.
@@ -47,6 +48,7 @@ pub fn assemble(p: &Params) -> Discrete {
         kd: vec![vec![vec![0.0; n]; 6]; 6],
         ..Default::default()
     };
+    let mut root = FiniteElementRoot::new(&mesh, &mat);
     for &(ex, ey) in &elements {
         let element = AcmElement::new([mesh.x[ex], mesh.x[ex + 1]], [mesh.y[ey], mesh.y[ey + 1]]);
         let local = element.integrals(&mat);
@@ -54,6 +56,7 @@ pub fn assemble(p: &Params) -> Discrete {
         sys.scatter(&local, &dofs);
         if ex == 0 {
             project_clamped_rows(&mesh, ey, &local, &dofs, &mut clamp);
+            root.add_element(&mesh, ey, &element, &local, &dofs);
         }
     }
     let (nx, ny) = (mesh.nx, mesh.ny);
@@ -71,6 +74,7 @@ pub fn assemble(p: &Params) -> Discrete {
         })
         .collect();
     sys.clamp = Some(clamp);
+    sys.root = root.finish();
     sys
 }
 
