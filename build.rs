@@ -99,6 +99,8 @@ fn base_unit(unit: &str) -> [i32; 8] {
         "m/s" => [0, 1, -1, 0, 0, 0, 0, 0],
         "N.s" => [1, 1, -1, 0, 0, 0, 0, 0],
         "N.m.s" => [1, 2, -1, 0, 0, 0, 0, 0],
+        "N/m" => [1, 0, -2, 0, 0, 0, 0, 0],
+        "N.m/m" => [1, 1, -2, 0, 0, 0, 0, 0],
         other => panic!(
             "build.rs: unit \"{other}\" of the variable table has no definition; add it to base_unit()"
         ),

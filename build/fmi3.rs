@@ -207,20 +207,23 @@ fn model_structure(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
         matches!(v.causality, Causality::Input | Causality::Parameter)
     });
     let outputs = outputs(t);
-    // The array outputs follow the rows' value references. They are functions of the
-    // displacement state alone (no feedthrough), and the plate starts at rest, so they depend
-    // on no known in either list.
-    let arrays: Vec<u32> = (0..t.arrays.len())
-        .map(|i| t.array_value_reference(i))
-        .collect();
+    // The array outputs follow the rows' value references. Those the table lists as feeding
+    // through depend on the inputs (at initialization on every known), the others are
+    // functions of the displacement state alone and the plate starts at rest, so they depend on
+    // no known in either list.
     let array_unknowns = |w: &mut Writer<Vec<u8>>, element: &str| -> io::Result<()> {
-        for vr in &arrays {
+        for (i, a) in t.arrays.iter().enumerate() {
+            let deps = match t.array_dependence(a) {
+                Dependence::Feedthrough if element == "Output" => inputs.as_str(),
+                Dependence::Feedthrough => knowns_at_init.as_str(),
+                Dependence::State | Dependence::StateParametersAtInit => "",
+            };
             empty(
                 w,
                 element,
                 &vec![
-                    ("valueReference", vr.to_string()),
-                    ("dependencies", String::new()),
+                    ("valueReference", t.array_value_reference(i).to_string()),
+                    ("dependencies", deps.to_string()),
                 ],
             )?;
         }

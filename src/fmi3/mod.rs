@@ -693,27 +693,29 @@ impl Instance {
     /// before fmi3ExitInitializationMode, `<Output>`'s after.
     fn dependencies(&self, vr: u32) -> CallResult<Vec<u32>> {
         let t = self.slave.table();
-        let v = match lookup(t, vr)? {
-            Var::Row(_, v) => v,
-            // A function of the state alone (dependencies=""), zero at rest.
-            Var::Array(..) => return Ok(Vec::new()),
+        let dependence = match lookup(t, vr)? {
+            Var::Row(_, v) if v.causality != Causality::Output => {
+                return fail(format!(
+                    "{} is not an output; only unknowns have dependencies",
+                    v.name
+                ));
+            }
+            Var::Row(_, v) => {
+                let Some(dependence) = t.dependence_of(v.name) else {
+                    unreachable!("every output is classified (build.rs checks it)")
+                };
+                dependence
+            }
+            // As the description declares it: the table's, or a function of the state alone.
+            Var::Array(_, a) => t.array_dependence(a),
             Var::Time => return fail("time is the independent variable; it has no dependencies"),
         };
-        if v.causality != Causality::Output {
-            return fail(format!(
-                "{} is not an output; only unknowns have dependencies",
-                v.name
-            ));
-        }
         let rows = |pred: &dyn Fn(&Variable) -> bool| -> Vec<u32> {
             (0..t.variables.len() as u32)
                 .filter(|&i| pred(&t.variables[i as usize]))
                 .collect()
         };
         let initializing = matches!(self.phase, Phase::Instantiated | Phase::InitializationMode);
-        let Some(dependence) = t.dependence_of(v.name) else {
-            unreachable!("every output is classified (build.rs checks it)")
-        };
         Ok(match dependence {
             Dependence::Feedthrough if initializing => {
                 rows(&|w| matches!(w.causality, Causality::Input | Causality::Parameter))
@@ -773,6 +775,14 @@ impl Instance {
         for &vr in unknowns {
             match lookup(t, vr)? {
                 Var::Row(_, v) if v.causality == Causality::Output => {}
+                Var::Array(_, a) if t.array_dependence(a) == Dependence::Feedthrough => {
+                    return fail(format!(
+                        "unknown {vr} is the array {}: directional derivatives are provided for \
+                         the scalar outputs only (its largest value, of the scalar outputs, \
+                         has them)",
+                        a.name
+                    ));
+                }
                 Var::Array(_, a) => {
                     return fail(format!(
                         "unknown {vr} is the array {}, a function of the state alone \

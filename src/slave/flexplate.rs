@@ -66,6 +66,10 @@ pub enum Output {
     RootForceElastic(usize),
     RootMomentElastic(usize),
     StrainEnergy,
+    RootEdgeMomentMax,
+    RootEdgeForceMean,
+    RootStrainMax,
+    RootStressMax,
 }
 
 /// The inputs in `HubMotion::as_array` order.
@@ -101,7 +105,7 @@ pub const PARAMETERS: [(&str, Param); 24] = [
     ("spectral_radius", Param::SpectralRadius),
 ];
 
-pub const OUTPUTS: [(&str, Output); 19] = [
+pub const OUTPUTS: [(&str, Output); 23] = [
     ("tip_u3", Output::TipU3),
     ("tip_u3_corner_pos", Output::TipU3CornerPos),
     ("tip_u3_corner_neg", Output::TipU3CornerNeg),
@@ -121,6 +125,10 @@ pub const OUTPUTS: [(&str, Output); 19] = [
     ("root_moment_elastic_2", Output::RootMomentElastic(1)),
     ("root_moment_elastic_3", Output::RootMomentElastic(2)),
     ("strain_energy", Output::StrainEnergy),
+    ("root_edge_moment_max", Output::RootEdgeMomentMax),
+    ("root_edge_force_mean", Output::RootEdgeForceMean),
+    ("root_strain_max", Output::RootStrainMax),
+    ("root_stress_max", Output::RootStressMax),
 ];
 
 const ROWS: usize = VARIABLES.len();
@@ -212,6 +220,10 @@ pub fn group(which: Output) -> Groups {
         | Output::RootForceElastic(_)
         | Output::RootMomentElastic(_) => Outputs::ROOT_LOADS,
         Output::StrainEnergy => Outputs::STRAIN_ENERGY,
+        Output::RootEdgeMomentMax
+        | Output::RootEdgeForceMean
+        | Output::RootStrainMax
+        | Output::RootStressMax => Outputs::ROOT_STRESS,
     }
 }
 
@@ -228,6 +240,10 @@ pub fn output(o: &Outputs, which: Output) -> f64 {
         Output::RootForceElastic(i) => o.root.force[i] - o.root.force_rigid[i],
         Output::RootMomentElastic(i) => o.root.moment[i] - o.root.moment_rigid[i],
         Output::StrainEnergy => o.strain_energy,
+        Output::RootEdgeMomentMax => o.root_stress.edge_moment_max,
+        Output::RootEdgeForceMean => o.root_stress.edge_force_mean,
+        Output::RootStrainMax => o.root_stress.strain_max,
+        Output::RootStressMax => o.root_stress.stress_max,
     }
 }
 
@@ -358,6 +374,7 @@ impl Model for Plate {
     fn array_into(&mut self, index: usize, out: &mut Vec<f64>) {
         match flexplate::ARRAYS[index].name {
             "deflection_u3" => self.corner_deflections_into(out),
+            "root_edge_moment" => self.root_edge_moment_into(out),
             other => unreachable!("array output {other} is not wired in slave::flexplate"),
         }
     }
@@ -415,6 +432,12 @@ mod tests {
             tip_u3_corner_neg: 3.0,
             tip_position: [4.0, 5.0, 6.0],
             strain_energy: 7.0,
+            root_stress: crate::plate::root_stress::RootStress {
+                edge_moment_max: 31.0,
+                edge_force_mean: 32.0,
+                strain_max: 33.0,
+                stress_max: 34.0,
+            },
             ..Default::default()
         };
         o.root.force = [11.0, 12.0, 13.0];
@@ -446,6 +469,10 @@ mod tests {
                     "tip_u3_corner_pos" => o.tip_u3_corner_pos,
                     "tip_u3_corner_neg" => o.tip_u3_corner_neg,
                     "strain_energy" => o.strain_energy,
+                    "root_edge_moment_max" => o.root_stress.edge_moment_max,
+                    "root_edge_force_mean" => o.root_stress.edge_force_mean,
+                    "root_strain_max" => o.root_stress.strain_max,
+                    "root_stress_max" => o.root_stress.stress_max,
                     other => panic!("an output this test does not know: {other}"),
                 }
             };
@@ -477,6 +504,12 @@ mod tests {
                 moment_rigid: [f64::NAN; 3],
             },
             strain_energy: f64::NAN,
+            root_stress: crate::plate::root_stress::RootStress {
+                edge_moment_max: f64::NAN,
+                edge_force_mean: f64::NAN,
+                strain_max: f64::NAN,
+                stress_max: f64::NAN,
+            },
         };
         for (name, which) in OUTPUTS {
             let mut o = nan;
@@ -507,6 +540,9 @@ mod tests {
         let (index, a) = array_of(array_value_reference(0)).unwrap();
         assert_eq!((index, a.name), (0, "deflection_u3"));
         assert_eq!(array_dimensions::<Plate>(&p, a), [6, 2, 4]);
+        let (index, a) = array_of(array_value_reference(1)).unwrap();
+        assert_eq!((index, a.name), (1, "root_edge_moment"));
+        assert_eq!(array_dimensions::<Plate>(&p, a), [2, 2]);
         assert!(array_of(array_value_reference(ARRAYS.len())).is_none());
         assert!(array_of(0).is_none());
     }

@@ -454,28 +454,75 @@ const OUTPUTS: &[Variable] = &[
         0.0,
         "elastic strain energy (membrane + bending)",
     ),
+    real(
+        "root_edge_moment_max",
+        Output,
+        "N.m/m",
+        0.0,
+        "largest |m_x| along the clamped edge: the bending moment per unit width at the root \
+         nodes, from the clamp's reactions",
+    ),
+    real(
+        "root_edge_force_mean",
+        Output,
+        "N/m",
+        0.0,
+        "membrane force n_x averaged over the clamped edge (tension positive; n_x itself is \
+         singular at the clamped-free corners)",
+    ),
+    real(
+        "root_strain_max",
+        Output,
+        "1",
+        0.0,
+        "largest |strain_x| at the root on the surfaces z = +-h/2: |n_x mean|/A11 + (h/2) \
+         root_edge_moment_max/D11",
+    ),
+    real(
+        "root_stress_max",
+        Output,
+        "Pa",
+        0.0,
+        "largest |stress_x| at the root on the surfaces z = +-h/2: Q11 root_strain_max",
+    ),
 ];
 
 const N_ROWS: usize = INPUTS.len() + PLATE_PARAMETERS.len() + OUTPUTS.len();
 
 pub const VARIABLES: &[Variable] = &concat::<N_ROWS>(&[INPUTS, PLATE_PARAMETERS, OUTPUTS]);
 
-pub const ARRAYS: &[ArrayVariable] = &[ArrayVariable {
-    name: "deflection_u3",
-    unit: "m",
-    dimensions: &[
-        Dimension::Parameter("n_elements_length"),
-        Dimension::Parameter("n_elements_width"),
-        Dimension::Fixed(4),
-    ],
-    description: "u3 at the four corners of every element [i][j][c]: element i along the length \
-                  from the root, j across the width from y = -W/2, corners counter-clockwise \
-                  from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)",
-}];
+pub const ARRAYS: &[ArrayVariable] = &[
+    ArrayVariable {
+        name: "deflection_u3",
+        unit: "m",
+        dimensions: &[
+            Dimension::Parameter("n_elements_length"),
+            Dimension::Parameter("n_elements_width"),
+            Dimension::Fixed(4),
+        ],
+        description: "u3 at the four corners of every element [i][j][c]: element i along the \
+                      length from the root, j across the width from y = -W/2, corners \
+                      counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), \
+                      (x_i+1, y_j+1), (x_i, y_j+1)",
+    },
+    ArrayVariable {
+        name: "root_edge_moment",
+        unit: "N.m/m",
+        dimensions: &[
+            Dimension::Parameter("n_elements_width"),
+            Dimension::Fixed(2),
+        ],
+        description: "bending moment per unit width m_x at the root nodes, as the two root \
+                      corners of every root element [j][c]: element j across the width from \
+                      y = -W/2, c = 0 at y_j, c = 1 at y_j+1 (a shared node once per element)",
+    },
+];
 
 /// How the outputs depend on the inputs: the root loads come from the plate's acceleration
 /// field and feed through from every input; deflections and strain energy are functions of the
 /// displacement state alone; the tip position too, but it starts at the geometry and the mount.
+/// The root stress comes from the clamp's reactions, which read the acceleration: it feeds
+/// through (the array root_edge_moment too; an array not listed is a function of the state).
 const DEPENDENCE: &[(&str, Dependence)] = &[
     ("tip_u3", Dependence::State),
     ("tip_u3_corner_pos", Dependence::State),
@@ -496,6 +543,11 @@ const DEPENDENCE: &[(&str, Dependence)] = &[
     ("root_moment_elastic_2", Dependence::Feedthrough),
     ("root_moment_elastic_3", Dependence::Feedthrough),
     ("strain_energy", Dependence::State),
+    ("root_edge_moment_max", Dependence::Feedthrough),
+    ("root_edge_force_mean", Dependence::Feedthrough),
+    ("root_strain_max", Dependence::Feedthrough),
+    ("root_stress_max", Dependence::Feedthrough),
+    ("root_edge_moment", Dependence::Feedthrough),
 ];
 
 pub const MODEL: ModelTable = ModelTable {

@@ -131,6 +131,12 @@ impl ModelTable {
             .find(|(n, _)| *n == name)
             .map(|(_, d)| *d)
     }
+
+    /// The dependence of an array output: as its table lists it, or a function of the state
+    /// alone when it is not listed.
+    pub fn array_dependence(&self, array: &ArrayVariable) -> Dependence {
+        self.dependence_of(array.name).unwrap_or(Dependence::State)
+    }
 }
 
 /// Row index of `name` in `variables`.

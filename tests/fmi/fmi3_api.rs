@@ -523,3 +523,66 @@ fn deflection_u3_follows_the_mesh_configured() {
         f.last_message()
     );
 }
+
+/// root_edge_moment (m_x at the root nodes, the two root corners of every root element)
+/// through the C API: sized [n_elements_width][2] by the mesh configured, a shared node the
+/// same value in both elements, its largest |value| the scalar root_edge_moment_max; it feeds
+/// through (dependencies: the inputs) and has no directional derivative of its own.
+#[test]
+fn root_edge_moment_follows_the_mesh_and_feeds_through() {
+    let f = Fmu3::new();
+    let (nx, ny) = (6u64, 4u64);
+    let mesh = [vr("n_elements_length"), vr("n_elements_width")];
+    assert_eq!(
+        unsafe { fmi3SetUInt64(f.c, mesh.as_ptr(), 2, [nx, ny].as_ptr(), 2) },
+        OK
+    );
+    assert_eq!(f.init(&[]), OK);
+    assert_eq!(f.set_float64("omega_2", 2.0), OK);
+    assert_eq!(f.set_float64("accel_3", 1.5), OK);
+    for k in 0..20 {
+        assert!(f.step(k as f64 * 0.01, 0.01).0 <= WARNING);
+    }
+    let array = flexplate::variables::flexplate::array_value_reference(1);
+    let n = 2 * ny as usize;
+    let vrs = [array, vr("root_edge_moment_max")];
+    let mut values = vec![f64::NAN; n + 1];
+    assert_eq!(
+        unsafe { fmi3GetFloat64(f.c, vrs.as_ptr(), 2, values.as_mut_ptr(), n + 1) },
+        OK,
+        "{:?}",
+        f.messages()
+    );
+    let (m, largest) = (&values[..n], values[n]);
+    for j in 1..ny as usize {
+        assert_eq!(m[2 * j - 1], m[2 * j], "node {j} is shared");
+    }
+    let max = m.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!(max > 0.0);
+    assert_eq!(max, largest);
+    // A new input moves it at once (the reactions read the consistent acceleration).
+    assert_eq!(f.set_float64("accel_3", -1.5), OK);
+    let mut after = vec![f64::NAN; n];
+    assert_eq!(
+        unsafe { fmi3GetFloat64(f.c, &array, 1, after.as_mut_ptr(), n) },
+        OK
+    );
+    assert!(after.iter().zip(m).all(|(a, b)| a != b));
+    let mut count = 0usize;
+    assert_eq!(
+        unsafe { fmi3GetNumberOfVariableDependencies(f.c, array, &mut count) },
+        OK
+    );
+    assert_eq!(count, 9, "every input");
+    let (known, mut d) = (vr("accel_3"), vec![0.0; n]);
+    let status = unsafe {
+        fmi3GetDirectionalDerivative(f.c, &array, 1, &known, 1, &1.0, 1, d.as_mut_ptr(), 1)
+    };
+    assert_eq!(status, ERROR);
+    assert!(
+        f.last_message().contains("root_edge_moment")
+            && f.last_message().contains("scalar outputs only"),
+        "{}",
+        f.last_message()
+    );
+}

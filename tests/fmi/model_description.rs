@@ -438,8 +438,8 @@ fn fmi3_declares_the_array_outputs_with_their_dimensions() {
         .iter()
         .map(|u| u.attr("name").unwrap())
         .collect();
-    assert_eq!(ARRAYS.len(), 1);
-    assert_eq!(ARRAYS[0].name, "deflection_u3");
+    let names: Vec<&str> = ARRAYS.iter().map(|a| a.name).collect();
+    assert_eq!(names, ["deflection_u3", "root_edge_moment"]);
     assert_eq!(array_value_reference(0) as usize, VARIABLES.len());
     for (i, a) in ARRAYS.iter().enumerate() {
         let var = variable3(&md, array_value_reference(i));
@@ -492,6 +492,15 @@ fn fmi3_declares_the_array_outputs_with_their_dimensions() {
             (None, Some("4"))
         ]
     );
+    // root_edge_moment: [n_elements_width][2] (the two root corners of each root element).
+    let moment = variable3(&md, array_value_reference(1));
+    assert_eq!(moment.attr("unit"), Some("N.m/m"));
+    let dims: Vec<(Option<&str>, Option<&str>)> = moment
+        .all("Dimension")
+        .iter()
+        .map(|d| (d.attr("valueReference"), d.attr("start")))
+        .collect();
+    assert_eq!(dims, [(Some(width.as_str()), None), (None, Some("2"))]);
 }
 
 #[test]
@@ -547,8 +556,8 @@ fn fmi3_model_structure_lists_the_array_and_only_knowns() {
             "{name} is known at initialization"
         );
     }
-    let u3 = array_value_reference(0);
-    assert!(outputs.contains(&u3));
+    let (u3, moment) = (array_value_reference(0), array_value_reference(1));
+    assert!(outputs.contains(&u3) && outputs.contains(&moment));
 
     let ms = md.child("ModelStructure");
     for (element, knowns) in [
@@ -574,6 +583,14 @@ fn fmi3_model_structure_lists_the_array_and_only_knowns() {
                     deps.is_empty(),
                     "deflection_u3 is a function of the state alone"
                 );
+            } else if vr == moment {
+                // The clamp's reactions read the acceleration: it feeds through.
+                let expected = if element == "Output" {
+                    inputs.clone()
+                } else {
+                    knowns_at_init.iter().copied().filter(|&k| k < u3).collect()
+                };
+                assert_eq!(deps.iter().copied().collect::<BTreeSet<_>>(), expected);
             } else if element == "Output" {
                 assert!(deps.is_empty() || deps.iter().copied().collect::<BTreeSet<_>>() == inputs);
             }

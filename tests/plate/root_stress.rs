@@ -7,7 +7,7 @@
 use crate::common;
 
 use common::*;
-use flexplate::{Discretization, HubMotion, Params, Plate};
+use flexplate::{Discretization, Error, HubMotion, Params, Plate};
 
 /// A held transverse hub acceleration a0_3 [m/s²].
 const A3: f64 = 2.0;
@@ -158,4 +158,167 @@ fn plate_root_moment_across_the_width_converges_to_its_centreline_maximum() {
     // The corner node's value (the average over the half element next to the corner) falls
     // with the element: 0.80, 0.61, 0.39 (m_x → 0 at the corner).
     assert!(corner[0] > corner[1] && corner[1] > corner[2] && corner[2] < 0.5);
+}
+
+/// ∫ m_x dy by the trapezoidal rule on the root nodes (the nodes' trace widths are theirs).
+fn edge_integral(p: &Params, nodes: &[f64]) -> f64 {
+    let dy = p.width / (nodes.len() - 1) as f64;
+    nodes.windows(2).map(|w| 0.5 * (w[0] + w[1]) * dy).sum()
+}
+
+#[test]
+fn the_edge_carries_the_root_loads_in_motion() {
+    // The clamped edge transmits all of the plate's load on the hub: ∫ m_x dy is its moment
+    // about the root line, M_2 + R F_3 (M about O, the edge at x = R), and W n̄_x its force
+    // along b1, F_1 — rigid part included: the elastic part alone is zero under a held a0_3,
+    // whose whole moment the deformation carries. Checked over a spin-up about a2 with a
+    // transverse acceleration and hub radius.
+    let p = Params {
+        hub_radius: 0.3,
+        ..paper(8, 4, 0.005)
+    };
+    let mut plate = Plate::try_new(&p).unwrap();
+    let hub = |t: f64| {
+        let mut h = spin_up(t, 5.0, 8.0);
+        h.accel[2] = 3.0 * (1.5 * t).sin();
+        h
+    };
+    plate.start_at(0.0, hub(0.0)).unwrap();
+    let (mut worst_m, mut worst_f, mut scale_m, mut scale_f) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for k in 0..600 {
+        plate.set_hub(hub(k as f64 * 0.01)).unwrap();
+        plate.do_step(0.01).unwrap();
+        let o = plate.outputs();
+        let about_root = o.root.moment[1] + p.hub_radius * o.root.force[2];
+        let integral = edge_integral(&p, &root_nodes(&plate));
+        worst_m = worst_m.max((integral - about_root).abs());
+        scale_m = scale_m.max(about_root.abs());
+        let force = p.width * o.root_stress.edge_force_mean;
+        worst_f = worst_f.max((force - o.root.force[0]).abs());
+        scale_f = scale_f.max(o.root.force[0].abs());
+    }
+    println!(
+        "∫ m_x dy vs M_2 + R F_3: {:.2e} of {scale_m:.3} N·m; W n̄_x vs F_1: {:.2e} of \
+         {scale_f:.3} N",
+        worst_m / scale_m,
+        worst_f / scale_f
+    );
+    assert!(worst_m < 1e-3 * scale_m && worst_f < 1e-5 * scale_f);
+}
+
+#[test]
+fn mean_membrane_force_of_a_spinning_plate() {
+    // A steady spin Ω about a3 (in the plate's plane): the centrifugal load ρ Ω² x is carried
+    // by n_x alone at the root, n̄_x = ρ Ω² ((R+L)² − R²)/2 (the rigid plate's; the stretch
+    // adds its ratio to the membrane frequencies squared).
+    let omega = 10.0;
+    for p in [
+        Params {
+            hub_radius: 0.3,
+            ..Default::default()
+        },
+        Params {
+            hub_radius: 0.3,
+            discretization: Discretization::FeModes,
+            ..Default::default()
+        },
+        Params {
+            hub_radius: 0.3,
+            ..Params::assumed_modes(4, 3)
+        },
+    ] {
+        let (_, o) = settled(&p, HubMotion::spin(2, omega));
+        let (r, xt) = (p.hub_radius, p.tip_x());
+        let expected = p.areal_density * omega * omega * (xt * xt - r * r) / 2.0;
+        let s = o.root_stress;
+        println!(
+            "{:?}: n̄_x {:.6} vs {expected:.6} N/m ({:.1e}), F_1 / W {:.6}",
+            p.discretization,
+            s.edge_force_mean,
+            rel(s.edge_force_mean, expected),
+            o.root.force[0] / p.width
+        );
+        // Measured: 1.6e-6 (finite elements, fe_modes: the stretch); the assumed modes' s,x at
+        // the root, a series of four axial functions, 1.1e-2.
+        let tol = match p.discretization {
+            Discretization::AssumedModes => 0.02,
+            _ => 1e-5,
+        };
+        assert!(rel(s.edge_force_mean, expected) < tol);
+        let strain = s.edge_force_mean / (p.youngs_modulus * p.thickness)
+            * (1.0 - p.poisson_ratio.powi(2))
+            + 0.5 * p.thickness * s.edge_moment_max / p.bending_stiffness();
+        assert!(rel(s.strain_max, strain) < 1e-12);
+    }
+}
+
+/// The paper's spin-up to Ω about a2 (T = 5 s), held inputs over 0.01 s steps as the main job
+/// runs it: (t, root_stress_max) after each step, and the error that ended it early.
+fn spin_up_stress(dynamic_stiffening: bool, omega: f64) -> (Vec<(f64, f64)>, Option<Error>) {
+    let p = Params {
+        dynamic_stiffening,
+        ..Default::default()
+    };
+    let mut plate = Plate::try_new(&p).unwrap();
+    plate.start_at(0.0, spin_up(0.0, 5.0, omega)).unwrap();
+    let mut out = Vec::new();
+    for k in 0..1000 {
+        let t = k as f64 * 0.01;
+        if let Err(e) = plate
+            .set_hub(spin_up(t, 5.0, omega))
+            .and_then(|_| plate.do_step(0.01))
+        {
+            return (out, Some(e));
+        }
+        out.push((t + 0.01, plate.outputs().root_stress.stress_max));
+    }
+    (out, None)
+}
+
+#[test]
+fn spin_up_root_stress_present_bounded_traditional_diverging() {
+    // The paper's case: the present model's root stress follows the spin-up's angular
+    // acceleration and settles; the traditional one's grows without bound once ω2 passes the
+    // first natural frequency (12.57 rad/s) at Ω = 20 and the run is refused as diverged.
+    let peak = |run: &[(f64, f64)]| {
+        run.iter()
+            .fold((0.0, 0.0), |m, &(t, s)| if s > m.1 { (t, s) } else { m })
+    };
+    let p = Params::default();
+    for omega in [10.0, 20.0] {
+        let (present, failed) = spin_up_stress(true, omega);
+        assert!(failed.is_none(), "{failed:?}");
+        let (traditional, diverged) = spin_up_stress(false, omega);
+        let (tp, sp) = peak(&present);
+        let (tt, st) = peak(&traditional);
+        let last = present.last().unwrap().1;
+        println!(
+            "Ω = {omega}: present peak {sp:.4e} Pa at {tp:.2} s, at 10 s {last:.4e} Pa; \
+             traditional peak {st:.4e} Pa at {tt:.2} s, {} at {:.2} s",
+            if diverged.is_some() { "diverged" } else { "ran to the end" },
+            traditional.last().unwrap().0
+        );
+        // Quasi-statically, the peak (at t = T/2, dω2 = 2Ω/T) is the rigid plate's moment
+        // about the root line ρ W dω2 L³/3 spread over the width with the clamped plate's
+        // centreline factor (1.11 under a uniform load), σ = 6 m/h²: within 5 % (measured
+        // +1.8 % at Ω = 20, the centrifugal membrane stress and the load's linear variation
+        // along x making the rest).
+        let dw = 2.0 * omega / 5.0;
+        let quasi_static = 6.0 * 1.11 * p.areal_density * dw * p.length.powi(3)
+            / (3.0 * p.thickness.powi(2));
+        assert!(rel(sp, quasi_static) < 0.05, "{sp} vs {quasi_static}");
+        assert!((tp - 2.5).abs() < 0.1, "{tp}");
+        // After the spin-up only the vibration left and the centrifugal tension.
+        assert!(last < 0.1 * sp);
+        if omega == 10.0 {
+            assert!(diverged.is_none() && st < 2.0 * sp, "{st}");
+        } else {
+            assert!(matches!(diverged, Some(Error::Diverged { .. })), "{diverged:?}");
+            // Growing: the last 0.3 s before the refusal rise every step, past 10× the
+            // present model's peak.
+            let tail = &traditional[traditional.len() - 30..];
+            assert!(tail.windows(2).all(|w| w[1].1 > w[0].1));
+            assert!(tail.last().unwrap().1 > 10.0 * sp);
+        }
+    }
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{429623e8-cd90-77ff-d76f-7752ce76b709}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{9bc111b0-34da-dd8b-7e19-89ed68405567}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -40,6 +40,12 @@
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/m">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -217,6 +223,18 @@
     <ScalarVariable name="strain_energy" valueReference="51" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="root_edge_moment_max" valueReference="52" description="largest |m_x| along the clamped edge: the bending moment per unit width at the root nodes, from the clamp&apos;s reactions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_edge_force_mean" valueReference="53" description="membrane force n_x averaged over the clamped edge (tension positive; n_x itself is singular at the clamped-free corners)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_strain_max" valueReference="54" description="largest |strain_x| at the root on the surfaces z = +-h/2: |n_x mean|/A11 + (h/2) root_edge_moment_max/D11" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_stress_max" valueReference="55" description="largest |stress_x| at the root on the surfaces z = +-h/2: Q11 root_strain_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -239,6 +257,10 @@
       <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="34" dependencies=""/>
@@ -260,6 +282,10 @@
       <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
       <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
       <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

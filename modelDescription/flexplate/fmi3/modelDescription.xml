@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{45b4b007-fd7f-0d3e-ce01-17d9e457791e}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexPlate" instantiationToken="{5728c50d-7c05-7cdf-87eb-ca976d01d187}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -40,6 +40,12 @@
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/m">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -112,10 +118,18 @@
     <Float64 name="root_moment_elastic_2" valueReference="49" description="elastic part of root_moment_2" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="root_moment_elastic_3" valueReference="50" description="elastic part of root_moment_3" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
     <Float64 name="strain_energy" valueReference="51" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="deflection_u3" valueReference="52" description="u3 at the four corners of every element [i][j][c]: element i along the length from the root, j across the width from y = -W/2, corners counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)" causality="output" variability="continuous" initial="calculated" unit="m">
+    <Float64 name="root_edge_moment_max" valueReference="52" description="largest |m_x| along the clamped edge: the bending moment per unit width at the root nodes, from the clamp&apos;s reactions" causality="output" variability="continuous" initial="calculated" unit="N.m/m"/>
+    <Float64 name="root_edge_force_mean" valueReference="53" description="membrane force n_x averaged over the clamped edge (tension positive; n_x itself is singular at the clamped-free corners)" causality="output" variability="continuous" initial="calculated" unit="N/m"/>
+    <Float64 name="root_strain_max" valueReference="54" description="largest |strain_x| at the root on the surfaces z = +-h/2: |n_x mean|/A11 + (h/2) root_edge_moment_max/D11" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="root_stress_max" valueReference="55" description="largest |stress_x| at the root on the surfaces z = +-h/2: Q11 root_strain_max" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="deflection_u3" valueReference="56" description="u3 at the four corners of every element [i][j][c]: element i along the length from the root, j across the width from y = -W/2, corners counter-clockwise from (x_i, y_j): (x_i, y_j), (x_i+1, y_j), (x_i+1, y_j+1), (x_i, y_j+1)" causality="output" variability="continuous" initial="calculated" unit="m">
       <Dimension valueReference="22"/>
       <Dimension valueReference="23"/>
       <Dimension start="4"/>
+    </Float64>
+    <Float64 name="root_edge_moment" valueReference="57" description="bending moment per unit width m_x at the root nodes, as the two root corners of every root element [j][c]: element j across the width from y = -W/2, c = 0 at y_j, c = 1 at y_j+1 (a shared node once per element)" causality="output" variability="continuous" initial="calculated" unit="N.m/m">
+      <Dimension valueReference="23"/>
+      <Dimension start="2"/>
     </Float64>
   </ModelVariables>
   <ModelStructure>
@@ -138,7 +152,12 @@
     <Output valueReference="49" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="50" dependencies="0 1 2 3 4 5 6 7 8"/>
     <Output valueReference="51" dependencies=""/>
-    <Output valueReference="52" dependencies=""/>
+    <Output valueReference="52" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="53" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="54" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="55" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="57" dependencies="0 1 2 3 4 5 6 7 8"/>
     <InitialUnknown valueReference="33" dependencies=""/>
     <InitialUnknown valueReference="34" dependencies=""/>
     <InitialUnknown valueReference="35" dependencies=""/>
@@ -158,6 +177,11 @@
     <InitialUnknown valueReference="49" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
     <InitialUnknown valueReference="50" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
     <InitialUnknown valueReference="51" dependencies=""/>
-    <InitialUnknown valueReference="52" dependencies=""/>
+    <InitialUnknown valueReference="52" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+    <InitialUnknown valueReference="53" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+    <InitialUnknown valueReference="54" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+    <InitialUnknown valueReference="55" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
+    <InitialUnknown valueReference="56" dependencies=""/>
+    <InitialUnknown valueReference="57" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32"/>
   </ModelStructure>
 </fmiModelDescription>
