@@ -55,6 +55,14 @@ pub enum Output {
     KineticEnergy,
     StrainEnergy,
     TotalEnergy,
+    /// Plate k's (0-based).
+    TipU3CornerPos(usize),
+    TipU3CornerNeg(usize),
+    /// Plate k's, component i.
+    PlateForce(usize, usize),
+    PlateMoment(usize, usize),
+    RootStressMax(usize),
+    RootStrainMax(usize),
 }
 
 /// The inputs: torque, then force ([`ExternalLoads::from_array`] order).
@@ -94,7 +102,7 @@ const fn parameters() -> [(&'static str, Param); N_PARAMETERS] {
 
 const PARAMETERS: [(&str, Param); N_PARAMETERS] = parameters();
 
-const OUTPUTS: [(&str, Output); 38] = [
+const OUTPUTS: [(&str, Output); 78] = [
     ("omega_1", Output::Omega(0)),
     ("omega_2", Output::Omega(1)),
     ("omega_3", Output::Omega(2)),
@@ -133,6 +141,46 @@ const OUTPUTS: [(&str, Output); 38] = [
     ("kinetic_energy", Output::KineticEnergy),
     ("strain_energy", Output::StrainEnergy),
     ("total_energy", Output::TotalEnergy),
+    ("tip_u3_corner_pos_1", Output::TipU3CornerPos(0)),
+    ("tip_u3_corner_pos_2", Output::TipU3CornerPos(1)),
+    ("tip_u3_corner_pos_3", Output::TipU3CornerPos(2)),
+    ("tip_u3_corner_pos_4", Output::TipU3CornerPos(3)),
+    ("tip_u3_corner_neg_1", Output::TipU3CornerNeg(0)),
+    ("tip_u3_corner_neg_2", Output::TipU3CornerNeg(1)),
+    ("tip_u3_corner_neg_3", Output::TipU3CornerNeg(2)),
+    ("tip_u3_corner_neg_4", Output::TipU3CornerNeg(3)),
+    ("plate_force_1_1", Output::PlateForce(0, 0)),
+    ("plate_force_1_2", Output::PlateForce(0, 1)),
+    ("plate_force_1_3", Output::PlateForce(0, 2)),
+    ("plate_force_2_1", Output::PlateForce(1, 0)),
+    ("plate_force_2_2", Output::PlateForce(1, 1)),
+    ("plate_force_2_3", Output::PlateForce(1, 2)),
+    ("plate_force_3_1", Output::PlateForce(2, 0)),
+    ("plate_force_3_2", Output::PlateForce(2, 1)),
+    ("plate_force_3_3", Output::PlateForce(2, 2)),
+    ("plate_force_4_1", Output::PlateForce(3, 0)),
+    ("plate_force_4_2", Output::PlateForce(3, 1)),
+    ("plate_force_4_3", Output::PlateForce(3, 2)),
+    ("plate_moment_1_1", Output::PlateMoment(0, 0)),
+    ("plate_moment_1_2", Output::PlateMoment(0, 1)),
+    ("plate_moment_1_3", Output::PlateMoment(0, 2)),
+    ("plate_moment_2_1", Output::PlateMoment(1, 0)),
+    ("plate_moment_2_2", Output::PlateMoment(1, 1)),
+    ("plate_moment_2_3", Output::PlateMoment(1, 2)),
+    ("plate_moment_3_1", Output::PlateMoment(2, 0)),
+    ("plate_moment_3_2", Output::PlateMoment(2, 1)),
+    ("plate_moment_3_3", Output::PlateMoment(2, 2)),
+    ("plate_moment_4_1", Output::PlateMoment(3, 0)),
+    ("plate_moment_4_2", Output::PlateMoment(3, 1)),
+    ("plate_moment_4_3", Output::PlateMoment(3, 2)),
+    ("root_stress_max_1", Output::RootStressMax(0)),
+    ("root_stress_max_2", Output::RootStressMax(1)),
+    ("root_stress_max_3", Output::RootStressMax(2)),
+    ("root_stress_max_4", Output::RootStressMax(3)),
+    ("root_strain_max_1", Output::RootStrainMax(0)),
+    ("root_strain_max_2", Output::RootStrainMax(1)),
+    ("root_strain_max_3", Output::RootStrainMax(2)),
+    ("root_strain_max_4", Output::RootStrainMax(3)),
 ];
 
 const ROWS: usize = VARIABLES.len();
@@ -210,6 +258,12 @@ impl Model for Spacecraft {
             Output::KineticEnergy => o.kinetic_energy,
             Output::StrainEnergy => o.strain_energy,
             Output::TotalEnergy => o.total_energy,
+            Output::TipU3CornerPos(k) => o.tip_u3_corner_pos[k],
+            Output::TipU3CornerNeg(k) => o.tip_u3_corner_neg[k],
+            Output::PlateForce(k, i) => o.plate_force[k][i],
+            Output::PlateMoment(k, i) => o.plate_moment[k][i],
+            Output::RootStressMax(k) => o.root_stress_max[k],
+            Output::RootStrainMax(k) => o.root_strain_max[k],
         }
     }
 
@@ -223,8 +277,12 @@ impl Model for Spacecraft {
             | Output::Attitude(_)
             | Output::Position(_)
             | Output::Velocity(_) => O::MOTION,
-            Output::TipU3(_) => O::TIPS,
-            Output::PlatesForce(_) | Output::PlatesMoment(_) => O::PLATE_LOADS,
+            Output::TipU3(_) | Output::TipU3CornerPos(_) | Output::TipU3CornerNeg(_) => O::TIPS,
+            Output::PlatesForce(_)
+            | Output::PlatesMoment(_)
+            | Output::PlateForce(..)
+            | Output::PlateMoment(..) => O::PLATE_LOADS,
+            Output::RootStressMax(_) | Output::RootStrainMax(_) => O::ROOT_STRESS,
             Output::AngularMomentum(_)
             | Output::LinearMomentum(_)
             | Output::KineticEnergy
@@ -371,6 +429,12 @@ mod tests {
             kinetic_energy: f64::NAN,
             strain_energy: f64::NAN,
             total_energy: f64::NAN,
+            tip_u3_corner_pos: [f64::NAN; 4],
+            tip_u3_corner_neg: [f64::NAN; 4],
+            plate_force: [[f64::NAN; 3]; 4],
+            plate_moment: [[f64::NAN; 3]; 4],
+            root_stress_max: [f64::NAN; 4],
+            root_strain_max: [f64::NAN; 4],
         };
         for (name, which) in OUTPUTS {
             let mut o = nan;
@@ -404,8 +468,18 @@ mod tests {
             kinetic_energy: 111.0,
             strain_energy: 112.0,
             total_energy: 113.0,
+            tip_u3_corner_pos: [121.0, 122.0, 123.0, 124.0],
+            tip_u3_corner_neg: [131.0, 132.0, 133.0, 134.0],
+            plate_force: [v3(140.0), v3(150.0), v3(160.0), v3(170.0)],
+            plate_moment: [v3(180.0), v3(190.0), v3(200.0), v3(210.0)],
+            root_stress_max: [221.0, 222.0, 223.0, 224.0],
+            root_strain_max: [231.0, 232.0, 233.0, 234.0],
         };
-        let fields: [(&str, &[f64]); 11] = [
+        let per_plate: [(&str, &[[f64; 3]; 4]); 2] = [
+            ("plate_force_", &o.plate_force),
+            ("plate_moment_", &o.plate_moment),
+        ];
+        let fields: [(&str, &[f64]); 15] = [
             ("omega_", &o.omega),
             ("domega_", &o.domega),
             ("accel_", &o.accel),
@@ -417,6 +491,10 @@ mod tests {
             ("angular_momentum_", &o.angular_momentum),
             ("linear_momentum_", &o.linear_momentum),
             ("attitude_q", &o.quaternion),
+            ("tip_u3_corner_pos_", &o.tip_u3_corner_pos),
+            ("tip_u3_corner_neg_", &o.tip_u3_corner_neg),
+            ("root_stress_max_", &o.root_stress_max),
+            ("root_strain_max_", &o.root_strain_max),
         ];
         let mut checked = 0;
         for (vr, v) in VARIABLES.iter().enumerate() {
@@ -425,10 +503,17 @@ mod tests {
                 continue;
             };
             let n = v.name;
-            let field = fields.iter().find_map(|(prefix, values)| {
+            let plate = per_plate.iter().find_map(|(prefix, values)| {
+                let (k, i) = n.strip_prefix(prefix)?.split_once('_')?;
+                let (k, i): (usize, usize) = (k.parse().ok()?, i.parse().ok()?);
+                Some(values[k - 1][i - 1])
+            });
+            let field = plate.or_else(|| {
+                fields.iter().find_map(|(prefix, values)| {
                 let i: usize = n.strip_prefix(prefix)?.parse().ok()?;
                 // attitude_q0..q3 count from 0, the vectors from 1.
-                Some(values[if *prefix == "attitude_q" { i } else { i - 1 }])
+                    Some(values[if *prefix == "attitude_q" { i } else { i - 1 }])
+                })
             });
             let expected = field.unwrap_or_else(|| match n {
                 "kinetic_energy" => o.kinetic_energy,

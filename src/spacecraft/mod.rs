@@ -171,6 +171,17 @@ pub struct SpacecraftOutputs {
     pub kinetic_energy: f64,
     pub strain_energy: f64,
     pub total_energy: f64,
+    /// Per plate k (0 beyond n_plates): u3 at its free corners y = +W/2 and −W/2.
+    pub tip_u3_corner_pos: [f64; 4],
+    pub tip_u3_corner_neg: [f64; 4],
+    /// Per plate: its force and moment about O on the hub, a components (their sums are
+    /// plates_force and plates_moment).
+    pub plate_force: [[f64; 3]; 4],
+    pub plate_moment: [[f64; 3]; 4],
+    /// Per plate: the largest root stress [Pa] and strain (FlexPlate's root_stress_max and
+    /// root_strain_max).
+    pub root_stress_max: [f64; 4],
+    pub root_strain_max: [f64; 4],
 }
 
 /// Everything needed to continue a run exactly; it round-trips through serde.

@@ -15,13 +15,17 @@ use crate::linalg::dot;
 impl SpacecraftOutputs {
     /// omega, domega, accel, quaternion, position, velocity: the hub's state.
     pub const MOTION: Groups = Groups::one(0);
-    /// tip_u3: one product with q a plate.
+    /// tip_u3, tip_u3_corner_pos, tip_u3_corner_neg: three products with q a plate.
     pub const TIPS: Groups = Groups::one(1);
-    /// plates_force, plates_moment: the plates' kinetics; they jump with the inputs.
+    /// plates_force, plates_moment and each plate's: the plates' kinetics; they jump with the
+    /// inputs.
     pub const PLATE_LOADS: Groups = Groups::one(2);
     /// angular_momentum, linear_momentum, kinetic_energy, strain_energy, total_energy.
     pub const MOMENTA: Groups = Groups::one(3);
-    pub const ALL: Groups = Groups::first(4);
+    /// root_stress_max, root_strain_max of each plate: its clamp's reactions, which read q̈
+    /// (it jumps with the inputs).
+    pub const ROOT_STRESS: Groups = Groups::one(4);
+    pub const ALL: Groups = Groups::first(5);
 }
 
 /// Each plate's frame motion and kinetics at the current state (the first `n_plates`).
@@ -55,6 +59,9 @@ impl Spacecraft {
                 self.momenta_into(kinetics, out);
             }
         }
+        if groups.meets(SpacecraftOutputs::ROOT_STRESS) {
+            self.root_stress_into(out);
+        }
     }
 
     fn motion_into(&self, out: &mut SpacecraftOutputs) {
@@ -71,8 +78,22 @@ impl Spacecraft {
     /// The plates beyond `n_plates` read 0.
     fn tips_into(&self, out: &mut SpacecraftOutputs) {
         out.tip_u3 = [0.0; MAX_PLATES as usize];
-        for (tip, wing) in out.tip_u3.iter_mut().zip(&self.wings) {
-            *tip = wing.core.tip_u3();
+        out.tip_u3_corner_pos = [0.0; MAX_PLATES as usize];
+        out.tip_u3_corner_neg = [0.0; MAX_PLATES as usize];
+        for (k, wing) in self.wings.iter().enumerate() {
+            [out.tip_u3[k], out.tip_u3_corner_pos[k], out.tip_u3_corner_neg[k]] =
+                wing.core.tip_deflections(wing.core.state());
+        }
+    }
+
+    /// Each plate's root stress and strain, as FlexPlate reports them; 0 beyond `n_plates`.
+    fn root_stress_into(&self, out: &mut SpacecraftOutputs) {
+        out.root_stress_max = [0.0; MAX_PLATES as usize];
+        out.root_strain_max = [0.0; MAX_PLATES as usize];
+        for (k, wing) in self.wings.iter().enumerate() {
+            let (sys, st) = (wing.core.system(), wing.core.state());
+            let s = sys.disc.root.stress(sys, st);
+            (out.root_stress_max[k], out.root_strain_max[k]) = (s.stress_max, s.strain_max);
         }
     }
 
@@ -93,13 +114,16 @@ impl Spacecraft {
 
     fn plate_loads_into(&self, kinetics: &[(FrameMotion, Kinetics)], out: &mut SpacecraftOutputs) {
         let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
-        for (wing, (frame, kin)) in self.wings.iter().zip(kinetics) {
+        out.plate_force = [[0.0; 3]; MAX_PLATES as usize];
+        out.plate_moment = [[0.0; 3]; MAX_PLATES as usize];
+        for (k, (wing, (frame, kin))) in self.wings.iter().zip(kinetics).enumerate() {
             let (f, m) = kin.loads(frame);
             let (fa, ma) = wing.core.mount().wrench_to_hub(&f, &m);
             for i in 0..3 {
                 force[i] += fa[i];
                 moment[i] += ma[i];
             }
+            (out.plate_force[k], out.plate_moment[k]) = (fa, ma);
         }
         out.plates_force = force;
         out.plates_moment = moment;

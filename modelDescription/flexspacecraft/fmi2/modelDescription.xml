@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexSpacecraft" guid="{3fbe258b-414e-26bf-34ce-cf02441fd33c}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexSpacecraft" guid="{cb173e27-f742-49c4-990c-cb6aa319a5c3}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.m">
@@ -313,6 +313,126 @@
     <ScalarVariable name="total_energy" valueReference="78" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="tip_u3_corner_pos_1" valueReference="79" description="u3 of plate 1 at its free corner y = +W/2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_u3_corner_pos_2" valueReference="80" description="u3 of plate 2 at its free corner y = +W/2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_u3_corner_pos_3" valueReference="81" description="u3 of plate 3 at its free corner y = +W/2 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_u3_corner_pos_4" valueReference="82" description="u3 of plate 4 at its free corner y = +W/2 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_u3_corner_neg_1" valueReference="83" description="u3 of plate 1 at its free corner y = -W/2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_u3_corner_neg_2" valueReference="84" description="u3 of plate 2 at its free corner y = -W/2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_u3_corner_neg_3" valueReference="85" description="u3 of plate 3 at its free corner y = -W/2 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tip_u3_corner_neg_4" valueReference="86" description="u3 of plate 4 at its free corner y = -W/2 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_1_1" valueReference="87" description="force of plate 1 on the hub, a1 component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_1_2" valueReference="88" description="force of plate 1 on the hub, a2 component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_1_3" valueReference="89" description="force of plate 1 on the hub, a3 component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_2_1" valueReference="90" description="force of plate 2 on the hub, a1 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_2_2" valueReference="91" description="force of plate 2 on the hub, a2 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_2_3" valueReference="92" description="force of plate 2 on the hub, a3 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_3_1" valueReference="93" description="force of plate 3 on the hub, a1 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_3_2" valueReference="94" description="force of plate 3 on the hub, a2 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_3_3" valueReference="95" description="force of plate 3 on the hub, a3 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_4_1" valueReference="96" description="force of plate 4 on the hub, a1 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_4_2" valueReference="97" description="force of plate 4 on the hub, a2 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_force_4_3" valueReference="98" description="force of plate 4 on the hub, a3 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_1_1" valueReference="99" description="moment of plate 1 on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_1_2" valueReference="100" description="moment of plate 1 on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_1_3" valueReference="101" description="moment of plate 1 on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_2_1" valueReference="102" description="moment of plate 2 on the hub about O, a1 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_2_2" valueReference="103" description="moment of plate 2 on the hub about O, a2 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_2_3" valueReference="104" description="moment of plate 2 on the hub about O, a3 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_3_1" valueReference="105" description="moment of plate 3 on the hub about O, a1 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_3_2" valueReference="106" description="moment of plate 3 on the hub about O, a2 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_3_3" valueReference="107" description="moment of plate 3 on the hub about O, a3 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_4_1" valueReference="108" description="moment of plate 4 on the hub about O, a1 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_4_2" valueReference="109" description="moment of plate 4 on the hub about O, a2 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate_moment_4_3" valueReference="110" description="moment of plate 4 on the hub about O, a3 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_stress_max_1" valueReference="111" description="root_stress_max of plate 1: the largest |stress_x| at its root" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_stress_max_2" valueReference="112" description="root_stress_max of plate 2: the largest |stress_x| at its root (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_stress_max_3" valueReference="113" description="root_stress_max of plate 3: the largest |stress_x| at its root (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_stress_max_4" valueReference="114" description="root_stress_max of plate 4: the largest |stress_x| at its root (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_strain_max_1" valueReference="115" description="root_strain_max of plate 1: the largest |strain_x| at its root" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_strain_max_2" valueReference="116" description="root_strain_max of plate 2: the largest |strain_x| at its root (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_strain_max_3" valueReference="117" description="root_strain_max of plate 3: the largest |strain_x| at its root (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_strain_max_4" valueReference="118" description="root_strain_max of plate 4: the largest |strain_x| at its root (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -354,6 +474,46 @@
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="42" dependencies=""/>
@@ -394,6 +554,46 @@
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{a4810e0c-3910-b76b-724c-cb12f8eb61ea}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{30db92c7-b3d6-60e6-d3c9-5e36f045fde7}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -154,6 +154,46 @@
     <Float64 name="kinetic_energy" valueReference="76" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="strain_energy" valueReference="77" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="total_energy" valueReference="78" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="tip_u3_corner_pos_1" valueReference="79" description="u3 of plate 1 at its free corner y = +W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_pos_2" valueReference="80" description="u3 of plate 2 at its free corner y = +W/2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_pos_3" valueReference="81" description="u3 of plate 3 at its free corner y = +W/2 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_pos_4" valueReference="82" description="u3 of plate 4 at its free corner y = +W/2 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg_1" valueReference="83" description="u3 of plate 1 at its free corner y = -W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg_2" valueReference="84" description="u3 of plate 2 at its free corner y = -W/2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg_3" valueReference="85" description="u3 of plate 3 at its free corner y = -W/2 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg_4" valueReference="86" description="u3 of plate 4 at its free corner y = -W/2 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="plate_force_1_1" valueReference="87" description="force of plate 1 on the hub, a1 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_1_2" valueReference="88" description="force of plate 1 on the hub, a2 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_1_3" valueReference="89" description="force of plate 1 on the hub, a3 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_2_1" valueReference="90" description="force of plate 2 on the hub, a1 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_2_2" valueReference="91" description="force of plate 2 on the hub, a2 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_2_3" valueReference="92" description="force of plate 2 on the hub, a3 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_3_1" valueReference="93" description="force of plate 3 on the hub, a1 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_3_2" valueReference="94" description="force of plate 3 on the hub, a2 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_3_3" valueReference="95" description="force of plate 3 on the hub, a3 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_4_1" valueReference="96" description="force of plate 4 on the hub, a1 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_4_2" valueReference="97" description="force of plate 4 on the hub, a2 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_4_3" valueReference="98" description="force of plate 4 on the hub, a3 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_moment_1_1" valueReference="99" description="moment of plate 1 on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_1_2" valueReference="100" description="moment of plate 1 on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_1_3" valueReference="101" description="moment of plate 1 on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_2_1" valueReference="102" description="moment of plate 2 on the hub about O, a1 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_2_2" valueReference="103" description="moment of plate 2 on the hub about O, a2 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_2_3" valueReference="104" description="moment of plate 2 on the hub about O, a3 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_3_1" valueReference="105" description="moment of plate 3 on the hub about O, a1 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_3_2" valueReference="106" description="moment of plate 3 on the hub about O, a2 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_3_3" valueReference="107" description="moment of plate 3 on the hub about O, a3 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_4_1" valueReference="108" description="moment of plate 4 on the hub about O, a1 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_4_2" valueReference="109" description="moment of plate 4 on the hub about O, a2 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_4_3" valueReference="110" description="moment of plate 4 on the hub about O, a3 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_stress_max_1" valueReference="111" description="root_stress_max of plate 1: the largest |stress_x| at its root" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="root_stress_max_2" valueReference="112" description="root_stress_max of plate 2: the largest |stress_x| at its root (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="root_stress_max_3" valueReference="113" description="root_stress_max of plate 3: the largest |stress_x| at its root (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="root_stress_max_4" valueReference="114" description="root_stress_max of plate 4: the largest |stress_x| at its root (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="root_strain_max_1" valueReference="115" description="root_strain_max of plate 1: the largest |strain_x| at its root" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="root_strain_max_2" valueReference="116" description="root_strain_max of plate 2: the largest |strain_x| at its root (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="root_strain_max_3" valueReference="117" description="root_strain_max of plate 3: the largest |strain_x| at its root (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="root_strain_max_4" valueReference="118" description="root_strain_max of plate 4: the largest |strain_x| at its root (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="41" dependencies=""/>
@@ -194,6 +234,46 @@
     <Output valueReference="76" dependencies=""/>
     <Output valueReference="77" dependencies=""/>
     <Output valueReference="78" dependencies=""/>
+    <Output valueReference="79" dependencies=""/>
+    <Output valueReference="80" dependencies=""/>
+    <Output valueReference="81" dependencies=""/>
+    <Output valueReference="82" dependencies=""/>
+    <Output valueReference="83" dependencies=""/>
+    <Output valueReference="84" dependencies=""/>
+    <Output valueReference="85" dependencies=""/>
+    <Output valueReference="86" dependencies=""/>
+    <Output valueReference="87" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="88" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="89" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="90" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="91" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="92" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="93" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="94" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="95" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="96" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="97" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="98" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="99" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="100" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="101" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="102" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="103" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="104" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="105" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="106" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="107" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="108" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="109" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="110" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="111" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="112" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="113" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="114" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="115" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="116" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="117" dependencies="0 1 2 3 4 5"/>
+    <Output valueReference="118" dependencies="0 1 2 3 4 5"/>
     <InitialUnknown valueReference="41" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     <InitialUnknown valueReference="42" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     <InitialUnknown valueReference="43" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
@@ -232,5 +312,45 @@
     <InitialUnknown valueReference="76" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     <InitialUnknown valueReference="77" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     <InitialUnknown valueReference="78" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="79" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="80" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="81" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="82" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="83" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="84" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="85" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="86" dependencies="6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="87" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="88" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="89" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="90" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="91" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="92" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="93" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="94" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="95" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="96" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="97" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="98" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="99" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="100" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="101" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="102" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="103" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="104" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="105" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="106" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="107" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="108" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="109" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="110" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="111" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="112" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="113" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="114" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="115" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="116" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="117" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+    <InitialUnknown valueReference="118" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
   </ModelStructure>
 </fmiModelDescription>
