@@ -648,6 +648,15 @@ const SPACECRAFT_FEEDTHROUGH: [&str; 12] = [
     "plates_moment_3",
 ];
 
+/// Whether a FlexSpacecraft output feeds through: SPEC §6's list, and SPEC §7's per-plate
+/// loads and root stress and strain (the clamp's reactions read the plate's acceleration).
+fn spacecraft_feeds_through(name: &str) -> bool {
+    SPACECRAFT_FEEDTHROUGH.contains(&name)
+        || ["plate_force_", "plate_moment_", "root_stress_max_", "root_strain_max_"]
+            .iter()
+            .any(|prefix| name.starts_with(prefix))
+}
+
 /// Outputs that start at values fixed whatever the parameters (identity attitude, O at rest at
 /// the origin).
 const SPACECRAFT_FIXED_AT_START: [&str; 10] = [
@@ -713,7 +722,7 @@ fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
             "torque_1", "torque_2", "torque_3", "force_1", "force_2", "force_3"
         ]
     );
-    assert_eq!(outputs.len(), 38);
+    assert_eq!(outputs.len(), 78);
 
     let ms = md.child("ModelStructure");
     for (element, knowns) in [("Outputs", &inputs), ("InitialUnknowns", &knowns_at_init)] {
@@ -726,7 +735,7 @@ fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
         assert_eq!(listed, expected, "<{element}>");
         for (u, (_, name)) in unknowns.iter().zip(&outputs) {
             let deps = indices(u.attr("dependencies").unwrap());
-            if SPACECRAFT_FEEDTHROUGH.contains(name) {
+            if spacecraft_feeds_through(name) {
                 assert_eq!(&deps, knowns, "{element} {name}");
             } else {
                 assert!(deps.is_empty(), "{element} {name}: {deps:?}");
@@ -785,7 +794,7 @@ fn spacecraft_fmi3_description_is_its_table_with_exactly_the_feedthrough() {
         for (u, &vr) in listed.iter().zip(&outputs) {
             let name = table[vr as usize].name;
             let deps = value_references(u.attr("dependencies").unwrap());
-            let feedthrough = SPACECRAFT_FEEDTHROUGH.contains(&name);
+            let feedthrough = spacecraft_feeds_through(name);
             let expected: &[u32] = match element {
                 "Output" if feedthrough => &inputs,
                 "Output" => &[],
