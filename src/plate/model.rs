@@ -420,10 +420,7 @@ impl Plate {
             .acceleration_tangent_into(&direction_b, &mut accel);
         let (sys, st) = (self.core.system(), self.core.state());
         let loads = loads::inertial_tangent(sys, st, &direction_b, &accel);
-        let root_stress = sys
-            .disc
-            .root
-            .stress_tangent(sys, st, &direction_b, &accel);
+        let root_stress = sys.disc.root.stress_tangent(sys, st, &direction_b, &accel);
         Ok(Outputs {
             tip_u3: 0.0,
             tip_u3_corner_pos: 0.0,

@@ -187,7 +187,11 @@ impl RootRows {
     pub fn moments_into(&self, sys: &System, st: &State, out: &mut Vec<f64>) {
         let w = Weights::value(sys, &st.hub);
         out.clear();
-        out.extend(self.moment.iter().map(|m| m.eval(&w, [&st.a, &st.v, &st.d])));
+        out.extend(
+            self.moment
+                .iter()
+                .map(|m| m.eval(&w, [&st.a, &st.v, &st.d])),
+        );
     }
 
     /// The root outputs in the state `st`.

@@ -510,8 +510,8 @@ mod tests {
             });
             let field = plate.or_else(|| {
                 fields.iter().find_map(|(prefix, values)| {
-                let i: usize = n.strip_prefix(prefix)?.parse().ok()?;
-                // attitude_q0..q3 count from 0, the vectors from 1.
+                    let i: usize = n.strip_prefix(prefix)?.parse().ok()?;
+                    // attitude_q0..q3 count from 0, the vectors from 1.
                     Some(values[if *prefix == "attitude_q" { i } else { i - 1 }])
                 })
             });

@@ -81,8 +81,11 @@ impl Spacecraft {
         out.tip_u3_corner_pos = [0.0; MAX_PLATES as usize];
         out.tip_u3_corner_neg = [0.0; MAX_PLATES as usize];
         for (k, wing) in self.wings.iter().enumerate() {
-            [out.tip_u3[k], out.tip_u3_corner_pos[k], out.tip_u3_corner_neg[k]] =
-                wing.core.tip_deflections(wing.core.state());
+            [
+                out.tip_u3[k],
+                out.tip_u3_corner_pos[k],
+                out.tip_u3_corner_neg[k],
+            ] = wing.core.tip_deflections(wing.core.state());
         }
     }
 

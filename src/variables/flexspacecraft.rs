@@ -424,7 +424,8 @@ const OUTPUTS: &[Variable] = &[
         "J",
         0.0,
         "kinetic plus strain energy (conserved without damping and external loads)",
-    ),    real(
+    ),
+    real(
         "tip_u3_corner_pos_1",
         Output,
         "m",
@@ -758,7 +759,8 @@ const DEPENDENCE: &[(&str, Dependence)] = &[
     ("linear_momentum_3", Dependence::StateParametersAtInit),
     ("kinetic_energy", Dependence::StateParametersAtInit),
     ("strain_energy", Dependence::StateParametersAtInit),
-    ("total_energy", Dependence::StateParametersAtInit),    ("tip_u3_corner_pos_1", Dependence::StateParametersAtInit),
+    ("total_energy", Dependence::StateParametersAtInit),
+    ("tip_u3_corner_pos_1", Dependence::StateParametersAtInit),
     ("tip_u3_corner_pos_2", Dependence::StateParametersAtInit),
     ("tip_u3_corner_pos_3", Dependence::StateParametersAtInit),
     ("tip_u3_corner_pos_4", Dependence::StateParametersAtInit),

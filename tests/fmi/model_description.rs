@@ -652,9 +652,14 @@ const SPACECRAFT_FEEDTHROUGH: [&str; 12] = [
 /// loads and root stress and strain (the clamp's reactions read the plate's acceleration).
 fn spacecraft_feeds_through(name: &str) -> bool {
     SPACECRAFT_FEEDTHROUGH.contains(&name)
-        || ["plate_force_", "plate_moment_", "root_stress_max_", "root_strain_max_"]
-            .iter()
-            .any(|prefix| name.starts_with(prefix))
+        || [
+            "plate_force_",
+            "plate_moment_",
+            "root_stress_max_",
+            "root_strain_max_",
+        ]
+        .iter()
+        .any(|prefix| name.starts_with(prefix))
 }
 
 /// Outputs that start at values fixed whatever the parameters (identity attitude, O at rest at

@@ -71,11 +71,19 @@ fn beam_limit_root_moment_strain_and_stress() {
         let largest = nodes.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         assert_eq!(s.edge_moment_max, largest);
         // No in-plane load: no membrane force.
-        assert!(s.edge_force_mean.abs() < 1e-12 * expected, "{}", s.edge_force_mean);
+        assert!(
+            s.edge_force_mean.abs() < 1e-12 * expected,
+            "{}",
+            s.edge_force_mean
+        );
         // ν = 0: ε = 6 m / (E h²), σ = E ε (a beam's outer fibre).
         let (e, h) = (p.youngs_modulus, p.thickness);
         let strain = 6.0 * s.edge_moment_max / (e * h * h);
-        assert!(rel(s.strain_max, strain) < 1e-14, "{} vs {strain}", s.strain_max);
+        assert!(
+            rel(s.strain_max, strain) < 1e-14,
+            "{} vs {strain}",
+            s.strain_max
+        );
         assert!(rel(s.stress_max, e * strain) < 1e-14);
     }
 }
@@ -109,7 +117,8 @@ fn beam_limit_of_the_reduced_and_assumed_modes_variants() {
         let worst = nodes.iter().fold(0.0f64, |m, v| m.max(rel(*v, expected)));
         println!("assumed modes {n}x3: m_x / (ρ a L²/2) - 1 = {worst:.2e}");
         assert!(worst < tol, "{worst:.2e}");
-        let strain = 6.0 * o.root_stress.edge_moment_max / (am.youngs_modulus * am.thickness.powi(2));
+        let strain =
+            6.0 * o.root_stress.edge_moment_max / (am.youngs_modulus * am.thickness.powi(2));
         assert!(rel(o.root_stress.strain_max, strain) < 1e-14);
     }
 }
@@ -135,7 +144,10 @@ fn plate_root_moment_across_the_width_converges_to_its_centreline_maximum() {
         // Symmetric, largest at the centreline, falling towards the edges.
         for j in 0..mid {
             assert!(rel(ratios[j], ratios[ny as usize - j]) < 1e-9);
-            assert!(ratios[j] < ratios[j + 1], "{nx}x{ny}: not rising to the centre");
+            assert!(
+                ratios[j] < ratios[j + 1],
+                "{nx}x{ny}: not rising to the centre"
+            );
         }
         assert_eq!(o.root_stress.edge_moment_max, nodes[mid]);
         // The edge carries the rigid plate's moment about the root line: ∫ m_x dy = ρ W a L²/2.
@@ -295,7 +307,11 @@ fn spin_up_root_stress_present_bounded_traditional_diverging() {
         println!(
             "Ω = {omega}: present peak {sp:.4e} Pa at {tp:.2} s, at 10 s {last:.4e} Pa; \
              traditional peak {st:.4e} Pa at {tt:.2} s, {} at {:.2} s",
-            if diverged.is_some() { "diverged" } else { "ran to the end" },
+            if diverged.is_some() {
+                "diverged"
+            } else {
+                "ran to the end"
+            },
             traditional.last().unwrap().0
         );
         // Quasi-statically, the peak (at t = T/2, dω2 = 2Ω/T) is the rigid plate's moment
@@ -304,8 +320,8 @@ fn spin_up_root_stress_present_bounded_traditional_diverging() {
         // +1.8 % at Ω = 20, the centrifugal membrane stress and the load's linear variation
         // along x making the rest).
         let dw = 2.0 * omega / 5.0;
-        let quasi_static = 6.0 * 1.11 * p.areal_density * dw * p.length.powi(3)
-            / (3.0 * p.thickness.powi(2));
+        let quasi_static =
+            6.0 * 1.11 * p.areal_density * dw * p.length.powi(3) / (3.0 * p.thickness.powi(2));
         assert!(rel(sp, quasi_static) < 0.05, "{sp} vs {quasi_static}");
         assert!((tp - 2.5).abs() < 0.1, "{tp}");
         // After the spin-up only the vibration left and the centrifugal tension.
@@ -313,7 +329,10 @@ fn spin_up_root_stress_present_bounded_traditional_diverging() {
         if omega == 10.0 {
             assert!(diverged.is_none() && st < 2.0 * sp, "{st}");
         } else {
-            assert!(matches!(diverged, Some(Error::Diverged { .. })), "{diverged:?}");
+            assert!(
+                matches!(diverged, Some(Error::Diverged { .. })),
+                "{diverged:?}"
+            );
             // Growing: the last 0.3 s before the refusal rise every step, past 10× the
             // present model's peak.
             let tail = &traditional[traditional.len() - 30..];

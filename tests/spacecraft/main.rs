@@ -4,5 +4,6 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod per_plate;
 mod spacecraft;
 mod spacecraft_linear;

@@ -235,7 +235,12 @@ fn energy_balance(p: &SpacecraftParams, h: f64, t_end: f64) -> (f64, f64) {
 
 /// One plate on a hub of inertia `inertia` under the torque inertia·dω(t) of the paper's
 /// Ω = 20 spin-up (with its rate over each step); the outputs after each step.
-fn paper_torque_run(plate: Params, h: f64, t_end: f64, inertia: f64) -> Vec<SpacecraftOutputs> {
+pub(crate) fn paper_torque_run(
+    plate: Params,
+    h: f64,
+    t_end: f64,
+    inertia: f64,
+) -> Vec<SpacecraftOutputs> {
     let p = SpacecraftParams {
         plate,
         hub_mass: 1e9,
