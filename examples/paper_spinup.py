@@ -17,6 +17,8 @@ signals, held over each 0.01 s communication step):
 
 Outputs in --out (default results/): spinup_<Omega>_<variant>.csv per run,
 fig3_4_tip_present_vs_traditional.png, fig5_6_fe_vs_assumed_modes.png, root_moment.png,
+root_stress.png (root_stress_max, the largest bending-plus-membrane stress at the clamped edge,
+present against traditional, with the quasi-static estimate of its peak),
 deformed_plate.png with deformed_<Omega>_<variant>.csv (the plate at its largest tip deflection,
 read from the FMI 3.0 FMU's array output deflection_u3 on a 16x8 mesh) and summary.txt (also
 printed). The FE vs assumed-modes difference is max_t|u_AM - u_FE| / max_t|u_FE|,
@@ -49,7 +51,11 @@ VARIANTS = {
     "assumed_modes": {"dynamic_stiffening": True, "discretization": 2},
 }
 OUTPUTS = ["omega_2", "domega_2", "tip_u3", "tip_u3_corner_pos", "tip_u3_corner_neg",
-           "root_moment_2", "root_moment_elastic_2", "root_force_1"]
+           "root_moment_2", "root_moment_elastic_2", "root_force_1", "root_stress_max",
+           "root_edge_moment_max", "root_edge_force_mean"]
+# The clamped plate's centreline moment under a uniform load, over the beam's rho a L^2 / 2
+# (docs/VERIFICATION.md, converged 1.1103 on 32x16): the peak stress's quasi-static estimate.
+CENTRELINE_FACTOR = 1.11
 
 
 def hub_motion(t, omega, period):
@@ -133,15 +139,30 @@ def rel_diff(t_a, u_a, t_b, u_b):
     return float(np.max(np.abs(u_a[:n] - u_b[:n])) / np.max(np.abs(u_b[:n])))
 
 
-def plate_j22(fmu, start_values=None):
-    """J22 = rho W ((R+L)^3 - R^3)/3 from the FMU's own parameter values (defaults or overrides)."""
+def plate_parameters(fmu, start_values=None):
+    """The FMU's Real parameter values (defaults or overrides), by name."""
     from fmpy import read_model_description
     md = read_model_description(fmu)
     p = {v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter"
          and v.type == "Real"}
     p.update({k: float(v) for k, v in (start_values or {}).items() if k in p})
+    return p
+
+
+def plate_j22(fmu, start_values=None):
+    """J22 = rho W ((R+L)^3 - R^3)/3 from the FMU's own parameter values (defaults or overrides)."""
+    p = plate_parameters(fmu, start_values)
     rho, w, length, r = p["areal_density"], p["width"], p["length"], p["hub_radius"]
     return rho * w * ((r + length) ** 3 - r ** 3) / 3.0
+
+
+def quasi_static_peak_stress(fmu, omega, period):
+    """The root stress at the spin-up's largest angular acceleration 2 Omega / T (t = T/2) if
+    the plate followed it quasi-statically: the rigid plate's moment about the root line
+    rho W L^3 dw / 3 (hub radius 0) with the clamped plate's centreline factor, sigma = 6 m / h^2."""
+    p = plate_parameters(fmu)
+    m = CENTRELINE_FACTOR * p["areal_density"] * p["length"] ** 3 * (2.0 * omega / period) / 3.0
+    return 6.0 * m / p["thickness"] ** 2
 
 
 def deformed_plates(out, omega, period, fmu3, mesh=(16, 8), stop_time=10.0, h=0.01):
@@ -312,6 +333,34 @@ def make_plots(out, runs, omegas, stop_time):
             ax.plot(ref["time"], ref["rigid"], "k:", label="rigid plate -J22 domega_2")
         finish_axis(ax, o, "root_moment_2 [N m]")
     save(fig, "root_moment.png")
+    # Root stress: present vs traditional.
+    if any((o, v) in runs for o in omegas for v in ("present", "traditional")):
+        fig, axes = ax_grid("Largest root stress root_stress_max: present vs traditional")
+        for ax, o in zip(axes, omegas):
+            peak = 0.0
+            for variant, style in (("present", "-"), ("traditional", "--")):
+                if (o, variant) not in runs:
+                    continue
+                res, fail = runs[(o, variant)]
+                stress = res["root_stress_max"] / 1e6
+                ax.plot(res["time"], stress, style, label=variant + (" (diverged)" if fail else ""))
+                if variant == "present":
+                    peak = float(np.max(stress))
+                if fail:
+                    tf = res["time"][-1]
+                    ax.axvline(tf, color="r", lw=0.8, ls=":")
+                    ax.annotate(f"diverged at t = {tf:.2f} s\n(root stress {stress[-1]:.0f} MPa)",
+                                (tf, 2.5 * peak), xytext=(6, 0), textcoords="offset points",
+                                color="r")
+            if (o, "traditional") in runs and runs[(o, "traditional")][1]:
+                ax.set_ylim(0.0, 3.0 * peak)  # the diverging curve leaves the plot
+            ref = runs.get((o, "present"), (None,))[0]
+            if ref is not None and "quasi_static" in ref.dtype.names:
+                ax.axhline(ref["quasi_static"][0] / 1e6, color="k", ls=":", lw=0.8,
+                           label="quasi-static peak estimate")
+            ax.set_xlim(0, stop_time)
+            finish_axis(ax, o, "root_stress_max [MPa]")
+        save(fig, "root_stress.png")
     return files
 
 
@@ -359,7 +408,11 @@ def main(argv=None):
         # Rigid reference with the input held over the step that ended at each sample.
         _, dw_held = hub_motion(np.maximum(res["time"] - args.interval, 0.0), o, args.period)
         from numpy.lib import recfunctions as rfn
-        res = rfn.append_fields(res, "rigid", -j22 * dw_held, usemask=False)
+        res = rfn.append_fields(res, ["rigid", "quasi_static"],
+                                [-j22 * dw_held,
+                                 np.full(len(res), quasi_static_peak_stress(args.fmu, o,
+                                                                            args.period))],
+                                usemask=False)
         runs[(o, v)] = (res, fail)
         write_csv(os.path.join(args.out, f"spinup_{o:g}_{v}.csv"), res, fail)
     elapsed = wallclock.time() - t_start
@@ -368,13 +421,17 @@ def main(argv=None):
              f"step {args.interval:g} s, mesh {args.mesh or 'default'}; {len(cases)} runs in "
              f"{elapsed:.1f} s",
              f"{'Omega':>6} {'variant':<14} {'max tip_u3 [m]':>15} {'at t [s]':>9} "
-             f"{'tip at end [m]':>15} {'max|M2| [N m]':>14} {'max|M2-rigid|':>14}  status"]
+             f"{'tip at end [m]':>15} {'max|M2| [N m]':>14} {'max|M2-rigid|':>14} "
+             f"{'max stress [MPa]':>16} {'at t [s]':>9}  status"]
     for (o, v), (res, fail) in runs.items():
         k = int(np.argmax(res["tip_u3"]))
         status = f"DIVERGED at t = {res['time'][-1]:.2f} s (fmi2Error)" if fail else "ok"
+        ks = int(np.argmax(res["root_stress_max"]))
         lines.append(f"{o:6g} {v:<14} {res['tip_u3'][k]:15.6e} {res['time'][k]:9.2f} "
                      f"{res['tip_u3'][-1]:15.6e} {np.max(np.abs(res['root_moment_2'])):14.4f} "
-                     f"{np.max(np.abs(res['root_moment_2'] - res['rigid'])):14.4f}  {status}")
+                     f"{np.max(np.abs(res['root_moment_2'] - res['rigid'])):14.4f} "
+                     f"{res['root_stress_max'][ks] / 1e6:16.3f} {res['time'][ks]:9.2f}  "
+                     f"{status}")
     for o in omegas:
         if (o, "present") in runs and (o, "assumed_modes") in runs:
             fe, am = runs[(o, "present")][0], runs[(o, "assumed_modes")][0]
@@ -384,6 +441,9 @@ def main(argv=None):
             lines.append(f"Omega = {o:g}: max_t|u_AM - u_FE| / max_t|u_FE| = {100 * d:.2f} % "
                          f"{ptxt}")
     lines.append(f"rigid-plate reference: J22 = rho W L^3 / 3 = {j22:.6g} kg m^2")
+    lines.append("quasi-static peak root stress 6 (1.11 rho L^3 2 Omega / (3 T)) / h^2: " + ", ".join(
+        f"Omega = {o:g}: {quasi_static_peak_stress(args.fmu, o, args.period) / 1e6:.2f} MPa"
+        for o in omegas))
     files = make_plots(args.out, runs, omegas, stop_time)
     # The traditional model stays bounded at Omega = 10 (below its 12.57 rad/s limit).
     fmu3 = args.fmu3 or os.path.join(os.path.dirname(args.fmu), "FlexPlate-fmi3.fmu")

@@ -38,8 +38,21 @@ def test_paper_spinup_quick(fmu_path, tmp_path):
         assert np.max(np.abs(d["root_moment_2"] - d["rigid"])) < 0.05 * j22 * 2 * o / 5.0
     with open(tmp_path / "spinup_20_traditional.csv") as f:
         assert f.readline().startswith("# run ended early")
+        # The root stress peaks at the spin-up's largest angular acceleration (t = T/2) near
+        # its quasi-static value 6 (1.11 rho L^3 (2 Omega / T) / 3) / h^2 (the clamped plate's
+        # centreline factor; measured +2.2 % and +1.8 %).
+        k = int(np.argmax(d["root_stress_max"]))
+        assert abs(d["time"][k] - 2.5) < 0.1
+        assert abs(d["root_stress_max"][k] / d["quasi_static"][0] - 1.0) < 0.05
+        qs = 6.0 * 1.11 * 7.5 * (2.0 * o / 5.0) / 3.0 / 0.0025 ** 2
+        assert abs(d["quasi_static"][0] / qs - 1.0) < 1e-12
+    # The traditional model's root stress grows to divergence at Omega = 20 (quick run: to
+    # 3.5 s), past ten times the present model's peak.
+    trad = read_csv(tmp_path / "spinup_20_traditional.csv")
+    present = read_csv(tmp_path / "spinup_20_present.csv")
+    assert trad["root_stress_max"][-1] > 10.0 * np.max(present["root_stress_max"])
     for png in ("fig3_4_tip_present_vs_traditional.png", "fig5_6_fe_vs_assumed_modes.png",
-                "root_moment.png", "deformed_plate.png"):
+                "root_moment.png", "root_stress.png", "deformed_plate.png"):
         assert (tmp_path / png).stat().st_size > 10_000
     # The deformed plate (FMI 3.0 FMU, deflection_u3 on a 16x8 mesh) at its largest tip deflection: its tip node is
     # the FMU's peak tip_u3 (8x4 mesh) to the mesh's convergence (SPEC §4: within 0.2 %).

@@ -127,8 +127,8 @@ def test_same_table_same_names_and_value_references(md3):
     md2 = read_model_description(FMU)
     v2 = {v.name: (v.valueReference, v.causality, v.variability) for v in md2.modelVariables}
     v3 = {v.name: (v.valueReference, v.causality, v.variability) for v in md3.modelVariables
-          if v.name not in ("time", "deflection_u3")}
-    # The mesh sizes deflection_u3: FMI 3's structural parameters, FMI 2's parameters.
+          if v.name not in ("time", "deflection_u3", "root_edge_moment")}
+    # The mesh sizes the arrays: FMI 3's structural parameters, FMI 2's parameters.
     for k in STRUCTURAL:
         assert v3[k][1] == "structuralParameter"
         v3[k] = (v3[k][0], "parameter", v3[k][2])

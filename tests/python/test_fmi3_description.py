@@ -92,9 +92,31 @@ def test_deflection_u3_is_an_array_sized_by_the_structural_parameters(md3):
     assert dims[0][0] is not None and dims[1][0] is not None
     assert [d.variable.name for d in u3.dimensions[:2]] == ["n_elements_length",
                                                            "n_elements_width"]
-    # After the table's rows (0..51), before time (1000000).
-    assert u3.valueReference == 52
+    # After the table's rows, before time (1000000).
+    rows = [x.valueReference for x in md3.modelVariables if not x.dimensions and x.name != "time"]
+    assert rows == list(range(len(rows)))
+    assert u3.valueReference == len(rows)
     assert v["time"].valueReference == 1_000_000
+
+
+def test_root_edge_moment_is_an_array_across_the_root_elements(md3):
+    v = by_name(md3)
+    m = v["root_edge_moment"]
+    assert m.type == "Float64" and m.unit == "N.m/m" and m.start is None
+    assert (m.causality, m.variability, m.initial) == ("output", "continuous", "calculated")
+    # [n_elements_width][2 root corners] at the start values, after deflection_u3.
+    assert m.shape == (4, 2)
+    assert [(d.valueReference, d.start) for d in m.dimensions] == [
+        (v["n_elements_width"].valueReference, None), (None, 2)]
+    assert m.valueReference == v["deflection_u3"].valueReference + 1
+    # It feeds through: from every input at communication points, from every known at
+    # initialization.
+    inputs = {x for x in md3.modelVariables if x.causality == "input"}
+    (out,) = [u for u in md3.outputs if u.variable is m]
+    (init,) = [u for u in md3.initialUnknowns if u.variable is m]
+    assert set(out.dependencies) == inputs
+    assert set(init.dependencies) == inputs | {x for x in md3.modelVariables
+                                              if x.initial == "exact" and not x.dimensions}
 
 
 def test_value_references_are_unique(md3):

@@ -11,6 +11,11 @@ import pytest
 from conftest import initialize
 
 INPUTS = [f"{q}_{i}" for q in ("omega", "domega", "accel") for i in (1, 2, 3)]
+# Recovered from the clamp's reactions (they read q'' and feed through); the assumed modes,
+# which have no clamped DOF, take them from their functions at the root, functions of q alone:
+# declared as for the other variants (one ModelStructure for all), zero there.
+ROOT_STRESS = {"root_edge_moment_max", "root_edge_force_mean", "root_strain_max",
+               "root_stress_max"}
 
 
 def declared(md):
@@ -46,6 +51,9 @@ def test_declared_dependencies_are_the_nonzero_derivatives(md, slave, vr, discre
             d = s.getDirectionalDerivative([vr[o]], [vr[i]], [1.0])[0]
             assert math.isfinite(d)
             nonzero = abs(d) > 1e-12 * scale[o]
+            if discretization == 2 and o in ROOT_STRESS:
+                assert d == 0.0, (o, i, d)
+                continue
             if nonzero != (i in deps[o]):
                 wrong.append(f"d{o}/d{i} = {d:.3e}, declared: {i in deps[o]}")
     assert not wrong, "\n".join(wrong)

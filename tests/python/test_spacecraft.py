@@ -10,8 +10,12 @@ from fmpy.validation import validate_fmu
 
 # Two 4x2 plates: fast enough for a test, the same model.
 SMALL = {"n_elements_length": 4, "n_elements_width": 2}
-FEEDTHROUGH = {f"{g}_{i}" for g in ("domega", "accel", "plates_force", "plates_moment")
-               for i in (1, 2, 3)}
+FEEDTHROUGH = ({f"{g}_{i}" for g in ("domega", "accel", "plates_force", "plates_moment")
+                for i in (1, 2, 3)}
+               | {f"plate_{g}_{k}_{i}" for g in ("force", "moment") for k in (1, 2, 3, 4)
+                  for i in (1, 2, 3)}
+               | {f"{g}_{k}" for g in ("root_stress_max", "root_strain_max")
+                  for k in (1, 2, 3, 4)})
 
 
 @pytest.mark.parametrize("which", ["spacecraft_fmu_path", "spacecraft_fmu3_path"])
