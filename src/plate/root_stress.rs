@@ -302,10 +302,9 @@ pub struct FiniteElementRoot {
     rows: RootRows,
     /// Free DOFs of the first node column (i = 1), the only ones a root element couples to.
     band: usize,
-    /// The θy reaction of each root node and the sum of the s reactions, each term's row
-    /// dense over the band.
+    /// The θy and the s reaction of each root node, each term's row dense over the band.
     theta: Vec<(Vec<Vec<f64>>, [[f64; 3]; 3])>,
-    s: (Vec<Vec<f64>>, [[f64; 3]; 3]),
+    s: Vec<(Vec<Vec<f64>>, [[f64; 3]; 3])>,
     /// ∫ φ_j dy of each root node.
     trace: Vec<f64>,
     width: f64,
@@ -320,7 +319,7 @@ impl FiniteElementRoot {
             rows: RootRows::with_material(mat),
             band,
             theta: (0..nodes).map(|_| empty()).collect(),
-            s: empty(),
+            s: (0..nodes).map(|_| empty()).collect(),
             trace: vec![0.0; nodes],
             width: mesh.y[mesh.ny] - mesh.y[0],
         }
@@ -345,7 +344,7 @@ impl FiniteElementRoot {
             let (_, j) = nodes[a / NODE_DOFS];
             let (rows, loads) = match a % NODE_DOFS {
                 THETA_Y => &mut self.theta[j],
-                S => &mut self.s,
+                S => &mut self.s[j],
                 _ => continue,
             };
             for (row, matrix) in rows.iter_mut().zip(&matrices) {
@@ -378,25 +377,113 @@ impl FiniteElementRoot {
 
     /// m_x(y_j) = −R_θ,j / ∫ φ_j dy and n̄_x = −Σ_j R_s,j / W.
     pub fn finish(self) -> RootRows {
-        let recovery = |(rows, loads): (Vec<Vec<f64>>, [[f64; 3]; 3]), scale: f64| {
-            Recovery::Reaction(ReactionRow {
-                terms: rows
-                    .iter()
-                    .map(|r| sparse_row(&r.iter().map(|v| scale * v).collect::<Vec<f64>>()))
-                    .collect(),
-                loads: loads.map(|l| l.map(|v| scale * v)),
-            })
-        };
-        let width = self.width;
+        let mut total = (vec![vec![0.0; self.band]; TERMS], [[0.0; 3]; 3]);
+        for (rows, loads) in &self.s {
+            for (sum, row) in total.0.iter_mut().zip(rows) {
+                sum.iter_mut().zip(row).for_each(|(a, b)| *a += b);
+            }
+            for (sum, l) in total.1.iter_mut().flatten().zip(loads.iter().flatten()) {
+                *sum += l;
+            }
+        }
         RootRows {
             moment: self
                 .theta
-                .into_iter()
+                .iter()
                 .zip(&self.trace)
-                .map(|(reaction, trace)| recovery(reaction, -1.0 / trace))
+                .map(|(reaction, trace)| scaled_reaction(reaction, -1.0 / trace))
                 .collect(),
-            force: recovery(self.s, -1.0 / width),
+            force: scaled_reaction(&total, -1.0 / self.width),
             ..self.rows
         }
+    }
+}
+
+/// The reaction `(rows, loads)` times `scale`, by its non-zeros.
+fn scaled_reaction((rows, loads): &(Vec<Vec<f64>>, [[f64; 3]; 3]), scale: f64) -> Recovery {
+    Recovery::Reaction(ReactionRow {
+        terms: rows
+            .iter()
+            .map(|r| sparse_row(&r.iter().map(|v| scale * v).collect::<Vec<f64>>()))
+            .collect(),
+        loads: loads.map(|l| l.map(|v| scale * v)),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plate::integrator::Scheme;
+    use crate::plate::params::Params;
+    use crate::plate::plate_core::PlateCore;
+
+    /// n_x at the root nodes, −R_s,j over the node's width (its hat's integral along the
+    /// edge), for the plate of `p` settled under `hub`, with n̄_x.
+    fn membrane_force_at_the_nodes(p: &Params, hub: HubMotion) -> (Vec<f64>, f64) {
+        let mut core = PlateCore::new(p, Scheme::new(0.7)).unwrap();
+        core.start_at(0.0, hub, true).unwrap();
+        let (sys, st) = (core.system(), core.state());
+        let mesh = Mesh::new(p);
+        let mut root = FiniteElementRoot::new(&mesh, &Material::from_params(p));
+        for ey in 0..mesh.ny {
+            let element = AcmElement::new([mesh.x[0], mesh.x[1]], [mesh.y[ey], mesh.y[ey + 1]]);
+            let mesh = &mesh;
+            let dofs: Vec<Option<usize>> = mesh
+                .element_nodes(0, ey)
+                .iter()
+                .flat_map(|&(i, j)| (0..NODE_DOFS).map(move |k| mesh.free_dof(i, j, k)))
+                .collect();
+            let local = element.integrals(&Material::from_params(p));
+            root.add_element(mesh, ey, &element, &local, &dofs);
+        }
+        let w = Weights::value(sys, &st.hub);
+        let x = [st.a.as_slice(), &st.v, &st.d];
+        let dy = mesh.y[1] - mesh.y[0];
+        let nodes = root
+            .s
+            .iter()
+            .enumerate()
+            .map(|(j, r)| {
+                let width = if j == 0 || j == mesh.ny { dy / 2.0 } else { dy };
+                scaled_reaction(r, -1.0 / width).eval(&w, x)
+            })
+            .collect();
+        (nodes, sys.disc.root.stress(sys, st).edge_force_mean)
+    }
+
+    /// A uniform in-plane load along b1 (a held a0_1 = −a: n̄_x = ρ a L): n_x peaks at the
+    /// clamped-free corners, and the corner node's value grows as the elements shrink (the
+    /// singularity of the clamped-free corner), while the mean stays the load over the width.
+    #[test]
+    fn the_membrane_force_is_singular_at_the_corners_its_mean_is_the_load() {
+        let a = 3.0;
+        let hub = HubMotion {
+            accel: [-a, 0.0, 0.0],
+            ..Default::default()
+        };
+        let mut corners = Vec::new();
+        for (nx, ny) in [(8, 4), (16, 8), (32, 16), (64, 32)] {
+            let p = Params {
+                n_elements_length: nx,
+                n_elements_width: ny,
+                ..Default::default()
+            };
+            let mean = p.areal_density * a * p.length;
+            let (nodes, force_mean) = membrane_force_at_the_nodes(&p, hub);
+            let ratios: Vec<f64> = nodes.iter().map(|n| n / mean).collect();
+            println!("{nx}x{ny}: n_x / (ρ a L) at the root nodes {ratios:.3?}");
+            assert!((force_mean / mean - 1.0).abs() < 1e-9, "{force_mean}");
+            let largest = ratios.iter().fold(0.0f64, |m, r| m.max(*r));
+            assert_eq!(largest, ratios[0].max(ratios[ny as usize]));
+            corners.push(ratios[0]);
+        }
+        let rates: Vec<f64> = corners.windows(2).map(|c| (c[1] / c[0]).log2()).collect();
+        println!("corner node: {corners:.4?}, growth per halving 2^{rates:.3?}");
+        // The node's value is n_x averaged over the half element next to the corner, so it
+        // grows like h^-λ for n_x ~ r^-λ: measured 2^0.164, 2^0.199, 2^0.221 per halving,
+        // rising towards the corner's λ = 0.24.
+        assert!(corners.windows(2).all(|c| c[1] > c[0]), "{corners:?}");
+        assert!(rates.windows(2).all(|r| r[1] > r[0]), "{rates:?}");
+        assert!((0.2..0.26).contains(&rates[2]), "{rates:?}");
     }
 }

@@ -341,3 +341,24 @@ fn spin_up_root_stress_present_bounded_traditional_diverging() {
         }
     }
 }
+
+#[test]
+fn an_input_step_moves_the_root_moment_by_the_clamp_s_share_of_the_mass() {
+    // The recovery reads q̈, so it feeds through; but the deformation has not changed at the
+    // instant of a step in a0_3, and neither has the physical stress: the jump is what the
+    // consistent mass of the root elements attaches to the clamped rows, a share that shrinks
+    // with the elements (h_x² / L² per node: the ratio of the jump to the settled moment
+    // falls about 4× per refinement).
+    let mut jumps = Vec::new();
+    for (nx, ny) in [(8, 4), (16, 8), (32, 16)] {
+        let p = beam(nx, ny);
+        let mut plate = Plate::try_new(&p).unwrap();
+        plate.start_at(0.0, HubMotion::default()).unwrap();
+        plate.set_hub(held_a3()).unwrap();
+        let jump = plate.outputs().root_stress.edge_moment_max / beam_moment(&p);
+        println!("{nx}x{ny}: the step's jump {jump:.3e} of the settled moment");
+        jumps.push(jump);
+    }
+    assert!(jumps[0] < 0.01);
+    assert!(jumps[1] < 0.35 * jumps[0] && jumps[2] < 0.35 * jumps[1], "{jumps:?}");
+}
