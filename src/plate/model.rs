@@ -385,11 +385,14 @@ impl Plate {
     /// `deflection_u3` has them.
     pub fn root_edge_moment_into(&self, out: &mut Vec<f64>) {
         let (sys, st) = (self.core.system(), self.core.state());
-        let mut nodes = Vec::new();
-        sys.disc.root.moments_into(sys, st, &mut nodes);
-        out.clear();
-        for pair in nodes.windows(2) {
-            out.extend_from_slice(pair);
+        sys.disc.root.moments_into(sys, st, out);
+        // The n + 1 nodes spread in place to n pairs, from the last (a pair's slots lie past
+        // the nodes it reads).
+        let elements = out.len().saturating_sub(1);
+        out.resize(2 * elements, 0.0);
+        for j in (0..elements).rev() {
+            out[2 * j + 1] = out[j + 1];
+            out[2 * j] = out[j];
         }
     }
 

@@ -302,9 +302,9 @@ pub struct FiniteElementRoot {
     rows: RootRows,
     /// Free DOFs of the first node column (i = 1), the only ones a root element couples to.
     band: usize,
-    /// The θy and the s reaction of each root node, each term's row dense over the band.
-    theta: Vec<(Vec<Vec<f64>>, [[f64; 3]; 3])>,
-    s: Vec<(Vec<Vec<f64>>, [[f64; 3]; 3])>,
+    /// The θy and the s reaction of each root node.
+    theta: Vec<DenseReaction>,
+    s: Vec<DenseReaction>,
     /// ∫ φ_j dy of each root node.
     trace: Vec<f64>,
     width: f64,
@@ -314,12 +314,11 @@ impl FiniteElementRoot {
     pub fn new(mesh: &Mesh, mat: &Material) -> Self {
         let nodes = mesh.ny + 1;
         let band = NODE_DOFS * nodes;
-        let empty = || (vec![vec![0.0; band]; TERMS], [[0.0; 3]; 3]);
         FiniteElementRoot {
             rows: RootRows::with_material(mat),
             band,
-            theta: (0..nodes).map(|_| empty()).collect(),
-            s: (0..nodes).map(|_| empty()).collect(),
+            theta: (0..nodes).map(|_| DenseReaction::new(band)).collect(),
+            s: (0..nodes).map(|_| DenseReaction::new(band)).collect(),
             trace: vec![0.0; nodes],
             width: mesh.y[mesh.ny] - mesh.y[0],
         }
@@ -342,7 +341,7 @@ impl FiniteElementRoot {
             .collect();
         for a in (0..ELEMENT_DOFS).filter(|&a| dofs[a].is_none()) {
             let (_, j) = nodes[a / NODE_DOFS];
-            let (rows, loads) = match a % NODE_DOFS {
+            let DenseReaction { rows, loads } = match a % NODE_DOFS {
                 THETA_Y => &mut self.theta[j],
                 S => &mut self.s[j],
                 _ => continue,
@@ -377,37 +376,63 @@ impl FiniteElementRoot {
 
     /// m_x(y_j) = −R_θ,j / ∫ φ_j dy and n̄_x = −Σ_j R_s,j / W.
     pub fn finish(self) -> RootRows {
-        let mut total = (vec![vec![0.0; self.band]; TERMS], [[0.0; 3]; 3]);
-        for (rows, loads) in &self.s {
-            for (sum, row) in total.0.iter_mut().zip(rows) {
-                sum.iter_mut().zip(row).for_each(|(a, b)| *a += b);
-            }
-            for (sum, l) in total.1.iter_mut().flatten().zip(loads.iter().flatten()) {
-                *sum += l;
-            }
+        let mut total = DenseReaction::new(self.band);
+        for reaction in &self.s {
+            total.add(reaction);
         }
         RootRows {
             moment: self
                 .theta
                 .iter()
                 .zip(&self.trace)
-                .map(|(reaction, trace)| scaled_reaction(reaction, -1.0 / trace))
+                .map(|(reaction, trace)| reaction.scaled(-1.0 / trace))
                 .collect(),
-            force: scaled_reaction(&total, -1.0 / self.width),
+            force: total.scaled(-1.0 / self.width),
             ..self.rows
         }
     }
 }
 
-/// The reaction `(rows, loads)` times `scale`, by its non-zeros.
-fn scaled_reaction((rows, loads): &(Vec<Vec<f64>>, [[f64; 3]; 3]), scale: f64) -> Recovery {
-    Recovery::Reaction(ReactionRow {
-        terms: rows
-            .iter()
-            .map(|r| sparse_row(&r.iter().map(|v| scale * v).collect::<Vec<f64>>()))
-            .collect(),
-        loads: loads.map(|l| l.map(|v| scale * v)),
-    })
+/// A reaction being assembled: each term's row dense over the first node column's DOFs, and
+/// the clamped entries of Z_i, X_i, Y_i.
+struct DenseReaction {
+    rows: Vec<Vec<f64>>,
+    loads: [[f64; 3]; 3],
+}
+
+impl DenseReaction {
+    fn new(band: usize) -> Self {
+        DenseReaction {
+            rows: vec![vec![0.0; band]; TERMS],
+            loads: [[0.0; 3]; 3],
+        }
+    }
+
+    fn add(&mut self, other: &DenseReaction) {
+        for (sum, row) in self.rows.iter_mut().zip(&other.rows) {
+            sum.iter_mut().zip(row).for_each(|(a, b)| *a += b);
+        }
+        for (sum, l) in self
+            .loads
+            .iter_mut()
+            .flatten()
+            .zip(other.loads.iter().flatten())
+        {
+            *sum += l;
+        }
+    }
+
+    /// The reaction times `scale`, by its non-zeros.
+    fn scaled(&self, scale: f64) -> Recovery {
+        Recovery::Reaction(ReactionRow {
+            terms: self
+                .rows
+                .iter()
+                .map(|r| sparse_row(&r.iter().map(|v| scale * v).collect::<Vec<f64>>()))
+                .collect(),
+            loads: self.loads.map(|l| l.map(|v| scale * v)),
+        })
+    }
 }
 
 #[cfg(test)]
@@ -445,7 +470,7 @@ mod tests {
             .enumerate()
             .map(|(j, r)| {
                 let width = if j == 0 || j == mesh.ny { dy / 2.0 } else { dy };
-                scaled_reaction(r, -1.0 / width).eval(&w, x)
+                r.scaled(-1.0 / width).eval(&w, x)
             })
             .collect();
         (nodes, sys.disc.root.stress(sys, st).edge_force_mean)

@@ -360,5 +360,8 @@ fn an_input_step_moves_the_root_moment_by_the_clamp_s_share_of_the_mass() {
         jumps.push(jump);
     }
     assert!(jumps[0] < 0.01);
-    assert!(jumps[1] < 0.35 * jumps[0] && jumps[2] < 0.35 * jumps[1], "{jumps:?}");
+    assert!(
+        jumps[1] < 0.35 * jumps[0] && jumps[2] < 0.35 * jumps[1],
+        "{jumps:?}"
+    );
 }

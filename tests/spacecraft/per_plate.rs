@@ -19,6 +19,13 @@ fn small(n_plates: i32) -> SpacecraftParams {
     }
 }
 
+/// A torque and a force on the hub (any other input at its default).
+fn external(torque: [f64; 3], force: [f64; 3]) -> ExternalLoads {
+    let mut loads = ExternalLoads::default();
+    (loads.torque, loads.force) = (torque, force);
+    loads
+}
+
 /// `p` after 0.3 s under `loads` (held), from rest.
 fn after_loads(p: &SpacecraftParams, loads: ExternalLoads) -> SpacecraftOutputs {
     let mut sc = Spacecraft::try_new(p).unwrap();
@@ -31,11 +38,7 @@ fn after_loads(p: &SpacecraftParams, loads: ExternalLoads) -> SpacecraftOutputs 
 
 #[test]
 fn each_plate_s_loads_sum_to_the_plates_loads() {
-    let loads = ExternalLoads {
-        torque: [0.4, -1.1, 0.7],
-        force: [2.0, -0.5, 1.5],
-        ..Default::default()
-    };
+    let loads = external([0.4, -1.1, 0.7], [2.0, -0.5, 1.5]);
     for n in 1..=4 {
         let o = after_loads(&small(n), loads);
         let n = n as usize;
@@ -130,14 +133,7 @@ fn two_plates_mounted_symmetrically_give_mirrored_values() {
     // (torque about a1, force in the a2-a3 plane) keeps the motion symmetric: plate 2 is
     // plate 1 reflected, its −b2 corner plate 1's +b2 one, its force (−F1, F2, F3) and
     // moment (M1, −M2, −M3) (a moment is a pseudo-vector).
-    let o = after_loads(
-        &small(2),
-        ExternalLoads {
-            torque: [0.8, 0.0, 0.0],
-            force: [0.0, 1.2, -2.0],
-            ..Default::default()
-        },
-    );
+    let o = after_loads(&small(2), external([0.8, 0.0, 0.0], [0.0, 1.2, -2.0]));
     let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-9 * scale;
     let tip = o.tip_u3_corner_pos[0]
         .abs()
