@@ -13,9 +13,17 @@ use flexplate::variables::Variable;
 const VARIABLES: &[Variable] = model::TABLE.variables;
 
 pub const TIME: u32 = flexplate::fmi3::capabilities::TIME_VALUE_REFERENCE;
-/// The array output deflection_u3 (FMI 3.0 only), after the table's rows (FlexPlate); for a
-/// model without arrays (FlexSpacecraft) the first value reference past the rows.
+/// The first array output, deflection_u3 (FMI 3.0 only), after the table's rows (FlexPlate;
+/// root_edge_moment follows it); for a model without arrays (FlexSpacecraft) the first value
+/// reference past the rows.
 pub const ARRAY: u32 = model::TABLE.array_value_reference(0);
+/// The number of array outputs, at ARRAY, ARRAY + 1, ...
+pub const N_ARRAYS: u32 = model::TABLE.arrays.len() as u32;
+
+/// Whether `vr` is an array output.
+pub fn is_array(vr: u32) -> bool {
+    (ARRAY..ARRAY + N_ARRAYS).contains(&vr)
+}
 /// The structural parameters (UInt64 in FMI 3.0), which size ARRAY (FlexPlate); in
 /// FlexSpacecraft the same-named Int32 plate parameters.
 pub const N_LENGTH: u32 = model::TABLE.index_of("n_elements_length").unwrap() as u32;
@@ -40,7 +48,8 @@ impl Refs {
                 251 => ARRAY,
                 250 => N_LENGTH,
                 249 => N_WIDTH,
-                // Mostly valid references (the table's rows, then ARRAY), some just past them.
+                // Mostly valid references (the table's rows, then the arrays), some just past
+                // them.
                 _ => b as u32 % (n + 3),
             })
             .collect()

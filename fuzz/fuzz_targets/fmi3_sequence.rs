@@ -57,11 +57,11 @@
 use super::{harness, model, ops};
 use flexplate::fmi3::Phase;
 use flexplate::fmi3::ffi::*;
-use flexplate::variables::{Causality, VarType, Variable};
+use flexplate::variables::{Causality, Dependence, Dimension, VarType, Variable};
 use std::ffi::{CStr, CString, c_void};
 use std::ptr::{null, null_mut};
 
-use ops::{ARRAY, N_LENGTH, N_WIDTH, Op, Refs, TIME};
+use ops::{ARRAY, N_LENGTH, N_WIDTH, Op, Refs, TIME, is_array};
 
 const VARIABLES: &[Variable] = model::TABLE.variables;
 const INSTANTIATION_TOKEN: &str = model::TOKEN;
@@ -197,10 +197,10 @@ enum Ty {
 }
 
 /// The type a value reference is accessed with (None: no such variable), from the model
-/// description: Float64 for time, the Real rows and the array output; UInt64 for the
-/// structural parameters (they size the array); Int64 for enumerations (FMI 3.0 §2.2.6.2).
+/// description: Float64 for time, the Real rows and the array outputs; UInt64 for the
+/// structural parameters (they size the arrays); Int64 for enumerations (FMI 3.0 §2.2.6.2).
 fn ty(vr: u32) -> Option<Ty> {
-    if vr == TIME || (model::HAS_ARRAY && vr == ARRAY) {
+    if vr == TIME || is_array(vr) {
         return Some(Ty::Float64);
     }
     let v = VARIABLES.get(vr as usize)?;
@@ -226,9 +226,19 @@ fn mesh_index(vr: u32) -> Option<usize> {
     }
 }
 
-/// The values the array output has with `mesh`: [n_elements_length][n_elements_width][4].
-fn array_size(mesh: Mesh) -> Option<usize> {
-    Some(mesh[0]? as usize * mesh[1]? as usize * 4)
+/// The values the array output `vr` has with `mesh`: the product of its dimensions, the
+/// structural parameters' (n_elements_length, n_elements_width) taken from the mesh.
+fn array_size(vr: u32, mesh: Mesh) -> Option<usize> {
+    let array = &model::TABLE.arrays[(vr - ARRAY) as usize];
+    array.dimensions.iter().try_fold(1usize, |size, d| {
+        let n = match *d {
+            Dimension::Fixed(n) => n as usize,
+            Dimension::Parameter("n_elements_length") => mesh[0]? as usize,
+            Dimension::Parameter("n_elements_width") => mesh[1]? as usize,
+            Dimension::Parameter(other) => unreachable!("an array sized by {other}"),
+        };
+        Some(size * n)
+    })
 }
 
 /// Why the standard makes an fmi3Set{T} of `vrs` with nValues `n` in `phase` an fmi3Error
@@ -240,8 +250,8 @@ fn set_refusal(t: Ty, vrs: &[u32], n: usize, phase: Phase) -> Option<&'static st
         Some("a value reference of another type")
     } else if vrs.contains(&TIME) {
         Some("time, the independent variable")
-    } else if vrs.contains(&ARRAY) {
-        Some("the array output")
+    } else if vrs.iter().any(|&r| is_array(r)) {
+        Some("an array output")
     } else if phase == Phase::ConfigurationMode && vrs.iter().any(|&r| !structural(r)) {
         Some("not a structural parameter, in Configuration Mode")
     } else if vrs.iter().any(|&r| structural(r))
@@ -269,7 +279,7 @@ fn get_verdict(t: Ty, vrs: &[u32], n: usize, mesh: Mesh) -> Verdict {
     }
     let needed: Option<usize> = vrs
         .iter()
-        .map(|&r| if r == ARRAY { array_size(mesh) } else { Some(1) })
+        .map(|&r| if is_array(r) { array_size(r, mesh) } else { Some(1) })
         .sum();
     match needed {
         Some(k) if k == n => Verdict::Fine,
@@ -675,9 +685,14 @@ impl World {
                 Op::GetFloat64 { slot, refs, count } => {
                     let vrs = refs.vrs();
                     let inst = self.slots[slot as usize];
-                    let size = inst.and_then(|i| array_size(i.mesh));
                     // A guess when the mesh is not known (then the count is not judged).
-                    let each = |r: &u32| if *r == ARRAY { size.unwrap_or(16) } else { 1 };
+                    let each = |r: &u32| {
+                        if is_array(*r) {
+                            inst.and_then(|i| array_size(*r, i.mesh)).unwrap_or(16)
+                        } else {
+                            1
+                        }
+                    };
                     let right: usize = vrs.iter().map(each).sum();
                     let n = match count % 4 {
                         0 => right,
@@ -1111,7 +1126,11 @@ impl World {
                     let c = self.c(slot);
                     let mut n = usize::MAX;
                     let s = fmi3GetNumberOfVariableDependencies(c, vr, &mut n);
-                    if model::HAS_ARRAY && vr == ARRAY && !c.is_null() {
+                    if is_array(vr)
+                        && !c.is_null()
+                        && model::TABLE.array_dependence(&model::TABLE.arrays[(vr - ARRAY) as usize])
+                            == Dependence::State
+                    {
                         // deflection_u3 depends on the state alone: dependencies="".
                         assert_eq!((s, n), (OK, 0), "dependencies of the array: {}", last_error());
                     }
@@ -1119,7 +1138,7 @@ impl World {
                         return;
                     }
                     assert!(
-                        is(vr, Causality::Output) || (model::HAS_ARRAY && vr == ARRAY),
+                        is(vr, Causality::Output) || is_array(vr),
                         "dependencies of a non-output {vr}"
                     );
                     assert!(n <= VARIABLES.len(), "{n} dependencies");

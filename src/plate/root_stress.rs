@@ -1,6 +1,6 @@
 //! Root strain and stress: the bending moment per unit width m_x(y) at the root nodes and the
 //! mean membrane force n̄_x along the clamped edge x = R, and from them the largest strain and
-//! stress on the surfaces z = ±h/2 (docs/DERIVATION.md, "Root stress"). On the clamped edge
+//! stress on the surfaces z = ±h/2 (docs/DERIVATION.md, "Root strain and stress"). On the clamped edge
 //! ε_y = κ_y = 0, so ε_x = n_x / A11 and κ_x = m_x / D11, and on the two surfaces
 //! ε_x = n̄_x / A11 ± (h/2) m_x / D11, σ_x = Q11 ε_x.
 //!
@@ -30,7 +30,7 @@ const THETA_Y: usize = 4;
 /// Σ_t (c_m,t r_t · q̈ + c_c,t r_t · q̇ + c_k,t r_t · q) + Σ_i (α_i z_i + Q_i1 x_i + Q_i2 y_i),
 /// c_t the coefficients of the System's terms (K, M_ij, Kd_l) and −f_c the last sum.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ReactionRow {
+struct ReactionRow {
     /// One row per term, in the order of [`System::coefficients`].
     terms: Vec<SparseRow>,
     /// The clamped entries of the load vectors Z_i, X_i, Y_i.
@@ -130,7 +130,7 @@ impl Recovery {
     }
 }
 
-/// The root outputs of one plate (SPEC names without the `root_` prefix).
+/// The root outputs of one plate (the FMU's names without their `root_` prefix).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RootStress {
     /// The largest |m_x(y)| over the root nodes [N·m/m].

@@ -648,8 +648,8 @@ const SPACECRAFT_FEEDTHROUGH: [&str; 12] = [
     "plates_moment_3",
 ];
 
-/// Whether a FlexSpacecraft output feeds through: SPEC §6's list, and SPEC §7's per-plate
-/// loads and root stress and strain (the clamp's reactions read the plate's acceleration).
+/// Whether a FlexSpacecraft output feeds through: the list above, and each plate's loads and
+/// root stress and strain (the clamp's reactions read the plate's acceleration).
 fn spacecraft_feeds_through(name: &str) -> bool {
     SPACECRAFT_FEEDTHROUGH.contains(&name)
         || [

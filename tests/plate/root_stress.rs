@@ -55,7 +55,7 @@ fn beam(nx: i32, ny: i32) -> Params {
 
 #[test]
 fn beam_limit_root_moment_strain_and_stress() {
-    // SPEC §7: with ν = 0 a held a0_3 bends the plate as a beam, m_x = ρ a L²/2 at every y.
+    // With ν = 0 a held a0_3 bends the plate as a beam, m_x = ρ a L²/2 at every y.
     // Measured worst node: 2.7e-3 (8×4, the corners), 1.2e-3 (16×8), 4.6e-4 (32×16), the
     // nodes inside converging at second order (1.6e-3, 3.8e-4, 1.0e-4 at the centreline).
     for (nx, ny, tol) in [(8, 4, 0.01), (16, 8, 0.002)] {
@@ -126,7 +126,7 @@ fn beam_limit_of_the_reduced_and_assumed_modes_variants() {
 #[test]
 fn plate_root_moment_across_the_width_converges_to_its_centreline_maximum() {
     // ν = 0.3: the clamp stops the anticlastic curvature, so m_x rises towards the centreline
-    // and falls to zero at the free corners. SPEC §7 quotes an independent computation of
+    // and falls to zero at the free corners. An independent computation gives
     // 1.11 ρ a L²/2 at the centreline.
     let mut centre = Vec::new();
     let mut corner = Vec::new();

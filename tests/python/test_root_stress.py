@@ -25,7 +25,7 @@ def test_fmi2_beam_limit_of_the_root_outputs(fmu_path):
     # Settled: the last second moves the moment by round-off only.
     tail = r["root_edge_moment_max"][r["time"] > STOP - 1.0]
     assert np.ptp(tail) < 1e-9 * BEAM, np.ptp(tail)
-    # Beam theory on the default 8x4 mesh: within 1 % (SPEC §7; measured 1.5e-3 at the
+    # Beam theory on the default 8x4 mesh: within 1 % (measured 1.5e-3 at the
     # centreline, where the largest is).
     m = last["root_edge_moment_max"]
     assert abs(m / BEAM - 1.0) < 0.01, m / BEAM
@@ -76,7 +76,7 @@ def settled_root_moment(fmi3, nx, ny, nu):
 
 
 def test_fmi3_root_edge_moment_is_the_beam_s_at_every_node(fmi3):
-    # SPEC §7: within 1 % on 8x4 and 0.2 % on 16x8 at every node (measured 2.7e-3 and 1.2e-3,
+    # Within 1 % on 8x4 and 0.2 % on 16x8 at every node (measured 2.7e-3 and 1.2e-3,
     # the corners).
     for nx, ny, tol in ((8, 4, 0.01), (16, 8, 0.002)):
         nodes, _ = settled_root_moment(fmi3, nx, ny, 0.0)
@@ -88,7 +88,7 @@ def test_fmi3_root_edge_moment_is_the_beam_s_at_every_node(fmi3):
 
 def test_fmi3_plate_moment_peaks_at_the_centreline(fmi3):
     # nu = 0.3: the clamped plate's m_x rises from the corners to the centreline, 1.11 times
-    # the beam's there (SPEC §7's independent computation; 1.1105 on 16x8, 1.1103 on 32x16).
+    # the beam's there (an independent computation; 1.1105 on 16x8, 1.1103 on 32x16).
     nodes, _ = settled_root_moment(fmi3, 16, 8, 0.3)
     ratio = nodes / BEAM
     print("16x8, nu = 0.3:", np.round(ratio, 4))
