@@ -203,20 +203,24 @@ fn model_structure(t: &ModelTable, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     // causality="parameter" only, but no Output lists a parameter.)
     let parameters = value_references(t, |v| v.causality == Causality::Parameter);
     let outputs = outputs(t);
-    // The array outputs follow the rows' value references. They are functions of the
-    // displacement state alone (no feedthrough), and the plate starts at rest, so they depend
-    // on no known in either list.
-    let arrays: Vec<u32> = (0..t.arrays.len())
-        .map(|i| t.array_value_reference(i))
-        .collect();
+    // The array outputs follow the rows' value references. Those the table lists as feeding
+    // through depend on the inputs (at initialization on every known), the others are
+    // functions of the displacement state alone and the plate starts at rest, so they depend on
+    // no known in either list.
     let array_unknowns = |w: &mut Writer<Vec<u8>>, element: &str| -> io::Result<()> {
-        for vr in &arrays {
+        for (i, a) in t.arrays.iter().enumerate() {
+            let d = t.array_dependence(a);
+            let deps = match d {
+                Dependence::State | Dependence::StateParametersAtInit => String::new(),
+                _ if element == "Output" => value_references(t, |known| d.on_input(known)),
+                _ => value_references(t, |known| d.on_known_at_init(known)),
+            };
             empty(
                 w,
                 element,
                 &vec![
-                    ("valueReference", vr.to_string()),
-                    ("dependencies", String::new()),
+                    ("valueReference", t.array_value_reference(i).to_string()),
+                    ("dependencies", deps.to_string()),
                 ],
             )?;
         }

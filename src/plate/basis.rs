@@ -76,7 +76,7 @@ pub struct Material {
     pub a: Stiffness,
     /// Bending stiffness D = Q h³ / 12 [N·m].
     pub d: Stiffness,
-    /// Thickness h [m] (Q = A / h).
+    /// Thickness h [m] (Q = A / h; the surfaces z = ±h/2 of the root stress).
     pub thickness: f64,
     /// Mass per unit area ρ.
     pub rho: f64,

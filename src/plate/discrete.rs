@@ -6,6 +6,7 @@
 use crate::linalg::{Pattern, SparseRow};
 use crate::plate::basis::Integrals;
 use crate::plate::params::Params;
+use crate::plate::root_stress::RootRows;
 use crate::plate::tip_body::{Rotor, TipBody};
 
 /// Rigid-plate mass properties about O (exact, from the geometry).
@@ -101,6 +102,8 @@ pub struct Discrete {
     pub clamp: Option<ClampProjections>,
     /// The tip body's rotary inertia (its translation is in the matrices above).
     pub rotor: Rotor,
+    /// The root strain and stress recoveries.
+    pub root: RootRows,
 }
 
 impl Discrete {
@@ -127,6 +130,7 @@ impl Discrete {
             rigid,
             clamp: None,
             rotor: Rotor::default(),
+            root: RootRows::default(),
         }
     }
 

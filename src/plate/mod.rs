@@ -19,6 +19,7 @@ pub mod model;
 pub mod mount;
 pub mod params;
 pub mod plate_core;
+pub mod root_stress;
 pub mod system;
 pub mod tip_body;
 

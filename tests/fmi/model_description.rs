@@ -438,8 +438,8 @@ fn fmi3_declares_the_array_outputs_with_their_dimensions() {
         .iter()
         .map(|u| u.attr("name").unwrap())
         .collect();
-    assert_eq!(ARRAYS.len(), 1);
-    assert_eq!(ARRAYS[0].name, "deflection_u3");
+    let names: Vec<&str> = ARRAYS.iter().map(|a| a.name).collect();
+    assert_eq!(names, ["deflection_u3", "root_edge_moment"]);
     assert_eq!(array_value_reference(0) as usize, VARIABLES.len());
     for (i, a) in ARRAYS.iter().enumerate() {
         let var = variable3(&md, array_value_reference(i));
@@ -492,6 +492,15 @@ fn fmi3_declares_the_array_outputs_with_their_dimensions() {
             (None, Some("4"))
         ]
     );
+    // root_edge_moment: [n_elements_width][2] (the two root corners of each root element).
+    let moment = variable3(&md, array_value_reference(1));
+    assert_eq!(moment.attr("unit"), Some("N.m/m"));
+    let dims: Vec<(Option<&str>, Option<&str>)> = moment
+        .all("Dimension")
+        .iter()
+        .map(|d| (d.attr("valueReference"), d.attr("start")))
+        .collect();
+    assert_eq!(dims, [(Some(width.as_str()), None), (None, Some("2"))]);
 }
 
 #[test]
@@ -547,8 +556,8 @@ fn fmi3_model_structure_lists_the_array_and_only_knowns() {
             "{name} is known at initialization"
         );
     }
-    let u3 = array_value_reference(0);
-    assert!(outputs.contains(&u3));
+    let (u3, moment) = (array_value_reference(0), array_value_reference(1));
+    assert!(outputs.contains(&u3) && outputs.contains(&moment));
 
     let ms = md.child("ModelStructure");
     for (element, knowns) in [
@@ -574,6 +583,14 @@ fn fmi3_model_structure_lists_the_array_and_only_knowns() {
                     deps.is_empty(),
                     "deflection_u3 is a function of the state alone"
                 );
+            } else if vr == moment {
+                // The clamp's reactions read the acceleration: it feeds through.
+                let expected = if element == "Output" {
+                    inputs.clone()
+                } else {
+                    knowns_at_init.iter().copied().filter(|&k| k < u3).collect()
+                };
+                assert_eq!(deps.iter().copied().collect::<BTreeSet<_>>(), expected);
             } else if element == "Output" {
                 assert!(deps.is_empty() || deps.iter().copied().collect::<BTreeSet<_>>() == inputs);
             }
@@ -641,6 +658,20 @@ const SPACECRAFT_WHEEL_FEEDTHROUGH: [&str; 3] = [
 ];
 
 const SPACECRAFT_WHEELS: [&str; 3] = ["wheel_momentum_1", "wheel_momentum_2", "wheel_momentum_3"];
+
+/// Whether a FlexSpacecraft output feeds through: the list above, and each plate's loads and
+/// root stress and strain (the clamp's reactions read the plate's acceleration).
+fn spacecraft_feeds_through(name: &str) -> bool {
+    SPACECRAFT_FEEDTHROUGH.contains(&name)
+        || [
+            "plate_force_",
+            "plate_moment_",
+            "root_stress_max_",
+            "root_strain_max_",
+        ]
+        .iter()
+        .any(|prefix| name.starts_with(prefix))
+}
 
 /// Outputs that start at values fixed whatever the parameters (identity attitude, O at rest at
 /// the origin).
@@ -724,7 +755,7 @@ fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
             "wheel_momentum_3"
         ]
     );
-    assert_eq!(outputs.len(), 38);
+    assert_eq!(outputs.len(), 78);
 
     let ms = md.child("ModelStructure");
     for (element, knowns, wheel_knowns) in [
@@ -740,7 +771,7 @@ fn spacecraft_fmi2_description_is_its_table_with_exactly_the_feedthrough() {
         assert_eq!(listed, expected, "<{element}>");
         for (u, (_, name)) in unknowns.iter().zip(&outputs) {
             let deps = indices(u.attr("dependencies").unwrap());
-            if SPACECRAFT_FEEDTHROUGH.contains(name) {
+            if spacecraft_feeds_through(name) {
                 assert_eq!(&deps, knowns, "{element} {name}");
             } else if SPACECRAFT_WHEEL_FEEDTHROUGH.contains(name) {
                 // The wheels' momentum (and at initialization every parameter).
@@ -808,7 +839,7 @@ fn spacecraft_fmi3_description_is_its_table_with_exactly_the_feedthrough() {
         for (u, &vr) in listed.iter().zip(&outputs) {
             let name = table[vr as usize].name;
             let deps = value_references(u.attr("dependencies").unwrap());
-            let feedthrough = SPACECRAFT_FEEDTHROUGH.contains(&name);
+            let feedthrough = spacecraft_feeds_through(name);
             let from_wheels = SPACECRAFT_WHEEL_FEEDTHROUGH.contains(&name);
             let expected: &[u32] = match element {
                 "Output" if feedthrough => &inputs,

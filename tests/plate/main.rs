@@ -17,6 +17,7 @@ mod modal_damping;
 mod mounting;
 mod orthotropic;
 mod reduced_order;
+mod root_stress;
 mod tip_body;
 mod validity_warnings;
 mod verification;

@@ -5,6 +5,7 @@
 mod common;
 
 mod modal_damping;
+mod per_plate;
 mod spacecraft;
 mod spacecraft_linear;
 mod tip_body;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{9905689a-1ed6-e24b-603e-318febf51e1f}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexPlate" guid="{6a30c111-c31c-b2d8-0e71-966e16cb285c}" description="Thin rectangular cantilever plate clamped to a hub in large prescribed motion, with dynamic stiffening (Jiang &amp; Li first-order coupling model)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexPlate" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="rad/s">
@@ -46,6 +46,12 @@
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/m">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -274,6 +280,18 @@
     <ScalarVariable name="strain_energy" valueReference="66" description="elastic strain energy (membrane + bending)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="root_edge_moment_max" valueReference="67" description="largest |m_x| along the clamped edge: the bending moment per unit width at the root nodes, from the clamp&apos;s reactions" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_edge_force_mean" valueReference="68" description="membrane force n_x averaged over the clamped edge (tension positive; n_x itself is singular at the clamped-free corners)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_strain_max" valueReference="69" description="largest |strain_x| at the root on the surfaces z = +-h/2: |n_x mean|/A11 + (h/2) root_edge_moment_max/D11" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="root_stress_max" valueReference="70" description="largest |stress_x| at the root on the surfaces z = +-h/2: Q11 root_strain_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -296,6 +314,10 @@
       <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9"/>
       <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="49" dependencies=""/>
@@ -317,6 +339,10 @@
       <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
       <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
       <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

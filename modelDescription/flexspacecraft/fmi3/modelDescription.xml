@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{f99a290f-a0c6-51d1-3dbf-b407e4d258fd}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexSpacecraft" instantiationToken="{74c1cd8a-3995-d319-a05a-87e5bba51582}" description="Free rigid hub (spacecraft bus) carrying n_plates thin cantilever plates, driven by external torques and forces; hub and plates integrated together (FlexPlate&apos;s plate model, one Lagrangian)" author="FlexPlate developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="flexplate build.rs (quick-xml)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="FlexSpacecraft" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -176,6 +176,46 @@
     <Float64 name="kinetic_energy" valueReference="94" description="the whole system&apos;s kinetic energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="strain_energy" valueReference="95" description="the plates&apos; elastic strain energy" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="total_energy" valueReference="96" description="kinetic plus strain energy (conserved without damping and external loads)" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="tip_u3_corner_pos_1" valueReference="97" description="u3 of plate 1 at its free corner y = +W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_pos_2" valueReference="98" description="u3 of plate 2 at its free corner y = +W/2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_pos_3" valueReference="99" description="u3 of plate 3 at its free corner y = +W/2 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_pos_4" valueReference="100" description="u3 of plate 4 at its free corner y = +W/2 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg_1" valueReference="101" description="u3 of plate 1 at its free corner y = -W/2" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg_2" valueReference="102" description="u3 of plate 2 at its free corner y = -W/2 (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg_3" valueReference="103" description="u3 of plate 3 at its free corner y = -W/2 (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tip_u3_corner_neg_4" valueReference="104" description="u3 of plate 4 at its free corner y = -W/2 (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="plate_force_1_1" valueReference="105" description="force of plate 1 on the hub, a1 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_1_2" valueReference="106" description="force of plate 1 on the hub, a2 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_1_3" valueReference="107" description="force of plate 1 on the hub, a3 component" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_2_1" valueReference="108" description="force of plate 2 on the hub, a1 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_2_2" valueReference="109" description="force of plate 2 on the hub, a2 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_2_3" valueReference="110" description="force of plate 2 on the hub, a3 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_3_1" valueReference="111" description="force of plate 3 on the hub, a1 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_3_2" valueReference="112" description="force of plate 3 on the hub, a2 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_3_3" valueReference="113" description="force of plate 3 on the hub, a3 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_4_1" valueReference="114" description="force of plate 4 on the hub, a1 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_4_2" valueReference="115" description="force of plate 4 on the hub, a2 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_force_4_3" valueReference="116" description="force of plate 4 on the hub, a3 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="plate_moment_1_1" valueReference="117" description="moment of plate 1 on the hub about O, a1 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_1_2" valueReference="118" description="moment of plate 1 on the hub about O, a2 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_1_3" valueReference="119" description="moment of plate 1 on the hub about O, a3 component" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_2_1" valueReference="120" description="moment of plate 2 on the hub about O, a1 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_2_2" valueReference="121" description="moment of plate 2 on the hub about O, a2 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_2_3" valueReference="122" description="moment of plate 2 on the hub about O, a3 component (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_3_1" valueReference="123" description="moment of plate 3 on the hub about O, a1 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_3_2" valueReference="124" description="moment of plate 3 on the hub about O, a2 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_3_3" valueReference="125" description="moment of plate 3 on the hub about O, a3 component (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_4_1" valueReference="126" description="moment of plate 4 on the hub about O, a1 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_4_2" valueReference="127" description="moment of plate 4 on the hub about O, a2 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="plate_moment_4_3" valueReference="128" description="moment of plate 4 on the hub about O, a3 component (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="N.m"/>
+    <Float64 name="root_stress_max_1" valueReference="129" description="root_stress_max of plate 1: the largest |stress_x| at its root" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="root_stress_max_2" valueReference="130" description="root_stress_max of plate 2: the largest |stress_x| at its root (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="root_stress_max_3" valueReference="131" description="root_stress_max of plate 3: the largest |stress_x| at its root (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="root_stress_max_4" valueReference="132" description="root_stress_max of plate 4: the largest |stress_x| at its root (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="Pa"/>
+    <Float64 name="root_strain_max_1" valueReference="133" description="root_strain_max of plate 1: the largest |strain_x| at its root" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="root_strain_max_2" valueReference="134" description="root_strain_max of plate 2: the largest |strain_x| at its root (0 when n_plates &lt; 2)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="root_strain_max_3" valueReference="135" description="root_strain_max of plate 3: the largest |strain_x| at its root (0 when n_plates &lt; 3)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Float64 name="root_strain_max_4" valueReference="136" description="root_strain_max of plate 4: the largest |strain_x| at its root (0 when n_plates &lt; 4)" causality="output" variability="continuous" initial="calculated" unit="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="59" dependencies=""/>
@@ -216,6 +256,46 @@
     <Output valueReference="94" dependencies=""/>
     <Output valueReference="95" dependencies=""/>
     <Output valueReference="96" dependencies=""/>
+    <Output valueReference="97" dependencies=""/>
+    <Output valueReference="98" dependencies=""/>
+    <Output valueReference="99" dependencies=""/>
+    <Output valueReference="100" dependencies=""/>
+    <Output valueReference="101" dependencies=""/>
+    <Output valueReference="102" dependencies=""/>
+    <Output valueReference="103" dependencies=""/>
+    <Output valueReference="104" dependencies=""/>
+    <Output valueReference="105" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="106" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="107" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="108" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="109" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="110" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="111" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="112" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="113" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="114" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="115" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="116" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="117" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="118" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="119" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="120" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="121" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="122" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="123" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="124" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="125" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="126" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="127" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="128" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="129" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="130" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="131" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="132" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="133" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="134" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="135" dependencies="0 1 2 3 4 5 6 7 8"/>
+    <Output valueReference="136" dependencies="0 1 2 3 4 5 6 7 8"/>
     <InitialUnknown valueReference="59" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
     <InitialUnknown valueReference="60" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
     <InitialUnknown valueReference="61" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
@@ -254,5 +334,45 @@
     <InitialUnknown valueReference="94" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
     <InitialUnknown valueReference="95" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
     <InitialUnknown valueReference="96" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="97" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="98" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="99" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="100" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="101" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="102" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="103" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="104" dependencies="9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="105" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="106" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="107" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="108" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="109" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="110" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="111" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="112" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="113" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="114" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="115" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="116" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="117" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="118" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="119" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="120" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="121" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="122" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="123" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="124" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="125" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="126" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="127" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="128" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="129" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="130" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="131" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="132" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="133" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="134" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="135" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
+    <InitialUnknown valueReference="136" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58"/>
   </ModelStructure>
 </fmiModelDescription>

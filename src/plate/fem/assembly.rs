@@ -6,6 +6,7 @@ use crate::linalg::Pattern;
 use crate::plate::basis::{Integrals, Material, ShapeValues};
 use crate::plate::discrete::{ClampProjections, Discrete, RigidBody};
 use crate::plate::params::Params;
+use crate::plate::root_stress::FiniteElementRoot;
 use crate::plate::tip_body::{Rotor, TipBody};
 
 /// Rigid motion k of a node at (x, y) as its five DOF values [s, r, u3, θx, θy]:
@@ -50,6 +51,7 @@ pub fn assemble(p: &Params) -> Discrete {
     };
     let tip = TipBody::of_params(p);
     let mut scratch = ShapeValues::zeros(ELEMENT_DOFS);
+    let mut root = FiniteElementRoot::new(&mesh, &mat);
     for &(ex, ey) in &elements {
         let (xs, ys) = ([mesh.x[ex], mesh.x[ex + 1]], [mesh.y[ey], mesh.y[ey + 1]]);
         let element = AcmElement::new(xs, ys);
@@ -78,6 +80,7 @@ pub fn assemble(p: &Params) -> Discrete {
         sys.scatter(&local, &dofs);
         if ex == 0 {
             project_clamped_rows(&mesh, ey, &local, &dofs, &mut clamp);
+            root.add_element(&mesh, ey, &element, &local, &dofs);
         }
     }
     let (nx, ny) = (mesh.nx, mesh.ny);
@@ -95,6 +98,7 @@ pub fn assemble(p: &Params) -> Discrete {
         })
         .collect();
     sys.clamp = Some(clamp);
+    sys.root = root.finish();
     sys
 }
 
