@@ -129,15 +129,38 @@ impl Spacecraft {
                 .chain((0..3).map(|i| direction.torque[i] - gyroscopic[i])),
         );
         let dy = inverse * b;
-        let plates: Vector6<f64> = tangents[..self.wings.len()].iter().map(|l| l * dy).sum();
         let three = |v: &Vector6<f64>, k: usize| [v[k], v[k + 1], v[k + 2]];
-        Ok(SpacecraftOutputs {
+        let mut out = SpacecraftOutputs {
             domega: three(&dy, 3),
             accel: three(&dy, 0),
-            plates_force: three(&plates, 0),
-            plates_moment: three(&plates, 3),
             angular_momentum: rotate(&self.hub.pose.quaternion, &direction.wheel_momentum),
             ..Default::default()
-        })
+        };
+        // Each plate's loads L_k dy (their sum is the plates' loads) and its root stress along
+        // the hub accelerations' change dy (the clamp's reactions read q̈).
+        let motion = self.hub.motion();
+        let change = HubMotion {
+            accel: three(&dy, 0),
+            domega: three(&dy, 3),
+            ..Default::default()
+        };
+        let mut plates = Vector6::zeros();
+        for (k, (wing, l)) in self.wings.iter_mut().zip(&tangents).enumerate() {
+            let loads = l * dy;
+            plates += loads;
+            (out.plate_force[k], out.plate_moment[k]) = (three(&loads, 0), three(&loads, 3));
+            let change_b = wing.core.mount().tangent_to_plate(&motion, &change);
+            let mut accel = vec![0.0; wing.core.system().n()];
+            wing.core.acceleration_tangent_into(&change_b, &mut accel);
+            let sys = wing.core.system();
+            let stress = sys
+                .disc
+                .root
+                .stress_tangent(sys, wing.core.state(), &change_b, &accel);
+            (out.root_stress_max[k], out.root_strain_max[k]) =
+                (stress.stress_max, stress.strain_max);
+        }
+        (out.plates_force, out.plates_moment) = (three(&plates, 0), three(&plates, 3));
+        Ok(out)
     }
 }

@@ -454,6 +454,15 @@ fn directional_derivatives_are_central_differences_of_the_fmu() {
                 assert_eq!((exact[k][o], fd), (0.0, 0.0), "d{out}/d{name}");
                 continue;
             }
+            // Plates beyond n_plates (2 here) are defined as 0 whatever the inputs.
+            let absent = ["_3", "_4"]
+                .iter()
+                .any(|k| out.starts_with("plate_") && out[..out.len() - 2].ends_with(k))
+                || (out.starts_with("root_st") && (out.ends_with("_3") || out.ends_with("_4")));
+            if absent {
+                assert_eq!((exact[k][o], fd), (0.0, 0.0), "d{out}/d{name}");
+                continue;
+            }
             // Relative to the largest derivative of the output's group over the inputs.
             let row_scale = exact
                 .iter()
