@@ -240,7 +240,7 @@ fn mean_membrane_force_of_a_spinning_plate() {
         },
     ] {
         let (_, o) = settled(&p, HubMotion::spin(2, omega));
-        let (r, xt) = (p.hub_radius, p.tip_x());
+        let (r, xt) = (p.hub_radius, p.free_edge_x());
         let expected = p.areal_density * omega * omega * (xt * xt - r * r) / 2.0;
         let s = o.root_stress;
         println!(
