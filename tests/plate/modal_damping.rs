@@ -292,14 +292,18 @@ fn the_linear_model_poles_at_rest_have_the_real_part_minus_zeta_omega() {
         if disc == Discretization::FiniteElements {
             // Beyond the exact modes the stiffness-proportional part: ζ ω_k / ω_p.
             let omega_p = omega[exact];
-            for k in exact + 1..(exact + 6).min(n) {
-                let zeta = 0.02 * omega[k] / omega_p;
-                let pole = pole_at(&poles, omega[k] * (1.0 - zeta * zeta).sqrt());
-                let e = (pole.0 / (-zeta * omega[k]) - 1.0).abs();
+            for (k, &w) in omega
+                .iter()
+                .enumerate()
+                .take((exact + 6).min(n))
+                .skip(exact + 1)
+            {
+                let zeta = 0.02 * w / omega_p;
+                let pole = pole_at(&poles, w * (1.0 - zeta * zeta).sqrt());
+                let e = (pole.0 / (-zeta * w) - 1.0).abs();
                 println!(
-                    "FE mode {} ({:.0} rad/s): ζ = {zeta:.4} = ζ ω/ω_p, Re s off by {e:.1e}",
-                    k + 1,
-                    omega[k]
+                    "FE mode {} ({w:.0} rad/s): ζ = {zeta:.4} = ζ ω/ω_p, Re s off by {e:.1e}",
+                    k + 1
                 );
                 worst = worst.max(e);
                 assert!(e < 1e-6, "mode {}: {e:e}", k + 1);
