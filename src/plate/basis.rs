@@ -28,7 +28,7 @@ pub struct Material {
     pub x_tip: f64,
     /// Half width c = W / 2.
     pub half_width: f64,
-    /// Thickness h (the surfaces z = ±h/2 of the root stress).
+    /// Thickness h (Q11 = A11 / h).
     pub thickness: f64,
 }
 

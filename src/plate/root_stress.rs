@@ -173,7 +173,8 @@ impl RootRows {
             a11: mat.a11(),
             d11: mat.d11(),
             q11: mat.q11(),
-            half_thickness: 0.5 * mat.thickness,
+            // A homogeneous layer: A11 = Q11 h.
+            half_thickness: 0.5 * mat.a11() / mat.q11(),
             ..Default::default()
         }
     }
