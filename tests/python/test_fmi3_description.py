@@ -92,8 +92,8 @@ def test_deflection_u3_is_an_array_sized_by_the_structural_parameters(md3):
     assert dims[0][0] is not None and dims[1][0] is not None
     assert [d.variable.name for d in u3.dimensions[:2]] == ["n_elements_length",
                                                            "n_elements_width"]
-    # After the table's rows (0..51), before time (1000000).
-    assert u3.valueReference == 52
+    # After the table's rows (0..55), before time (1000000).
+    assert u3.valueReference == 56
     assert v["time"].valueReference == 1_000_000
 
 

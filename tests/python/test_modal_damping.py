@@ -40,8 +40,8 @@ def test_tip_decay_after_a_pulse_gives_the_damping_ratio(request, version):
     res = pulse_response(fmu, 10.0, 0.002, {"damping_ratio": zeta, "spectral_radius": 1.0,
                                             "max_internal_step": 0.001})
     got = damping_ratio_of(res["time"], res["tip_u3"], 1.0)
-    print(f"{version}: damping ratio from the tip's decay {got:.5f} (set {zeta})")
-    # Measured 0.02000 (fmi2 and fmi3).
+    print(f"{version}: damping ratio from the tip's decay {got:.6f} (set {zeta})")
+    # Measured 0.020005 (fmi2 and fmi3).
     assert abs(got / zeta - 1.0) < 0.03
 
 
@@ -52,6 +52,7 @@ def test_undamped_tip_does_not_decay(fmu_path):
                                                  "max_internal_step": 0.001})
     got = damping_ratio_of(res["time"], res["tip_u3"], 1.0)
     print(f"undamped: damping ratio from the tip's decay {got:.2e}")
+    # Measured 1.5e-6.
     assert abs(got) < 1e-3
 
 
@@ -60,7 +61,8 @@ def test_spacecraft_wing_decays_with_the_damping_ratio(spacecraft_fmu_path):
     # wing's tip decays with the clamped plate's first mode's ratio.
     hub = 1e6
     t = np.arange(5001) * 0.002
-    sig = np.zeros(len(t), dtype=[("time", np.float64), ("torque_2", np.float64)])
+    names = [f"{q}_{i}" for q in ("torque", "force") for i in (1, 2, 3)]
+    sig = np.zeros(len(t), dtype=[("time", np.float64)] + [(n, np.float64) for n in names])
     sig["time"] = t
     sig["torque_2"] = np.where(t < 0.05 - 1e-12, hub, 0.0)
     res = simulate_fmu(spacecraft_fmu_path, stop_time=10.0, output_interval=0.002, input=sig,
@@ -70,5 +72,6 @@ def test_spacecraft_wing_decays_with_the_damping_ratio(spacecraft_fmu_path):
                                      "spectral_radius": 1.0, "max_internal_step": 0.001},
                        output=["tip_u3_1"])
     got = damping_ratio_of(res["time"], res["tip_u3_1"], 1.0)
-    print(f"FlexSpacecraft: damping ratio from the wing tip's decay {got:.5f} (mode 1: 0.02)")
+    print(f"FlexSpacecraft: damping ratio from the wing tip's decay {got:.6f} (mode 1: 0.02)")
+    # Measured 0.020000.
     assert abs(got / 0.02 - 1.0) < 0.03
