@@ -148,7 +148,10 @@ fn columns_dot_into_in(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
         let mut acc = [[0.0; 4]; 4];
         for (c, column) in group.iter().enumerate() {
             let column = &column[..n];
-            for (u, xs) in column[..split].chunks_exact(4).zip(x[..split].chunks_exact(4)) {
+            for (u, xs) in column[..split]
+                .chunks_exact(4)
+                .zip(x[..split].chunks_exact(4))
+            {
                 for l in 0..4 {
                     acc[c][l] += u[l] * xs[l];
                 }
@@ -242,7 +245,9 @@ impl ModalDamping {
         for j in 0..n {
             for p in pattern.col_ptr[j]..pattern.col_ptr[j + 1] {
                 let i = pattern.row_idx[p];
-                values[p] = (0..n).map(|c| m_psi[(i, c)] * weights[c] * m_psi[(j, c)]).sum();
+                values[p] = (0..n)
+                    .map(|c| m_psi[(i, c)] * weights[c] * m_psi[(j, c)])
+                    .sum();
             }
         }
         let largest = values.iter().fold(0.0f64, |a, v| a.max(v.abs()));
@@ -442,7 +447,9 @@ mod tests {
                 .0,
         ] {
             let n = disc.n();
-            let md = ModalDamping::every_mode(&disc, uniform(0.03)).unwrap().unwrap();
+            let md = ModalDamping::every_mode(&disc, uniform(0.03))
+                .unwrap()
+                .unwrap();
             let Shape::Dense(values) = &md.shape else {
                 panic!("dense")
             };

@@ -8,8 +8,8 @@
 //! Hub motions handed to the core are in the plate frame ([`Mount::to_plate`] of the hub's).
 
 use super::integrator::{FactorMemo, GeneralizedAlpha, Scheme, State, StepEnd};
-use super::params::{Discretization, Params};
 use super::modal_damping::{EXACT_MODES, ModalDamping, Ratios};
+use super::params::{Discretization, Params};
 use super::system::{Combination, System};
 use super::{HubMotion, Mount, assumed_modes, fe_modes, fem};
 use crate::error::{Error, Result};

@@ -292,14 +292,13 @@ fn the_linear_model_poles_at_rest_have_the_real_part_minus_zeta_omega() {
         if disc == Discretization::FiniteElements {
             // Beyond the exact modes the stiffness-proportional part: ζ ω_k / ω_p.
             let omega_p = omega[exact];
-            for k in exact + 1..(exact + 6).min(n) {
-                let zeta = 0.02 * omega[k] / omega_p;
-                let pole = pole_at(&poles, omega[k] * (1.0 - zeta * zeta).sqrt());
-                let e = (pole.0 / (-zeta * omega[k]) - 1.0).abs();
+            for (k, &w) in omega.iter().enumerate().skip(exact + 1).take(5) {
+                let zeta = 0.02 * w / omega_p;
+                let pole = pole_at(&poles, w * (1.0 - zeta * zeta).sqrt());
+                let e = (pole.0 / (-zeta * w) - 1.0).abs();
                 println!(
-                    "FE mode {} ({:.0} rad/s): ζ = {zeta:.4} = ζ ω/ω_p, Re s off by {e:.1e}",
-                    k + 1,
-                    omega[k]
+                    "FE mode {} ({w:.0} rad/s): ζ = {zeta:.4} = ζ ω/ω_p, Re s off by {e:.1e}",
+                    k + 1
                 );
                 worst = worst.max(e);
                 assert!(e < 1e-6, "mode {}: {e:e}", k + 1);
@@ -378,7 +377,11 @@ fn root_loads_by_the_clamp_reactions_equal_the_inertial_ones_with_modal_damping(
             // The a2 spin with the hub oscillating along a3 (bending), the a3 spin alone
             // (in plane; with a3 motion the moment about a1 differs at first order, the
             // model's own property).
-            let heave = if axis == 1 { 2.0 * (3.0 * t).sin() } else { 0.0 };
+            let heave = if axis == 1 {
+                2.0 * (3.0 * t).sin()
+            } else {
+                0.0
+            };
             let mut h = HubMotion {
                 accel: [0.0, 0.0, heave],
                 ..Default::default()

@@ -5,9 +5,9 @@
 //! - the linear model on a huge hub at rest: the poles' real parts are −ζω of the plate
 //!   clamped to a fixed hub (its modes from a dense eigensolver written here).
 
+use flexplate::plate::system::Combination;
 use flexplate::spacecraft::linear_model::SpacecraftLinearModel;
 use flexplate::spacecraft::{ExternalLoads, Spacecraft, SpacecraftParams};
-use flexplate::plate::system::Combination;
 use flexplate::{Discretization, HubMotion, Params, Plate};
 use nalgebra::DMatrix;
 
@@ -177,7 +177,13 @@ fn a_huge_hub_s_poles_have_the_clamped_plate_s_damping() {
         for z in &near[..2] {
             let e = (z.0 / (-zeta * w) - 1.0).abs();
             worst = worst.max(e);
-            assert!(e < 1e-6, "mode {}: Re s = {} against {} ({e:e})", k + 1, z.0, -zeta * w);
+            assert!(
+                e < 1e-6,
+                "mode {}: Re s = {} against {} ({e:e})",
+                k + 1,
+                z.0,
+                -zeta * w
+            );
         }
     }
     println!("huge hub: real parts against −ζω of the clamped plate, worst {worst:.1e}");

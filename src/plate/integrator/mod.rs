@@ -794,7 +794,8 @@ mod tests {
             all: 0.02,
             lowest: [0.05, 0.0, 0.01],
         };
-        let modal = crate::plate::modal_damping::ModalDamping::lowest_modes(&disc, ratios, 8).unwrap();
+        let modal =
+            crate::plate::modal_damping::ModalDamping::lowest_modes(&disc, ratios, 8).unwrap();
         System::new(disc, true, (0.3, 1e-4)).with_modal_damping(modal)
     }
 

@@ -616,9 +616,8 @@ mod tests {
             System::new(reduced, true, (0.0, 0.0)).with_modal_damping(dense),
         ] {
             let n = sys.n();
-            let x: [Vec<f64>; 3] = std::array::from_fn(|k| {
-                (0..n).map(|i| ((i * (k + 3)) % 7) as f64 - 3.0).collect()
-            });
+            let x: [Vec<f64>; 3] =
+                std::array::from_fn(|k| (0..n).map(|i| ((i * (k + 3)) % 7) as f64 - 3.0).collect());
             let ops = [
                 Combination::MASS,
                 Combination::DAMPING,
@@ -633,8 +632,8 @@ mod tests {
             );
             let mut separate = nalgebra::DVector::zeros(n);
             for k in 0..3 {
-                separate += sys.dense_operator(&hub, ops[k])
-                    * nalgebra::DVector::from_column_slice(&x[k]);
+                separate +=
+                    sys.dense_operator(&hub, ops[k]) * nalgebra::DVector::from_column_slice(&x[k]);
             }
             let scale = separate.amax();
             for (a, b) in fused.iter().zip(separate.iter()) {
