@@ -106,19 +106,8 @@ fn rayleigh_ritz(
     let my: Vec<Vec<f64>> = block.iter().map(|y| mul(&d.pattern, mass, y)).collect();
     let kr = Mat::<f64>::from_fn(p, p, |i, j| dot(&block[i], &ky[j]));
     let mr = Mat::<f64>::from_fn(p, p, |i, j| dot(&block[i], &my[j]));
-    // Symmetric-definite pencil: with M_r = L Lᵀ, the eigenvectors of L⁻¹ K_r L⁻ᵀ.
-    let llt = mr
-        .llt(Side::Lower)
-        .map_err(|_| fail("the subspace lost its rank"))?;
-    let l = llt.L();
-    let mut a = kr.clone();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, a.as_mut(), faer::Par::Seq);
-    let mut at = a.transpose().to_owned();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, at.as_mut(), faer::Par::Seq);
-    let eig = at
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|_| fail("the eigensolver failed"))?;
-    let mut z = eig.U().to_owned();
+    let (values, l, mut z) = pencil_eigen(&kr, &mr, fail, "the subspace lost its rank")?;
+    // The pencil's eigenvectors L⁻ᵀ Z.
     faer::linalg::triangular_solve::solve_upper_triangular_in_place(
         l.transpose(),
         z.as_mut(),
@@ -137,8 +126,30 @@ fn rayleigh_ritz(
             v
         })
         .collect();
-    let values = (0..p).map(|c| eig.S()[c]).collect();
     Ok((vectors, values))
+}
+
+/// The dense symmetric-definite pencil K z = λ M z: with M = L Lᵀ, the eigenpairs of
+/// L⁻¹ K L⁻ᵀ = Z Λ Zᵀ (ascending); returns λ, L and Z. `fail` words the errors, `not_definite`
+/// the one of an M that is not positive definite.
+pub(crate) fn pencil_eigen(
+    k: &Mat<f64>,
+    m: &Mat<f64>,
+    fail: impl Fn(&str) -> Error,
+    not_definite: &str,
+) -> Result<(Vec<f64>, Mat<f64>, Mat<f64>)> {
+    let llt = m.llt(Side::Lower).map_err(|_| fail(not_definite))?;
+    let l = llt.L().to_owned();
+    let mut a = k.clone();
+    let solve = faer::linalg::triangular_solve::solve_lower_triangular_in_place;
+    solve(l.as_ref(), a.as_mut(), faer::Par::Seq);
+    let mut at = a.transpose().to_owned();
+    solve(l.as_ref(), at.as_mut(), faer::Par::Seq);
+    let eig = at
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|_| fail("the eigensolver failed"))?;
+    let values = (0..m.nrows()).map(|c| eig.S()[c]).collect();
+    Ok((values, l, eig.U().to_owned()))
 }
 
 /// The lowest `count` eigenpairs of K φ = λ M φ by subspace iteration (block size

@@ -22,7 +22,7 @@ use crate::linalg::{Pattern, SparseLu, dot};
 use crate::plate::discrete::Discrete;
 use crate::plate::fe_modes;
 use crate::plate::params::Params;
-use faer::{Mat, Side};
+use faer::Mat;
 
 /// Modes the full finite-element model damps exactly: the lowest [`EXACT_MODES`] (fewer on a
 /// mesh with fewer coordinates). Chosen on the measured cost (docs/PERFORMANCE.md): each mode
@@ -348,20 +348,8 @@ fn rigid_forces(disc: &Discrete, phi: &[f64]) -> [f64; 6] {
 /// and M Ψ = L Z.
 fn dense_modes(m: &Mat<f64>, k: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
     let fail = |what: &str| Error::Singular(format!("modal damping: {what}"));
-    let llt = m
-        .llt(Side::Lower)
-        .map_err(|_| fail("mass matrix not positive definite"))?;
-    let l = llt.L();
-    let mut a = k.clone();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, a.as_mut(), faer::Par::Seq);
-    let mut at = a.transpose().to_owned();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, at.as_mut(), faer::Par::Seq);
-    let eig = at
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|_| fail("the eigensolver failed"))?;
-    let n = m.nrows();
-    let lambdas = (0..n).map(|c| eig.S()[c]).collect();
-    Ok((lambdas, l * eig.U()))
+    let (lambdas, l, z) = fe_modes::pencil_eigen(k, m, fail, "mass matrix not positive definite")?;
+    Ok((lambdas, l * z))
 }
 
 #[cfg(test)]

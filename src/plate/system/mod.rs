@@ -557,6 +557,19 @@ mod tests {
     }
 
     fn fused_products_equal_separate_ones_with(sys: System) {
+        fused_products_of_equal_separate_ones(
+            &sys,
+            [
+                Combination::MASS,
+                Combination::DAMPING,
+                Combination::STIFFNESS,
+            ],
+        );
+    }
+
+    /// The fused products of the operators `ops` at a general hub motion against the dense
+    /// operators one by one.
+    fn fused_products_of_equal_separate_ones(sys: &System, ops: [Combination; 3]) {
         let hub = HubMotion {
             omega: [0.3, -1.2, 0.7],
             domega: [0.1, 0.4, -0.2],
@@ -565,11 +578,6 @@ mod tests {
         let n = sys.n();
         let x: [Vec<f64>; 3] =
             std::array::from_fn(|k| (0..n).map(|i| ((i * (k + 3)) % 7) as f64 - 3.0).collect());
-        let ops = [
-            Combination::MASS,
-            Combination::DAMPING,
-            Combination::STIFFNESS,
-        ];
         let mut fused = vec![0.0; n];
         sys.mul_add_ops_into(
             &hub,
@@ -577,20 +585,18 @@ mod tests {
             &mut fused,
             &mut Vec::new(),
         );
-        let mut separate = vec![0.0; n];
+        let mut separate = nalgebra::DVector::zeros(n);
         for k in 0..3 {
-            let mut values = vec![0.0; sys.pattern().nnz()];
-            sys.assemble_into(&hub, ops[k], &mut values);
-            sys.pattern().mul_add_into(&values, &x[k], &mut separate);
+            separate +=
+                sys.dense_operator(&hub, ops[k]) * nalgebra::DVector::from_column_slice(&x[k]);
         }
-        for (a, b) in fused.iter().zip(&separate) {
+        for (a, b) in fused.iter().zip(separate.iter()) {
             assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} vs {b}");
         }
     }
 
     /// With modal damping (the finite elements' low-rank part, the reduced variant's dense
-    /// term): the fused products of three operators, two of them with damping, against the
-    /// dense operators.
+    /// term): three operators, two of them with damping.
     #[test]
     fn fused_products_with_modal_damping_equal_the_dense_operators() {
         use crate::plate::modal_damping::{ModalDamping, Ratios};
@@ -606,39 +612,16 @@ mod tests {
         let low = ModalDamping::lowest_modes(&fe, ratios, 6).unwrap();
         let reduced = reduced_system().disc;
         let dense = ModalDamping::every_mode(&reduced, ratios).unwrap();
-        let hub = HubMotion {
-            omega: [0.3, -1.2, 0.7],
-            domega: [0.1, 0.4, -0.2],
-            accel: [0.5, 0.0, -0.3],
-        };
+        let ops = [
+            Combination::MASS,
+            Combination::DAMPING,
+            crate::plate::integrator::Scheme::new(0.7).effective_op(0.01),
+        ];
         for sys in [
             System::new(fe, true, (0.2, 1e-4)).with_modal_damping(low),
             System::new(reduced, true, (0.0, 0.0)).with_modal_damping(dense),
         ] {
-            let n = sys.n();
-            let x: [Vec<f64>; 3] =
-                std::array::from_fn(|k| (0..n).map(|i| ((i * (k + 3)) % 7) as f64 - 3.0).collect());
-            let ops = [
-                Combination::MASS,
-                Combination::DAMPING,
-                crate::plate::integrator::Scheme::new(0.7).effective_op(0.01),
-            ];
-            let mut fused = vec![0.0; n];
-            sys.mul_add_ops_into(
-                &hub,
-                [(ops[0], &x[0]), (ops[1], &x[1]), (ops[2], &x[2])],
-                &mut fused,
-                &mut Vec::new(),
-            );
-            let mut separate = nalgebra::DVector::zeros(n);
-            for k in 0..3 {
-                separate +=
-                    sys.dense_operator(&hub, ops[k]) * nalgebra::DVector::from_column_slice(&x[k]);
-            }
-            let scale = separate.amax();
-            for (a, b) in fused.iter().zip(separate.iter()) {
-                assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
-            }
+            fused_products_of_equal_separate_ones(&sys, ops);
         }
     }
 
