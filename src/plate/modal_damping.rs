@@ -121,8 +121,8 @@ impl LowRank {
     }
 }
 
-/// t_k = c_k · x for the columns c_k (of x's length): four columns a pass over x, each with
-/// four partial sums, so the additions do not wait on each other.
+/// t_k = c_k · x for the columns c_k (of x's length), each with four partial sums, so the
+/// additions do not wait on each other.
 pub(crate) fn columns_dot_into(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
     if crate::linalg::has_avx2() {
@@ -144,26 +144,21 @@ fn columns_dot_into_avx2(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
 fn columns_dot_into_in(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
     let n = x.len();
     let split = n - n % 4;
-    for (group, out) in columns.chunks(4).zip(t.chunks_mut(4)) {
-        let mut acc = [[0.0; 4]; 4];
-        for (c, column) in group.iter().enumerate() {
-            let column = &column[..n];
-            for (u, xs) in column[..split]
-                .chunks_exact(4)
-                .zip(x[..split].chunks_exact(4))
-            {
-                for l in 0..4 {
-                    acc[c][l] += u[l] * xs[l];
-                }
+    for (column, out) in columns.iter().zip(t) {
+        let column = &column[..n];
+        let mut acc = [0.0; 4];
+        for (u, xs) in column[..split]
+            .chunks_exact(4)
+            .zip(x[..split].chunks_exact(4))
+        {
+            for l in 0..4 {
+                acc[l] += u[l] * xs[l];
             }
-            let tail: f64 = (column[split..].iter().zip(&x[split..]))
-                .map(|(u, xi)| u * xi)
-                .sum();
-            acc[c][0] += tail;
         }
-        for (o, a) in out.iter_mut().zip(&acc) {
-            *o = (a[0] + a[1]) + (a[2] + a[3]);
-        }
+        let tail: f64 = (column[split..].iter().zip(&x[split..]))
+            .map(|(u, xi)| u * xi)
+            .sum();
+        *out = (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail;
     }
 }
 

@@ -54,7 +54,9 @@
 //! ([`STEP_ROUNDOFF`]: masters compute h as a difference of communication points) uses the
 //! reference factors as they are; one that differs by up to [`STEP_REFINED`] is refined like a
 //! changed hub motion. At a hub motion held since its factorization S equals the reference
-//! exactly and a step is one solve. The reference and the counts that decide the next
+//! exactly and a step is one solve. With a modal damping that has a low-rank part (the finite elements',
+//! `crate::plate::modal_damping`), S is that part plus the sparse rest: the sparse rest is
+//! factored and the solves take the low-rank part by the Woodbury identity (`woodbury.rs`). The reference and the counts that decide the next
 //! refactorization are part of the saved state, so a restored run takes the same path and
 //! replays bit for bit.
 

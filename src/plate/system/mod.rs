@@ -6,7 +6,10 @@
 //! and column (for products). A term whose coefficient is zero costs nothing, so a spin about
 //! one axis touches only the handful of matrices that axis excites. The mass is not a term of
 //! its own: it is the sum of the diagonal blocks M_ii, which are hub terms anyway, so a product
-//! with m and the hub terms passes over those entries once.
+//! with m and the hub terms passes over those entries once. The modal damping
+//! (`crate::plate::modal_damping`) is one more constant term of the damping: a dense term for
+//! the modal variants, a low-rank operator off the pattern for the finite elements (its
+//! stiffness-proportional part joins the Rayleigh β on K).
 
 use crate::linalg::{Pattern, dot};
 use crate::plate::discrete::{Discrete, Moments};
@@ -191,7 +194,7 @@ impl System {
     }
 
     /// The coefficients for the hub terms `t`; `constant`: with the parts that do not depend
-    /// on the hub motion (K, m, Rayleigh damping).
+    /// on the hub motion (K, m, Rayleigh and modal damping).
     fn coefficients_of(&self, t: &HubTerms, op: Combination, constant: bool) -> Coefficients {
         let mut c = [0.0; TERMS];
         let (alpha_r, beta_r) = self.proportional_damping();
