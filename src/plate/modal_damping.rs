@@ -22,7 +22,7 @@ use crate::linalg::{Pattern, SparseLu, dot};
 use crate::plate::discrete::Discrete;
 use crate::plate::fe_modes;
 use crate::plate::params::Params;
-use faer::{Mat, Side};
+use faer::Mat;
 
 /// Modes the full finite-element model damps exactly: the lowest [`EXACT_MODES`] (fewer on a
 /// mesh with fewer coordinates). Chosen on the measured cost (docs/PERFORMANCE.md): each mode
@@ -121,8 +121,8 @@ impl LowRank {
     }
 }
 
-/// t_k = c_k · x for the columns c_k (of x's length): four columns a pass over x, each with
-/// four partial sums, so the additions do not wait on each other.
+/// t_k = c_k · x for the columns c_k (of x's length), each with four partial sums, so the
+/// additions do not wait on each other.
 pub(crate) fn columns_dot_into(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
     if crate::linalg::has_avx2() {
@@ -144,26 +144,21 @@ fn columns_dot_into_avx2(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
 fn columns_dot_into_in(columns: &[Vec<f64>], x: &[f64], t: &mut [f64]) {
     let n = x.len();
     let split = n - n % 4;
-    for (group, out) in columns.chunks(4).zip(t.chunks_mut(4)) {
-        let mut acc = [[0.0; 4]; 4];
-        for (c, column) in group.iter().enumerate() {
-            let column = &column[..n];
-            for (u, xs) in column[..split]
-                .chunks_exact(4)
-                .zip(x[..split].chunks_exact(4))
-            {
-                for l in 0..4 {
-                    acc[c][l] += u[l] * xs[l];
-                }
+    for (column, out) in columns.iter().zip(t) {
+        let column = &column[..n];
+        let mut acc = [0.0; 4];
+        for (u, xs) in column[..split]
+            .chunks_exact(4)
+            .zip(x[..split].chunks_exact(4))
+        {
+            for l in 0..4 {
+                acc[l] += u[l] * xs[l];
             }
-            let tail: f64 = (column[split..].iter().zip(&x[split..]))
-                .map(|(u, xi)| u * xi)
-                .sum();
-            acc[c][0] += tail;
         }
-        for (o, a) in out.iter_mut().zip(&acc) {
-            *o = (a[0] + a[1]) + (a[2] + a[3]);
-        }
+        let tail: f64 = (column[split..].iter().zip(&x[split..]))
+            .map(|(u, xi)| u * xi)
+            .sum();
+        *out = (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail;
     }
 }
 
@@ -348,20 +343,8 @@ fn rigid_forces(disc: &Discrete, phi: &[f64]) -> [f64; 6] {
 /// and M Ψ = L Z.
 fn dense_modes(m: &Mat<f64>, k: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
     let fail = |what: &str| Error::Singular(format!("modal damping: {what}"));
-    let llt = m
-        .llt(Side::Lower)
-        .map_err(|_| fail("mass matrix not positive definite"))?;
-    let l = llt.L();
-    let mut a = k.clone();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, a.as_mut(), faer::Par::Seq);
-    let mut at = a.transpose().to_owned();
-    faer::linalg::triangular_solve::solve_lower_triangular_in_place(l, at.as_mut(), faer::Par::Seq);
-    let eig = at
-        .self_adjoint_eigen(Side::Lower)
-        .map_err(|_| fail("the eigensolver failed"))?;
-    let n = m.nrows();
-    let lambdas = (0..n).map(|c| eig.S()[c]).collect();
-    Ok((lambdas, l * eig.U()))
+    let (lambdas, l, z) = fe_modes::pencil_eigen(k, m, fail, "mass matrix not positive definite")?;
+    Ok((lambdas, l * z))
 }
 
 #[cfg(test)]

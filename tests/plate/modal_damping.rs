@@ -292,12 +292,7 @@ fn the_linear_model_poles_at_rest_have_the_real_part_minus_zeta_omega() {
         if disc == Discretization::FiniteElements {
             // Beyond the exact modes the stiffness-proportional part: ζ ω_k / ω_p.
             let omega_p = omega[exact];
-            for (k, &w) in omega
-                .iter()
-                .enumerate()
-                .take((exact + 6).min(n))
-                .skip(exact + 1)
-            {
+            for (k, &w) in omega.iter().enumerate().skip(exact + 1).take(5) {
                 let zeta = 0.02 * w / omega_p;
                 let pole = pole_at(&poles, w * (1.0 - zeta * zeta).sqrt());
                 let e = (pole.0 / (-zeta * w) - 1.0).abs();

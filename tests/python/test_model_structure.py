@@ -5,6 +5,8 @@ derivative that is not declared, would make such a master build a wrong loop."""
 
 import math
 
+import re
+
 import numpy as np
 import pytest
 
@@ -90,8 +92,9 @@ def test_directional_derivative_predicts_the_output_after_the_next_step_s_input(
 
 def test_spacecraft_declared_dependencies_are_the_nonzero_derivatives(spacecraft_fmu_path):
     # At a generic state (tumbling, deflected, all nine inputs non-zero): the accelerations and
-    # the plates' loads depend on all nine inputs (the wheels' momentum through its gyroscopic
-    # term), the angular momentum on the wheels' momentum alone, the rest on none.
+    # the plates' loads (summed and each plate's) and each plate's root stress and strain
+    # depend on all nine inputs (the wheels' momentum through its gyroscopic term), the angular
+    # momentum on the wheels' momentum alone, the rest on none.
     from test_spacecraft_derivatives import INPUTS as SC_INPUTS
     from test_spacecraft_derivatives import Model, declared as sc_declared, general_state, jacobian
     m = Model(spacecraft_fmu_path)
@@ -104,8 +107,15 @@ def test_spacecraft_declared_dependencies_are_the_nonzero_derivatives(spacecraft
     deps = sc_declared(m.md)
     assert set(deps) == set(m.outputs)
     wrong = []
+    # The per-plate outputs of plates beyond n_plates (2 here) are defined as 0: declared as
+    # their plate's, derivative zero.
+    absent = re.compile(r"^(plate_(force|moment)_[34]_\d|root_st(ress|rain)_max_[34]|tip_u3_corner_(pos|neg)_[34])$")
     for o, out in enumerate(m.outputs):
-        scale = max(1.0, abs(values[o]))
+        # Relative to the output's own size (a root strain is about 1e-5).
+        scale = max(abs(values[o]), np.max(np.abs(exact[o, :])))
+        if absent.match(out):
+            assert not np.any(exact[o, :]), out
+            continue
         for k, name in enumerate(SC_INPUTS):
             nonzero = abs(exact[o, k]) > 1e-12 * scale
             if nonzero != (name in deps[out]):
@@ -113,7 +123,7 @@ def test_spacecraft_declared_dependencies_are_the_nonzero_derivatives(spacecraft
     assert not wrong, "\n".join(wrong)
     wheels = {f"wheel_momentum_{i}" for i in (1, 2, 3)}
     for out in m.outputs:
-        if out.startswith(("domega_", "accel_", "plates_")):
+        if out.startswith(("domega_", "accel_", "plates_", "plate_", "root_st")):
             assert deps[out] == set(SC_INPUTS), out
         elif out.startswith("angular_momentum_"):
             assert deps[out] == wheels, out
