@@ -40,14 +40,19 @@ OUTPUTS = ["omega_2", "domega_2", "attitude_q0", "attitude_q2", "tip_u3_1", "tip
 class Spacecraft:
     """One FlexSpacecraft instance through fmpy's FMU2Slave, with parameters `params`."""
 
-    def __init__(self, unzipdir, md, name, params):
+    def __init__(self, unzipdir, md, name, params, callbacks=None):
         from fmpy.fmi2 import FMU2Slave
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.types = {v.name: v.type for v in md.modelVariables}
         self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
                              modelIdentifier=md.coSimulation.modelIdentifier,
                              instanceName=name)
-        self.fmu.instantiate()
+        self.fmu.instantiate(callbacks=callbacks)
+        self.initialize(params)
+
+    def initialize(self, params):
+        """setupExperiment at t = 0 and initialization with `params` (after instantiate or
+        fmi2Reset)."""
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
         for key, value in params.items():
@@ -131,27 +136,30 @@ def run_slew(unzipdir, md, args, h):
     return rows
 
 
-def fly_slew(sc, j_tot, args, h, held_feedforward=False):
+def fly_slew(sc, j_tot, args, h, held_feedforward=False, gains=None, extra=()):
     """Steps `sc` through the slew (args.angle [deg] in args.slew_time, args.stop_time in all)
     under PD control at args.bandwidth [rad/s] (zeta 0.7) with the rigid-body feedforward of the
     total inertia j_tot about a2; rows (t, attitude error, torque_2, tip_u3_1, tip_u3_2,
     omega_2) at every communication point t = k h. held_feedforward: the feedforward is the
     reference's mean acceleration over the step, (ω_ref(t + h) − ω_ref(t))/h, which the held
-    torque gives the rigid body exactly (the instantaneous θ̈_ref(t), held, lags by h/2)."""
+    torque gives the rigid body exactly (the instantaneous θ̈_ref(t), held, lags by h/2).
+    gains: (kp, kd) instead of those of the bandwidth; extra: names of further outputs
+    appended to each row."""
     wc, zeta = args.bandwidth, 0.7
-    kp, kd = j_tot * wc * wc, 2.0 * zeta * wc * j_tot
+    kp, kd = gains or (j_tot * wc * wc, 2.0 * zeta * wc * j_tot)
+    extra = list(extra)
     angle = math.radians(args.angle)
     rows = []
     n = int(round(args.stop_time / h))
     for k in range(n + 1):
         t = k * h
-        omega_2, domega_2, q0, q2, tip1, tip2, energy = sc.get(OUTPUTS)
+        omega_2, domega_2, q0, q2, tip1, tip2, energy, *more = sc.get(OUTPUTS + extra)
         theta = pitch(q0, q2)
         th_r, w_r, a_r = reference(t, angle, args.slew_time)
         if held_feedforward:
             a_r = (reference(t + h, angle, args.slew_time)[1] - w_r) / h
         u = j_tot * a_r + kp * (th_r - theta) + kd * (w_r - omega_2)
-        rows.append((t, theta - th_r, u, tip1, tip2, omega_2))
+        rows.append((t, theta - th_r, u, tip1, tip2, omega_2, *more))
         if k == n:
             break
         sc.set_torque(u)

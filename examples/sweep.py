@@ -356,14 +356,14 @@ def ship_fmu(client, fmu_path):
     return list(fmu_identity(fmu_path)), client.scatter(data, broadcast=True)
 
 
-def print_progress(done, total, runs, started):
+def print_progress(done, total, runs, started, label="sweep"):
     """A text bar on stderr: redrawn in place on a terminal, a line per tenth otherwise."""
     tty = sys.stderr.isatty()
     if not tty and done not in (0, total) and (10 * done) // total == (10 * (done - 1)) // total:
         return
     width = 30
     filled = int(width * done / max(total, 1))
-    sys.stderr.write(f"{chr(13) if tty else ''}sweep [{'#' * filled}{'.' * (width - filled)}] "
+    sys.stderr.write(f"{chr(13) if tty else ''}{label} [{'#' * filled}{'.' * (width - filled)}] "
                      f"{done}/{total} tasks, {runs} runs, {wallclock.time() - started:5.1f} s"
                      f"{'' if tty and done < total else chr(10)}")
     sys.stderr.flush()
