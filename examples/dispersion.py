@@ -53,8 +53,8 @@ import numpy as np
 from attitude_control import settling_time
 from flex_spacecraft import Spacecraft, fly_slew
 from solar_array import HUB, MOUNT, TIP_BODY, rigid_inertia, wing
-from sweep import cached_fmu, connect, new_instance_name, print_progress, quiet_callbacks, \
-    ship_fmu, split_into_chunks
+from sweep import add_cluster_options, cached_fmu, check_fmu_and_out, dask_client, \
+    new_instance_name, print_progress, quiet_callbacks, ship_fmu, split_into_chunks
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -175,6 +175,13 @@ def evaluate(run, rows, settings, band_deg):
         "peak_abs_tip_u3_1": float(np.max(np.abs(rows[:, 3])))})
 
 
+def worse(a, b):
+    """Of two (row, history) pairs (or None), the one with the larger peak root stress."""
+    if a is None or b[0]["peak_root_stress_Pa"] > a[0]["peak_root_stress_Pa"]:
+        return b
+    return a
+
+
 def run_chunk(fmu_key, fmu_bytes, runs, options):
     """A Dask task: the runs of one chunk on this thread's instance. Returns the rows, the
     history of the chunk's largest peak root stress, the compute time and the process id."""
@@ -188,8 +195,7 @@ def run_chunk(fmu_key, fmu_bytes, runs, options):
         history = fly(sc, run, settings, options["j_nominal"], options["step"])
         row = evaluate(run, history, settings, options["band"])
         rows.append(row)
-        if worst is None or row["peak_root_stress_Pa"] > worst[0]["peak_root_stress_Pa"]:
-            worst = (row, history)
+        worst = worse(worst, (row, history))
     return {"rows": rows, "worst": worst, "seconds": wallclock.perf_counter() - start,
             "pid": os.getpid()}
 
@@ -216,8 +222,7 @@ def run_dispersion(client, fmu_key, fmu_data, runs, options, chunk_size=None):
         tally = per_worker.setdefault(res["pid"], [0, 0.0])
         tally[0] += len(res["rows"])
         tally[1] += res["seconds"]
-        if worst is None or res["worst"][0]["peak_root_stress_Pa"] > worst[0]["peak_root_stress_Pa"]:
-            worst = res["worst"]
+        worst = worse(worst, res["worst"])
         print_progress(i, len(futures), len(rows), started, "dispersion")
     return [rows[r["run"]] for r in runs], worst, per_worker
 
@@ -338,31 +343,20 @@ def parse_args(argv):
     ap.add_argument("--discretization", type=int, default=3, choices=(1, 2, 3),
                     help="finite_elements (1), assumed_modes (2), fe_modes (3, default)")
     ap.add_argument("--out", default=os.path.join(ROOT, "results"))
-    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1,
-                    help="worker processes of the local cluster (default: the core count)")
-    ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                    help="address of an existing Dask scheduler (no local cluster is started)")
-    ap.add_argument("--chunk-size", type=int, default=None,
-                    help="runs per task (default: about 4 tasks per worker thread)")
+    add_cluster_options(ap, "runs")
     ap.add_argument("--fmu", default=DEFAULT_FMU, help="path of FlexSpacecraft.fmu (FMI 2)")
     args = ap.parse_args(argv)
-    if args.runs is None:
-        args.runs = 20 if args.quick else 500
-    if args.stop_time is None:
-        args.stop_time = 30.0 if args.quick else 40.0
+    args.runs = args.runs or (20 if args.quick else 500)
+    args.stop_time = args.stop_time or (30.0 if args.quick else 40.0)
     return args
 
 
 def main(argv=None):
     args = parse_args(argv)
-    if not os.path.isfile(args.fmu):
-        sys.exit(f"dispersion: {args.fmu} not found; build it with packaging/build_fmu.sh")
-    os.makedirs(args.out, exist_ok=True)
+    check_fmu_and_out(args, "dispersion")
     runs = sample_runs(args)
-    client, cluster = connect(args.scheduler, args.workers)
-    try:
-        for module in MODULES:  # `import dispersion` (and what it imports) on every worker
-            client.upload_file(os.path.join(HERE, module + ".py"))
+    files = [os.path.join(HERE, m + ".py") for m in MODULES]
+    with dask_client(args, files) as client:  # `import dispersion` on every worker
         fmu_key, fmu_data = ship_fmu(client, args.fmu)
         print(f"dispersion: {len(runs)} runs on {len(client.nthreads())} workers at "
               f"{client.scheduler.address}")
@@ -371,10 +365,6 @@ def main(argv=None):
                                                  task_options(args), args.chunk_size)
         elapsed = wallclock.time() - started
         client.run(release_instances)
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
     write_csv(os.path.join(args.out, "dispersion.csv"), rows)
     plot(os.path.join(args.out, "dispersion.png"), rows, worst, args)
     lines = summary_lines(rows, worst, per_worker, elapsed, args)

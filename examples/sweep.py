@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import argparse
 import atexit
+import contextlib
 import csv
 import hashlib
 import itertools
@@ -349,6 +350,40 @@ def connect(scheduler, workers):
     return Client(cluster), cluster
 
 
+def check_fmu_and_out(args, script):
+    """Exits with a message if args.fmu is missing; creates args.out."""
+    if not os.path.isfile(args.fmu):
+        sys.exit(f"{script}: {args.fmu} not found; build it with packaging/build_fmu.sh")
+    os.makedirs(args.out, exist_ok=True)
+
+
+def add_cluster_options(ap, items):
+    """--workers, --scheduler and --chunk-size (`items` per task) of an argparse parser."""
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                    help="worker processes of the local cluster (default: the core count)")
+    ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="address of an existing Dask scheduler (no local cluster is started)")
+    ap.add_argument("--chunk-size", type=int, default=None,
+                    help=f"{items} per task (default: about 4 tasks per worker thread)")
+
+
+@contextlib.contextmanager
+def dask_client(args, files):
+    """A client of args.scheduler or of a new LocalCluster, with the Python `files` (in import
+    order) uploaded to every worker; closed (and the cluster) on leaving. The paths are fixed
+    before the first upload: the in-process scheduler of a LocalCluster re-imports each
+    uploaded module from its own directory, in this process too."""
+    client, cluster = connect(args.scheduler, args.workers)
+    try:
+        for path in files:
+            client.upload_file(path)
+        yield client
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
 def ship_fmu(client, fmu_path):
     """(key, future of the FMU's bytes on every worker): sent once, extracted once per worker."""
     with open(fmu_path, "rb") as f:
@@ -559,12 +594,7 @@ def parse_args(argv):
     ap.add_argument("--quick", action="store_true", help="small grid, a few seconds")
     ap.add_argument("--out", default=os.path.join(ROOT, "results"),
                     help="output folder (default results/)")
-    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1,
-                    help="worker processes of the local cluster (default: the core count)")
-    ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                    help="address of an existing Dask scheduler (no local cluster is started)")
-    ap.add_argument("--chunk-size", type=int, default=None,
-                    help="cases per task (default: about 4 tasks per worker thread)")
+    add_cluster_options(ap, "cases")
     ap.add_argument("--benchmark", action="store_true",
                     help="also measure runs/s per worker with and without instance reuse")
     ap.add_argument("--fmu", default=DEFAULT_FMU, help="path of FlexPlate.fmu")
@@ -578,13 +608,9 @@ def parse_args(argv):
 
 def main(argv=None):
     args = parse_args(argv)
-    if not os.path.isfile(args.fmu):
-        sys.exit(f"sweep: {args.fmu} not found; build it with packaging/build_fmu.sh")
-    os.makedirs(args.out, exist_ok=True)
+    check_fmu_and_out(args, "sweep")
     cases = make_cases(args.omega, args.period, args.settle)
-    client, cluster = connect(args.scheduler, args.workers)
-    try:
-        client.upload_file(os.path.abspath(__file__))  # `import sweep` on every worker
+    with dask_client(args, [os.path.abspath(__file__)]) as client:  # `import sweep` on workers
         fmu_key, fmu_data = ship_fmu(client, args.fmu)
         n_workers = len(client.nthreads())
         print(f"sweep: {len(cases)} cases ({len(args.omega)} Omega x {len(args.period)} T x "
@@ -594,10 +620,6 @@ def main(argv=None):
         elapsed = wallclock.time() - started
         bench = (run_benchmark(client, fmu_key, fmu_data, cases, args.interval)
                  if args.benchmark else [])
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
     csv_path, png_path = os.path.join(args.out, "sweep.csv"), os.path.join(args.out, "sweep.png")
     write_csv(csv_path, rows)
     plot_heat_maps(png_path, rows, args.omega, args.period)
