@@ -107,7 +107,7 @@ def sample_runs(args):
     runs = []
     for i in range(args.runs):
         j = HUB["hub_inertia_22"] * spread(args.inertia_spread, 3)
-        zeta = math.exp(rng.uniform(math.log(lo), math.log(hi)))
+        zeta = lo * (hi / lo) ** rng.uniform(0.0, 1.0)  # log-uniform; exactly lo if hi = lo
         runs.append({"run": i, "hub_inertia_11": float(j[0]), "hub_inertia_22": float(j[1]),
                      "hub_inertia_33": float(j[2]), "damping_ratio": zeta,
                      "tip_mass": args.tip_mass * float(spread(args.tip_mass_spread)),

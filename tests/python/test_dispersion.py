@@ -118,28 +118,30 @@ def test_zero_width_identical_to_the_bit(spacecraft_fmu_path, tmp_path, extracte
     for k in dispersion.PARAMS + dispersion.RESULTS:
         assert len({r[k] for r in rows}) == 1, (k, [r[k] for r in rows])
     args = dispersion.parse_args(["--quick"])
-    row, _ = fresh_run(extracted, args, dict(nominal_run(), kp=float(rows[0]["kp"]),
-                                             kd=float(rows[0]["kd"])))
-    assert float(rows[0]["kp"]) == pytest.approx(0.25 * rigid_j_tot(TIP_M), rel=1e-12)
+    run = dict({k: float(rows[0][k]) for k in dispersion.PARAMS}, run=0)
+    assert run == pytest.approx(nominal_run(), rel=1e-12)  # the nominal design, no dispersion
+    row, _ = fresh_run(extracted, args, run)
     for k in dispersion.RESULTS:
         assert rows[0][k] == dispersion.fmt(row[k]), k
 
 
 def test_root_stress_scales_with_the_tip_mass(extracted):
-    """The slew is slow against the wing (accelerations at 2π/10 rad/s, first frequency above
-    4 rad/s), so the root moment is quasi-static: the hub's angular acceleration α times
-    ρW(R L²/2 + L³/3) + m (R + L) L + J2 (the wing and its tip body, rigid, about the root). The
-    peak root stress over the peak |α| at tip masses 0, 3 and 6 kg, against that ratio."""
-    args = dispersion.parse_args(["--stop-time", "12"])
+    """A slow slew (30° in 30 s: accelerations at 0.21 rad/s against a first frequency above
+    4 rad/s, a dynamic part (ω/ω1)² below 0.3 %) loads the wing quasi-statically: the root
+    moment is the hub's angular acceleration α times ρW(R L²/2 + L³/3) + m (R + L) L + J2 (the
+    wing and its tip body, rigid, about the root). The root stress's least-squares slope
+    against |α| over the slew, at tip masses 0, 3 and 6 kg, in that ratio within 2 % (the rest:
+    the tip's point load and the wing's distributed one spread differently across the root)."""
+    args = dispersion.parse_args(["--slew-time", "30", "--stop-time", "30"])
     a = AREAL * WIDTH * (MOUNT * SPAN ** 2 / 2 + SPAN ** 3 / 3)
-    ratios = {}
+    slopes = {}
     for m in (0.0, 3.0, 6.0):
-        row, _ = fresh_run(extracted, args, nominal_run(tip_mass=m))
+        _, h = fresh_run(extracted, args, nominal_run(tip_mass=m))
+        stress, alpha = np.maximum(h[:, 7], h[:, 8]), np.abs(h[:, 6])
         moment = a + m * (MOUNT + SPAN) * SPAN + TIP_J2 * m / TIP_M
-        ratios[m] = row["peak_root_stress_Pa"] / row["peak_abs_domega_2"] / moment
-    print(ratios)
+        slopes[m] = np.dot(stress, alpha) / np.dot(alpha, alpha) / moment
     for m in (3.0, 6.0):
-        assert ratios[m] / ratios[0.0] == pytest.approx(1.0, abs=0.02), ratios
+        assert slopes[m] / slopes[0.0] == pytest.approx(1.0, abs=0.02), slopes
     # The lever arm L instead of R + L (or no tip body) would be 18 % (63 %) off at 3 kg.
     assert (a + 3 * SPAN ** 2) / (a + 3 * (MOUNT + SPAN) * SPAN) < 0.85
 
