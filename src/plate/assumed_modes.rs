@@ -453,10 +453,7 @@ pub fn discretize(p: &Params, basis: &AssumedModes) -> Discrete {
     disc.scatter(&local, &dofs);
     let mut s = ShapeValues::zeros(n);
     if let Some(tip) = TipBody::of_params(p).filter(|t| t.inertia != [0.0; 3]) {
-        disc.rotor = Rotor {
-            inertia: tip.inertia,
-            rows: tip.rotation_rows(basis, &mut s),
-        };
+        disc.rotor = Rotor::new(tip.inertia, tip.rotation_rows(basis, &mut s));
     }
     let c = 0.5 * p.width;
     for (row, y) in disc.tip_rows.iter_mut().zip([0.0, c, -c]) {

@@ -280,14 +280,14 @@ fn project_on(d: &Discrete, basis: &[Vec<f64>]) -> Discrete {
             sparse_row(&projected)
         })
         .collect();
-    reduced.rotor = Rotor {
-        inertia: d.rotor.inertia,
-        rows: if d.rotor.is_empty() {
+    reduced.rotor = Rotor::new(
+        d.rotor.inertia,
+        if d.rotor.is_empty() {
             Default::default()
         } else {
             std::array::from_fn(|a| vector(&d.rotor.rows[a]))
         },
-    };
+    );
     // No clamped DOFs in modal coordinates: the root loads come from the inertial integral.
     reduced.clamp = None;
     reduced.root = d.root.project(basis);

@@ -175,8 +175,7 @@ fn rotor_angles(sys: &System, st: &State, accel: &[f64]) -> Option<[[f64; 3]; 3]
     if rotor.is_empty() {
         return None;
     }
-    let rows = rotor.sparse_rows();
-    Some([&st.d, &st.v, accel].map(|q| rotor.angle(&rows, q)))
+    Some([&st.d, &st.v, accel].map(|q| rotor.angle(q)))
 }
 
 /// The tip body's rotary share of the moment beyond its rigid part, to first order:

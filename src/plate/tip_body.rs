@@ -168,6 +168,8 @@ pub struct Rotor {
     pub inertia: [f64; 3],
     /// Θ1 and Θ2, dense over the coordinates (empty without a tip body).
     pub rows: [Vec<f64>; 2],
+    /// The same rows by their non-zeros, for θ = Θ q in the loads and the kinetics.
+    sparse: [SparseRow; 2],
 }
 
 /// The rotor's operators at an instant: the 2 × 2 blocks (θ1, θ2) of G and K and g's first
@@ -206,6 +208,16 @@ fn commutator(t: &[f64; 3], a: &M3) -> M3 {
 }
 
 impl Rotor {
+    /// The rotor of inertias `inertia` and rotation rows `rows`.
+    pub fn new(inertia: [f64; 3], rows: [Vec<f64>; 2]) -> Self {
+        let sparse = rows.each_ref().map(|r| sparse_row(r));
+        Rotor {
+            inertia,
+            rows,
+            sparse,
+        }
+    }
+
     pub fn is_empty(&self) -> bool {
         self.inertia == [0.0; 3]
     }
@@ -243,12 +255,19 @@ impl Rotor {
     }
 
     /// θ = Θ · q (θ3 = 0).
-    pub fn angle(&self, rows: &[SparseRow; 2], q: &[f64]) -> [f64; 3] {
-        [sparse_dot(&rows[0], q), sparse_dot(&rows[1], q), 0.0]
+    pub fn angle(&self, q: &[f64]) -> [f64; 3] {
+        [
+            sparse_dot(&self.sparse[0], q),
+            sparse_dot(&self.sparse[1], q),
+            0.0,
+        ]
     }
 
-    pub fn sparse_rows(&self) -> [SparseRow; 2] {
-        self.rows.each_ref().map(|r| sparse_row(r))
+    /// ½ θ̇ᵀ A θ̇ at the rotation rate `rate`.
+    pub fn energy(&self, rate: &[f64; 3]) -> f64 {
+        0.5 * (0..3)
+            .map(|i| self.inertia[i] * rate[i] * rate[i])
+            .sum::<f64>()
     }
 
     /// G, K and g for the hub terms `t`, linear in them: ω = vee(W), ω̇ = vee of Q's skew part,
@@ -357,7 +376,7 @@ impl Rotor {
             add3(mv(&a, accel), mv(&a, &cross(theta, accel)).map(|v| 0.5 * v)),
             add3(mv(&cd, rate), mv(&c, accel)),
         );
-        let energy = 0.5 * (0..3).map(|i| rate[i] * a[i][i] * rate[i]).sum::<f64>();
+        let energy = self.energy(rate);
         SecondOrder {
             inertia,
             inertia_rate,
@@ -438,10 +457,7 @@ mod tests {
     }
 
     fn rotor() -> Rotor {
-        Rotor {
-            inertia: A,
-            rows: Default::default(),
-        }
+        Rotor::new(A, Default::default())
     }
 
     /// T to second order from [`Rotor::momentum`]: ½ ωᵀ B ω + ω · B ω_r + ½ θ̇ᵀ A θ̇.

@@ -30,7 +30,7 @@
 use crate::linalg::cross;
 #[cfg(target_arch = "x86_64")]
 use crate::linalg::has_avx2;
-use crate::linalg::{Pattern, SparseRow, dot};
+use crate::linalg::{Pattern, dot};
 use crate::plate::system::System;
 use crate::plate::tip_body::Rotor;
 
@@ -224,8 +224,8 @@ pub struct PlateInertia {
     mass: f64,
     first_moment: [f64; 3],
     inertia: [[f64; 3]; 3],
-    /// The tip body's rotary inertia and its rotation rows, if it has one.
-    rotor: Option<(Rotor, [SparseRow; 2])>,
+    /// The tip body's rotary inertia, if it has one.
+    rotor: Option<Rotor>,
 }
 
 /// One plate's second-order kinetic quantities at an instant, plate frame, about O_p.
@@ -330,7 +330,7 @@ impl PlateInertia {
             mass: disc.rigid.mass,
             first_moment: disc.rigid.first_moment,
             inertia: disc.rigid.inertia,
-            rotor: (!disc.rotor.is_empty()).then(|| (disc.rotor.clone(), disc.rotor.sparse_rows())),
+            rotor: (!disc.rotor.is_empty()).then(|| disc.rotor.clone()),
         }
     }
 
@@ -419,9 +419,9 @@ impl PlateInertia {
             relative_momentum_rate: add3(p_cross(&xudd, &yudd), cross_moment(&pi_dd)),
             relative_energy: 0.0,
         };
-        if let Some((rotor, rows)) = &self.rotor {
+        if let Some(rotor) = &self.rotor {
             // The tip body's B ω + B ω_r beyond its rigid A ω: J' += B − A, h += B ω_r.
-            let angles = [d, v, a].map(|q| rotor.angle(rows, q));
+            let angles = [d, v, a].map(|q| rotor.angle(q));
             let r = rotor.momentum([&angles[0], &angles[1], &angles[2]]);
             for k in 0..3 {
                 for l in 0..3 {
@@ -444,12 +444,10 @@ impl PlateInertia {
             }
             MassBlocks::Separate(blocks) => std::array::from_fn(|i| blocks[4 * i].quadratic(v)[0]),
         };
-        let rotary = self.rotor.as_ref().map_or(0.0, |(rotor, rows)| {
-            let rate = rotor.angle(rows, v);
-            0.5 * (0..3)
-                .map(|i| rotor.inertia[i] * rate[i] * rate[i])
-                .sum::<f64>()
-        });
+        let rotary = self
+            .rotor
+            .as_ref()
+            .map_or(0.0, |rotor| rotor.energy(&rotor.angle(v)));
         0.5 * diagonal.iter().sum::<f64>() + rotary
     }
 }

@@ -64,7 +64,7 @@ pub(crate) fn free_motion_drift(p: &SpacecraftParams, h: f64, t_end: f64) -> Dri
 }
 
 /// Two wings, undamped, the trapezoidal rule (ρ∞ = 1), on `disc`.
-fn undamped(disc: Discretization, h: f64) -> SpacecraftParams {
+pub(crate) fn undamped(disc: Discretization, h: f64) -> SpacecraftParams {
     SpacecraftParams {
         plate: Params {
             discretization: disc,

@@ -2,7 +2,7 @@
 //! invariants of the model (its rotary inertia kept to second order in the hub's momenta, its
 //! translation through the plate's own matrices), and a huge hub is FlexPlate with the same body.
 
-use crate::spacecraft::{free_motion_drift, paper_torque_run};
+use crate::spacecraft::{self, free_motion_drift, paper_torque_run};
 use flexplate::spacecraft::SpacecraftParams;
 use flexplate::{Discretization, HubMotion, Params, Plate};
 
@@ -19,15 +19,12 @@ fn with_tip_body(p: Params) -> Params {
     }
 }
 
+/// Two undamped wings (spacecraft.rs's), each with the tip body.
 fn undamped(disc: Discretization, h: f64) -> SpacecraftParams {
+    let p = spacecraft::undamped(disc, h);
     SpacecraftParams {
-        plate: with_tip_body(Params {
-            discretization: disc,
-            spectral_radius: 1.0,
-            max_internal_step: h,
-            ..Default::default()
-        }),
-        ..Default::default()
+        plate: with_tip_body(p.plate.clone()),
+        ..p
     }
 }
 

@@ -71,10 +71,7 @@ pub fn assemble(p: &Params) -> Discrete {
                         }
                     }
                 }
-                sys.rotor = Rotor {
-                    inertia: tip.inertia,
-                    rows,
-                };
+                sys.rotor = Rotor::new(tip.inertia, rows);
             }
         }
         sys.scatter(&local, &dofs);
