@@ -43,10 +43,10 @@ impl Reading {
         }
     }
 
-    fn name(self) -> &'static str {
+    fn name(self) -> String {
         match self {
-            Reading::All => "all 19",
-            Reading::Four => "tip+moments",
+            Reading::All => format!("all {}", self.outputs().len()),
+            Reading::Four => "tip+moments".to_string(),
         }
     }
 

@@ -104,10 +104,10 @@ impl Reading {
         }
     }
 
-    fn name(self) -> &'static str {
+    fn name(self, f: &Fmu) -> String {
         match self {
-            Reading::All => "all 38 outputs",
-            Reading::Few => "attitude, rates, two tips",
+            Reading::All => format!("all {} outputs", self.outputs(f).len()),
+            Reading::Few => "attitude, rates, two tips".to_string(),
         }
     }
 
@@ -285,7 +285,7 @@ fn main() {
     for (t, reading) in best.iter().zip(readings) {
         println!(
             "FlexSpacecraft fe_modes(6), two plates, 1 ms, C API reading {}: {:.1} us a step, {:.0}x real time",
-            reading.name(),
+            reading.name(&f),
             t * 1e6,
             0.001 / t
         );

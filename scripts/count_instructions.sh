@@ -6,9 +6,9 @@
 # excluded). Needs valgrind. Usage: scripts/count_instructions.sh [nx]   (ny = nx/2, default 8)
 #
 # scripts/count_instructions.sh --hil: instructions per 1 ms step of the C-API loops of
-# benches/hil.rs (fe_modes(6) 8×4, the 10 s spin-up, reading all 19 outputs or tip_u3 +
+# benches/hil.rs (fe_modes(6) 8×4, the 10 s spin-up, reading every output or tip_u3 +
 # root_moment_1..3) and benches/spacecraft.rs (fe_modes, two plates, the first second of the
-# spin-up torque, reading all 38 outputs or attitude, rates and two tips), each the difference
+# spin-up torque, reading every output or attitude, rates and two tips), each the difference
 # of two runs (set-up excluded).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -11,12 +11,17 @@
 //!
 //! - φ_i: clamped-free beam functions, cosh βξ - cos βξ - σ (sinh βξ - sin βξ) with
 //!   cos β cosh β = -1 (β = 1.8751, 4.6941, 7.8548, ...) and σ = (cosh β + cos β)/(sinh β + sin β);
+//!   with a tip body on the free edge, the modes of the beam that carries it ([`TipLoad`]: its
+//!   mass and J2 per unit of the beam's, the same form with the roots of the loaded beam's
+//!   frequency determinant), so that the basis holds the moment and the shear the body puts
+//!   on the edge, which every clamped-free function lacks (normalized by quadrature);
 //! - ψ_1 = 1 and ψ_2 = √3 (2η - 1) (the rigid translation and rotation of a free-free beam),
 //!   then ψ_{j+2} the elastic free-free beam functions cosh βη + cos βη - σ (sinh βη + sin βη)
 //!   with cos β cosh β = 1 (β = 4.7300, 7.8532, ...) and σ = (cosh β - cos β)/(sinh β - sin β).
 //!
 //! All are normalized to ∫₀¹ f² = 1 (the closed forms above already are), so φ_i(1) = ±2 and
-//! M33 = ρ L W I. The roots are found by bisection on cos β ± sech β, and the hyperbolic parts are
+//! M33 = ρ L W I without a tip body (the tip-loaded functions are orthogonal in the loaded
+//! beam's mass, not in ∫ f g). The roots are found by bisection on cos β ± sech β, and the hyperbolic parts are
 //! evaluated as ((1-σ)/2) e^{z} + ((1+σ)/2) e^{-z} with (1-σ) e^{β} computed in closed form, so no
 //! term grows like e^β and cancels: at the sixth root (β ≈ 17.3, cosh β ≈ 1.6e7, where the
 //! textbook form would lose 7 digits) the functions are still orthonormal to 1e-12 and meet
@@ -70,7 +75,7 @@
 //! and the root loads come from the inertial integrals only.
 
 use crate::linalg::Pattern;
-use crate::plate::basis::{Basis, Integrals, Material, ShapeValues};
+use crate::plate::basis::{Basis, GAUSS_5, Integrals, Material, ShapeValues};
 use crate::plate::discrete::{Discrete, RigidBody};
 use crate::plate::params::Params;
 use crate::plate::root_stress::RootRows;
@@ -133,7 +138,7 @@ pub struct BeamFunction {
     pub kind: BeamKind,
     /// Root of the frequency equation; ∫₀¹ f''² dξ = β⁴.
     pub beta: f64,
-    /// The mode-shape constant σ.
+    /// The mode-shape constant σ of f ∝ cosh βξ − cos βξ − σ (sinh βξ − sin βξ).
     pub sigma: f64,
     a: f64,
     b: f64,
@@ -190,6 +195,132 @@ impl BeamFunction {
             b * b * b * (ep - em + cz1 - sz1),
         ]
     }
+}
+
+/// A tip body on the free edge as the length functions see it, per unit of the beam's mass:
+/// μ = m / (ρWL) and j = J2 / (ρWL³) (J2 the inertia about b2, which the slope u3,x turns).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TipLoad {
+    pub mu: f64,
+    pub j: f64,
+}
+
+impl TipLoad {
+    /// The tip body of `p` when it sits on the free edge (tip_x = L) and has a mass or a J2;
+    /// `None` otherwise (the clamped-free functions then serve).
+    pub fn of(p: &Params) -> Option<TipLoad> {
+        let beam_mass = p.areal_density * p.width * p.length;
+        let load = TipLoad {
+            mu: p.tip_mass / beam_mass,
+            j: p.tip_inertia_2 / (beam_mass * p.length * p.length),
+        };
+        (p.has_tip_body() && p.tip_x == p.length && (load.mu > 0.0 || load.j > 0.0)).then_some(load)
+    }
+
+    /// The moment condition at ξ = 1, f'' = j β⁴ f', as a row on (a, b) of
+    /// f = a (cos βξ − cosh βξ) + b (sin βξ − sinh βξ), times 2 e^{−β} (bounded).
+    fn moment_row(self, beta: f64) -> [f64; 2] {
+        let (c, s, e) = (beta.cos(), beta.sin(), (-beta).exp());
+        let (c2, s2) = (2.0 * e * c, 2.0 * e * s);
+        // 2 e^{−β} cosh β and 2 e^{−β} sinh β.
+        let (ch, sh) = (1.0 + e * e, 1.0 - e * e);
+        let l3 = self.j * beta.powi(3);
+        [(-c2 - ch) - l3 * (-s2 - sh), (-s2 - sh) - l3 * (c2 - ch)]
+    }
+
+    /// The frequency determinant of the moment and the shear (f''' = −μ β⁴ f) conditions
+    /// (Blevins' form), times e^{−β}: 1 + cos β cosh β + μβ (cos β sinh β − sin β cosh β)
+    /// − jβ³ (sin β cosh β + cos β sinh β) + μjβ⁴ (1 − cos β cosh β), expanded so that its
+    /// roots keep every bit (the product of the two rows loses e^β of them).
+    fn determinant(self, beta: f64) -> f64 {
+        let (c, s, e) = (beta.cos(), beta.sin(), (-beta).exp());
+        // 2 e^{−β} cosh β and 2 e^{−β} sinh β.
+        let (ch, sh) = (1.0 + e * e, 1.0 - e * e);
+        let (l3, ml) = (self.j * beta.powi(3), self.mu * beta);
+        2.0 * e + c * ch + ml * (c * sh - s * ch) - l3 * (s * ch + c * sh)
+            + l3 * ml * (2.0 * e - c * ch)
+    }
+
+    /// The first `count` roots of the frequency determinant, by a scan (steps of 0.005, far
+    /// below the roots' spacing of about π) and bisection to the last bit.
+    fn roots(self, count: usize) -> Vec<f64> {
+        let positive = |b: f64| self.determinant(b) > 0.0;
+        let mut roots = Vec::with_capacity(count);
+        let (step, mut a) = (0.005, 0.005);
+        while roots.len() < count {
+            let b = a + step;
+            if positive(a) != positive(b) {
+                let (mut lo, mut hi) = (a, b);
+                let positive_lo = positive(lo);
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if mid <= lo || mid >= hi {
+                        break;
+                    }
+                    if positive(mid) == positive_lo {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                roots.push(0.5 * (lo + hi));
+            }
+            a = b;
+        }
+        roots
+    }
+}
+
+impl BeamFunction {
+    /// The first `count` modes of the clamped beam that carries `load` at ξ = 1: the
+    /// clamped-free form with the roots of the tip-loaded frequency determinant and the
+    /// moment condition's (a, b), normalized to ∫₀¹ f² = 1 by quadrature. They meet the
+    /// body's natural end conditions, which the clamped-free functions (no moment and no
+    /// shear at ξ = 1) cannot.
+    pub fn tip_loaded(load: TipLoad, count: usize) -> Vec<BeamFunction> {
+        load.roots(count)
+            .into_iter()
+            .map(|beta| {
+                let (c, s, e) = (beta.cos(), beta.sin(), (-beta).exp());
+                let l3 = load.j * beta.powi(3);
+                let moment = load.moment_row(beta);
+                let (a, b) = (moment[1], -moment[0]);
+                // The e^{βξ} coefficient −(a + b) e^β / 2, without the cancellation of a + b:
+                // a + b = 2 e^{−β} ((c − s) − l3 (c + s) + (1 + l3) e^{−β}).
+                let grow = -((c - s) - l3 * (c + s) + (1.0 + l3) * e);
+                let mut f = BeamFunction {
+                    kind: BeamKind::ClampedFree,
+                    beta,
+                    sigma: f64::NAN,
+                    a: grow,
+                    b: 0.5 * (b - a),
+                    c: a,
+                    s: b,
+                };
+                // Unit norm, and f'' > 0 at the root as the clamped-free functions have.
+                let scale = f.eval(0.0)[2].signum() / gauss_norm(&f);
+                for v in [&mut f.a, &mut f.b, &mut f.c, &mut f.s] {
+                    *v *= scale;
+                }
+                f.sigma = -f.s / f.c;
+                f
+            })
+            .collect()
+    }
+}
+
+/// sqrt(∫₀¹ f²) by 5-point Gauss on 64 cells (β ≤ 20: a third of a radian per cell).
+fn gauss_norm(f: &BeamFunction) -> f64 {
+    const CELLS: usize = 64;
+    let half = 0.5 / CELLS as f64;
+    let mut sum = 0.0;
+    for cell in 0..CELLS {
+        let centre = (2 * cell + 1) as f64 * half;
+        for (g, w) in GAUSS_5 {
+            sum += w * half * f.eval(centre + half * g)[0].powi(2);
+        }
+    }
+    sum.sqrt()
 }
 
 /// A function ψ(η) across the width.
@@ -281,9 +412,12 @@ impl AssumedModes {
             length: p.length,
             y0: -0.5 * p.width,
             width: p.width,
-            length_functions: (1..=nl)
-                .map(|i| BeamFunction::new(BeamKind::ClampedFree, i))
-                .collect(),
+            length_functions: match TipLoad::of(p) {
+                Some(load) => BeamFunction::tip_loaded(load, nl),
+                None => (1..=nl)
+                    .map(|i| BeamFunction::new(BeamKind::ClampedFree, i))
+                    .collect(),
+            },
             width_functions: (1..=nw).map(WidthFunction::new).collect(),
             n_axial,
         }
@@ -567,6 +701,57 @@ mod tests {
                     let [v, _, m, s] = f.eval(x);
                     assert!(m.abs() < 1e-12 * b * b && s.abs() < 1e-12 * b * b * b);
                     assert!((v.abs() - 2.0).abs() < 1e-12);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn tip_loaded_functions_are_the_tip_loaded_beam_modes() {
+        // No load: the clamped-free functions themselves.
+        let bare = BeamFunction::tip_loaded(TipLoad { mu: 0.0, j: 0.0 }, 6);
+        for (k, f) in bare.iter().enumerate() {
+            let g = BeamFunction::new(BeamKind::ClampedFree, k + 1);
+            assert!((f.beta - g.beta).abs() < 1e-12 * g.beta);
+            for x in [0.0, 0.3, 0.7, 1.0] {
+                for (a, b) in f.eval(x).iter().zip(g.eval(x)) {
+                    assert!((a - b).abs() < 1e-9 * g.beta.powi(3), "mode {k} at {x}");
+                }
+            }
+        }
+        // μ = 1: β1 = 1.24792 (Blevins, table 8-1, a cantilever with a tip mass).
+        assert!((TipLoad { mu: 1.0, j: 0.0 }.roots(1)[0] - 1.247_92).abs() < 1e-5);
+        for load in [
+            TipLoad { mu: 2.0, j: 0.0 },
+            TipLoad { mu: 0.5, j: 0.002 },
+            TipLoad { mu: 3.0, j: 0.05 },
+        ] {
+            let fs = BeamFunction::tip_loaded(load, 6);
+            for (i, fi) in fs.iter().enumerate() {
+                let b4 = fi.beta.powi(4);
+                let [v0, d0, ..] = fi.eval(0.0);
+                let [v1, d1, m1, s1] = fi.eval(1.0);
+                assert!(v0.abs() < 1e-12 && d0.abs() < 1e-12 * fi.beta);
+                // The body's natural conditions: f'' = j β⁴ f', f''' = −μ β⁴ f.
+                assert!(
+                    (m1 - load.j * b4 * d1).abs() < 1e-9 * b4,
+                    "{load:?} {i}: moment"
+                );
+                assert!(
+                    (s1 + load.mu * b4 * v1).abs() < 1e-9 * b4,
+                    "{load:?} {i}: shear"
+                );
+                assert!((integrate(|x| fi.eval(x)[0].powi(2), 200) - 1.0).abs() < 1e-12);
+                // Modes of the loaded beam: orthogonal in its mass, ∫ f g + μ f(1) g(1) +
+                // j f'(1) g'(1), and in its stiffness ∫ f'' g''.
+                for fk in &fs[..i] {
+                    let [w1, e1, ..] = fk.eval(1.0);
+                    let m = integrate(|x| fi.eval(x)[0] * fk.eval(x)[0], 200)
+                        + load.mu * v1 * w1
+                        + load.j * d1 * e1;
+                    let k = integrate(|x| fi.eval(x)[2] * fk.eval(x)[2], 200);
+                    assert!(m.abs() < 1e-10, "{load:?} {i}: mass {m:e}");
+                    assert!(k.abs() < 1e-9 * b4, "{load:?} {i}: stiffness {k:e}");
                 }
             }
         }

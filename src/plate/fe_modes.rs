@@ -95,18 +95,20 @@ fn start_block(n: usize, p: usize) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// Rayleigh-Ritz on the span of `block`: the eigenpairs of (Yᵀ K Y) z = λ (Yᵀ M Y) z, sorted,
-/// as M-orthonormal vectors Y z and their eigenvalues.
+/// Rayleigh-Ritz on the span of `block` (Y), `ky` its columns times K: the eigenpairs of
+/// (Yᵀ K Y) z = λ (Yᵀ M Y) z, sorted, as M-orthonormal vectors Y z and their eigenvalues.
 fn rayleigh_ritz(
     d: &Discrete,
     mass: &[f64],
     block: &[Vec<f64>],
+    ky: &[Vec<f64>],
 ) -> Result<(Vec<Vec<f64>>, Vec<f64>)> {
     let p = block.len();
     let fail = |what: &str| Error::Singular(format!("fe_modes modal analysis: {what}"));
-    let ky: Vec<Vec<f64>> = block.iter().map(|y| mul(&d.pattern, &d.k, y)).collect();
     let my: Vec<Vec<f64>> = block.iter().map(|y| mul(&d.pattern, mass, y)).collect();
-    let kr = Mat::<f64>::from_fn(p, p, |i, j| dot(&block[i], &ky[j]));
+    let kr = Mat::<f64>::from_fn(p, p, |i, j| {
+        0.5 * (dot(&block[i], &ky[j]) + dot(&block[j], &ky[i]))
+    });
     let mr = Mat::<f64>::from_fn(p, p, |i, j| dot(&block[i], &my[j]));
     let (values, l, mut z) = pencil_eigen(&kr, &mr, fail, "the subspace lost its rank")?;
     // The pencil's eigenvectors L⁻ᵀ Z.
@@ -166,13 +168,22 @@ pub(crate) fn lowest_modes(
     let p = (2 * count).min(count + 8).min(n);
     let mut block = start_block(n, p);
     let mut previous = vec![f64::INFINITY; count];
+    let mut ky = vec![Vec::new(); p];
     for _ in 0..MAX_ITERATIONS {
-        for x in block.iter_mut() {
-            let mut y = mul(&d.pattern, mass, x);
+        // Y = K⁻¹ M X, so K Y is M X itself (Bathe): a product with K would bring back
+        // ‖K‖ ‖y‖² of round-off, which on a slender strip (in-plane stiffness 1e5 times the
+        // lowest λ and more) is the lowest λ's last eight digits.
+        for (x, kx) in block.iter_mut().zip(&mut ky) {
+            let mx = mul(&d.pattern, mass, x);
+            let mut y = mx.clone();
             stiffness.solve_in_place(&mut y);
+            // K⁻¹ M x ≈ x / λ: unit columns keep Yᵀ M Y near the identity.
+            let scale = 1.0 / dot(&y, &y).sqrt();
+            y.iter_mut().for_each(|v| *v *= scale);
+            *kx = mx.into_iter().map(|v| v * scale).collect();
             *x = y;
         }
-        let (vectors, values) = rayleigh_ritz(d, mass, &block)?;
+        let (vectors, values) = rayleigh_ritz(d, mass, &block, &ky)?;
         let converged = values[..count]
             .iter()
             .zip(&previous)

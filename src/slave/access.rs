@@ -158,7 +158,8 @@ impl<M: Model> Slave<M> {
         check: impl Fn(&Variable) -> CallResult<()>,
     ) -> CallResult {
         let initializing = self.initializing();
-        let mut params = self.params.clone();
+        // Parameters are copied only when the call sets one: a master sets inputs every step.
+        let mut params: Option<M::Params> = None;
         let mut inputs = self.inputs;
         for (&vr, &value) in vrs.iter().zip(values) {
             let (v, slot) = lookup_in::<M>(vr)?;
@@ -180,7 +181,8 @@ impl<M: Model> Slave<M> {
                             v.name
                         ));
                     }
-                    M::set_parameter(&mut params, which, value)?;
+                    let params = params.get_or_insert_with(|| self.params.clone());
+                    M::set_parameter(params, which, value)?;
                 }
                 Slot::Input(i) => {
                     if !value.is_finite() {
@@ -194,8 +196,13 @@ impl<M: Model> Slave<M> {
                 }
             }
         }
-        if params != self.params || inputs != self.inputs {
+        if let Some(params) = params
+            && params != self.params
+        {
             self.params = params;
+            self.dirty = true;
+        }
+        if inputs != self.inputs {
             self.inputs = inputs;
             self.dirty = true;
         }

@@ -103,31 +103,23 @@ fn a_tip_body_at_rest_gives_the_euler_bernoulli_frequencies() {
     // inertia is a concentrated moment, which the plate spreads across its width by bending:
     // its third mode sits 0.65 % below the beam at W = L/20, 0.13 % at L/40, 0.06 % at L/80
     // (μ = 2, j = 0.002), the plate effect vanishing with the width, so it is checked at L/80.
-    // The assumed modes' clamped-free functions have no shear and no moment at the free edge,
-    // which a tip mass and a rotary inertia make non-zero: with their largest basis (6
-    // functions) the third frequency is 2.9e-3 high with the mass alone and 4.2e-2 with the
-    // rotary inertia (a series truncation; the finite elements have none of it). Bounds 5e-3
-    // and 5e-2 for them.
+    // With a body on the free edge the assumed modes' length functions are this beam's own
+    // modes (the clamped-free ones carry no moment and no shear there), so the narrow plate
+    // is the beam in every variant.
     let cases = [
         (20.0, 0.5, 0.0),
         (20.0, 2.0, 0.0),
         (80.0, 0.5, 0.002),
         (80.0, 2.0, 0.002),
     ];
-    for (disc, bound) in [
-        (Discretization::FiniteElements, 1e-3),
-        (Discretization::FeModes, 1e-3),
-        (Discretization::AssumedModes, 5e-3),
+    for disc in [
+        Discretization::FiniteElements,
+        Discretization::FeModes,
+        Discretization::AssumedModes,
     ] {
         let mut worst = 0.0f64;
         let mut worst_rotary = 0.0f64;
         for (slender, mu, j) in cases {
-            if disc == Discretization::FeModes && slender > 20.0 {
-                // On the L/80 strip fe_modes' subspace iteration stalls above its 1e-10
-                // tolerance (a defect noted in docs/VERIFICATION.md); its modes are the
-                // finite elements' anyway.
-                continue;
-            }
             let p = narrow_by(slender, disc, mu, j);
             let unit = beam_unit(&p);
             let plate = Plate::try_new(&p).unwrap();
@@ -149,13 +141,8 @@ fn a_tip_body_at_rest_gives_the_euler_bernoulli_frequencies() {
             }
         }
         println!("{disc:?}: worst {worst:.2e}, with rotary inertia {worst_rotary:.2e}");
-        assert!(worst < bound, "{disc:?}: {worst:e}");
-        let rotary_bound = if disc == Discretization::AssumedModes {
-            5e-2
-        } else {
-            1e-3
-        };
-        assert!(worst_rotary < rotary_bound, "{disc:?}: {worst_rotary:e}");
+        assert!(worst < 1e-3, "{disc:?}: {worst:e}");
+        assert!(worst_rotary < 1e-3, "{disc:?}: {worst_rotary:e}");
     }
 }
 

@@ -56,21 +56,21 @@ impl Combination {
 /// Relative size below which an entry of the summed mass matrix is round-off.
 const MASS_ROUND_OFF: f64 = 1e-13;
 
-/// Number of constant terms: K, the nine M_ij (m = M_11 + M_22 + M_33), the six Kd and the
-/// modal damping matrix C_ζ ([`MODAL_DAMPING`]) and the tip body's four rotary products
-/// Θ_aᵀ Θ_b ([`ROTOR`]; empty without one).
+/// Number of constant terms: K, the nine M_ij (m = M_11 + M_22 + M_33), the six Kd, the tip
+/// body's four rotary products Θ_aᵀ Θ_b ([`ROTOR`]; empty without one) and the modal damping
+/// matrix C_ζ ([`MODAL_DAMPING`]).
 pub const TERMS: usize = 21;
 
+/// The terms on the pattern that every plate has: K, M_ij, Kd_l.
+const PLATE_TERMS: usize = 16;
+
 /// Index of the first rotary term (Θ_aᵀ Θ_b at ROTOR + 2a + b, `crate::plate::tip_body`).
-const ROTOR: usize = 17;
+const ROTOR: usize = PLATE_TERMS;
 
 /// The index of the modal damping matrix (`crate::plate::modal_damping`) among the terms: a
 /// dense term for the modal variants, a low-rank operator off the pattern for the finite
 /// elements (its coefficient is 0 without modal damping).
-pub const MODAL_DAMPING: usize = 16;
-
-/// The terms on the pattern that every plate has: K, M_ij, Kd_l.
-const PATTERN_TERMS: usize = 16;
+pub const MODAL_DAMPING: usize = ROTOR + 4;
 
 /// One coefficient per constant term.
 pub type Coefficients = [f64; TERMS];
@@ -100,11 +100,11 @@ pub struct System {
     pub disc: Discrete,
     /// The load vectors by entries, for the root loads.
     pub moments: Moments,
-    stiffness: Term,
+    /// The terms on the pattern by their index: K, M_ij (row-major), Kd_l, and Θ_aᵀ Θ_b with
+    /// a rotary inertia (without one the passes over the terms end before them).
+    terms: Vec<Term>,
     /// The upper triangle of K, off-diagonal entries doubled: qᵀ K q from half the entries.
     stiffness_upper: Term,
-    blocks: [[Term; 3]; 3],
-    kd: [Term; 6],
     /// `true`: present model (Kd terms); `false`: traditional model.
     pub dynamic_stiffening: bool,
     /// Rayleigh damping α m + β K.
@@ -112,23 +112,23 @@ pub struct System {
     /// Modal damping (none: `None`), and its matrix as a term when it is dense.
     modal: Option<ModalDamping>,
     modal_term: Option<Term>,
-    /// Θ_aᵀ Θ_b of the tip body's rotation rows, and how many of them are in use (4 with a
-    /// rotary inertia, 0 without: the passes over the terms skip them).
-    rotor: [Term; 4],
-    rotor_terms: usize,
 }
 
 impl System {
     pub fn new(disc: Discrete, dynamic_stiffening: bool, rayleigh: (f64, f64)) -> Self {
         let p = &disc.pattern;
+        let rotor_terms = if disc.rotor.is_empty() { 0 } else { 4 };
+        let terms = std::iter::once(Term::new(p, &disc.k))
+            .chain(disc.m.iter().flatten().map(|m| Term::new(p, m)))
+            .chain(disc.kd.iter().map(|kd| Term::new(p, kd)))
+            .chain(
+                (0..rotor_terms).map(|k| Term::new(p, &disc.rotor.outer_values(p, k / 2, k % 2))),
+            )
+            .collect();
         System {
             moments: Moments::new(&disc),
-            stiffness: Term::new(p, &disc.k),
+            terms,
             stiffness_upper: Term::new(p, &upper_doubled(p, &disc.k)),
-            blocks: std::array::from_fn(|i| std::array::from_fn(|j| Term::new(p, &disc.m[i][j]))),
-            kd: std::array::from_fn(|l| Term::new(p, &disc.kd[l])),
-            rotor: std::array::from_fn(|k| Term::new(p, &disc.rotor.outer_values(p, k / 2, k % 2))),
-            rotor_terms: if disc.rotor.is_empty() { 0 } else { 4 },
             disc,
             dynamic_stiffening,
             rayleigh,
@@ -207,6 +207,19 @@ impl System {
     /// on the hub motion (K, m, Rayleigh and modal damping).
     fn coefficients_of(&self, t: &HubTerms, op: Combination, constant: bool) -> Coefficients {
         let mut c = [0.0; TERMS];
+        self.coefficients_of_into(t, op, constant, &mut c);
+        c
+    }
+
+    /// [`System::coefficients_of`] into `c`, which must be all zeros (no copies of the array
+    /// in the products' hot paths).
+    fn coefficients_of_into(
+        &self,
+        t: &HubTerms,
+        op: Combination,
+        constant: bool,
+        c: &mut Coefficients,
+    ) {
         let (alpha_r, beta_r) = self.proportional_damping();
         let mass = if constant {
             c[0] = op.k + op.c * beta_r;
@@ -230,7 +243,7 @@ impl System {
                 c[10 + l] = op.k * coef;
             }
         }
-        if self.rotor_terms > 0 {
+        if self.has_rotor() {
             let rotor = &self.disc.rotor;
             let ops = rotor.operators(t);
             for a in 0..2 {
@@ -241,23 +254,16 @@ impl System {
                 }
             }
         }
-        c
     }
 
-    /// The indices of the terms on the pattern: the [`PATTERN_TERMS`], then the rotary ones in
-    /// use.
-    fn pattern_terms(&self) -> impl Iterator<Item = usize> + use<> {
-        (0..PATTERN_TERMS).chain(ROTOR..ROTOR + self.rotor_terms)
+    /// Whether the tip body's rotary terms are among the terms.
+    fn has_rotor(&self) -> bool {
+        self.terms.len() > ROTOR
     }
 
-    /// One of the terms on the pattern ([`System::pattern_terms`]).
-    fn term(&self, index: usize) -> &Term {
-        match index {
-            0 => &self.stiffness,
-            1..=9 => &self.blocks[(index - 1) / 3][(index - 1) % 3],
-            10..PATTERN_TERMS => &self.kd[index - 10],
-            _ => &self.rotor[index - ROTOR],
-        }
+    /// The diagonal mass block M_ii.
+    fn mass_block(&self, i: usize) -> &Term {
+        &self.terms[1 + 4 * i]
     }
 
     /// y += s C_ζ x (nothing without modal damping).
@@ -308,11 +314,11 @@ impl System {
         let shared = self.pattern();
         let mut all = vec![0.0; shared.nnz()];
         for i in 0..3 {
-            self.blocks[i][i].add_scaled_into(1.0, &mut all);
+            self.mass_block(i).add_scaled_into(1.0, &mut all);
         }
-        if self.rotor_terms > 0 {
+        if self.has_rotor() {
             for a in 0..2 {
-                self.rotor[3 * a].add_scaled_into(self.disc.rotor.inertia[a], &mut all);
+                self.terms[ROTOR + 3 * a].add_scaled_into(self.disc.rotor.inertia[a], &mut all);
             }
         }
         let largest = all.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
@@ -353,10 +359,9 @@ impl System {
     /// damping ([`System::low_rank_damping`]).
     pub fn assemble_coefficients_into(&self, c: &Coefficients, out: &mut [f64]) {
         out.fill(0.0);
-        for i in self.pattern_terms() {
-            let ci = c[i];
+        for (term, &ci) in self.terms.iter().zip(c) {
             if ci != 0.0 {
-                self.term(i).add_scaled_into(ci, out);
+                term.add_scaled_into(ci, out);
             }
         }
         if let Some(term) = &self.modal_term
@@ -374,10 +379,9 @@ impl System {
     /// y += (Σ cᵢ Termᵢ) x; terms with cᵢ = 0 cost nothing, so a difference of two operators
     /// (the refinement's S - S_ref) touches only the terms the hub motion changed.
     pub fn mul_add_coefficients_into(&self, c: &Coefficients, x: &[f64], y: &mut [f64]) {
-        for i in self.pattern_terms() {
-            let ci = c[i];
+        for (term, &ci) in self.terms.iter().zip(c) {
             if ci != 0.0 {
-                self.term(i).mul_add_into(ci, x, y);
+                term.mul_add_into(ci, x, y);
             }
         }
         if c[MODAL_DAMPING] != 0.0 {
@@ -395,7 +399,10 @@ impl System {
         z: &mut Vec<f64>,
     ) {
         let terms = hub.terms();
-        let c = ops.map(|(op, _)| self.coefficients_of(&terms, op, true));
+        let mut c = [[0.0; TERMS]; K];
+        for (ck, (op, _)) in c.iter_mut().zip(&ops) {
+            self.coefficients_of_into(&terms, *op, true, ck);
+        }
         self.mul_add_sums_into(&c, ops.map(|(_, x)| x), y, z);
     }
 
@@ -410,8 +417,7 @@ impl System {
     ) {
         const { assert!(K <= 3, "at most three operators per pass") };
         z.resize(self.n(), 0.0);
-        for i in self.pattern_terms() {
-            let term = self.term(i);
+        for (i, term) in self.terms.iter().enumerate() {
             let mut used = (0..K).filter(|&k| c[k][i] != 0.0);
             match (used.next(), used.next(), used.next()) {
                 (None, ..) => {}
@@ -473,7 +479,7 @@ impl System {
                 }
             }
         }
-        if self.rotor_terms > 0 {
+        if self.has_rotor() {
             let rotor = &d.rotor;
             let g = rotor.operators(t).load;
             for (row, s) in rotor.rows.iter().zip(g) {
@@ -549,10 +555,7 @@ mod tests {
         let mut paths = std::collections::BTreeSet::new();
         for modes in [6, 40] {
             let reduced = reduced_system_of(modes);
-            let terms = std::iter::once(&reduced.stiffness)
-                .chain(reduced.blocks.iter().flatten())
-                .chain(&reduced.kd);
-            let used: Vec<_> = terms.map(product_path).collect();
+            let used: Vec<_> = reduced.terms.iter().map(product_path).collect();
             assert!(
                 modes != 6 || used.iter().all(|&p| p == "columns"),
                 "{used:?}"
