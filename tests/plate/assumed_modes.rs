@@ -1,5 +1,5 @@
 //! Assumed modes (Yoo & Chung style beam functions) against the finite elements: the paper's
-//! spin-up about a2 (SPEC §1), and the studies behind the module's default counts.
+//! spin-up about a2, and the studies behind the module's default counts.
 //!
 //! The `am_study_*` tests are ignored: they print tables (run them with
 //! `cargo test --release --test assumed_modes -- --ignored --nocapture`).
@@ -108,7 +108,7 @@ fn spin_up_tip_deflection_agrees_with_the_finite_elements() {
 fn spin_about_a2_follows_the_first_order_beam_relation() {
     // The finite elements' check of tests/plate/verification.rs on the assumed modes: ν = 0, spin
     // about a2 without the Coriolis coupling, first-order theory gives λ² = λ_flap(γ)² - γ²
-    // (λ_flap: the rotating cantilever of SPEC §4's table), λ = ω sqrt(ρL⁴/D),
+    // (λ_flap: the rotating-beam table of docs/VERIFICATION.md), λ = ω sqrt(ρL⁴/D),
     // γ = Ω sqrt(ρL⁴/D). The traditional model (no Kd) instead gives λ² = λ₀² - γ² exactly
     // (src/modes.rs), so a wrong Kd shows here alone.
     let p = Params {
@@ -127,10 +127,10 @@ fn spin_about_a2_follows_the_first_order_beam_relation() {
         println!("γ = {gamma}: λ = {lambda:.5}, sqrt(λ_flap² - γ²) = {expected:.5} ({error:.1e})");
         worst = worst.max(error);
     }
-    // SPEC §4's 0.1 % (the FE test's bound), and near the measurement: 4.3e-6 at γ = 0 rising
-    // to 2.2e-4 at γ = 5 (the 4 × 3 basis's truncation, as about a3: src/modes.rs), bound
-    // 4e-4 (1.8× margin).
-    assert!(worst < 1e-3, "SPEC §4: {worst}");
+    // The rotating-beam bound 0.1 % (the FE test's bound), and near the measurement: 4.3e-6 at
+    // γ = 0 rising to 2.2e-4 at γ = 5 (the 4 × 3 basis's truncation, as about a3: src/modes.rs),
+    // bound 4e-4 (1.8× margin).
+    assert!(worst < 1e-3, "rotating-beam bound 0.1 %: {worst}");
     assert!(worst < 4e-4, "measured: {worst}");
 }
 

@@ -4,8 +4,8 @@
 //! is held. The jump excites the in-plane modes (about 1e4 rad/s, far above any step's Nyquist
 //! rate); the sampled outputs must settle on the quasi-static loads within a few tenths of a
 //! second (generalized-α at the default ρ∞), where the trapezoidal rule (ρ∞ = 1) keeps them
-//! alternating for ever. References: rigid-body closed forms (SPEC §2) where the elastic part
-//! vanishes to first order, and otherwise the same plate brought to the same inputs by a
+//! alternating for ever. References: rigid-body closed forms of the root loads where the elastic
+//! part vanishes to first order, and otherwise the same plate brought to the same inputs by a
 //! smooth ramp, which excites nothing ("the run without the disturbance").
 
 use crate::common;
@@ -315,7 +315,7 @@ fn step_sizes_that_vary_slightly_are_refined_not_refactored() {
         varied.1
     );
     // The samples fall at other times (the varied run ends 10 ms earlier): the peaks agree
-    // within the accuracy SPEC §4 asks of the default mesh and step (the acceptance), and
+    // within the accuracy asked of the default mesh and step (the 0.2 % acceptance), and
     // near what they measure: -8.0e-6 (bound 3e-5). Refactorizations measured 29 against 11.
     assert!(
         (peak_varied / peak - 1.0).abs() <= 2e-3,
@@ -346,7 +346,7 @@ fn paper_peaks(rho: f64) -> [f64; 2] {
 
 #[test]
 fn the_default_spectral_radius_keeps_the_paper_peaks() {
-    // SPEC §5: the default ρ∞ damps the unresolved in-plane modes while the resolved bending
+    // The default ρ∞ damps the unresolved in-plane modes while the resolved bending
     // modes keep their amplitude: the paper's peaks move by less than 0.05 % against ρ∞ = 1
     // (the trapezoidal rule, no numerical damping).
     let rho = flexplate::variables::SPECTRAL_RADIUS_DEFAULT;
@@ -357,10 +357,10 @@ fn the_default_spectral_radius_keeps_the_paper_peaks() {
          |root_moment_2| {:.6e} vs {:.6e} N·m ({:+.2e})",
         damped[0], trapezoidal[0], change[0], damped[1], trapezoidal[1], change[1]
     );
-    // The acceptance bound of SPEC §5.
+    // The acceptance bound 0.05 % (docs/VERIFICATION.md, the integrator).
     assert!(
         change.iter().all(|c| c.abs() < 5e-4),
-        "SPEC §5: peaks moved by {change:?}"
+        "acceptance 0.05 %: peaks moved by {change:?}"
     );
     // Near the measurement: -2.8e-5 (tip) and +2.8e-6 (root moment) with the gyroscopic force
     // on displacement differences (issue 22 §1; +2.2e-4 and +3.0e-4 before it, which the

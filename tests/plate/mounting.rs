@@ -1,8 +1,8 @@
-//! Mounting (SPEC §5): a plate at any pose on the hub. Every check compares with an independent
-//! number: the canonical plate driven by a transformation coded here (nalgebra's Euler angles,
-//! not `src/mount.rs`), the symmetry of two opposite wings, the closed-form loads of a rigid
-//! plate from its geometry, and the frequencies of the canonical plate spun about the
-//! corresponding plate axis.
+//! Mounting (docs/DERIVATION.md, Mounting): a plate at any pose on the hub. Every check compares
+//! with an independent number: the canonical plate driven by a transformation coded here
+//! (nalgebra's Euler angles, not `src/mount.rs`), the symmetry of two opposite wings, the
+//! closed-form loads of a rigid plate from its geometry, and the frequencies of the canonical plate
+//! spun about the corresponding plate axis.
 #![allow(clippy::needless_range_loop)]
 
 use crate::capi;
@@ -195,7 +195,8 @@ fn variants() -> Vec<(&'static str, Params)> {
 
 #[test]
 fn nalgebra_euler_angles_are_rz_ry_rx() {
-    // The test's C must be SPEC's C = Rz(yaw) Ry(pitch) Rx(roll), written out here.
+    // The test's C must be the mounting's C = Rz(yaw) Ry(pitch) Rx(roll) (docs/DERIVATION.md),
+    // written out here.
     let (yaw, pitch, roll) = (0.7f64, -0.4f64, 1.1f64);
     let (cz, sz, cy, sy, cx, sx) = (
         yaw.cos(),
@@ -356,8 +357,9 @@ fn two_opposite_wings_on_one_hub() {
     assert!(double < 1e-10 * m2, "{double}");
     assert!(tips < 1e-10 * u3, "{tips}");
     assert!(lateral < 1e-12);
-    // The sense: A's tip lags, towards +a3 (u3 > 0, SPEC §1); B, on the other side of the
-    // axis, moves towards +a3 and lags towards −a3: its u3 along b3 = a3 is negative.
+    // The sense: A's tip lags, towards +a3 (u3 > 0, the sign convention: the tip lags); B, on the
+    // other side of the axis, moves towards +a3 and lags towards −a3: its u3 along b3 = a3 is
+    // negative.
     assert!(a.outputs().tip_u3 > 0.0 && b.outputs().tip_u3 < 0.0);
 }
 

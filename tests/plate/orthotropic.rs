@@ -212,15 +212,17 @@ fn orthotropic_beam_limit_follows_d11() {
             "{name}: ω1 = {f:.6} rad/s, D11 beam {expected:.6} ({:.1e}), a D22 beam {d22_beam:.4}",
             rel(f, expected)
         );
-        // SPEC §4: 0.1 %. Measured 7.7e-5 (FE 16x4) and 3.4e-13 (AM: the beam function itself).
+        // The beam-limit bound 0.1 % (docs/VERIFICATION.md). Measured 7.7e-5 (FE 16x4) and 3.4e-13
+        // (AM: the beam function itself).
         assert!(rel(f, expected) < 1e-3, "{name}: {f} vs {expected}");
     }
 }
 
 #[test]
 fn orthotropic_beam_rotating_about_a3_follows_the_rotating_beam_table() {
-    // γ = Ω sqrt(ρL⁴/D11), λ = ω sqrt(ρL⁴/D11), hub radius 0 (SPEC §4's table). SPEC §4: 0.1 %;
-    // measured largest errors (at γ = 10) 2.3e-4 (FE 16x4) and 1.2e-4 (AM 6x3).
+    // γ = Ω sqrt(ρL⁴/D11), λ = ω sqrt(ρL⁴/D11), hub radius 0 (the rotating-beam table of
+    // docs/VERIFICATION.md), bound 0.1 %; measured largest errors (at γ = 10) 2.3e-4 (FE 16x4) and
+    // 1.2e-4 (AM 6x3).
     for (name, p) in beam_variants() {
         let unit = d11_unit(&p);
         let plate = Plate::try_new(&p).unwrap();
@@ -284,8 +286,9 @@ fn legendre(n: usize, t: f64) -> [f64; 3] {
 /// x = 0, free elsewhere) by Rayleigh-Ritz: u3 = Σ a_ij φ_i(ξ) ψ_j(η), ξ = x/L ∈ [0, 1],
 /// η = y/c ∈ [-1, 1], φ_i = ξ² P_i(2ξ − 1) (clamped: φ = φ' = 0 at ξ = 0), ψ_j = P_j(η);
 /// U = ½ ∫ D11 u,xx² + D22 u,yy² + 2 D12 u,xx u,yy + 4 D66 u,xy² dA, T = ½ ∫ ρ u̇² dA with
-/// D = Q h³/12 from SPEC §7's formulas, every integral by 40-point Gauss (exact: the integrands
-/// are polynomials of degree < 80), K a = ω² M a by Cholesky and a symmetric eigensolver.
+/// D = Q h³/12 from the orthotropic layer's formulas (docs/DERIVATION.md, Elements), every integral
+/// by 40-point Gauss (exact: the integrands are polynomials of degree < 80), K a = ω² M a by
+/// Cholesky and a symmetric eigensolver.
 fn rayleigh_ritz(p: &Params, nx: usize, ny: usize, count: usize) -> Vec<f64> {
     let (e1, e2, g12, nu12) = (
         p.modulus_1,

@@ -4,8 +4,9 @@
 use crate::capi;
 use capi::*;
 
-/// SPEC §4's first frequency of the paper plate at rest, λ sqrt(D/(ρL⁴)) with λ = 3.4392
-/// (12.568 rad/s); the default 8×4 mesh is within 0.02 % of it (tests/plate/verification.rs).
+/// The converged first frequency of the paper plate at rest (docs/VERIFICATION.md), λ sqrt(D/(ρL⁴))
+/// with λ = 3.4392 (12.568 rad/s); the default 8×4 mesh is within 0.02 % of it
+/// (tests/plate/verification.rs).
 fn first_frequency_reference() -> f64 {
     let p = flexplate::Params::default();
     let d = p.youngs_modulus * p.thickness.powi(3) / (12.0 * (1.0 - p.poisson_ratio.powi(2)));
@@ -42,7 +43,7 @@ fn traditional_model_spun_past_its_first_frequency_warns_once_with_the_numbers()
         .and_then(|s| s.parse().ok())
         .unwrap_or_else(|| panic!("no frequency in {msg}"));
     // The 8×4 mesh's 12.5699 rad/s printed to 4 decimals: within 2e-4 (+ the rounding) of
-    // SPEC's 12.568 (measured 1.5e-4). The smoke window 12.0-13.5 it replaces passed any
+    // the reference 12.568 (measured 1.5e-4). The smoke window 12.0-13.5 it replaces passed any
     // frequency within 7 %.
     let reference = first_frequency_reference();
     assert!(

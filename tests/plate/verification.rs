@@ -1,5 +1,6 @@
 //! Physics verification of the finite-element core, each test against an independent number:
-//! closed forms, SPEC §4 tables, limit cases, conservation laws and measured convergence rates.
+//! closed forms, published tables (the rotating cantilever beam), limit cases, conservation laws
+//! and measured convergence rates.
 #![allow(clippy::needless_range_loop, clippy::type_complexity)]
 
 use crate::common;
@@ -30,7 +31,7 @@ fn paper_plate_first_frequency_on_the_default_mesh() {
         "f1 = {f:.6} rad/s, λ-reference {expected:.6} ({:.2e})",
         rel(f, expected)
     );
-    // SPEC §4's acceptance 0.2 %; measured 1.35e-4 (8×4, ACM), bound 5e-4.
+    // The acceptance 0.2 % (docs/VERIFICATION.md); measured 1.35e-4 (8×4, ACM), bound 5e-4.
     assert!(
         rel(f, expected) < 0.002,
         "acceptance: f1 = {f}, expected {expected}"
@@ -50,7 +51,7 @@ fn mesh_convergence_of_the_first_four_frequencies() {
         println!("{}x{}: {:?}", mesh.0, mesh.1, fs);
     }
     let reference = PAPER_LAMBDA * beam_unit(&Params::default());
-    // ACM reaches the first frequency within 0.02 % from a 4×2 mesh up (SPEC §4).
+    // ACM reaches the first frequency within 0.02 % from a 4×2 mesh up (docs/VERIFICATION.md).
     for fs in &f {
         assert!(rel(fs[0], reference) < 2e-4, "f1 = {}", fs[0]);
     }
@@ -173,7 +174,7 @@ fn dynamic_stiffness_matrices_equal_the_literal_h_integrals() {
             flexplate::plate::basis::KD_NAMES[l]
         );
     }
-    // The weights themselves at a sample point (SPEC §1 table).
+    // The weights themselves at a sample point (the weight table of docs/DERIVATION.md).
     let mat = Material::from_params(&p);
     let w = flexplate::plate::basis::kd_weights(&mat, 0.8, -0.1);
     let (xt, c) = (1.3, 0.25);
@@ -258,7 +259,8 @@ fn smooth_spin_up(
 #[test]
 fn rigid_limit_of_the_root_loads() {
     // A very stiff plate follows the hub rigidly: root_moment_2 = -ρW((R+L)³-R³)/3 · dω2 and
-    // root_force_1 = +ρW ω2² ((R+L)² - R²)/2 (SPEC §2), at the hub motion the outputs refer to.
+    // root_force_1 = +ρW ω2² ((R+L)² - R²)/2 (the plate's load on the hub), at the hub motion the
+    // outputs refer to.
     let p = Params {
         youngs_modulus: 7.0e16,
         hub_radius: 0.3,
@@ -376,7 +378,7 @@ fn root_loads_by_inertia_and_by_clamp_reactions_agree() {
     // A general motion: the forces still agree exactly. The moments differ at first order when
     // an in-plane load along a2 (here ω1ω2) acts on the out-of-plane deflection: its lever arm
     // u3 enters the inertial integral, while the model's geometric stiffness has no N_xy term
-    // to carry it to the clamp (SPEC §1 model; see ARCHITECTURE.md, root loads).
+    // to carry it to the clamp (the first-order model; see ARCHITECTURE.md, root loads).
     let general = move |t: f64| {
         let a = s(t);
         HubMotion {
@@ -813,12 +815,13 @@ fn lowest_mode(sys: &flexplate::plate::system::System, hub: &HubMotion) -> Vec<f
 
 #[test]
 fn coriolis_shift_of_the_first_frequency_about_a2_matches_perturbation_theory() {
-    // Spun at Ω about a2, c = 2Ω (M13 - M31) (SPEC §1). The first mode φ (M-normalized, without
-    // c) is pure bending, so c couples it to the in-plane modes only, through v = M13 φ (the
-    // s rows). Second-order perturbation of (s² m + s c + k) x = 0: λ² = ω² [1 - 4Ω²
-    // Σ_m g_m² / (ω_m² - λ²)], g_m = φ_mᵀ v, and with the in-plane modes 200× higher than ω
-    // (from 2.4e3 rad/s) Σ_m g_m² / ω_m² = vᵀ k⁻¹ v to 3e-5 of itself: the frequency drops by
-    // δ = 2 Ω² vᵀ k⁻¹ v, relative. A static solve, independent of the gyroscopic eigensolver.
+    // Spun at Ω about a2, c = 2Ω (M13 - M31) (docs/DERIVATION.md). The first mode φ
+    // (M-normalized, without c) is pure bending, so c couples it to the in-plane modes only,
+    // through v = M13 φ (the s rows). Second-order perturbation of (s² m + s c + k) x = 0:
+    // λ² = ω² [1 - 4Ω² Σ_m g_m² / (ω_m² - λ²)], g_m = φ_mᵀ v, and with the in-plane modes 200×
+    // higher than ω (from 2.4e3 rad/s) Σ_m g_m² / ω_m² = vᵀ k⁻¹ v to 3e-5 of itself: the
+    // frequency drops by δ = 2 Ω² vᵀ k⁻¹ v, relative. A static solve, independent of the
+    // gyroscopic eigensolver.
     let p = beam_params(8, 4);
     let plate = Plate::try_new(&p).unwrap();
     let sys = plate.system();

@@ -15,10 +15,11 @@ FMU3 = os.path.join(TARGET, "fmu", "FlexPlate-fmi3.fmu")
 SPACECRAFT_FMU = os.path.join(TARGET, "fmu", "FlexSpacecraft.fmu")
 SPACECRAFT_FMU3 = os.path.join(TARGET, "fmu", "FlexSpacecraft-fmi3.fmu")
 
-# The paper plate (SPEC Table 1), for closed forms that do not go through the FMU.
+# The paper plate's parameters (Jiang & Li), for closed forms that do not go through the FMU.
 PAPER = dict(length=1.0, width=0.5, thickness=0.0025, youngs_modulus=7.0e10,
              poisson_ratio=0.3, areal_density=7.5)
-LAMBDA_1 = 3.4392  # SPEC §4: converged Kirchhoff plate, lambda = omega L^2 sqrt(rho/D)
+# The converged Kirchhoff plate (docs/VERIFICATION.md), lambda = omega L^2 sqrt(rho/D).
+LAMBDA_1 = 3.4392
 
 
 def first_frequency(p=PAPER):
@@ -136,7 +137,7 @@ def cargo_bin(name, *args):
 
 
 def paper_spin_up(t, omega=20.0, period=5.0):
-    """SPEC §1's spin-up about a2 at times t: omega_2 = (Ω/T)(t - (T/2π) sin(2πt/T)) up to T,
+    """The paper's spin-up about a2 at times t: omega_2 = (Ω/T)(t - (T/2π) sin(2πt/T)) up to T,
     Ω after, and its derivative domega_2. Returns (omega_2, domega_2)."""
     t = np.asarray(t, dtype=float)
     a = 2.0 * np.pi * t / period

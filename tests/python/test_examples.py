@@ -55,7 +55,7 @@ def test_paper_spinup_quick(fmu_path, tmp_path):
                 "root_moment.png", "root_stress.png", "deformed_plate.png"):
         assert (tmp_path / png).stat().st_size > 10_000
     # The deformed plate (FMI 3.0 FMU, deflection_u3 on a 16x8 mesh) at its largest tip deflection: its tip node is
-    # the FMU's peak tip_u3 (8x4 mesh) to the mesh's convergence (SPEC §4: within 0.2 %).
+    # the FMU's peak tip_u3 (8x4 mesh) to the mesh's convergence (within 0.2 %).
     nodes = np.genfromtxt(tmp_path / "deformed_10_present.csv", delimiter=",", names=True,
                           skip_header=1)
     tip = nodes["u3"][(nodes["x"] == nodes["x"].max()) & (nodes["y"] == 0.0)][0]
@@ -198,7 +198,8 @@ def test_spacecraft_linear_quick(spacecraft_fmu_path, tmp_path):
     # wings of rho W L^3 / 3 (7.5 kg m^2); the wings add ~2e-3 (w / 1 rad/s)^2 (1.7e-4 here).
     low = w < 0.3
     assert np.max(np.abs(d["abs_rest"][low] * w[low] * 7.5 - 1.0)) < 5e-4
-    # The first zero at rest is the plate's clamped frequency (SPEC §4, lambda = 3.4392).
+    # The first zero at rest is the plate's clamped frequency (lambda = 3.4392,
+    # docs/VERIFICATION.md).
     rest = [line for line in out.splitlines() if line.startswith("rest:")][0]
     first_zero = float(rest.split("zeros of torque_2->omega_2 [")[1].split(",")[0])
     assert abs(first_zero / first_frequency() - 1.0) < 2e-3, rest

@@ -262,4 +262,4 @@ def test_non_finite_input_mid_run_is_refused_and_the_process_survives(fmu_path, 
     res = simulate_fmu(fmu_path, stop_time=stop, output_interval=h,
                        input=spinup_signals(10.0, 5.0, stop, h), output=["tip_u3"])
     assert len(res) == 11 and np.all(np.isfinite(res["tip_u3"]))
-    assert np.max(res["tip_u3"]) > 0.0  # the tip lags during the spin-up (SPEC §1)
+    assert np.max(res["tip_u3"]) > 0.0  # the tip lags during the spin-up (u3 > 0)

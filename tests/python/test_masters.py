@@ -1,4 +1,4 @@
-"""The FMU driven the way co-simulation masters drive it (SPEC §5), through fmpy's simulate_fmu
+"""The FMU driven the way co-simulation masters drive it, through fmpy's simulate_fmu
 and FMU2Slave with logging off (fmpy's default). Each check is against an independent number:
 
 - held steps (simulate_fmu, inputs held from t = 0, which fmpy applies at the start of each
@@ -29,7 +29,7 @@ from fmpy.fmi1 import FMICallException
 
 from conftest import PAPER, initialize, inputs, paper_spin_up
 
-# ---- rigid-plate closed forms (SPEC §2, hub_radius 0) ------------------------------------------
+# ---- rigid-plate closed forms of the root loads (hub_radius 0) ---------------------------------
 
 RHO, L, W = PAPER["areal_density"], PAPER["length"], PAPER["width"]
 MASS = RHO * L * W                  # 3.75 kg

@@ -19,7 +19,7 @@ BETA1 = 1.875104068711961  # first root of cos b cosh b = -1
 
 
 def q_of(e1, e2, g12, nu12):
-    """SPEC §7's Q of a layer, written out again here: (Q11, Q22, Q12, Q66)."""
+    """The orthotropic layer's Q (docs/PANELS.md), written out again here: (Q11, Q22, Q12, Q66)."""
     d = 1.0 - nu12 * nu12 * e2 / e1
     return (e1 / d, e2 / d, nu12 * e2 / d, g12)
 

@@ -283,7 +283,7 @@ fn a_huge_hub_under_the_torque_of_the_paper_spin_up_is_flexplate_under_that_moti
     // step: the plate's load moves the hub by 1e-9 of it, so the hub's rate is the integral
     // of the ramped torque, off ω(t) by the trapezoidal rule's h²/12 · max|d²ω/dt²| =
     // h²/12 · (Ω/T)(2π/T) = 4.2e-5 rad/s, and the plate's tip is FlexPlate's under the
-    // prescribed ω(t) (5.218 cm, SPEC; the same step and input derivatives here).
+    // prescribed ω(t) (5.218 cm, docs/VERIFICATION.md; the same step and input derivatives here).
     let h = 0.01;
     let out = paper_torque_run(Params::default(), h, 8.0, 1e9);
     let mut plate = Plate::try_new(&Params::default()).unwrap();
@@ -436,11 +436,11 @@ fn motion_of(o: &SpacecraftOutputs) -> HubMotion {
 fn the_traditional_model_diverges_under_a_spin_up_past_its_first_frequency() {
     // A hub comparable to the wings (J = 2.5 kg m²) under a constant torque of 6 N m about
     // a2: the rigid system (J_hub + 2 ρWL³/3 = 5 kg m²) would spin up at 1.2 rad/s². The
-    // present model follows that line past 12.57 rad/s (the first frequency, SPEC §4) with
-    // its tips stiffened; the traditional one (no Kd) stalls there: its deflection adds
-    // inertia about the spin axis with nothing to offset it (SPEC §6), the tips grow until
-    // the run ends with an error (the tip past the plate length), keeping the state of the
-    // step's start.
+    // present model follows that line past 12.57 rad/s (the first frequency, docs/VERIFICATION.md)
+    // with its tips stiffened; the traditional one (no Kd) stalls there: its deflection adds
+    // inertia about the spin axis with nothing to offset it (docs/SPACECRAFT.md, Checks), the tips
+    // grow until the run ends with an error (the tip past the plate length), keeping the state of
+    // the step's start.
     let (h, torque, first_frequency) = (0.01, 6.0, 12.57);
     let run = |stiffening: bool, t_end: f64| {
         let p = SpacecraftParams {

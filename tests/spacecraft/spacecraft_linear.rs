@@ -1,7 +1,8 @@
 //! FlexSpacecraft's linear model (`flexplate::spacecraft::linear_model`) against independent numbers:
 //! - at rest, the zeros of the collocated torque_2 → omega_2 transfer function are the
 //!   frequencies of the plate clamped to a fixed hub: FlexPlate's own linear model (its
-//!   `Parts`, a different code path) and SPEC §4's 12.57 rad/s;
+//!   `Parts`, a different code path) and the paper plate's converged 12.57 rad/s
+//!   (docs/VERIFICATION.md);
 //! - a huge hub: the poles tend to those clamped frequencies;
 //! - stiff plates (E × 1e4): torque_2 → omega_2 is 1/(J_total s) with J_total by hand, and at
 //!   a spin about a3 the nutation frequency is the rigid body's closed form;
@@ -126,7 +127,8 @@ fn zeros_at_rest_are_the_frequencies_of_the_plate_on_a_fixed_hub() {
         let z = uncancelled_zero_frequencies(&m, tau2, w2);
         println!("stiffening {stiffening}: zeros {:?}", &z[..3]);
         println!("clamped plate (FlexPlate): {:?}", &clamped[..6]);
-        // The lowest: SPEC §4's first frequency of the paper plate (λ = 3.4392).
+        // The lowest: the paper plate's converged first frequency (λ = 3.4392,
+        // docs/VERIFICATION.md).
         let first = 3.4392 * (7.0e10 * 0.0025f64.powi(3) / (12.0 * 0.91 * 7.5)).sqrt();
         assert!((z[0] / first - 1.0).abs() < 2e-3, "{} vs {first}", z[0]);
         for zk in &z[..3] {
