@@ -21,11 +21,11 @@
 //!
 //! All are normalized to ∫₀¹ f² = 1 (the closed forms above already are), so φ_i(1) = ±2 and
 //! M33 = ρ L W I without a tip body (the tip-loaded functions are orthogonal in the loaded
-//! beam's mass, not in ∫ f g). The roots are found by bisection on cos β ± sech β, and the hyperbolic parts are
-//! evaluated as ((1-σ)/2) e^{z} + ((1+σ)/2) e^{-z} with (1-σ) e^{β} computed in closed form, so no
-//! term grows like e^β and cancels: at the sixth root (β ≈ 17.3, cosh β ≈ 1.6e7, where the
-//! textbook form would lose 7 digits) the functions are still orthonormal to 1e-12 and meet
-//! their end conditions to 1e-12 of β³.
+//! beam's mass, not in ∫ f g). The roots are found by bisection on cos β ± sech β, and the
+//! hyperbolic parts are evaluated as ((1-σ)/2) e^{z} + ((1+σ)/2) e^{-z} with (1-σ) e^{β}
+//! computed in closed form, so no term grows like e^β and cancels: at the sixth root
+//! (β ≈ 17.3, cosh β ≈ 1.6e7, where the textbook form would lose 7 digits) the functions are
+//! still orthonormal to 1e-12 and meet their end conditions to 1e-12 of β³.
 //!
 //! Default counts (the variable table's 4 × 3). The paper's comparison model is beam functions
 //! with 3 × 3 to 4 × 3 terms (docs/VERIFICATION.md): 4 × 3 gives a first frequency of 12.716 rad/s at rest
