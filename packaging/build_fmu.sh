@@ -66,12 +66,14 @@ fmi3_only=()
 # $out/OUTPUT-FILE. In the chroot the repository is /src and the build output /build (inside
 # the cached chroot). std is built from Debian's rust-web-src for the target (-Zbuild-std,
 # hence RUSTC_BOOTSTRAP); panic_unwind because every export catches panics (STYLE.md: never
-# panic = "abort"). No debug info: the release profile's is for the host's benches.
+# panic = "abort"). No debug info: the release profile's is for the host's benches. One codegen
+# unit: the DLL is 9 % smaller (6.58 -> 6.00 MB, 1.88 MB compressed), which keeps what a Windows
+# master extracts under the bound of tests/python/test_package.py.
 cross_build() {
     local start=$SECONDS linker
     linker="CARGO_TARGET_$(echo "$1" | tr 'a-z-' 'A-Z_')_LINKER=$2-gcc"
     packaging/cross.sh run env RUSTC_BOOTSTRAP=1 CARGO_TARGET_DIR=/build "$linker" \
-        CARGO_PROFILE_RELEASE_DEBUG=0 sh -ec '
+        CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1 sh -ec '
             cd /src
             cargo build --locked --release --lib -p flexplate --target "$1" \
                 -Zbuild-std=std,panic_unwind

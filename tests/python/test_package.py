@@ -9,9 +9,9 @@ import zipfile
 import pytest
 from fmpy import supported_platforms
 
-# What a master of one platform extracts: measured 2.02 MB for Windows (the DLL 1.93 MB
-# compressed, the shared files 0.08 MB: reference results, licenses and NOTICE, documentation,
-# icon) and 1.30 MB for Linux.
+# What a master of one platform extracts: measured 1.96 MB for Windows (the DLL, built with one
+# codegen unit, 1.88 MB compressed; the shared files 0.08 MB: reference results, licenses and
+# NOTICE, documentation, icon) and 1.39 MB for Linux.
 MAX_FMU_BYTES = 2_100_000
 SO_PATH = "binaries/linux64/FlexPlate.so"
 DLL_PATH = "binaries/win64/FlexPlate.dll"
