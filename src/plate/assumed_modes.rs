@@ -106,7 +106,7 @@ pub enum BeamKind {
 /// intervals cos β ± sech β changes sign exactly once; bisection to the last bit.
 pub fn beam_root(kind: BeamKind, k: usize) -> f64 {
     assert!(k >= 1, "beam roots are numbered from 1");
-    let (sign, mut lo, mut hi) = match kind {
+    let (sign, lo, hi) = match kind {
         BeamKind::ClampedFree => (1.0, (k - 1) as f64 * PI, k as f64 * PI),
         BeamKind::FreeFree => (-1.0, k as f64 * PI, (k + 1) as f64 * PI),
     };
@@ -115,14 +115,19 @@ pub fn beam_root(kind: BeamKind, k: usize) -> f64 {
         let e = (-b).exp();
         b.cos() + sign * 2.0 * e / (1.0 + e * e)
     };
-    let g_lo = g(lo);
-    debug_assert!(g_lo * g(hi) < 0.0, "root bracket");
+    debug_assert!(g(lo) * g(hi) < 0.0, "root bracket");
+    bisect(g, lo, hi)
+}
+
+/// The root of `g` in [lo, hi], where it changes sign once, by bisection to the last bit.
+fn bisect(g: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    let positive_lo = g(lo) > 0.0;
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
             break;
         }
-        if (g(mid) > 0.0) == (g_lo > 0.0) {
+        if (g(mid) > 0.0) == positive_lo {
             lo = mid;
         } else {
             hi = mid;
@@ -244,26 +249,13 @@ impl TipLoad {
     /// The first `count` roots of the frequency determinant, by a scan (steps of 0.005, far
     /// below the roots' spacing of about π) and bisection to the last bit.
     fn roots(self, count: usize) -> Vec<f64> {
-        let positive = |b: f64| self.determinant(b) > 0.0;
+        let f = |b: f64| self.determinant(b);
         let mut roots = Vec::with_capacity(count);
         let (step, mut a) = (0.005, 0.005);
         while roots.len() < count {
             let b = a + step;
-            if positive(a) != positive(b) {
-                let (mut lo, mut hi) = (a, b);
-                let positive_lo = positive(lo);
-                for _ in 0..200 {
-                    let mid = 0.5 * (lo + hi);
-                    if mid <= lo || mid >= hi {
-                        break;
-                    }
-                    if positive(mid) == positive_lo {
-                        lo = mid;
-                    } else {
-                        hi = mid;
-                    }
-                }
-                roots.push(0.5 * (lo + hi));
+            if (f(a) > 0.0) != (f(b) > 0.0) {
+                roots.push(bisect(f, a, b));
             }
             a = b;
         }
