@@ -7,6 +7,9 @@
 //! fmi2SetReal of torque_2, fmi2DoStep and fmi2GetReal of every output or of the few a
 //! controller reads (attitude_q0..3, omega_1..3, tip_u3_1..2).
 //!
+//! Then the Newton's counts (residuals a step and a jump, corrections, Jacobians) over a 30°
+//! slew about a2 flown by a PD controller, for both.
+//!
 //! `cargo bench --bench spacecraft` prints the table; `spacecraft --profile all|few [runs]`
 //! runs only `runs` (default 1) seconds of the C-API loop for valgrind
 //! (scripts/count_instructions.sh --hil); `spacecraft --profile fe|plate|same|modes|modes_same`
@@ -67,6 +70,47 @@ fn time_spacecraft(plate: &Params, h: f64) -> (f64, flexplate::spacecraft::Stats
         sc.stats,
         motions,
     )
+}
+
+/// The spacecraft's Newton counts over a 30° rest-to-rest slew about a2, as a controller flies
+/// it: θ_r = θ (τ − sin 2πτ / 2π), τ = t / 10 s, then held; each step the torque
+/// J θ̈_r + Kp (θ_r − θ) + Kd (θ̇_r − ω2) from the attitude and rate read (PD at 0.5 rad/s,
+/// ζ 0.7, J the hub's and the two plates' rigid inertia about a2), 20 s in all. Also the
+/// angle reached [deg].
+fn slew_stats(plate: &Params, h: f64) -> (flexplate::spacecraft::Stats, f64) {
+    let mut sc = spacecraft(plate);
+    let (r, l) = (plate.hub_radius, plate.length);
+    let j =
+        HUB_INERTIA + 2.0 * plate.areal_density * plate.width * ((r + l).powi(3) - r.powi(3)) / 3.0;
+    let (wc, zeta) = (0.5, 0.7);
+    let (kp, kd) = (j * wc * wc, 2.0 * zeta * wc * j);
+    let (angle, slew) = (30f64.to_radians(), 10.0);
+    let c = 2.0 * std::f64::consts::PI;
+    for k in 0..(20.0 / h).round() as usize {
+        let t = k as f64 * h;
+        let tau = (t / slew).min(1.0);
+        let th_r = angle * (tau - (c * tau).sin() / c);
+        let (w_r, a_r) = if t < slew {
+            let rate = angle / slew;
+            (
+                rate * (1.0 - (c * tau).cos()),
+                rate * c / slew * (c * tau).sin(),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let out = sc.outputs();
+        let theta = 2.0 * out.quaternion[2].atan2(out.quaternion[0]);
+        let u = j * a_r + kp * (th_r - theta) + kd * (w_r - out.omega[1]);
+        sc.set_loads(ExternalLoads {
+            torque: [0.0, u, 0.0],
+            ..Default::default()
+        })
+        .unwrap();
+        sc.do_step(h).unwrap();
+    }
+    let q = sc.outputs().quaternion;
+    (sc.stats, 2.0 * q[2].atan2(q[0]).to_degrees())
 }
 
 /// Seconds per step of one FlexPlate plate under the paper's spin-up (`motions` None) or
@@ -273,6 +317,21 @@ fn main() {
         0.001 / plate_modes,
         sc_modes / plate_modes
     );
+    for (name, plate, h) in [
+        ("two 8x4 FE plates, 10 ms", &fe, 0.01),
+        ("fe_modes(6), two plates, 1 ms", &modes, 0.001),
+    ] {
+        let (s, reached) = slew_stats(plate, h);
+        println!(
+            "30 deg slew about a2 (PD 0.5 rad/s, 20 s, {reached:.2} deg reached), {name}: hub \
+             residuals a step {:.2} of the step, {:.2} of the input jump; {:.2} Newton \
+             corrections a step; {} Jacobians",
+            s.residuals[0] as f64 / s.steps as f64,
+            s.residuals[1] as f64 / s.steps as f64,
+            s.newton_iterations as f64 / s.steps as f64,
+            s.jacobians
+        );
+    }
     let f = modes_instance();
     let start = f.get_state();
     let readings = [Reading::All, Reading::Few];
