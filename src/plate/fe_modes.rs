@@ -65,7 +65,8 @@ pub(crate) fn mass_values(d: &Discrete) -> Vec<f64> {
         .collect()
 }
 
-fn mul(pattern: &Pattern, values: &[f64], x: &[f64]) -> Vec<f64> {
+/// A · x for a matrix on the plate's pattern.
+pub(crate) fn mul(pattern: &Pattern, values: &[f64], x: &[f64]) -> Vec<f64> {
     let mut y = vec![0.0; x.len()];
     pattern.mul_add_into(values, x, &mut y);
     y

@@ -18,9 +18,9 @@
 //!   it by the Woodbury identity on the sparse factors.
 
 use crate::error::{Error, Result};
-use crate::linalg::{Pattern, SparseLu, dot};
+use crate::linalg::{SparseLu, dot};
 use crate::plate::discrete::Discrete;
-use crate::plate::fe_modes;
+use crate::plate::fe_modes::{self, mul};
 use crate::plate::params::Params;
 use faer::Mat;
 
@@ -229,7 +229,9 @@ impl ModalDamping {
             }
             a
         };
-        let m = dense(&|p| disc.m[0][0][p] + disc.m[1][1][p] + disc.m[2][2][p]);
+        // The mass of the modes: the plate's and the tip body's rotary inertia.
+        let mass = fe_modes::mass_values(disc);
+        let m = dense(&|p| mass[p]);
         let k = dense(&|p| disc.k[p]);
         let (lambdas, m_psi) = dense_modes(&m, &k)?;
         let frequencies: Vec<f64> = lambdas.iter().map(|l| l.max(0.0).sqrt()).collect();
@@ -311,12 +313,6 @@ impl ModalDamping {
             Shape::Dense(_) => None,
         }
     }
-}
-
-fn mul(pattern: &Pattern, values: &[f64], x: &[f64]) -> Vec<f64> {
-    let mut y = vec![0.0; x.len()];
-    pattern.mul_add_into(values, x, &mut y);
-    y
 }
 
 /// T_fᵀ M_ff φ: the generalized forces of the field M φ along the clamp's six rigid motions
@@ -423,9 +419,26 @@ mod tests {
 
     #[test]
     fn the_modal_variants_damp_every_mode_exactly() {
+        // The last two with a tip body on the free edge whose rotary inertia is part of the
+        // modes' mass.
+        let tipped = Params {
+            tip_mass: 0.5,
+            tip_inertia_1: 0.002,
+            tip_inertia_2: 0.004,
+            ..Params::default()
+        };
         for disc in [
             crate::plate::assumed_modes::assemble(&Params::assumed_modes(3, 2)),
             fe_modes::project(&crate::plate::fem::assemble(&Params::default()), 6)
+                .unwrap()
+                .0,
+            crate::plate::assumed_modes::assemble(&Params {
+                n_modes_length: 3,
+                n_modes_width: 2,
+                discretization: crate::plate::params::Discretization::AssumedModes,
+                ..tipped.clone()
+            }),
+            fe_modes::project(&crate::plate::fem::assemble(&tipped), 6)
                 .unwrap()
                 .0,
         ] {
