@@ -5,15 +5,13 @@
 //! - the linear model on a huge hub at rest: the poles' real parts are −ζω of the plate
 //!   clamped to a fixed hub (its modes from a dense eigensolver written here).
 
+use crate::spacecraft::{after_pulse, norm, plate_velocities};
+
 use flexplate::plate::system::Combination;
+use flexplate::spacecraft::SpacecraftParams;
 use flexplate::spacecraft::linear_model::SpacecraftLinearModel;
-use flexplate::spacecraft::{ExternalLoads, Spacecraft, SpacecraftParams};
 use flexplate::{Discretization, HubMotion, Params, Plate};
 use nalgebra::DMatrix;
-
-fn norm(v: &[f64; 3]) -> f64 {
-    v.iter().map(|x| x * x).sum::<f64>().sqrt()
-}
 
 fn damped(disc: Discretization, h: f64) -> SpacecraftParams {
     SpacecraftParams {
@@ -36,29 +34,14 @@ fn damped(disc: Discretization, h: f64) -> SpacecraftParams {
 /// step's mean velocity, from the plates' states); and the largest drift of the momenta
 /// (each component relative to its norm).
 fn tumbling(p: &SpacecraftParams, h: f64, steps: usize) -> (f64, Vec<(f64, f64)>, f64) {
-    let mut sc = Spacecraft::try_new(p).unwrap();
-    sc.set_loads(ExternalLoads {
-        torque: [0.3, 1.0, -0.5],
-        force: [2.0, -1.0, 3.0],
-        ..Default::default()
-    })
-    .unwrap();
-    for _ in 0..50 {
-        sc.do_step(h).unwrap();
-    }
-    sc.set_loads(ExternalLoads::default()).unwrap();
+    let mut sc = after_pulse(p, h);
     let o0 = sc.outputs();
     let (l0, p0) = (norm(&o0.angular_momentum), norm(&o0.linear_momentum));
-    let velocities = |sc: &Spacecraft| -> Vec<Vec<f64>> {
-        (0..sc.n_plates())
-            .map(|k| sc.plate_state(k).v.clone())
-            .collect()
-    };
-    let (mut before, mut energy, mut drift) = (velocities(&sc), o0.total_energy, 0.0f64);
+    let (mut before, mut energy, mut drift) = (plate_velocities(&sc), o0.total_energy, 0.0f64);
     let mut out = Vec::with_capacity(steps);
     for _ in 0..steps {
         sc.do_step(h).unwrap();
-        let after = velocities(&sc);
+        let after = plate_velocities(&sc);
         let mut work = 0.0;
         for k in 0..sc.n_plates() {
             let mid: Vec<f64> = (before[k].iter().zip(&after[k]))

@@ -2,10 +2,10 @@
 //! loads, a huge hub gives FlexPlate's corner tips and root stress under the prescribed motion,
 //! and two plates mounted symmetrically under a mirror-symmetric load give mirrored values.
 
-use crate::spacecraft::paper_torque_run;
+use crate::spacecraft::{paper_torque_run, prescribed_spin_up};
 
+use flexplate::Params;
 use flexplate::spacecraft::{ExternalLoads, Spacecraft, SpacecraftOutputs, SpacecraftParams};
-use flexplate::{HubMotion, Params, Plate};
 
 fn small(n_plates: i32) -> SpacecraftParams {
     SpacecraftParams {
@@ -81,18 +81,8 @@ fn a_huge_hub_gives_flexplate_s_corner_tips_and_root_stress() {
     // spin-up to 5e-5 rad/s): each plate output is FlexPlate's under the prescribed motion.
     let h = 0.01;
     let out = paper_torque_run(Params::default(), h, 4.0, 1e9);
-    let mut plate = Plate::try_new(&Params::default()).unwrap();
-    plate.start_at(0.0, HubMotion::default()).unwrap();
     let mut prescribed = [0.0f64; 4];
-    for k in 0..400 {
-        let t = k as f64 * h;
-        plate
-            .set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0))
-            .unwrap();
-        plate
-            .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
-            .unwrap();
-        plate.do_step(h).unwrap();
+    prescribed_spin_up(h, 400, |plate| {
         let o = plate.outputs();
         let s = o.root_stress;
         for (p, v) in prescribed.iter_mut().zip([
@@ -103,7 +93,7 @@ fn a_huge_hub_gives_flexplate_s_corner_tips_and_root_stress() {
         ]) {
             *p = p.max(v);
         }
-    }
+    });
     let mut free = [0.0f64; 4];
     for o in &out {
         let v = [

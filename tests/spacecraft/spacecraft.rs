@@ -10,8 +10,50 @@ use crate::common;
 use flexplate::spacecraft::{ExternalLoads, Spacecraft, SpacecraftOutputs, SpacecraftParams};
 use flexplate::{Discretization, HubMotion, Params, Plate};
 
-fn norm(v: &[f64; 3]) -> f64 {
+pub(crate) fn norm(v: &[f64; 3]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// The spacecraft of `p` after the pulse of the free-motion checks: torque (0.3, 1, −0.5) N·m
+/// and force (2, −1, 3) N on the hub for 0.5 s at steps of `h`, then no loads.
+pub(crate) fn after_pulse(p: &SpacecraftParams, h: f64) -> Spacecraft {
+    let mut sc = Spacecraft::try_new(p).unwrap();
+    sc.set_loads(ExternalLoads {
+        torque: [0.3, 1.0, -0.5],
+        force: [2.0, -1.0, 3.0],
+        ..Default::default()
+    })
+    .unwrap();
+    for _ in 0..(0.5 / h).round() as usize {
+        sc.do_step(h).unwrap();
+    }
+    sc.set_loads(ExternalLoads::default()).unwrap();
+    sc
+}
+
+/// Each plate's q̇.
+pub(crate) fn plate_velocities(sc: &Spacecraft) -> Vec<Vec<f64>> {
+    (0..sc.n_plates())
+        .map(|k| sc.plate_state(k).v.clone())
+        .collect()
+}
+
+/// FlexPlate's default plate under the paper's Ω = 20 spin-up prescribed at each step of `h`
+/// (with its rates, as a master sets them), `steps` steps; `each` reads it after every step.
+pub(crate) fn prescribed_spin_up(h: f64, steps: usize, mut each: impl FnMut(&Plate)) {
+    let mut plate = Plate::try_new(&Params::default()).unwrap();
+    plate.start_at(0.0, HubMotion::default()).unwrap();
+    for k in 0..steps {
+        let t = k as f64 * h;
+        plate
+            .set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0))
+            .unwrap();
+        plate
+            .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
+            .unwrap();
+        plate.do_step(h).unwrap();
+        each(&plate);
+    }
 }
 
 /// Largest drifts after a torque and force pulse on all three axes (0.5 s), over `t_end` of
@@ -26,17 +68,7 @@ pub(crate) struct Drift {
 }
 
 pub(crate) fn free_motion_drift(p: &SpacecraftParams, h: f64, t_end: f64) -> Drift {
-    let mut sc = Spacecraft::try_new(p).unwrap();
-    let pulse = ExternalLoads {
-        torque: [0.3, 1.0, -0.5],
-        force: [2.0, -1.0, 3.0],
-        ..Default::default()
-    };
-    sc.set_loads(pulse).unwrap();
-    for _ in 0..(0.5 / h).round() as usize {
-        sc.do_step(h).unwrap();
-    }
-    sc.set_loads(ExternalLoads::default()).unwrap();
+    let mut sc = after_pulse(p, h);
     let o0 = sc.outputs();
     let (l0, p0) = (norm(&o0.angular_momentum), norm(&o0.linear_momentum));
     let mut d = Drift {
@@ -195,31 +227,16 @@ fn damping_never_adds_energy_and_the_momenta_stay_conserved() {
 /// each step's mean velocity (the trapezoidal rule's own energy identity for a linear system;
 /// q̇ᵀ m q̇ and q̇ᵀ K q̇ from the plates' states).
 fn energy_balance(p: &SpacecraftParams, h: f64, t_end: f64) -> (f64, f64) {
-    let mut sc = Spacecraft::try_new(p).unwrap();
-    sc.set_loads(ExternalLoads {
-        torque: [0.3, 1.0, -0.5],
-        force: [2.0, -1.0, 3.0],
-        ..Default::default()
-    })
-    .unwrap();
-    for _ in 0..(0.5 / h).round() as usize {
-        sc.do_step(h).unwrap();
-    }
-    sc.set_loads(ExternalLoads::default()).unwrap();
+    let mut sc = after_pulse(p, h);
     let (alpha, beta) = (p.plate.rayleigh_alpha, p.plate.rayleigh_beta);
     let inertia: Vec<_> = (0..sc.n_plates())
         .map(|k| flexplate::spacecraft::kinetics::PlateInertia::new(sc.plate_system(k)))
         .collect();
-    let velocities = |sc: &Spacecraft| -> Vec<Vec<f64>> {
-        (0..sc.n_plates())
-            .map(|k| sc.plate_state(k).v.clone())
-            .collect()
-    };
     let e0 = sc.outputs().total_energy;
-    let (mut work, mut before) = (0.0, velocities(&sc));
+    let (mut work, mut before) = (0.0, plate_velocities(&sc));
     for _ in 0..(t_end / h).round() as usize {
         sc.do_step(h).unwrap();
-        let after = velocities(&sc);
+        let after = plate_velocities(&sc);
         for k in 0..sc.n_plates() {
             let mid: Vec<f64> = before[k]
                 .iter()
@@ -286,20 +303,10 @@ fn a_huge_hub_under_the_torque_of_the_paper_spin_up_is_flexplate_under_that_moti
     // prescribed ω(t) (5.218 cm, docs/VERIFICATION.md; the same step and input derivatives here).
     let h = 0.01;
     let out = paper_torque_run(Params::default(), h, 8.0, 1e9);
-    let mut plate = Plate::try_new(&Params::default()).unwrap();
-    plate.start_at(0.0, HubMotion::default()).unwrap();
     let mut prescribed: f64 = 0.0;
-    for k in 0..800 {
-        let t = k as f64 * h;
-        plate
-            .set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0))
-            .unwrap();
-        plate
-            .set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
-            .unwrap();
-        plate.do_step(h).unwrap();
-        prescribed = prescribed.max(plate.outputs().tip_u3);
-    }
+    prescribed_spin_up(h, 800, |plate| {
+        prescribed = prescribed.max(plate.outputs().tip_u3)
+    });
     let free = out.iter().fold(0.0f64, |m, o| m.max(o.tip_u3[0]));
     let e = (free - prescribed).abs() / prescribed;
     // The hub's rate against the prescribed ω(t), at each step's end.

@@ -17,14 +17,11 @@
 //! ω_n² = (h + (J3 − J2) Ω)(h + (J3 − J1) Ω) / (J1 J2) (h / √(J1 J2) without spin), and a
 //! torque τ2 gives W2 = s T2 / (J2 (s² + ω_n²)).
 
+use crate::spacecraft::norm;
 use crate::spacecraft_linear::{coarse_plate, frequency_response, index, rigid_plate_inertia};
 use flexplate::spacecraft::linear_model::SpacecraftLinearModel;
 use flexplate::spacecraft::{ExternalLoads, Spacecraft, SpacecraftParams};
 use flexplate::{Discretization, Params};
-
-fn norm(v: &[f64; 3]) -> f64 {
-    v.iter().map(|x| x * x).sum::<f64>().sqrt()
-}
 
 /// Stiff plates (E × 1e4, first mode ~1250 rad/s) on the default hub, hub radius 0.2 m, and
 /// the rigid body's principal inertias of the whole (two wings along ±a1: each plate's adds
