@@ -219,7 +219,7 @@ impl TipLoad {
             mu: p.tip_mass / beam_mass,
             j: p.tip_inertia_2 / (beam_mass * p.length * p.length),
         };
-        (p.has_tip_body() && p.tip_x == p.length && (load.mu > 0.0 || load.j > 0.0)).then_some(load)
+        (p.tip_x == p.length && (load.mu > 0.0 || load.j > 0.0)).then_some(load)
     }
 
     /// The moment condition at ξ = 1, f'' = j β⁴ f', as a row on (a, b) of
