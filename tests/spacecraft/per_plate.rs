@@ -82,7 +82,7 @@ fn a_huge_hub_gives_flexplate_s_corner_tips_and_root_stress() {
     let h = 0.01;
     let out = paper_torque_run(Params::default(), h, 4.0, 1e9);
     let mut prescribed = [0.0f64; 4];
-    prescribed_spin_up(h, 400, |plate| {
+    prescribed_spin_up(&Params::default(), h, 400, |plate| {
         let o = plate.outputs();
         let s = o.root_stress;
         for (p, v) in prescribed.iter_mut().zip([

@@ -38,10 +38,10 @@ pub(crate) fn plate_velocities(sc: &Spacecraft) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// FlexPlate's default plate under the paper's Ω = 20 spin-up prescribed at each step of `h`
-/// (with its rates, as a master sets them), `steps` steps; `each` reads it after every step.
-pub(crate) fn prescribed_spin_up(h: f64, steps: usize, mut each: impl FnMut(&Plate)) {
-    let mut plate = Plate::try_new(&Params::default()).unwrap();
+/// FlexPlate's plate `p` under the paper's Ω = 20 spin-up prescribed at each step of `h` (with
+/// its rates, as a master sets them), `steps` steps; `each` reads it after every step.
+pub(crate) fn prescribed_spin_up(p: &Params, h: f64, steps: usize, mut each: impl FnMut(&Plate)) {
+    let mut plate = Plate::try_new(p).unwrap();
     plate.start_at(0.0, HubMotion::default()).unwrap();
     for k in 0..steps {
         let t = k as f64 * h;
@@ -304,7 +304,7 @@ fn a_huge_hub_under_the_torque_of_the_paper_spin_up_is_flexplate_under_that_moti
     let h = 0.01;
     let out = paper_torque_run(Params::default(), h, 8.0, 1e9);
     let mut prescribed: f64 = 0.0;
-    prescribed_spin_up(h, 800, |plate| {
+    prescribed_spin_up(&Params::default(), h, 800, |plate| {
         prescribed = prescribed.max(plate.outputs().tip_u3)
     });
     let free = out.iter().fold(0.0f64, |m, o| m.max(o.tip_u3[0]));

@@ -2,9 +2,9 @@
 //! invariants of the model (its rotary inertia kept to second order in the hub's momenta, its
 //! translation through the plate's own matrices), and a huge hub is FlexPlate with the same body.
 
-use crate::spacecraft::{self, free_motion_drift, paper_torque_run};
+use crate::spacecraft::{self, free_motion_drift, paper_torque_run, prescribed_spin_up};
 use flexplate::spacecraft::SpacecraftParams;
-use flexplate::{Discretization, HubMotion, Params, Plate};
+use flexplate::{Discretization, Params};
 
 /// A heavy, off-centre tip body with all three rotary inertias.
 fn with_tip_body(p: Params) -> Params {
@@ -32,28 +32,33 @@ fn undamped(disc: Discretization, h: f64) -> SpacecraftParams {
 fn with_a_tip_body_the_momenta_and_energy_are_conserved_to_second_order() {
     // fe_modes, 20 s of free tumbling after the three-axis pulse, at 2 and 1 ms.
     let run = |h| free_motion_drift(&undamped(Discretization::FeModes, h), h, 20.0);
+    // Measured at 1 ms: 9.2e-9, 4.5e-9 and 1.2e-9 (orders 2.3, 1.8, 2.5). Bounds about 3x;
+    // the acceptance 1e-6 separately.
     let (coarse, fine) = (run(0.002), run(0.001));
-    for (name, c, f) in [
-        ("angular momentum", coarse.angular, fine.angular),
-        ("linear momentum", coarse.linear, fine.linear),
-        ("energy", coarse.energy, fine.energy),
+    for (name, c, f, bound) in [
+        ("angular momentum", coarse.angular, fine.angular, 3e-8),
+        ("linear momentum", coarse.linear, fine.linear, 1.5e-8),
+        ("energy", coarse.energy, fine.energy, 4e-9),
     ] {
         let rate = (c / f).log2();
         println!("{name}: drift {c:.3e} at 2 ms, {f:.3e} at 1 ms, order {rate:.2}");
         assert!(f < 1e-6, "{name} at 1 ms: {f:e} (acceptance 1e-6)");
+        assert!(f < bound, "{name} at 1 ms: {f:e}");
         assert!((1.6..2.6).contains(&rate), "{name}: order {rate}");
     }
 }
 
 #[test]
 fn with_a_tip_body_the_full_finite_elements_conserve_them_too() {
+    // The default 8x4 plates, 3 s of free motion at 5 ms: measured 3.0e-7, 1.7e-7 and 3.1e-8.
+    // Bounds about 3x.
     let h = 0.005;
     let d = free_motion_drift(&undamped(Discretization::FiniteElements, h), h, 3.0);
     println!(
         "FE 5 ms: angular {:.3e}, linear {:.3e}, energy {:.3e}",
         d.angular, d.linear, d.energy
     );
-    assert!(d.angular < 1e-5 && d.linear < 1e-5 && d.energy < 1e-6);
+    assert!(d.angular < 1e-6 && d.linear < 6e-7 && d.energy < 1e-7);
 }
 
 #[test]
@@ -61,19 +66,14 @@ fn a_huge_hub_with_tip_bodies_is_flexplate_with_the_same_body() {
     let h = 0.01;
     let plate = with_tip_body(Params::default());
     let out = paper_torque_run(plate.clone(), h, 8.0, 1e9);
-    let mut fp = Plate::try_new(&plate).unwrap();
-    fp.start_at(0.0, HubMotion::default()).unwrap();
     let mut prescribed: f64 = 0.0;
-    for k in 0..800 {
-        let t = k as f64 * h;
-        fp.set_hub(HubMotion::paper_spin_up(t, 5.0, 20.0)).unwrap();
-        fp.set_rates(HubMotion::paper_spin_up_rates(t, 5.0, 20.0))
-            .unwrap();
-        fp.do_step(h).unwrap();
-        prescribed = prescribed.max(fp.outputs().tip_u3.abs());
-    }
+    prescribed_spin_up(&plate, h, 800, |fp| {
+        prescribed = prescribed.max(fp.outputs().tip_u3.abs())
+    });
     let free = out.iter().fold(0.0f64, |m, o| m.max(o.tip_u3[0].abs()));
     let e = (free - prescribed).abs() / prescribed;
     println!("peak |tip_u3|: free hub {free:.6e}, prescribed {prescribed:.6e} ({e:.2e})");
-    assert!(e < 1e-3, "{e:e}");
+    // Measured 3.1e-5; the acceptance 0.1 % separately.
+    assert!(e < 1e-3, "acceptance 0.1 %: {e:e}");
+    assert!(e < 1e-4, "{e:e}");
 }
