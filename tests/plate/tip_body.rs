@@ -112,10 +112,13 @@ fn a_tip_body_at_rest_gives_the_euler_bernoulli_frequencies() {
         (80.0, 0.5, 0.002),
         (80.0, 2.0, 0.002),
     ];
-    for disc in [
-        Discretization::FiniteElements,
-        Discretization::FeModes,
-        Discretization::AssumedModes,
+    // Measured: 6.3e-5 (mass) and 6.7e-4 (rotary inertia) for the finite elements and
+    // fe_modes, 7.6e-15 and 2.0e-14 for the assumed modes. Bounds 1e-3 (the acceptance) and
+    // about 3x those.
+    for (disc, bound, rotary_bound) in [
+        (Discretization::FiniteElements, 2e-4, 1e-3),
+        (Discretization::FeModes, 2e-4, 1e-3),
+        (Discretization::AssumedModes, 1e-13, 1e-13),
     ] {
         let mut worst = 0.0f64;
         let mut worst_rotary = 0.0f64;
@@ -141,8 +144,13 @@ fn a_tip_body_at_rest_gives_the_euler_bernoulli_frequencies() {
             }
         }
         println!("{disc:?}: worst {worst:.2e}, with rotary inertia {worst_rotary:.2e}");
-        assert!(worst < 1e-3, "{disc:?}: {worst:e}");
-        assert!(worst_rotary < 1e-3, "{disc:?}: {worst_rotary:e}");
+        assert!(worst < 1e-3, "{disc:?}: {worst:e} (acceptance 0.1 %)");
+        assert!(
+            worst_rotary < 1e-3,
+            "{disc:?}: {worst_rotary:e} (acceptance 0.1 %)"
+        );
+        assert!(worst < bound, "{disc:?}: {worst:e}");
+        assert!(worst_rotary < rotary_bound, "{disc:?}: {worst_rotary:e}");
     }
 }
 
