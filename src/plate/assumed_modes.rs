@@ -700,14 +700,15 @@ mod tests {
 
     #[test]
     fn tip_loaded_functions_are_the_tip_loaded_beam_modes() {
-        // No load: the clamped-free functions themselves.
+        // No load: the clamped-free functions themselves. Measured errors are round-off (the
+        // worst: shear 3.4e-14 β⁴, the loaded mass orthogonality 7.2e-14); bounds 3-30x.
         let bare = BeamFunction::tip_loaded(TipLoad { mu: 0.0, j: 0.0 }, 6);
         for (k, f) in bare.iter().enumerate() {
             let g = BeamFunction::new(BeamKind::ClampedFree, k + 1);
-            assert!((f.beta - g.beta).abs() < 1e-12 * g.beta);
+            assert!((f.beta - g.beta).abs() < 1e-14 * g.beta);
             for x in [0.0, 0.3, 0.7, 1.0] {
                 for (a, b) in f.eval(x).iter().zip(g.eval(x)) {
-                    assert!((a - b).abs() < 1e-9 * g.beta.powi(3), "mode {k} at {x}");
+                    assert!((a - b).abs() < 1e-14 * g.beta.powi(3), "mode {k} at {x}");
                 }
             }
         }
@@ -723,17 +724,17 @@ mod tests {
                 let b4 = fi.beta.powi(4);
                 let [v0, d0, ..] = fi.eval(0.0);
                 let [v1, d1, m1, s1] = fi.eval(1.0);
-                assert!(v0.abs() < 1e-12 && d0.abs() < 1e-12 * fi.beta);
+                assert!(v0.abs() < 1e-14 && d0.abs() < 1e-14 * fi.beta);
                 // The body's natural conditions: f'' = j β⁴ f', f''' = −μ β⁴ f.
                 assert!(
-                    (m1 - load.j * b4 * d1).abs() < 1e-9 * b4,
+                    (m1 - load.j * b4 * d1).abs() < 1e-14 * b4,
                     "{load:?} {i}: moment"
                 );
                 assert!(
-                    (s1 + load.mu * b4 * v1).abs() < 1e-9 * b4,
+                    (s1 + load.mu * b4 * v1).abs() < 1e-13 * b4,
                     "{load:?} {i}: shear"
                 );
-                assert!((integrate(|x| fi.eval(x)[0].powi(2), 200) - 1.0).abs() < 1e-12);
+                assert!((integrate(|x| fi.eval(x)[0].powi(2), 200) - 1.0).abs() < 1e-14);
                 // Modes of the loaded beam: orthogonal in its mass, ∫ f g + μ f(1) g(1) +
                 // j f'(1) g'(1), and in its stiffness ∫ f'' g''.
                 for fk in &fs[..i] {
@@ -742,8 +743,8 @@ mod tests {
                         + load.mu * v1 * w1
                         + load.j * d1 * e1;
                     let k = integrate(|x| fi.eval(x)[2] * fk.eval(x)[2], 200);
-                    assert!(m.abs() < 1e-10, "{load:?} {i}: mass {m:e}");
-                    assert!(k.abs() < 1e-9 * b4, "{load:?} {i}: stiffness {k:e}");
+                    assert!(m.abs() < 3e-13, "{load:?} {i}: mass {m:e}");
+                    assert!(k.abs() < 1e-14 * b4, "{load:?} {i}: stiffness {k:e}");
                 }
             }
         }
