@@ -210,6 +210,18 @@ pub fn parameter(p: &Params, which: Param) -> f64 {
     }
 }
 
+/// `parsed`, an enumeration parameter's variant from its index, or the error naming the
+/// parameter `name` with its `valid` indices.
+fn choice<T>(parsed: Option<T>, name: &'static str, value: f64, valid: &str) -> Result<T, Fault> {
+    parsed.ok_or_else(|| {
+        Fault::from(Error::InvalidParameter {
+            name,
+            value,
+            valid: valid.into(),
+        })
+    })
+}
+
 /// Stores `value` (already checked for its access type and finiteness) into the parameter.
 pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fault> {
     let int = value as i32;
@@ -220,13 +232,12 @@ pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fau
         Param::YoungsModulus => p.youngs_modulus = value,
         Param::PoissonRatio => p.poisson_ratio = value,
         Param::Material => {
-            p.material = MaterialKind::from_index(int).ok_or_else(|| {
-                Fault::from(Error::InvalidParameter {
-                    name: "material",
-                    value,
-                    valid: "1 (isotropic) or 2 (orthotropic)".into(),
-                })
-            })?
+            p.material = choice(
+                MaterialKind::from_index(int),
+                "material",
+                value,
+                "1 (isotropic) or 2 (orthotropic)",
+            )?
         }
         Param::Modulus1 => p.modulus_1 = value,
         Param::Modulus2 => p.modulus_2 = value,
@@ -244,13 +255,12 @@ pub fn set_parameter(p: &mut Params, which: Param, value: f64) -> Result<(), Fau
         Param::NElementsWidth => p.n_elements_width = int,
         Param::DynamicStiffening => p.dynamic_stiffening = value != 0.0,
         Param::Discretization => {
-            p.discretization = Discretization::from_index(int).ok_or_else(|| {
-                Fault::from(Error::InvalidParameter {
-                    name: "discretization",
-                    value,
-                    valid: "1 (finite_elements), 2 (assumed_modes) or 3 (fe_modes)".into(),
-                })
-            })?
+            p.discretization = choice(
+                Discretization::from_index(int),
+                "discretization",
+                value,
+                "1 (finite_elements), 2 (assumed_modes) or 3 (fe_modes)",
+            )?
         }
         Param::NModesLength => p.n_modes_length = int,
         Param::NModesWidth => p.n_modes_width = int,
