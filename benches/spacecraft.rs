@@ -10,7 +10,8 @@
 //! Then the Newton's counts (residuals a step and a jump, corrections, Jacobians) over a 30°
 //! slew about a2 flown by a PD controller, for both.
 //!
-//! `cargo bench --bench spacecraft` prints the table; `spacecraft --profile all|few [runs]`
+//! `cargo bench --bench spacecraft` prints the table (`-- --counts`: the counts alone);
+//! `spacecraft --profile all|few [runs]`
 //! runs only `runs` (default 1) seconds of the C-API loop for valgrind
 //! (scripts/count_instructions.sh --hil); `spacecraft --profile fe|plate|same|modes|modes_same`
 //! only the 10 s of the FE spacecraft, of the FE plate, of both with the plate under the
@@ -76,9 +77,19 @@ fn time_spacecraft(plate: &Params, h: f64) -> (f64, flexplate::spacecraft::Stats
 /// it: θ_r = θ (τ − sin 2πτ / 2π), τ = t / 10 s, then held; each step the torque
 /// J θ̈_r + Kp (θ_r − θ) + Kd (θ̇_r − ω2) from the attitude and rate read (PD at 0.5 rad/s,
 /// ζ 0.7, J the hub's and the two plates' rigid inertia about a2), 20 s in all. Also the
-/// angle reached [deg].
-fn slew_stats(plate: &Params, h: f64) -> (flexplate::spacecraft::Stats, f64) {
+/// angle reached [deg], the seconds a step and the hub motion plate 1 sees at each step's
+/// start.
+struct Slew {
+    stats: flexplate::spacecraft::Stats,
+    reached: f64,
+    seconds: f64,
+    motions: Vec<HubMotion>,
+}
+
+fn slew(plate: &Params, h: f64) -> Slew {
     let mut sc = spacecraft(plate);
+    let mut motions = Vec::new();
+    let start = Instant::now();
     let (r, l) = (plate.hub_radius, plate.length);
     let j =
         HUB_INERTIA + 2.0 * plate.areal_density * plate.width * ((r + l).powi(3) - r.powi(3)) / 3.0;
@@ -107,18 +118,25 @@ fn slew_stats(plate: &Params, h: f64) -> (flexplate::spacecraft::Stats, f64) {
             ..Default::default()
         })
         .unwrap();
+        motions.push(sc.plate_state(0).hub);
         sc.do_step(h).unwrap();
     }
+    let seconds = start.elapsed().as_secs_f64() / motions.len() as f64;
     let q = sc.outputs().quaternion;
-    (sc.stats, 2.0 * q[2].atan2(q[0]).to_degrees())
+    Slew {
+        stats: sc.stats,
+        reached: 2.0 * q[2].atan2(q[0]).to_degrees(),
+        seconds,
+        motions,
+    }
 }
 
-/// Seconds per step of one FlexPlate plate under the paper's spin-up (`motions` None) or
+/// Seconds per step of one FlexPlate plate under the paper's spin-up (`motions` None, 10 s) or
 /// under the hub motions given for each step (held over it).
 fn time_plate(plate: &Params, h: f64, motions: Option<&[HubMotion]>) -> f64 {
     let mut p = Plate::try_new(plate).unwrap();
     p.start_at(0.0, HubMotion::default()).unwrap();
-    let steps = (DURATION / h).round() as usize;
+    let steps = motions.map_or((DURATION / h).round() as usize, <[_]>::len);
     let start = Instant::now();
     for k in 0..steps {
         let t = k as f64 * h;
@@ -225,10 +243,48 @@ fn modes_params() -> Params {
     }
 }
 
+/// The Newton's counts of a run: evaluations of the hub's residual a step (of the step, of the
+/// input jump), the steps accepted after one evaluation, the fallbacks, the Jacobians.
+fn counts(s: &flexplate::spacecraft::Stats) -> String {
+    let steps = s.steps as f64;
+    format!(
+        "hub residuals a step: {:.2} of the step, {:.2} of the input jump; {:.2} Newton \
+         corrections a step; {:.1} % of the steps after one evaluation ({:.1} % moved by the \
+         tangents), {} fallbacks; {} Jacobians",
+        s.residuals[0] as f64 / steps,
+        s.residuals[1] as f64 / steps,
+        s.newton_iterations as f64 / steps,
+        100.0 * s.single_evaluation_steps as f64 / steps,
+        100.0 * s.tangent_moves as f64 / steps,
+        s.fallbacks,
+        s.jacobians
+    )
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     if args.iter().any(|a| a == "--list") {
         return; // cargo bench's discovery
+    }
+    if args.iter().any(|a| a == "--counts") {
+        // The Newton's counts alone (deterministic, no timing).
+        let (fe, modes) = (Params::default(), modes_params());
+        for (name, plate, h) in [
+            ("two 8x4 FE plates, 10 ms", &fe, 0.01),
+            ("fe_modes(6), two plates, 1 ms", &modes, 0.001),
+        ] {
+            println!(
+                "spin-up torque, {name}: {}",
+                counts(&time_spacecraft(plate, h).1)
+            );
+            let s = slew(plate, h);
+            println!(
+                "30 deg slew ({:.2} deg reached), {name}: {}",
+                s.reached,
+                counts(&s.stats)
+            );
+        }
+        return;
     }
     if let Some(k) = args.iter().position(|a| a == "--profile") {
         let comparison = ["fe", "plate", "same", "modes", "modes_same"];
@@ -262,11 +318,26 @@ fn main() {
     }
     let (fe, modes) = (Params::default(), modes_params());
     let mut best = [f64::INFINITY; 5];
-    let mut stats = None;
+    let (mut stats, mut stats_modes) = (None, None);
+    let slew_cases = [
+        ("two 8x4 FE plates, 10 ms", &fe, 0.01),
+        ("fe_modes(6), two plates, 1 ms", &modes, 0.001),
+    ];
+    let mut slews: Vec<Option<Slew>> = vec![None, None];
+    let mut best_slew = [[f64::INFINITY; 2]; 2];
     for _ in 0..5 {
+        for ((_, plate, h), (kept, best)) in
+            slew_cases.iter().zip(slews.iter_mut().zip(&mut best_slew))
+        {
+            let s = slew(plate, *h);
+            best[0] = best[0].min(s.seconds);
+            best[1] = best[1].min(time_plate(plate, *h, Some(&s.motions)));
+            *kept = Some(s);
+        }
         let (t, s, motions) = time_spacecraft(&fe, 0.01);
         stats = Some(s);
-        let (t_modes, _, motions_modes) = time_spacecraft(&modes, 0.001);
+        let (t_modes, s_modes, motions_modes) = time_spacecraft(&modes, 0.001);
+        stats_modes = Some(s_modes);
         let times = [
             t,
             time_plate(&fe, 0.01, None),
@@ -297,18 +368,16 @@ fn main() {
         plate_same * 1e6
     );
     println!(
-        "ratio {:.2} to the paper's spin-up, {:.2} to the same motion (target <= 2.5); hub \
-         residuals a step: {:.2} of the step, {:.2} of the input jump; {} Jacobians",
+        "ratio {:.2} to the paper's spin-up, {:.2} to the same motion (target <= 2.5); {}",
         sc_fe / plate_fe,
         sc_fe / plate_same,
-        s.residuals[0] as f64 / s.steps as f64,
-        s.residuals[1] as f64 / s.steps as f64,
-        s.jacobians
+        counts(&s)
     );
     println!(
-        "FlexSpacecraft fe_modes(6), two plates, 1 ms: {:.1} us a step, {:.0}x real time (target >= 500)",
+        "FlexSpacecraft fe_modes(6), two plates, 1 ms: {:.1} us a step, {:.0}x real time; {}",
         sc_modes * 1e6,
-        0.001 / sc_modes
+        0.001 / sc_modes,
+        counts(&stats_modes.unwrap())
     );
     println!(
         "FlexPlate fe_modes(6), one plate, 1 ms, under plate 1's motion: {:.1} us a step, {:.0}x \
@@ -317,19 +386,17 @@ fn main() {
         0.001 / plate_modes,
         sc_modes / plate_modes
     );
-    for (name, plate, h) in [
-        ("two 8x4 FE plates, 10 ms", &fe, 0.01),
-        ("fe_modes(6), two plates, 1 ms", &modes, 0.001),
-    ] {
-        let (s, reached) = slew_stats(plate, h);
+    for (((name, _, _), s), [t_sc, t_plate]) in slew_cases.iter().zip(&slews).zip(best_slew) {
+        let s = s.as_ref().expect("five rounds ran");
         println!(
-            "30 deg slew about a2 (PD 0.5 rad/s, 20 s, {reached:.2} deg reached), {name}: hub \
-             residuals a step {:.2} of the step, {:.2} of the input jump; {:.2} Newton \
-             corrections a step; {} Jacobians",
-            s.residuals[0] as f64 / s.steps as f64,
-            s.residuals[1] as f64 / s.steps as f64,
-            s.newton_iterations as f64 / s.steps as f64,
-            s.jacobians
+            "30 deg slew about a2 (PD 0.5 rad/s, 20 s, {:.2} deg reached), {name}: {:.1} us a \
+             step against FlexPlate's {:.1} us under plate 1's motion, ratio {:.2} (target <= \
+             2.5); {}",
+            s.reached,
+            t_sc * 1e6,
+            t_plate * 1e6,
+            t_sc / t_plate,
+            counts(&s.stats)
         );
     }
     let f = modes_instance();

@@ -22,9 +22,13 @@
 //! such that the hub equations hold there with the plates' consistent accelerations.
 //!
 //! What makes the iteration cheap:
-//! - Only its first evaluation takes the plates' step; the others move that step's end to the
-//!   new hub motion ([`GeneralizedAlpha::retarget`]: one pass over the hub terms and a solve
-//!   on the kept factors, refined to the step's own tolerance).
+//! - Only its first evaluation takes the plates' step. After its correction the plates' step
+//!   ends are moved by their kept tangents to the hub's accelerations ([`tangent`]) and only
+//!   their kinetics evaluated there: the step is accepted when the tangents' drift keeps the
+//!   plates within their solve tolerance and the hub's equations within Newton's. Otherwise
+//!   the later evaluations move the step's end to the new hub motion
+//!   ([`GeneralizedAlpha::retarget`]: one pass over the hub terms and a solve on the kept
+//!   factors, refined to the step's own tolerance).
 //! - The predictor is the last step's change of the accelerations (an input jump at the
 //!   step's start is not extrapolated), and an iterate is kept once the correction it asks
 //!   for is below [`NEWTON_TOL`] of the step's change, so no evaluation only confirms.
@@ -46,6 +50,7 @@ pub mod linear_model;
 mod newton;
 mod outputs;
 pub mod params;
+mod tangent;
 mod wing;
 
 use crate::error::{Error, Result};
@@ -60,6 +65,7 @@ use nalgebra::{Matrix6, Vector6};
 use newton::Trial;
 pub use params::SpacecraftParams;
 use serde::{Deserialize, Serialize};
+use tangent::Tangents;
 use wing::Wing;
 
 /// The hub's inputs: the external torque about O and force at O, and the reaction wheels'
@@ -164,6 +170,14 @@ pub struct Stats {
     pub jacobians: u64,
     /// Evaluations of the hub's residual, of steps and of jumps.
     pub residuals: [u64; 2],
+    /// Steps accepted after one evaluation of the plates: at the predictor, or moved from
+    /// there by their tangents (`tangent_moves` of them).
+    pub single_evaluation_steps: u64,
+    pub tangent_moves: u64,
+    /// The plates' kinetics evaluated at their moves by the tangents.
+    pub tangent_evaluations: u64,
+    /// Steps whose moves by the tangents did not meet the tolerances (Newton went on).
+    pub fallbacks: u64,
 }
 
 /// Everything the spacecraft reports.
@@ -215,6 +229,9 @@ pub struct SpacecraftSnapshot {
     pub previous_change: Option<([f64; 6], f64)>,
     /// The hub residual left at the accepted state and the size of its terms.
     pub residual_left: Option<([f64; 6], f64)>,
+    /// The plates' kept tangents to the hub's accelerations (one-correction steps).
+    #[serde(default)]
+    pub tangents: Tangents,
     pub warned_deflection: bool,
 }
 
@@ -237,6 +254,12 @@ pub struct Spacecraft {
     /// size of its terms: an input jump's residual before anything moves is this less the
     /// change of the loads, so it costs no evaluation (`None` after a start).
     residual_left: Option<(Vector6<f64>, f64)>,
+    /// The plates' step ends' tangents to the hub's accelerations, kept with the step's
+    /// Jacobian, so that most steps take one evaluation ([`tangent`]).
+    tangents: Tangents,
+    /// Whether a step may be accepted after its first correction ([`tangent`]); off, every
+    /// step's Newton iteration converges with the plates' steps retargeted.
+    one_correction: bool,
     warned_deflection: bool,
     warnings: Vec<String>,
     pub stats: Stats,
@@ -278,12 +301,21 @@ impl Spacecraft {
             jacobian_inverse: [None; 2],
             previous_change: None,
             residual_left: None,
+            tangents: Tangents::default(),
+            one_correction: true,
             warned_deflection: false,
             warnings: Vec::new(),
             stats: Stats::default(),
         };
         sc.start_at(0.0, ExternalLoads::default())?;
         Ok(sc)
+    }
+
+    /// Whether steps may be accepted after one evaluation of the plates, moved by their kept
+    /// tangents (the default), or only once the Newton iteration has converged on the
+    /// plates' retargeted steps (for comparisons).
+    pub fn set_one_correction(&mut self, on: bool) {
+        self.one_correction = on;
     }
 
     pub fn params(&self) -> &SpacecraftParams {
@@ -336,6 +368,7 @@ impl Spacecraft {
             residual_left: self
                 .residual_left
                 .map(|(r, scale)| (std::array::from_fn(|i| r[i]), scale)),
+            tangents: self.tangents.clone(),
             warned_deflection: self.warned_deflection,
         }
     }
@@ -373,6 +406,8 @@ impl Spacecraft {
         }
         snap.loads.validate()?;
         snap.rates.validate()?;
+        let n = self.wings.first().map_or(0, |w| w.core.system().n());
+        snap.tangents.check(self.wings.len(), n)?;
         let mut jacobian = [None; 2];
         for (j, saved) in jacobian.iter_mut().zip(&snap.jacobian_inverse) {
             *j = match saved {
@@ -395,6 +430,7 @@ impl Spacecraft {
         self.residual_left = snap
             .residual_left
             .map(|(r, scale)| (Vector6::from_column_slice(&r), scale));
+        self.tangents = snap.tangents.clone();
         self.warned_deflection = snap.warned_deflection;
         Ok(())
     }
@@ -426,6 +462,7 @@ impl Spacecraft {
         self.jacobian_inverse = [None; 2];
         self.previous_change = None;
         self.residual_left = None;
+        self.tangents = Tangents::default();
         self.warned_deflection = false;
         self.rates = ExternalLoads::default();
         self.loads = ExternalLoads::default();
@@ -523,7 +560,12 @@ impl Spacecraft {
             Some((change, h_before)) if h_before > 0.0 => now + change * (dt / h_before),
             _ => now,
         };
+        let (iterations, moves) = (self.stats.newton_iterations, self.stats.tangent_moves);
         let (y, _) = self.newton(trial, predicted, now, None)?;
+        if self.stats.newton_iterations == iterations {
+            self.stats.single_evaluation_steps += 1;
+        }
+        (self.tangents).step_taken(self.stats.tangent_moves > moves);
         self.previous_change = Some((y - now, dt));
         let start = self.hub.rates();
         let mut next = self.trial_hub(&trial, &y);

@@ -7,6 +7,7 @@ use super::wing::Wing;
 use super::{ExternalLoads, HubState, Spacecraft};
 use crate::error::{Error, Result};
 use crate::linalg::cross;
+use crate::plate::integrator::SOLVE_TOL;
 use nalgebra::{Matrix6, Vector6};
 
 /// Newton's tolerance on the hub accelerations, relative to their change over the step (or
@@ -24,6 +25,14 @@ const BROYDEN_FLOOR: f64 = 1e-9;
 const ROUND_OFF: f64 = 1e-14;
 /// Iterations before the Jacobian is renewed, and in all.
 const MAX_ITERATIONS: usize = 12;
+/// The error a move by the tangents may leave in a plate's q̈, relative to the step's change of
+/// it: a tenth of the plates' solve tolerance. A refined solve ends far below its tolerance, a
+/// move's estimate is nearer its error; at the full tolerance the moves left a floor in the
+/// free system's energy drift with tip bodies (order 1.0 from 2 to 1 ms at 0.3 of it).
+const MOVE_TOL: f64 = 0.1 * SOLVE_TOL;
+/// Moves of the plates by their tangents a step may take before its Newton iteration goes on
+/// with their steps retargeted.
+const MAX_MOVES: usize = 3;
 /// A Newton iteration that shrinks the correction by less than this renews the Jacobian.
 const SLOW_CONTRACTION: f64 = 0.2;
 
@@ -86,15 +95,24 @@ impl Spacecraft {
         self.stats.residuals[trial.kind()] += 1;
         let hub = self.trial_hub(trial, y);
         let motion = hub.motion();
+        for wing in &mut self.wings {
+            let motion_b = wing.core.mount().to_plate(&motion);
+            wing.advance_trial(trial, &motion_b)?;
+        }
+        Ok(self.balance(trial, &hub))
+    }
+
+    /// The hub's residual at the trial hub state `hub` with the plates' trials as they are,
+    /// and the size of the terms it sums.
+    fn balance(&mut self, trial: &Trial, hub: &HubState) -> (Vector6<f64>, f64) {
+        let motion = hub.motion();
         let (mut force, mut moment) = ([0.0; 3], [0.0; 3]);
         // The plates' loads one by one: their sum may cancel (symmetric plates), their sizes
         // set the round-off.
         let mut plates_size: f64 = 0.0;
         let jump = matches!(trial, Trial::Jump { .. });
         for wing in &mut self.wings {
-            let motion_b = wing.core.mount().to_plate(&motion);
-            wing.advance_trial(trial, &motion_b)?;
-            let (f, m) = wing.trial_loads(&hub, jump);
+            let (f, m) = wing.trial_loads(hub, jump);
             for i in 0..3 {
                 force[i] += f[i];
                 moment[i] += m[i];
@@ -123,7 +141,7 @@ impl Spacecraft {
             let size = |t: &[f64]| t.iter().map(|v| v.abs()).sum::<f64>();
             scale = scale.max(size(&terms)).max(size(&moments)).max(plates_size);
         }
-        Ok((r, scale))
+        (r, scale)
     }
 
     /// The Jacobian ∂R/∂y at `y`, inverted: a jump's exactly (it is the same at every `y`:
@@ -147,11 +165,15 @@ impl Spacecraft {
             yk[k] += scale;
             let (rk, _) = self.residual(trial, &yk)?;
             jac.set_column(k, &((rk - r) / scale));
-            // Each column from the same trial, so that no solve error accumulates.
-            for (wing, copy) in self.wings.iter_mut().zip(&kept) {
+            // Each column from the same trial, so that no solve error accumulates; the
+            // plates' moves are their tangents' columns.
+            let n_plates = self.wings.len();
+            for (p, (wing, copy)) in self.wings.iter_mut().zip(&kept).enumerate() {
+                (self.tangents).record_column(n_plates, p, k, &wing.trial, copy.state(), scale);
                 wing.restore_trial(copy);
             }
         }
+        self.tangents.renew();
         jac.try_inverse()
             .ok_or_else(|| Error::Singular("the hub's Newton Jacobian is singular".into()))
     }
@@ -187,6 +209,10 @@ impl Spacecraft {
                 return accept(self, y, r, scale, moved); // consistent to round-off
             }
             let kind = trial.kind();
+            if iteration == 0 && kind == 0 && self.one_correction && self.tangents.due() {
+                // The tangents are renewed with the step's Jacobian, at the step's first state.
+                self.jacobian_inverse[kind] = None;
+            }
             if self.jacobian_inverse[kind].is_none() {
                 self.jacobian_inverse[kind] = Some(self.jacobian_at(&trial, &y, &r)?);
                 renewed = true;
@@ -197,13 +223,17 @@ impl Spacecraft {
             if !size.is_finite() {
                 break;
             }
-            // The floor's scale: the accelerations, or those the residual's terms would
-            // drive (at rest and balanced both are zero, and only round-off is left).
-            let driven = (inverse.abs() * Vector6::repeat(scale)).amax();
-            let tolerance =
-                (NEWTON_TOL * (y - reference).amax()).max(NEWTON_FLOOR * y.amax().max(driven));
-            if size <= tolerance {
+            if size <= tolerance(&inverse, &y, &reference, scale) {
                 return accept(self, y, r, scale, moved);
+            }
+            // A step's first correction: moving the plates by their tangents may be enough.
+            if iteration == 0
+                && kind == 0
+                && self.one_correction
+                && let Some((y1, r1, scale1)) =
+                    self.one_correction(&trial, &y, &correction, &reference, &r)
+            {
+                return accept(self, y1, r1, scale1, true);
             }
             if size > SLOW_CONTRACTION * last_correction && !renewed && iteration > 0 {
                 // The kept Jacobian has drifted: renew it here instead of stepping on it.
@@ -216,18 +246,7 @@ impl Spacecraft {
             (r, scale) = self.residual(&trial, &y)?;
             moved = true;
             self.stats.newton_iterations += 1;
-            // Broyden's update of the inverse (the "good" one): the secant condition on this
-            // iteration's step, so the kept Jacobian follows the slowly changing system and
-            // the iteration converges superlinearly instead of at the old Jacobian's rate.
-            // Skipped where the change of the residual is down at the solves' round-off.
-            let change = r - before;
-            let h_change = inverse * change;
-            let denominator = correction.dot(&h_change);
-            if change.amax() > BROYDEN_FLOOR * scale && denominator.abs() > 0.0 {
-                let update =
-                    (correction - h_change) * (correction.transpose() * inverse) / denominator;
-                self.jacobian_inverse[kind] = Some(inverse + update);
-            }
+            self.broyden(kind, &inverse, &correction, &(r - before), scale);
             last_correction = size;
         }
         Err(Error::Singular(format!(
@@ -236,4 +255,94 @@ impl Spacecraft {
             self.hub.t
         )))
     }
+
+    /// Broyden's update of the inverse Jacobian `inverse` of `kind` (the "good" one): the
+    /// secant condition on the step `correction` that changed the residual by `change`, so
+    /// the kept Jacobian follows the slowly changing system and the iteration converges
+    /// superlinearly instead of at the old Jacobian's rate. Skipped where the change is down
+    /// at the solves' round-off (`scale`: the size of the residual's terms).
+    fn broyden(
+        &mut self,
+        kind: usize,
+        inverse: &Matrix6<f64>,
+        correction: &Vector6<f64>,
+        change: &Vector6<f64>,
+        scale: f64,
+    ) {
+        let h_change = inverse * change;
+        let denominator = correction.dot(&h_change);
+        if change.amax() > BROYDEN_FLOOR * scale && denominator.abs() > 0.0 {
+            let update = (correction - h_change) * (correction.transpose() * inverse) / denominator;
+            self.jacobian_inverse[kind] = Some(inverse + update);
+        }
+    }
+
+    /// The step's end after the first correction `correction` of the accelerations `y`,
+    /// without a second step solve: each plate moved by its kept tangents, and moved again by
+    /// the correction the hub's equations ask for there, up to [`MAX_MOVES`] times (each move
+    /// costs the plates' kinetics only). Accepted when the tangents' drift leaves the plates'
+    /// steps within their solve tolerance and the hub's equations ask for a correction below
+    /// Newton's tolerance (the test an iterate passes). Returns the accelerations, the hub
+    /// residual there and its size, the plates' trials left there; `None` with the trials as
+    /// they were: the Newton iteration goes on from `y + correction`.
+    fn one_correction(
+        &mut self,
+        trial: &Trial,
+        y: &Vector6<f64>,
+        correction: &Vector6<f64>,
+        reference: &Vector6<f64>,
+        r: &Vector6<f64>,
+    ) -> Option<(Vector6<f64>, Vector6<f64>, f64)> {
+        let changes: Vec<f64> = (self.wings.iter())
+            .map(|w| {
+                let (moved, start) = (&w.trial.a, &w.core.state().a);
+                (moved.iter().zip(start)).fold(0.0, |m: f64, (a, b)| m.max((a - b).abs()))
+            })
+            .collect();
+        let kept: Vec<_> = self.wings.iter().map(Wing::trial_copy).collect();
+        let (mut total, mut step, mut before) = (Vector6::zeros(), *correction, *r);
+        for _ in 0..MAX_MOVES {
+            total += step;
+            if !self.tangents.move_is_within(&total, &changes, MOVE_TOL) {
+                break;
+            }
+            let y1 = y + total;
+            let hub = self.trial_hub(trial, &y1);
+            let motion = hub.motion();
+            for (p, wing) in self.wings.iter_mut().enumerate() {
+                self.tangents.apply(p, &mut wing.trial, &step);
+                wing.trial.hub = wing.core.mount().to_plate(&motion);
+            }
+            self.stats.tangent_evaluations += 1;
+            let (r, scale) = self.balance(trial, &hub);
+            let inverse = self.jacobian_inverse[0].expect("a step's Newton Jacobian");
+            let next = -(inverse * r);
+            if next.amax() <= tolerance(&inverse, &y1, reference, scale) {
+                self.stats.tangent_moves += 1;
+                return Some((y1, r, scale));
+            }
+            self.broyden(0, &inverse, &step, &(r - before), scale);
+            before = r;
+            step = -(self.jacobian_inverse[0].expect("kept above") * r);
+        }
+        self.stats.fallbacks += 1;
+        for (wing, copy) in self.wings.iter_mut().zip(&kept) {
+            wing.restore_trial(copy);
+        }
+        None
+    }
+}
+
+/// Newton's tolerance on a correction at the accelerations `y`: [`NEWTON_TOL`] of their change
+/// from `reference`, never below [`NEWTON_FLOOR`] of the accelerations or of those the
+/// residual's terms (of size `scale`) would drive (at rest and balanced both are zero, and only
+/// round-off is left).
+fn tolerance(
+    inverse: &Matrix6<f64>,
+    y: &Vector6<f64>,
+    reference: &Vector6<f64>,
+    scale: f64,
+) -> f64 {
+    let driven = (inverse.abs() * Vector6::repeat(scale)).amax();
+    (NEWTON_TOL * (y - reference).amax()).max(NEWTON_FLOOR * y.amax().max(driven))
 }

@@ -154,3 +154,10 @@ pub(super) struct TrialCopy {
     end: StepEnd,
     factors_of_state: bool,
 }
+
+impl TrialCopy {
+    /// The trial state kept.
+    pub(super) fn state(&self) -> &State {
+        &self.trial
+    }
+}

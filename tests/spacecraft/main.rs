@@ -5,6 +5,7 @@
 mod common;
 
 mod modal_damping;
+mod one_correction;
 mod per_plate;
 mod spacecraft;
 mod spacecraft_linear;
