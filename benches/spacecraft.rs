@@ -13,10 +13,10 @@
 //! `cargo bench --bench spacecraft` prints the table (`-- --counts`: the counts alone);
 //! `spacecraft --profile all|few [runs]`
 //! runs only `runs` (default 1) seconds of the C-API loop for valgrind
-//! (scripts/count_instructions.sh --hil); `spacecraft --profile fe|plate|same|modes|modes_same`
-//! only the 10 s of the FE spacecraft, of the FE plate, of both with the plate under the
-//! spacecraft's motion, of the fe_modes spacecraft, or of it and the fe_modes plate under its
-//! motion.
+//! (scripts/count_instructions.sh --hil); `spacecraft --profile
+//! fe|plate|same|modes|modes_same|slew_fe|slew_modes` only the 10 s of the FE spacecraft, of
+//! the FE plate, of both with the plate under the spacecraft's motion, of the fe_modes
+//! spacecraft, of it and the fe_modes plate under its motion, or the 20 s slew of either.
 
 #[path = "../tests/capi/mod.rs"]
 mod capi;
@@ -287,7 +287,15 @@ fn main() {
         return;
     }
     if let Some(k) = args.iter().position(|a| a == "--profile") {
-        let comparison = ["fe", "plate", "same", "modes", "modes_same"];
+        let comparison = [
+            "fe",
+            "plate",
+            "same",
+            "modes",
+            "modes_same",
+            "slew_fe",
+            "slew_modes",
+        ];
         if let Some(which) = args.get(k + 1).filter(|w| comparison.contains(&w.as_str())) {
             // The comparison's parts alone, for callgrind (10 s): the FE spacecraft (10 ms
             // steps); the FE plate under the paper's spin-up; the FE spacecraft and then the
@@ -299,6 +307,8 @@ fn main() {
                 "plate" => drop(time_plate(&fe, 0.01, None)),
                 "same" => drop(time_plate(&fe, 0.01, Some(&time_spacecraft(&fe, 0.01).2))),
                 "modes" => drop(time_spacecraft(&modes, 0.001)),
+                "slew_fe" => drop(slew(&fe, 0.01)),
+                "slew_modes" => drop(slew(&modes, 0.001)),
                 _ => drop(time_plate(
                     &modes,
                     0.001,
