@@ -30,6 +30,9 @@ pub struct Tangents {
     /// Per plate and column, the change of its q̈ part per step, measured at the last renewal
     /// (empty: made once).
     drift_rates: Vec<Vec<Vec<f64>>>,
+    /// The same measured at the renewal before (empty: none): the drift may turn within an
+    /// interval (the tangents follow the plates' vibration), so the estimate takes the larger.
+    previous_rates: Vec<Vec<Vec<f64>>>,
     /// Steps between renewals, doubled after an interval in which no step could use them
     /// (the finite elements at long steps, whose tangents drift too fast).
     interval: u64,
@@ -49,6 +52,7 @@ impl Default for Tangents {
             columns: Vec::new(),
             age: 0,
             drift_rates: Vec::new(),
+            previous_rates: Vec::new(),
             interval: FIRST_INTERVAL,
             used: 0,
             refused: 0,
@@ -100,6 +104,7 @@ impl Tangents {
         let n = fresh[0][0].len() / 4;
         if self.columns.len() == fresh.len() {
             let steps = self.age.max(1) as f64;
+            self.previous_rates = std::mem::take(&mut self.drift_rates);
             self.drift_rates = (fresh.iter().zip(&self.columns))
                 .map(|(new, old)| {
                     (new.iter().zip(old))
@@ -142,12 +147,17 @@ impl Tangents {
             return false;
         }
         let age = (self.age + 1) as f64;
-        let mut worst: f64 = 0.0;
-        for (rates, change) in self.drift_rates.iter().zip(step_changes) {
-            let n = rates[0].len();
-            let drift = (0..n)
+        let drift_of = |rates: &[Vec<f64>]| {
+            (0..rates[0].len())
                 .map(|i| (0..6).map(|k| delta[k] * rates[k][i]).sum::<f64>().abs())
-                .fold(0.0, f64::max);
+                .fold(0.0, f64::max)
+        };
+        let mut worst: f64 = 0.0;
+        for (p, change) in step_changes.iter().enumerate() {
+            let mut drift = drift_of(&self.drift_rates[p]);
+            if let Some(before) = self.previous_rates.get(p) {
+                drift = drift.max(drift_of(before));
+            }
             worst = worst.max(drift * age / (change * tolerance));
         }
         if worst <= 1.0 {
@@ -185,6 +195,9 @@ impl Tangents {
             && (self.drift_rates.is_empty() || self.drift_rates.len() == self.columns.len())
             && self.drift_rates.iter().flatten().all(|c| c.len() == n)
             && self.drift_rates.iter().all(|p| p.len() == 6)
+            && (self.previous_rates.is_empty() || self.previous_rates.len() == self.columns.len())
+            && self.previous_rates.iter().flatten().all(|c| c.len() == n)
+            && self.previous_rates.iter().all(|p| p.len() == 6)
             && self.columns.iter().flatten().all(|c| c.len() == 4 * n)
             && self.columns.iter().all(|p| p.len() == 6)
             && self.interval > 0;

@@ -69,13 +69,14 @@ fn one_evaluation_steps_follow_the_converged_newton_far_within_the_step_error() 
     // three-axis pulse. The one-correction run departs from the converged one by the
     // tolerances (Newton's 1e-7 of a step's change, the moves' 1e-7) a step; the time-step
     // error is the converged run's difference from one at half the step. Measured (rates,
-    // tips): fe_modes 8.0e-11, 8.7e-11 against 2.6e-4, 6.1e-3; FE 3.6e-10, 7.2e-8 against
-    // 5.2e-3, 8.3e-2: at most 8.6e-7 of the step error, bound 3e-6. Steps after one
-    // evaluation: fe_modes 61 %, FE 16 % (bounds 50 % and 10 %; free tumbling changes a
-    // step's accelerations little, so the moves' tolerance is tight).
+    // tips): fe_modes 4.9e-11, 2.4e-10 against 2.6e-4, 6.1e-3; FE 3.5e-10, 3.3e-8 against
+    // 5.2e-3, 8.3e-2: at most 4.0e-7 of the step error, bound 1.5e-6. Steps after one
+    // evaluation: fe_modes 51 %, FE 6 % (bounds 40 % and 3 %; free tumbling changes a step's
+    // accelerations little, so the moves' tolerance is tight, and the FE plates' tangents at
+    // 10 ms drift fast).
     for (disc, h, t_end, least_single) in [
-        (Discretization::FeModes, 0.001, 5.0, 0.5),
-        (Discretization::FiniteElements, 0.01, 3.0, 0.1),
+        (Discretization::FeModes, 0.001, 5.0, 0.4),
+        (Discretization::FiniteElements, 0.01, 3.0, 0.03),
     ] {
         let p = params(disc, h);
         let (one, single) = tumbling(&p, h, t_end, true);
@@ -103,7 +104,7 @@ fn one_evaluation_steps_follow_the_converged_newton_far_within_the_step_error() 
         );
         for i in 0..2 {
             assert!(
-                departure[i] < 3e-6 * step_error[i],
+                departure[i] < 1.5e-6 * step_error[i],
                 "{disc:?}: departure {:e} against the step error {:e}",
                 departure[i],
                 step_error[i]
