@@ -281,8 +281,8 @@ impl Spacecraft {
     /// without a second step solve: each plate moved by its kept tangents, and moved again by
     /// the correction the hub's equations ask for there, up to [`MAX_MOVES`] times (each move
     /// costs the plates' kinetics only). Accepted when the tangents' drift leaves the plates'
-    /// steps within their solve tolerance and the hub's equations ask for a correction below
-    /// Newton's tolerance (the test an iterate passes). Returns the accelerations, the hub
+    /// steps within [`MOVE_TOL`] and the hub's equations ask for a correction below Newton's
+    /// tolerance (the test an iterate passes). Returns the accelerations, the hub
     /// residual there and its size, the plates' trials left there; `None` with the trials as
     /// they were: the Newton iteration goes on from `y + correction`.
     fn one_correction(

@@ -1,13 +1,13 @@
 //! The plates' kept response to the hub's accelerations over a step, which lets a step be
-//! accepted after one evaluation of the plates (module docs of [`super`], "one correction").
+//! accepted after one evaluation of the plates (docs/SPACECRAFT.md, "The time step").
 //!
 //! Each plate's step end (d, v, q̈, a) at the hub accelerations ξ̇₊ = y moves with y through
 //! its hub terms; the columns ∂(d, v, q̈, a)/∂y are made, by the same differences as the hub's
 //! Newton Jacobian and at the same time, and kept. After the step's first evaluation at the
 //! predictor y₀ and its correction δ, each plate is moved to y₀ + δ by these columns instead
 //! of a second step solve. They drift as the spin and the deflection change, so they are
-//! renewed every `interval` steps; their drift per step, measured at each renewal, bounds the
-//! error the move leaves in a plate's step.
+//! renewed every `interval` steps; their drift per step, measured at each renewal, estimates
+//! the error a move leaves in a plate's step (an extrapolation, not a bound).
 
 use crate::error::{Error, Result};
 use crate::plate::integrator::State;
@@ -33,8 +33,7 @@ pub struct Tangents {
     /// The same measured at the renewal before (empty: none): the drift may turn within an
     /// interval (the tangents follow the plates' vibration), so the estimate takes the larger.
     previous_rates: Vec<Vec<Vec<f64>>>,
-    /// Steps between renewals, doubled after an interval in which no step could use them
-    /// (the finite elements at long steps, whose tangents drift too fast).
+    /// Steps between renewals, adapted at each renewal ([`Tangents::renew`]).
     interval: u64,
     /// Since the last renewal: the steps accepted after one evaluation, those the drift
     /// refused, and the largest error estimate of a move, relative to the plates' tolerance.
