@@ -7,6 +7,7 @@
 use crate::capi;
 
 use capi::{DISCARD, ERROR, Fmu, NAME, OK, WARNING};
+use flexplate::HubMotion;
 use flexplate::fmi2::FMI2_CO_SIMULATION;
 use flexplate::fmi2::ffi::*;
 use flexplate::slave::flexplate::IDENTITY as PLATE;
@@ -146,6 +147,33 @@ fn the_feedthrough_outputs_jump_with_the_torque_and_the_rates_do_not() {
     };
     assert!(w3 > 0.0);
     assert!((h3 - 2.0 * 0.1).abs() < 1e-9 * 0.2, "{h3}");
+}
+
+#[test]
+fn a_state_holding_the_plates_tangents_replays_bit_for_bit_in_a_fresh_instance() {
+    // fe_modes plates at 1 ms steps under a torque of 5 N m s² times the paper's spin-up
+    // acceleration, set every step: the run of tests/spacecraft/one_correction.rs, where by
+    // 0.7 s steps are accepted with the plates moved by their kept tangents. Those travel in
+    // the serialized state with the rest.
+    let h = 0.001;
+    let f = spacecraft(&[("max_internal_step", h)], &[("discretization", 3)], &[]);
+    let run = |f: &Fmu, from: usize, steps: usize| -> Vec<Vec<f64>> {
+        (from..from + steps)
+            .map(|k| {
+                let t = k as f64 * h;
+                let torque = 5.0 * HubMotion::paper_spin_up(t, 5.0, 20.0).domega[1];
+                assert_eq!(f.set_real("torque_2", torque), OK);
+                assert_eq!(f.step(t, h), OK, "{:?}", f.messages());
+                f.get_reals(OUTPUTS)
+            })
+            .collect()
+    };
+    run(&f, 0, 700);
+    let bytes = f.serialize(f.get_state());
+    let first = run(&f, 700, 300);
+    let b = Fmu::spacecraft(false);
+    b.set_serialized_state(&bytes);
+    assert_eq!(bits(&run(&b, 700, 300)), bits(&first));
 }
 
 #[test]

@@ -19,17 +19,18 @@ fn params(disc: Discretization, h: f64) -> SpacecraftParams {
 }
 
 /// The hub's ω and the plates' tips after each step of `t_end` of free motion after the pulse,
-/// at steps of `h`, with or without the one-correction steps; and the fraction of the free
-/// motion's steps taken after one evaluation of the plates.
+/// at steps of `h`, with or without the one-correction steps; and the fractions of the free
+/// motion's steps taken after one evaluation of the plates and moved by their tangents.
 fn tumbling(
     p: &SpacecraftParams,
     h: f64,
     t_end: f64,
     one_correction: bool,
-) -> (Vec<[f64; 7]>, f64) {
+) -> (Vec<[f64; 7]>, f64, f64) {
     let mut sc = after_pulse(p, h);
     sc.set_one_correction(one_correction);
     let (steps0, single0) = (sc.stats.steps, sc.stats.single_evaluation_steps);
+    let moves0 = sc.stats.tangent_moves;
     let mut path = Vec::new();
     for _ in 0..(t_end / h).round() as usize {
         sc.do_step(h).unwrap();
@@ -37,8 +38,10 @@ fn tumbling(
         let (w, t) = (o.omega, o.tip_u3);
         path.push([w[0], w[1], w[2], t[0], t[1], t[2], t[3]]);
     }
+    let steps = (sc.stats.steps - steps0) as f64;
     let single = (sc.stats.single_evaluation_steps - single0) as f64;
-    (path, single / (sc.stats.steps - steps0) as f64)
+    let moved = (sc.stats.tangent_moves - moves0) as f64;
+    (path, single / steps, moved / steps)
 }
 
 /// The largest difference of the rates (relative to |ω|) and of the tips (relative to the
@@ -79,10 +82,10 @@ fn one_evaluation_steps_follow_the_converged_newton_far_within_the_step_error() 
         (Discretization::FiniteElements, 0.01, 3.0, 0.03),
     ] {
         let p = params(disc, h);
-        let (one, single) = tumbling(&p, h, t_end, true);
-        let (converged, none) = tumbling(&p, h, t_end, false);
+        let (one, single, _) = tumbling(&p, h, t_end, true);
+        let (converged, _, moved) = tumbling(&p, h, t_end, false);
         let half = params(disc, h / 2.0);
-        let (fine, _) = tumbling(&half, h / 2.0, t_end, false);
+        let (fine, _, _) = tumbling(&half, h / 2.0, t_end, false);
         let departure = difference(&converged, &one, 1);
         let step_error = difference(&converged, &fine, 2);
         println!(
@@ -94,10 +97,7 @@ fn one_evaluation_steps_follow_the_converged_newton_far_within_the_step_error() 
             step_error[0],
             step_error[1]
         );
-        assert_eq!(
-            none, 0.0,
-            "{disc:?}: switched off, no step takes one evaluation"
-        );
+        assert_eq!(moved, 0.0, "{disc:?}: switched off, no step is moved");
         assert!(
             single >= least_single,
             "{disc:?}: {single} of the steps after one evaluation"
@@ -143,7 +143,7 @@ fn a_state_saved_with_its_tangents_replays_bit_for_bit_in_a_fresh_instance() {
         sc.stats.tangent_moves > 0,
         "no step was moved by the tangents yet"
     );
-    // (The FMU's own encoding of it is exact: tests/fmi. JSON's parse is not always.)
+    // (Serialized by the FMU: tests/fmi/spacecraft_fmi_api.rs.)
     let snap: SpacecraftSnapshot = sc.snapshot();
     let mut fresh = Spacecraft::try_new(&snap.params).unwrap();
     fresh.restore(&snap).unwrap();
