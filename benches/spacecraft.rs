@@ -250,12 +250,13 @@ fn counts(s: &flexplate::spacecraft::Stats) -> String {
     format!(
         "hub residuals a step: {:.2} of the step, {:.2} of the input jump; {:.2} Newton \
          corrections a step; {:.1} % of the steps after one evaluation ({:.1} % moved by the \
-         tangents), {} fallbacks; {} Jacobians",
+         tangents, {:.2} kinetics a move), {} fallbacks; {} Jacobians",
         s.residuals[0] as f64 / steps,
         s.residuals[1] as f64 / steps,
         s.newton_iterations as f64 / steps,
         100.0 * s.single_evaluation_steps as f64 / steps,
         100.0 * s.tangent_moves as f64 / steps,
+        s.tangent_evaluations as f64 / s.tangent_moves.max(1) as f64,
         s.fallbacks,
         s.jacobians
     )
