@@ -262,6 +262,14 @@ fn counts(s: &flexplate::spacecraft::Stats) -> String {
     )
 }
 
+/// The two spacecraft the bench compares: two 8×4 FE plates at 10 ms, fe_modes at 1 ms.
+fn cases<'a>(fe: &'a Params, modes: &'a Params) -> [(&'static str, &'a Params, f64); 2] {
+    [
+        ("two 8x4 FE plates, 10 ms", fe, 0.01),
+        ("fe_modes(6), two plates, 1 ms", modes, 0.001),
+    ]
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     if args.iter().any(|a| a == "--list") {
@@ -270,10 +278,7 @@ fn main() {
     if args.iter().any(|a| a == "--counts") {
         // The Newton's counts alone (deterministic, no timing).
         let (fe, modes) = (Params::default(), modes_params());
-        for (name, plate, h) in [
-            ("two 8x4 FE plates, 10 ms", &fe, 0.01),
-            ("fe_modes(6), two plates, 1 ms", &modes, 0.001),
-        ] {
+        for (name, plate, h) in cases(&fe, &modes) {
             println!(
                 "spin-up torque, {name}: {}",
                 counts(&time_spacecraft(plate, h).1)
@@ -330,10 +335,7 @@ fn main() {
     let (fe, modes) = (Params::default(), modes_params());
     let mut best = [f64::INFINITY; 5];
     let (mut stats, mut stats_modes) = (None, None);
-    let slew_cases = [
-        ("two 8x4 FE plates, 10 ms", &fe, 0.01),
-        ("fe_modes(6), two plates, 1 ms", &modes, 0.001),
-    ];
+    let slew_cases = cases(&fe, &modes);
     let mut slews: Vec<Option<Slew>> = vec![None, None];
     let mut best_slew = [[f64::INFINITY; 2]; 2];
     for _ in 0..5 {

@@ -299,12 +299,16 @@ impl Spacecraft {
                 (moved.iter().zip(start)).fold(0.0, |m: f64, (a, b)| m.max((a - b).abs()))
             })
             .collect();
-        let kept: Vec<_> = self.wings.iter().map(Wing::trial_copy).collect();
+        // The trials to go back to, copied once a move is allowed.
+        let mut kept: Option<Vec<_>> = None;
         let (mut total, mut step, mut before) = (Vector6::zeros(), *correction, *r);
         for _ in 0..MAX_MOVES {
             total += step;
             if !self.tangents.move_is_within(&total, &changes, MOVE_TOL) {
                 break;
+            }
+            if kept.is_none() {
+                kept = Some(self.wings.iter().map(Wing::trial_copy).collect());
             }
             let y1 = y + total;
             let hub = self.trial_hub(trial, &y1);
@@ -326,7 +330,7 @@ impl Spacecraft {
             step = -(self.jacobian_inverse[0].expect("kept above") * r);
         }
         self.stats.fallbacks += 1;
-        for (wing, copy) in self.wings.iter_mut().zip(&kept) {
+        for (wing, copy) in self.wings.iter_mut().zip(kept.iter().flatten()) {
             wing.restore_trial(copy);
         }
         None

@@ -61,10 +61,9 @@ impl Default for Tangents {
     }
 }
 
-/// d, v, q̈ and a of `st`, one after the other, into `out`.
-fn flatten(st: &State, out: &mut Vec<f64>) {
-    out.clear();
-    out.extend(st.d.iter().chain(&st.v).chain(&st.a).chain(&st.a_alpha));
+/// d, v, q̈ and a of `st`, one after the other.
+fn fields(st: &State) -> impl Iterator<Item = &f64> {
+    st.d.iter().chain(&st.v).chain(&st.a).chain(&st.a_alpha)
 }
 
 impl Tangents {
@@ -85,12 +84,12 @@ impl Tangents {
     ) {
         self.fresh.resize_with(n_plates, || vec![Vec::new(); 6]);
         let column = &mut self.fresh[plate][k];
-        flatten(moved, column);
-        let mut at_base = Vec::with_capacity(column.len());
-        flatten(base, &mut at_base);
-        for (c, b) in column.iter_mut().zip(&at_base) {
-            *c = (*c - b) / scale;
-        }
+        column.clear();
+        column.extend(
+            fields(moved)
+                .zip(fields(base))
+                .map(|(a, b)| (a - b) / scale),
+        );
     }
 
     /// The columns just recorded replace the kept ones; their change measures the drift.
